@@ -1,0 +1,36 @@
+# FM-Planner: the two commands of the README, and the steps they are made of.
+#   make demo   run the main job (the full mission in the embedded simulator)
+#   make test   run every test
+# Both install what is missing first (idempotent): ./.venv from requirements.txt,
+# then `colcon build` into ./install.
+
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+ROOT := $(CURDIR)
+ENV := source $(ROOT)/scripts/env.sh
+PYTEST_ARGS ?=
+
+.PHONY: all setup build test test-unit demo benchmark clean
+
+all: build
+
+setup:
+	@scripts/setup_env.sh
+
+build: setup
+	@scripts/build.sh
+
+test: build
+	@$(ENV) && python -m pytest $(PYTEST_ARGS)
+
+test-unit: build
+	@$(ENV) && python -m pytest -m "not node and not e2e" $(PYTEST_ARGS)
+
+demo: build
+	@$(ENV) && scripts/demo.sh $(DEMO_ARGS)
+
+benchmark: build
+	@$(ENV) && python -m fm_planner_core.benchmark $(BENCH_ARGS)
+
+clean:
+	rm -rf build install log

@@ -1,0 +1,1 @@
+"""FM-Planner pure-Python core (never imports rclpy)."""

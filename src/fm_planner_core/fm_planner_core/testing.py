@@ -1,0 +1,77 @@
+"""Test helpers shared by every package's tests: installed executables, processes.
+
+Not used at run time; lives here so tests in any package can import it.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import time
+from pathlib import Path
+
+
+
+def executable(pkg: str, exe: str) -> Path:
+    """Path of a node executable as `ros2 run <pkg> <exe>` would find it."""
+    from ament_index_python.packages import get_package_prefix
+    path = Path(get_package_prefix(pkg)) / 'lib' / pkg / exe
+    if not path.exists():
+        raise FileNotFoundError(f'{path} is not installed; run `make build`')
+    return path
+
+
+def free_udp_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+class Processes:
+    """Starts processes in their own session and kills the whole group on teardown."""
+
+    def __init__(self, log_dir: Path):
+        self.log_dir = log_dir
+        self.procs: list[tuple[subprocess.Popen, Path]] = []
+
+    def start(self, args, name: str, env: dict | None = None) -> subprocess.Popen:
+        log = self.log_dir / f'{name}.log'
+        f = open(log, 'w')
+        p = subprocess.Popen([str(a) for a in args], stdout=f, stderr=subprocess.STDOUT,
+                             env={**os.environ, **(env or {})}, start_new_session=True)
+        self.procs.append((p, log))
+        return p
+
+    def log(self, p: subprocess.Popen) -> str:
+        for q, log in self.procs:
+            if q is p:
+                return log.read_text(errors='replace')
+        return ''
+
+    def stop(self, p: subprocess.Popen, sig=signal.SIGINT, timeout: float = 10.0) -> int:
+        if p.poll() is None:
+            try:
+                os.killpg(p.pid, sig)
+            except ProcessLookupError:
+                pass
+            try:
+                p.wait(timeout)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait(5)
+        return p.returncode
+
+    def stop_all(self):
+        for p, _ in reversed(self.procs):
+            self.stop(p)
+
+
+def wait_for(predicate, timeout: float, period: float = 0.05) -> bool:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if predicate():
+            return True
+        time.sleep(period)
+    return predicate()

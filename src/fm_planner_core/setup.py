@@ -1,0 +1,28 @@
+from glob import glob
+
+from setuptools import find_packages, setup
+
+package_name = 'fm_planner_core'
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test']),
+    package_data={package_name: ['scenarios/*.yaml']},
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/scenarios', glob(package_name + '/scenarios/*.yaml')),
+    ],
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='FM-Planner developers',
+    maintainer_email='dev@fm-planner.local',
+    description='Pure-Python core of FM-Planner: geometry, scenarios, metrics, planners.',
+    license='Apache-2.0',
+    entry_points={
+        'console_scripts': [
+            'benchmark_planners = fm_planner_core.benchmark:main',
+        ],
+    },
+)
