@@ -31,7 +31,7 @@ echo "setup_env: creating $VENV (Python $ver) and installing pinned requirements
 # directories; point them at this venv's so rosidl can build fm_planner_msgs.
 py_inc="$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')"
 np_inc="$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')"
-grep -rlZ --include='*.cmake' '/opt/python/cp3' "$VENV/share" 2>/dev/null \
+{ grep -rlZ --include='*.cmake' -e '/opt/python/cp3' "$VENV/share" 2>/dev/null || true; } \
   | xargs -0 -r sed -i -E \
       -e "s#/opt/python/cp3[0-9]+-cp3[0-9]+/include/python3\.[0-9]+#${py_inc}#g" \
       -e "s#/opt/python/cp3[0-9]+-cp3[0-9]+/lib/python3\.[0-9]+/site-packages/numpy/_core/include#${np_inc}#g"

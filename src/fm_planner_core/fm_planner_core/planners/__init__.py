@@ -1,0 +1,1 @@
+"""Classical planners: grid A*, greedy descent, RRT and the exact visibility planner."""

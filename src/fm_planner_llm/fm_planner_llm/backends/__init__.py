@@ -1,0 +1,1 @@
+"""Planner backends that need more than numpy (LLMs over transformers or HTTP)."""
