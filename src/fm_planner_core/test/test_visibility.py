@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from fm_planner_core.geometry import Box, CollisionChecker, path_length, point_box_distance
-from fm_planner_core.planners.visibility import (EPSILON, VisibilityPlanner,
-                                                 _segments_rects_distance, inflated_vertices)
+from fm_planner_core.planners.planar import segments_rects_distance
+from fm_planner_core.planners.visibility import EPSILON, VisibilityPlanner, inflated_vertices
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, PlanningProblem,
                                       run_planner)
 from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_scenario
@@ -65,7 +65,7 @@ def test_segment_rect_distance_matches_3d_checker():
     a = rng.uniform(-3, 4, (300, 2))
     b = rng.uniform(-3, 4, (300, 2))
     b[:20] = a[:20]  # zero-length segments
-    got = _segments_rects_distance(a, b, lo, hi)
+    got = segments_rects_distance(a, b, lo, hi)
     for i in range(len(a)):
         want = checker.segment_distances((*a[i], 0.0), (*b[i], 0.0))
         np.testing.assert_allclose(got[i], want, atol=1e-9)

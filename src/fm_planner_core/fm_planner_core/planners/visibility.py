@@ -45,6 +45,7 @@ import numpy as np
 from ..geometry import Box
 from ..planning import (Deadline, ErrorCode, Planner, PlanningError, PlanningProblem,
                         PlanResult)
+from .planar import PlanarWorld
 
 #: Outward offset added to the clearance [m] so that polygon vertices and edges pass
 #: the shared checker despite rounding.
@@ -99,55 +100,6 @@ def inflated_vertices(box: Box, clearance: float, arc_segments: int = 1,
     return out
 
 
-def _segments_rects_distance(a: np.ndarray, b: np.ndarray, lo: np.ndarray,
-                             hi: np.ndarray) -> np.ndarray:
-    """2D distances between segments a[i]-b[i] (shape (m, 2)) and rects lo[j]..hi[j].
-
-    Returns shape (m, n). Exact: 0 when a segment meets a rectangle, otherwise the
-    smallest vertex-to-other-shape distance (two disjoint convex sets in the plane are
-    closest at a vertex of one of them).
-    """
-    m, n = a.shape[0], lo.shape[0]
-    if m == 0 or n == 0:
-        return np.full((m, n), np.inf)
-    A = a[:, None, :]
-    B = b[:, None, :]
-    LO = lo[None, :, :]
-    HI = hi[None, :, :]
-
-    def pt_rect(p):
-        d = np.maximum(np.maximum(LO - p, 0.0), p - HI)
-        return np.sqrt(np.sum(d * d, axis=-1))
-
-    best = np.minimum(pt_rect(A), pt_rect(B))
-    d = B - A                                   # (m, 1, 2)
-    dd = np.sum(d * d, axis=-1)                  # (m, 1)
-    for corner in ((lo[:, 0], lo[:, 1]), (hi[:, 0], lo[:, 1]),
-                   (hi[:, 0], hi[:, 1]), (lo[:, 0], hi[:, 1])):
-        q = np.stack(corner, axis=-1)[None, :, :]  # (1, n, 2)
-        with np.errstate(divide='ignore', invalid='ignore'):
-            t = np.where(dd > 0.0, np.sum((q - A) * d, axis=-1) / dd, 0.0)
-        t = np.clip(t, 0.0, 1.0)
-        r = A + t[..., None] * d - q
-        best = np.minimum(best, np.sqrt(np.sum(r * r, axis=-1)))
-    # Intersection (Liang-Barsky slab clipping); touching counts as distance 0.
-    t0 = np.zeros((m, n))
-    t1 = np.ones((m, n))
-    for ax in range(2):
-        da = d[..., ax]
-        pa = A[..., ax]
-        with np.errstate(divide='ignore', invalid='ignore'):
-            ta = (LO[..., ax] - pa) / da
-            tb = (HI[..., ax] - pa) / da
-        tmin = np.minimum(ta, tb)
-        tmax = np.maximum(ta, tb)
-        parallel = np.broadcast_to(da == 0.0, (m, n))
-        inside = (pa >= LO[..., ax]) & (pa <= HI[..., ax])
-        t0 = np.where(parallel, np.where(inside, t0, 2.0), np.maximum(t0, tmin))
-        t1 = np.where(parallel, np.where(inside, t1, -1.0), np.minimum(t1, tmax))
-    return np.where(t0 <= t1, 0.0, best)
-
-
 class VisibilityPlanner(Planner):
     """Shortest path through the vertices of circumscribed clearance polygons.
 
@@ -171,46 +123,22 @@ class VisibilityPlanner(Planner):
     def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
         start = np.asarray(problem.start, dtype=float)
         goal = np.asarray(problem.goal, dtype=float)
-        c = float(problem.clearance)
-        zlo_path, zhi_path = sorted((start[2], goal[2]))
-
-        # Obstacles that matter in the plane, with their effective planar radius.
-        rect_lo, rect_hi, radius, owners = [], [], [], []
-        for i, box in enumerate(problem.obstacles):
-            if problem.mode == 'surface':
-                blo, bhi = box.lo, box.hi
-            else:
-                blo = bhi = np.asarray(box.center)
-            dz = max(blo[2] - zhi_path, zlo_path - bhi[2], 0.0)
-            if dz >= c:
-                continue
-            rect_lo.append(blo[:2])
-            rect_hi.append(bhi[:2])
-            radius.append(math.sqrt(c * c - dz * dz))
-            owners.append(i)
-        rect_lo = np.asarray(rect_lo, dtype=float).reshape(-1, 2)
-        rect_hi = np.asarray(rect_hi, dtype=float).reshape(-1, 2)
-        radius = np.asarray(radius, dtype=float)
-        b = problem.bounds
-
-        def free_edges(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-            dist = _segments_rects_distance(p, q, rect_lo, rect_hi)
-            return np.all(dist >= radius[None, :], axis=1)
+        world = PlanarWorld(problem)
+        free_edges = world.segments_free
 
         # Nodes: 0 = start, 1 = goal, then free polygon vertices.
         nodes = [start[:2], goal[:2]]
         ids: list[tuple[int, int] | None] = [None, None]
-        for j, i in enumerate(owners):
-            verts = inflated_vertices(problem.obstacles[i], radius[j] + EPSILON,
+        for j, i in enumerate(world.owners):
+            verts = inflated_vertices(problem.obstacles[i], world.radius[j] + EPSILON,
                                       self.arc_segments, problem.mode)
             for v_idx, (x, y) in enumerate(verts):
-                if b.xmin <= x <= b.xmax and b.ymin <= y <= b.ymax:
-                    nodes.append(np.array((x, y)))
-                    ids.append((i, v_idx))
+                nodes.append(np.array((x, y)))
+                ids.append((i, v_idx))
         deadline.check('visibility graph')
         pts = np.asarray(nodes)
-        # Drop vertices inside another zone (vectorised point test = zero-length segment).
-        ok = free_edges(pts, pts)
+        # Drop vertices outside the bounds or inside another obstacle's zone.
+        ok = world.points_free(pts)
         ok[:2] = True
         keep = np.flatnonzero(ok)
         pts = pts[keep]
@@ -219,7 +147,7 @@ class VisibilityPlanner(Planner):
 
         # Straight line first: the common easy case.
         if free_edges(pts[0:1], pts[1:2])[0]:
-            return self._result(problem, [start, goal], [], 0)
+            return self._result(world, problem, [start, goal], [], 0)
 
         iu, ju = np.triu_indices(n, k=1)
         visible = np.zeros(len(iu), dtype=bool)
@@ -260,22 +188,13 @@ class VisibilityPlanner(Planner):
             order.append(int(prev[order[-1]]))
         order.reverse()
         interior = order[1:-1]
-        return self._result(problem, [start] + [pts[k] for k in interior] + [goal],
+        return self._result(world, problem, [start] + [pts[k] for k in interior] + [goal],
                             [ids[k] for k in interior], len(pts))
 
-    def _result(self, problem: PlanningProblem, pts2d: Sequence[np.ndarray],
-                vertex_ids: list, n_nodes: int) -> PlanResult:
-        """Lift the planar path to 3D (z linear in planar arc length) and wrap it."""
-        xy = np.asarray([p[:2] for p in pts2d], dtype=float)
-        seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
-        total = float(seg.sum())
-        frac = np.concatenate([[0.0], np.cumsum(seg) / total]) if total > 0 else \
-            np.linspace(0.0, 1.0, len(xy))
-        z0, z1 = problem.start[2], problem.goal[2]
-        wps = [(float(x), float(y), float(z0 + (z1 - z0) * f)) for (x, y), f in zip(xy, frac)]
-        wps[0] = tuple(problem.start)
-        wps[-1] = tuple(problem.goal)
-        return PlanResult(waypoints=wps, planner_id=self.id,
+    def _result(self, world: PlanarWorld, problem: PlanningProblem,
+                pts2d: Sequence[np.ndarray], vertex_ids: list, n_nodes: int) -> PlanResult:
+        return PlanResult(waypoints=world.lift(pts2d, problem.start, problem.goal),
+                          planner_id=self.id,
                           info={'vertex_ids': [tuple(v) for v in vertex_ids],
                                 'graph_nodes': n_nodes,
                                 'arc_segments': self.arc_segments})
