@@ -1,0 +1,1 @@
+"""FM-Planner offboard executor: MAVLink link, PX4 state machine, path follower."""

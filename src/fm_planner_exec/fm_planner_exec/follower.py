@@ -1,0 +1,270 @@
+"""Rate-independent path follower (pure; no ROS, no MAVLink).
+
+The follower turns a polyline and the vehicle's *measured* position into a position +
+velocity setpoint. Nothing advances per call: progress along the path is the projection
+of the measured position onto the path, and the setpoint ("carrot") is a point that moves
+along the path in *time* as a 1-D point mass (speed profile limited by the cruise speed,
+the turn angle of upcoming corners and the braking distance to the goal, acceleration
+limited), never more than ``lookahead`` ahead of the vehicle's projection. Calling
+:meth:`PathFollower.update` at 2 Hz or at 250 Hz therefore yields the same flight, up to
+the sample-and-hold of the setpoint, which is compensated by aiming at the middle of the
+interval the setpoint is held for (``hold_time``).
+
+The paper's follower stepped to the next waypoint on every tick, so at high setpoint
+rates the setpoint outran the vehicle (0 % success at 60 Hz); this one cannot.
+
+All positions are map ENU [m], velocities [m/s], yaw ENU [rad].
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace as dc_replace
+from typing import Sequence
+
+import numpy as np
+
+from .safety import limit_speed, limit_step
+
+
+@dataclass(frozen=True)
+class FollowerConfig:
+    """Follower tuning.
+
+    Attributes:
+        cruise_speed: speed along straight path sections [m/s].
+        lookahead: the most the carrot leads the vehicle's projection on the path, and the
+            most the position setpoint is away from the vehicle [m].
+        goal_tolerance: the goal counts as reached within this distance [m].
+        max_accel: carrot acceleration/braking along the path [m/s^2].
+        min_corner_speed: lowest speed through a sharp corner [m/s].
+        max_speed: hard cap on the velocity feed-forward [m/s].
+        velocity_feedforward: send the carrot's velocity with its position (PX4 uses it as
+            feed-forward, removing the lag of a pure position setpoint).
+        yaw_mode: ``'path'`` (face along the path) or ``'fixed'`` (keep the yaw it was
+            given at construction).
+    """
+
+    cruise_speed: float = 1.0
+    lookahead: float = 1.0
+    goal_tolerance: float = 0.3
+    max_accel: float = 1.0
+    min_corner_speed: float = 0.2
+    max_speed: float = 2.0
+    velocity_feedforward: bool = True
+    yaw_mode: str = 'path'
+
+    def __post_init__(self):
+        for name in ('cruise_speed', 'lookahead', 'goal_tolerance', 'max_accel', 'max_speed'):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0.0):
+                raise ValueError(f'{name} must be finite and > 0, got {v}')
+        if not (0.0 <= self.min_corner_speed <= self.cruise_speed):
+            raise ValueError('min_corner_speed must be in [0, cruise_speed]')
+        if self.cruise_speed > self.max_speed:
+            raise ValueError(f'cruise_speed {self.cruise_speed} exceeds max_speed '
+                             f'{self.max_speed}')
+        if self.yaw_mode not in ('path', 'fixed'):
+            raise ValueError(f"yaw_mode must be 'path' or 'fixed', got {self.yaw_mode!r}")
+
+
+@dataclass(frozen=True)
+class FollowerOutput:
+    """One setpoint and the follower's view of progress.
+
+    Attributes:
+        position: position setpoint, map ENU [m].
+        velocity: velocity feed-forward [m/s] (zeros when disabled or at the goal).
+        yaw: heading setpoint, ENU [rad].
+        progress: arc length of the vehicle's projection onto the path [m].
+        carrot: arc length of the carrot [m].
+        waypoint_index: index of the next path vertex ahead of the vehicle.
+        distance_to_goal: remaining length along the path from the projection [m].
+        reached: vehicle within ``goal_tolerance`` of the goal and the carrot at the goal.
+    """
+
+    position: tuple[float, float, float]
+    velocity: tuple[float, float, float]
+    yaw: float
+    progress: float
+    carrot: float
+    waypoint_index: int
+    distance_to_goal: float
+    reached: bool
+
+
+class PathFollower:
+    """Follows one path; :meth:`replace` swaps in a new one without a jump."""
+
+    #: How far back / ahead of the last projection the next projection is searched [m];
+    #: keeps the progress from jumping across a path that passes close to itself.
+    SEARCH_BACK = 1.0
+    SEARCH_AHEAD = 3.0
+
+    def __init__(self, path: Sequence[Sequence[float]], config: FollowerConfig,
+                 position: Sequence[float], now: float, yaw: float = 0.0,
+                 hold_time: float = 0.0):
+        """Start following ``path`` from the projection of ``position`` [m] at ``now`` [s].
+
+        ``hold_time`` [s] is how long each setpoint will be held (1 / setpoint rate).
+        """
+        self.config = config
+        self.hold_time = max(0.0, float(hold_time))
+        self._fixed_yaw = float(yaw)
+        self._yaw = float(yaw)
+        self._set_path(path)
+        self._start(position, now, speed=0.0)
+
+    # -- path geometry ------------------------------------------------------------------
+
+    def _set_path(self, path: Sequence[Sequence[float]]) -> None:
+        pts = np.asarray(path, dtype=float).reshape(-1, 3)
+        if len(pts) == 0 or not np.all(np.isfinite(pts)):
+            raise ValueError('path must be a non-empty sequence of finite (x, y, z) points')
+        keep = [0]
+        for i in range(1, len(pts)):
+            if np.linalg.norm(pts[i] - pts[keep[-1]]) > 1e-9:
+                keep.append(i)
+        self._orig_index = np.asarray(keep)
+        self.points = pts[keep]
+        seg = np.diff(self.points, axis=0)
+        self._seg_len = np.linalg.norm(seg, axis=1)
+        self._seg_dir = seg / self._seg_len[:, None] if len(seg) else np.zeros((0, 3))
+        self.s = np.concatenate([[0.0], np.cumsum(self._seg_len)])
+        self.length = float(self.s[-1])
+        # Speed limit at each interior vertex from its turn angle.
+        c = self.config
+        n = len(self.points)
+        self._vertex_speed = np.full(n, c.cruise_speed)
+        self._vertex_speed[-1] = 0.0
+        for i in range(1, n - 1):
+            cos_t = float(np.clip(np.dot(self._seg_dir[i - 1], self._seg_dir[i]), -1.0, 1.0))
+            self._vertex_speed[i] = max(c.min_corner_speed, c.cruise_speed * (1.0 + cos_t) / 2.0)
+
+    @property
+    def goal(self) -> tuple[float, float, float]:
+        g = self.points[-1]
+        return (float(g[0]), float(g[1]), float(g[2]))
+
+    def point_at(self, s: float) -> np.ndarray:
+        """Point at arc length ``s`` [m] (clamped to the path)."""
+        if len(self.points) == 1:
+            return self.points[0].copy()
+        s = min(max(s, 0.0), self.length)
+        i = int(np.clip(np.searchsorted(self.s, s, side='right') - 1, 0, len(self._seg_len) - 1))
+        return self.points[i] + self._seg_dir[i] * (s - self.s[i])
+
+    def tangent_at(self, s: float) -> np.ndarray:
+        if len(self.points) == 1:
+            return np.zeros(3)
+        s = min(max(s, 0.0), self.length)
+        i = int(np.clip(np.searchsorted(self.s, s, side='right') - 1, 0, len(self._seg_len) - 1))
+        return self._seg_dir[i]
+
+    def project(self, position: Sequence[float], lo: float = -math.inf,
+                hi: float = math.inf) -> float:
+        """Arc length of the closest path point to ``position`` within [lo, hi] [m]."""
+        if len(self.points) == 1:
+            return 0.0
+        p = np.asarray(position, dtype=float)
+        i0 = int(max(0, np.searchsorted(self.s, lo, side='right') - 1))
+        i1 = int(min(len(self._seg_len), np.searchsorted(self.s, hi, side='left') + 1))
+        i1 = max(i1, i0 + 1)
+        a = self.points[i0:i1]
+        d = self._seg_dir[i0:i1]
+        t = np.clip(np.einsum('ij,ij->i', p - a, d), 0.0, self._seg_len[i0:i1])
+        closest = a + d * t[:, None]
+        k = int(np.argmin(np.linalg.norm(closest - p, axis=1)))
+        return float(self.s[i0 + k] + t[k])
+
+    def speed_limit(self, s: float) -> float:
+        """Highest carrot speed at arc length ``s`` that can still brake for every
+        upcoming corner and stop at the goal [m/s]."""
+        c = self.config
+        a = c.max_accel
+        v = c.cruise_speed
+        i = int(np.searchsorted(self.s, s, side='right'))
+        for k in range(i, len(self.points)):
+            d = self.s[k] - s
+            if d < 0.0:
+                continue
+            # Corners farther than the braking distance from cruise speed cannot bind.
+            if d > (c.cruise_speed ** 2) / (2.0 * a) + 1e-9 and k < len(self.points) - 1:
+                continue
+            v = min(v, math.sqrt(self._vertex_speed[k] ** 2 + 2.0 * a * d))
+        return min(v, c.max_speed)
+
+    # -- following ----------------------------------------------------------------------
+
+    def _start(self, position: Sequence[float], now: float, speed: float) -> None:
+        self._progress = self.project(position)
+        self._carrot_s = self._progress
+        self._carrot_v = min(speed, self.speed_limit(self._carrot_s))
+        self._t = float(now)
+
+    def replace(self, path: Sequence[Sequence[float]], position: Sequence[float],
+                now: float) -> None:
+        """Follow ``path`` from now on, starting at the projection of ``position``.
+
+        The carrot keeps its current speed (bounded by the new path's profile), so a
+        replanned path that continues where the vehicle is causes no stop and no jump.
+        """
+        speed = self._carrot_v
+        self._set_path(path)
+        self._start(position, now, speed)
+
+    def set_config(self, config: FollowerConfig) -> None:
+        path = self.points.copy()
+        self.config = config
+        self._set_path(path)
+
+    def update(self, position: Sequence[float], now: float) -> FollowerOutput:
+        """Setpoint for the measured ``position`` [m] at time ``now`` [s]."""
+        c = self.config
+        p = np.asarray(position, dtype=float)
+        if p.shape != (3,) or not np.all(np.isfinite(p)):
+            raise ValueError(f'position must be 3 finite numbers, got {position!r}')
+        dt = max(0.0, float(now) - self._t)
+        self._t = float(now)
+
+        self._progress = self.project(p, self._progress - self.SEARCH_BACK,
+                                      self._progress + max(self.SEARCH_AHEAD, 3 * c.lookahead))
+        # Carrot: a point mass along the path, integrated over elapsed time (not ticks).
+        v_lim = self.speed_limit(self._carrot_s)
+        v = min(self._carrot_v + c.max_accel * dt, v_lim)
+        s_new = self._carrot_s + 0.5 * (self._carrot_v + v) * dt
+        cap = min(self._progress + c.lookahead, self.length)
+        if s_new >= self.length - 1e-9:
+            s_new, v = self.length, 0.0
+        if s_new > cap:
+            s_new = cap
+        self._carrot_s = max(s_new, min(self._progress, cap))
+        self._carrot_v = min(v, self.speed_limit(self._carrot_s))
+
+        # Aim at the middle of the hold interval: the setpoint stays for hold_time.
+        s_aim = min(self._carrot_s + self._carrot_v * 0.5 * self.hold_time, cap)
+        target = limit_step(p, self.point_at(s_aim), c.lookahead)
+        tangent = self.tangent_at(s_aim)
+        vel = (0.0, 0.0, 0.0)
+        if c.velocity_feedforward and self._carrot_s < self.length:
+            vel = limit_speed(tangent * self._carrot_v, c.max_speed)
+        if c.yaw_mode == 'path' and math.hypot(tangent[0], tangent[1]) > 1e-6:
+            self._yaw = math.atan2(tangent[1], tangent[0])
+        elif c.yaw_mode == 'fixed':
+            self._yaw = self._fixed_yaw
+
+        goal = self.points[-1]
+        reached = (self._carrot_s >= self.length - 1e-9
+                   and float(np.linalg.norm(p - goal)) <= c.goal_tolerance)
+        idx = int(np.searchsorted(self.s, self._progress, side='right'))
+        idx = min(idx, len(self.points) - 1)
+        return FollowerOutput(
+            position=(float(target[0]), float(target[1]), float(target[2])),
+            velocity=vel, yaw=self._yaw, progress=self._progress, carrot=self._carrot_s,
+            waypoint_index=int(self._orig_index[idx]),
+            distance_to_goal=max(0.0, self.length - self._progress), reached=reached)
+
+
+def with_cruise(config: FollowerConfig, cruise_speed: float) -> FollowerConfig:
+    """A copy of ``config`` with another cruise speed."""
+    return dc_replace(config, cruise_speed=cruise_speed)
