@@ -172,7 +172,10 @@ class PathFollower:
         i1 = max(i1, i0 + 1)
         a = self.points[i0:i1]
         d = self._seg_dir[i0:i1]
-        t = np.clip(np.einsum('ij,ij->i', p - a, d), 0.0, self._seg_len[i0:i1])
+        s0 = self.s[i0:i1]
+        t_lo = np.clip(lo - s0, 0.0, self._seg_len[i0:i1])
+        t_hi = np.clip(hi - s0, t_lo, self._seg_len[i0:i1])
+        t = np.clip(np.einsum('ij,ij->i', p - a, d), t_lo, t_hi)
         closest = a + d * t[:, None]
         k = int(np.argmin(np.linalg.norm(closest - p, axis=1)))
         return float(self.s[i0 + k] + t[k])
