@@ -168,7 +168,7 @@ class PathFollower:
             return 0.0
         p = np.asarray(position, dtype=float)
         i0 = int(max(0, np.searchsorted(self.s, lo, side='right') - 1))
-        i1 = int(min(len(self._seg_len), np.searchsorted(self.s, hi, side='left') + 1))
+        i1 = int(min(len(self._seg_len), np.searchsorted(self.s, hi, side='left')))
         i1 = max(i1, i0 + 1)
         a = self.points[i0:i1]
         d = self._seg_dir[i0:i1]
