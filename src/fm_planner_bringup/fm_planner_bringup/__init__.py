@@ -1,0 +1,1 @@
+"""FM-Planner bringup: MCAP recorder, replayer and recovery tools (more to come)."""

@@ -1,0 +1,376 @@
+"""Recorder node: every topic (or a list/regex) to one rosbag2-compatible MCAP file.
+
+Raw CDR from raw subscriptions (nothing is deserialized), one schema per type, one channel
+per topic with the publishers' ``offered_qos_profiles``; topics that appear later are found
+by polling the graph every ``discovery_period`` [s]. The subscription QoS follows the
+publishers (reliable / transient-local only when every publisher offers it, as rosbag2
+does), so latched topics published before the recorder started are still recorded.
+
+Callbacks only time-stamp and enqueue; a writer thread serializes chunks (and compresses)
+so the executor keeps taking samples while zstd runs. Chunks are written through to the OS
+when they reach ``chunk_size`` or are ``flush_period`` old, so SIGKILL loses at most that;
+SIGINT/SIGTERM/shutdown always finish the file (summary + metadata.yaml) and print stats.
+"""
+
+from __future__ import annotations
+
+import importlib
+import queue
+import re
+import sys
+import threading
+import time
+from datetime import datetime
+from pathlib import Path
+from typing import Dict, List, Optional
+
+import rclpy
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                ParameterType, SetParametersResult)
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
+
+from fm_planner_bringup.mcap_io import (BagWriter, McapIoError, QosSpec, SchemaError,
+                                        TopicInfo)
+
+DEFAULTS = {
+    'output': '',
+    'directory': '.',
+    'topics': [],
+    'topic_regex': '',
+    'exclude_regex': '',
+    'include_hidden': False,
+    'compression': 'zstd',
+    'chunk_size': 1 << 20,
+    'flush_period': 1.0,
+    'discovery_period': 0.5,
+    'queue_depth': 100,
+    'metadata_yaml': True,
+}
+
+
+class RecorderConfigError(ValueError):
+    """Invalid recorder parameters (bad regex, compression, sizes)."""
+
+
+def qos_spec_from_rclpy(q: QoSProfile) -> QosSpec:
+    """QosSpec (rosbag2 names) from an rclpy QoSProfile as discovery reports it."""
+    return QosSpec(
+        history=q.history.name.lower(),
+        depth=int(q.depth),
+        reliability=q.reliability.name.lower(),
+        durability=q.durability.name.lower(),
+        deadline_ns=q.deadline.nanoseconds,
+        lifespan_ns=q.lifespan.nanoseconds,
+        liveliness=q.liveliness.name.lower(),
+        liveliness_lease_duration_ns=q.liveliness_lease_duration.nanoseconds,
+        avoid_ros_namespace_conventions=bool(q.avoid_ros_namespace_conventions),
+    )
+
+
+def subscription_qos(offered: List[QosSpec], depth: int) -> QoSProfile:
+    """Request QoS compatible with every offer: reliable/transient-local only if all are."""
+    reliable = bool(offered) and all(q.reliability == 'reliable' for q in offered)
+    latched = bool(offered) and all(q.durability == 'transient_local' for q in offered)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+
+
+def import_message(type_name: str):
+    """Message class of ``pkg/msg/Type`` (for its type support)."""
+    pkg, kind, name = type_name.split('/')
+    return getattr(importlib.import_module(f'{pkg}.{kind}'), name)
+
+
+class TopicFilter:
+    """Which topics to record: explicit list, include regex, exclude regex, hidden topics."""
+
+    def __init__(self, topics: List[str], include: str, exclude: str, hidden: bool):
+        self.topics = {t if t.startswith('/') else '/' + t for t in topics if t}
+        try:
+            self.include = re.compile(include) if include else None
+            self.exclude = re.compile(exclude) if exclude else None
+        except re.error as exc:
+            raise RecorderConfigError(f'bad topic regex: {exc}') from None
+        self.hidden = hidden
+
+    def __call__(self, topic: str) -> bool:
+        if not self.hidden and any(p.startswith('_') for p in topic.split('/')):
+            return False
+        if self.exclude and self.exclude.search(topic):
+            return False
+        if not self.topics and not self.include:
+            return True
+        return topic in self.topics or bool(self.include and self.include.search(topic))
+
+
+class Recorder(Node):
+    """Records topics to MCAP; see the module docstring."""
+
+    def __init__(self, **kwargs):
+        super().__init__('recorder', **kwargs)
+        self._declare_parameters()
+        p = {k: self._param(k) for k in DEFAULTS}
+        self.filter = TopicFilter(p['topics'], p['topic_regex'], p['exclude_regex'],
+                                  p['include_hidden'])
+        self.queue_depth = p['queue_depth']
+        self.path = self._output_path(p['output'], p['directory'])
+        try:
+            self.writer = BagWriter(self.path, compression=p['compression'],
+                                    chunk_size=p['chunk_size'], flush_period=p['flush_period'],
+                                    metadata_yaml=p['metadata_yaml'],
+                                    library='fm_planner_bringup recorder')
+        except (ValueError, OSError) as exc:
+            raise RecorderConfigError(str(exc)) from None
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        self._subs: Dict[str, object] = {}
+        self._skipped: Dict[str, str] = {}
+        self._seq: Dict[str, List[int]] = {}  # [first, last, count, unordered] seq numbers
+        self._max_publishers: Dict[str, int] = {}
+        self._queue: queue.SimpleQueue = queue.SimpleQueue()
+        self._closing = False
+        self._finished = False
+        self.max_backlog = 0
+        self._writer_thread = threading.Thread(target=self._write_loop, name='mcap-writer',
+                                               daemon=True)
+        self._writer_thread.start()
+        self._discover()
+        self._discovery_timer = self.create_timer(p['discovery_period'], self._discover)
+        self.get_logger().info(f'recording to {self.path}')
+
+    # -- parameters
+
+    def _declare_parameters(self):
+        d = ParameterDescriptor
+        specs = {
+            'output': d(description='Output .mcap path; empty: <directory>/run_YYYYMMDD_HHMMSS/'
+                        'run_YYYYMMDD_HHMMSS.mcap (a rosbag2 bag directory)', read_only=True),
+            'directory': d(description='Directory for the automatic output name', read_only=True),
+            'topics': d(description='Topics to record (empty with empty topic_regex: all)',
+                        type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True),
+            'topic_regex': d(description='Also record topics matching this regex (re.search)',
+                             read_only=True),
+            'exclude_regex': d(description='Never record topics matching this regex',
+                               read_only=True),
+            'include_hidden': d(description='Record hidden topics (a name part starting _)',
+                                read_only=True),
+            'compression': d(description="Chunk compression: 'zstd' or 'none'", read_only=True),
+            'chunk_size': d(description='Close a chunk when it exceeds this size [bytes]; a '
+                            'SIGKILL loses at most the open chunk', read_only=True,
+                            integer_range=[IntegerRange(from_value=1024, to_value=1 << 30)]),
+            'flush_period': d(description='Close the open chunk when it is this old [s]',
+                              floating_point_range=[FloatingPointRange(from_value=0.05,
+                                                                       to_value=60.0)]),
+            'discovery_period': d(description='Graph poll period for new topics [s]',
+                                  read_only=True,
+                                  floating_point_range=[FloatingPointRange(from_value=0.05,
+                                                                           to_value=60.0)]),
+            'queue_depth': d(description='Subscription history depth (keep-last) [messages]',
+                             read_only=True,
+                             integer_range=[IntegerRange(from_value=1, to_value=100000)]),
+            'metadata_yaml': d(description='Write a rosbag2 metadata.yaml beside the file',
+                               read_only=True),
+        }
+        for name, desc in specs.items():
+            default = DEFAULTS[name]
+            if isinstance(default, list):
+                # an empty list cannot carry its type: declare the type, read with a default
+                self.declare_parameter(name, Parameter.Type.STRING_ARRAY, desc)
+            else:
+                self.declare_parameter(name, default, desc)
+
+    def _param(self, name):
+        try:
+            value = self.get_parameter(name).value
+        except rclpy.exceptions.ParameterUninitializedException:
+            return list(DEFAULTS[name])
+        if name == 'compression' and value not in ('zstd', 'none'):
+            raise RecorderConfigError(f"compression must be 'zstd' or 'none', got {value!r}")
+        return value
+
+    def _on_set_parameters(self, params):
+        for prm in params:
+            if prm.name == 'flush_period':
+                if not isinstance(prm.value, float) or not prm.value > 0:
+                    return SetParametersResult(successful=False,
+                                               reason='flush_period must be a float > 0 [s]')
+                self.writer.flush_period = prm.value
+        return SetParametersResult(successful=True)
+
+    @staticmethod
+    def _output_path(output: str, directory: str) -> Path:
+        if output:
+            path = Path(output).expanduser()
+            return path if path.suffix == '.mcap' else path.with_suffix('.mcap')
+        stamp = datetime.now().strftime('run_%Y%m%d_%H%M%S')
+        return Path(directory).expanduser() / stamp / f'{stamp}.mcap'
+
+    # -- discovery
+
+    def _discover(self):
+        if self._closing:
+            return
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self._subs or topic in self._skipped or not self.filter(topic):
+                continue
+            if len(types) != 1:
+                self._skip(topic, f'has several types {types}')
+                continue
+            infos = self.get_publishers_info_by_topic(topic)
+            if not infos:
+                continue  # only subscribers so far: wait for a publisher (its QoS matters)
+            self._subscribe(topic, types[0], infos)
+        for topic in self._subs:
+            n = self.count_publishers(topic)
+            self._max_publishers[topic] = max(self._max_publishers.get(topic, 0), n)
+
+    def _skip(self, topic: str, why: str):
+        self._skipped[topic] = why
+        self.get_logger().error(f'not recording {topic}: {why}')
+
+    def _subscribe(self, topic: str, type_name: str, infos):
+        try:
+            msg_type = import_message(type_name)
+        except (ImportError, AttributeError, ValueError) as exc:
+            self._skip(topic, f'type {type_name} not importable ({exc})')
+            return
+        offered = [qos_spec_from_rclpy(i.qos_profile) for i in infos]
+        type_hash = str(infos[0].topic_type_hash) if infos else ''
+        try:
+            self.writer.add_topic(TopicInfo(topic, type_name, offered, type_hash))
+        except SchemaError as exc:
+            self._skip(topic, str(exc))
+            return
+        qos = subscription_qos(offered, self.queue_depth)
+        self._seq[topic] = [0, 0, 0, 0]
+        self._max_publishers[topic] = len(infos)
+
+        def callback(data, info, topic=topic):
+            self._on_message(topic, data, info)
+
+        self._subs[topic] = self.create_subscription(msg_type, topic, callback, qos, raw=True)
+        self.get_logger().info(
+            f'recording {topic} [{type_name}] {qos.reliability.name.lower()}/'
+            f'{qos.durability.name.lower()} ({len(infos)} publisher(s))')
+
+    # -- data path
+
+    def _on_message(self, topic: str, data: bytes, info: Optional[dict]):
+        recv = time.time_ns()
+        src = recv
+        if info:
+            recv = info.get('received_timestamp') or recv
+            src = info.get('source_timestamp') or recv
+            seq = info.get('publication_sequence_number')
+            if seq:
+                s = self._seq[topic]
+                if s[2] == 0:
+                    s[0] = seq
+                elif seq <= s[1]:
+                    s[3] += 1
+                s[1] = max(s[1], seq)
+                s[2] += 1
+        self._queue.put((topic, data, recv, src))
+
+    def _write_loop(self):
+        while True:
+            try:
+                item = self._queue.get(timeout=0.1)
+            except queue.Empty:
+                if self._closing:
+                    return
+                try:
+                    self.writer.maybe_flush()
+                except (McapIoError, OSError) as exc:
+                    self.get_logger().error(f'flush failed: {exc}')
+                continue
+            if item is None:
+                return
+            backlog = self._queue.qsize()
+            self.max_backlog = max(self.max_backlog, backlog)
+            topic, data, recv, src = item
+            try:
+                self.writer.write(topic, data, recv, src)
+            except (McapIoError, OSError) as exc:
+                self.get_logger().error(f'write failed: {exc}')
+                return
+
+    # -- end
+
+    def dropped(self, topic: str) -> Optional[int]:
+        """Messages missing from the publication sequence (single-publisher topics only)."""
+        s = self._seq.get(topic)
+        if not s or s[2] == 0 or self._max_publishers.get(topic, 0) != 1 or s[3]:
+            return None
+        return (s[1] - s[0] + 1) - s[2]
+
+    def finish(self) -> str:
+        """Stop subscriptions, drain the queue, finish the file; return the stats table."""
+        if self._finished:
+            return ''
+        self._finished = True
+        self._closing = True
+        for sub in list(self._subs.values()):
+            try:
+                self.destroy_subscription(sub)
+            except Exception:  # noqa: BLE001 - context may already be gone at shutdown
+                pass
+        self._queue.put(None)
+        self._writer_thread.join()
+        # items enqueued after the sentinel (a callback racing the shutdown)
+        while True:
+            try:
+                item = self._queue.get_nowait()
+            except queue.Empty:
+                break
+            if item is not None:
+                self.writer.write(*item)
+        self.writer.finish()
+        return self.stats_table()
+
+    def stats_table(self) -> str:
+        """Markdown table: messages, bytes and dropped per topic."""
+        rows = ['| topic | type | messages | bytes | dropped |', '|---|---|---:|---:|---:|']
+        for t in sorted(self.writer.topics.values(), key=lambda t: t.topic):
+            d = self.dropped(t.topic)
+            rows.append(f'| {t.topic} | {t.type} | {t.messages} | {t.bytes} | '
+                        f'{"?" if d is None else d} |')
+        total = self.writer.message_count
+        size = self.path.stat().st_size if self.path.exists() else 0
+        rows.append(f'| **total** | | {total} | {size} (file) | |')
+        for topic, why in self._skipped.items():
+            rows.append(f'| {topic} | not recorded: {why} | | | |')
+        return '\n'.join(rows)
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    try:
+        node = Recorder()
+    except (RecorderConfigError, McapIoError) as exc:
+        print(f'recorder: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        table = node.finish()
+        print(table, flush=True)
+        print(f'recording: {node.path} ({node.writer.message_count} messages, '
+              f'max writer backlog {node.max_backlog})', flush=True)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
