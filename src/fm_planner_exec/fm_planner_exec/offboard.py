@@ -1,0 +1,667 @@
+"""PX4 offboard state machine (pure: no sockets, no rclpy).
+
+Given a snapshot of the vehicle (from :mod:`fm_planner_exec.mavlink_link`, converted to
+the map frame) and the time, :meth:`OffboardController.step` decides which setpoint to
+stream (or none) and which command to send next. The order is PX4's documented one:
+
+    own HEARTBEAT (the link) -> wait for a position estimate -> stream hold setpoints for
+    ``pre_stream_time`` -> DO_SET_MODE OFFBOARD (ACK + heartbeat shows OFFBOARD) -> ARM
+    (ACK + armed bit) -> climb to the takeoff altitude -> follow the path -> NAV_LAND at
+    the goal (or hold there).
+
+Every command's ACK is checked with retries; a refusal ends in ERROR with the ACK result
+and the vehicle's latest STATUSTEXT as the reason. Once the vehicle is in OFFBOARD under
+our control the stream never pauses; if the pilot or a failsafe takes the vehicle out of
+OFFBOARD (or disarms it) the controller stops commanding at once (no setpoints, no
+commands) and goes ABORTED: it never fights the pilot.
+
+All times are seconds on one clock (the caller's), positions map ENU [m], yaw ENU [rad].
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, field
+from typing import Mapping, Optional, Sequence
+
+from . import px4
+from .follower import FollowerConfig, PathFollower
+from .safety import Geofence, PathRejected, RejectReason, validate_path
+
+
+class State(enum.IntEnum):
+    """Executor states; values equal fm_planner_msgs/ExecutorState.STATE_*."""
+
+    IDLE = 0
+    CONNECTING = 1
+    PRE_STREAM = 2
+    ARMING = 3
+    TAKEOFF = 4
+    FOLLOWING = 5
+    HOLDING = 6
+    LANDING = 7
+    LANDED = 8
+    ABORTED = 9
+    LINK_LOST = 10
+    ERROR = 11
+
+
+@dataclass(frozen=True)
+class Ack:
+    """A COMMAND_ACK as received: ``time`` is the receive time [s]."""
+
+    command: int
+    result: int
+    time: float
+
+
+@dataclass(frozen=True)
+class StatusText:
+    time: float
+    severity: int
+    text: str
+
+
+@dataclass(frozen=True)
+class VehicleSnapshot:
+    """What the controller knows about the vehicle at one instant.
+
+    Attributes:
+        heartbeat_time: receive time of the vehicle's last HEARTBEAT [s] (None: never).
+        custom_mode: PX4 custom_mode of that heartbeat.
+        armed: armed bit of that heartbeat.
+        landed_state: EXTENDED_SYS_STATE.landed_state (0 = unknown / not sent).
+        position: latest position estimate, map ENU [m] (None: no valid estimate yet).
+        position_time: receive time of ``position`` [s].
+        yaw: heading, ENU [rad] (None: unknown).
+        acks: the latest ACK per command id.
+        statustexts: recent STATUSTEXTs, oldest first.
+    """
+
+    heartbeat_time: Optional[float] = None
+    custom_mode: Optional[int] = None
+    armed: bool = False
+    landed_state: int = px4.LANDED_UNDEFINED
+    position: Optional[tuple[float, float, float]] = None
+    position_time: Optional[float] = None
+    yaw: Optional[float] = None
+    acks: Mapping[int, Ack] = field(default_factory=dict)
+    statustexts: Sequence[StatusText] = ()
+
+
+@dataclass(frozen=True)
+class Setpoint:
+    """Position (+ optional velocity feed-forward) and yaw setpoint, map ENU."""
+
+    position: tuple[float, float, float]
+    yaw: float
+    velocity: Optional[tuple[float, float, float]] = None
+
+
+@dataclass(frozen=True)
+class Command:
+    """A COMMAND_LONG to send: ``params`` are param1..param7."""
+
+    command: int
+    params: tuple[float, float, float, float, float, float, float]
+    label: str
+
+
+def cmd_set_offboard() -> Command:
+    return Command(px4.CMD_DO_SET_MODE,
+                   (1.0, float(px4.MAIN_OFFBOARD), 0.0, 0.0, 0.0, 0.0, 0.0), 'DO_SET_MODE OFFBOARD')
+
+
+def cmd_arm() -> Command:
+    return Command(px4.CMD_COMPONENT_ARM_DISARM, (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0), 'ARM')
+
+
+def cmd_land() -> Command:
+    # NaN yaw/lat/lon/alt: land where the vehicle is, keep heading (PX4 semantics).
+    nan = math.nan
+    return Command(px4.CMD_NAV_LAND, (0.0, 0.0, 0.0, nan, nan, nan, nan), 'NAV_LAND')
+
+
+@dataclass(frozen=True)
+class OffboardConfig:
+    """Controller settings; times [s], distances [m].
+
+    ``takeoff_altitude`` <= 0 means "the path's first z" (0.5 m without a path).
+    """
+
+    follower: FollowerConfig = field(default_factory=FollowerConfig)
+    geofence: Geofence = field(default_factory=Geofence)
+    frame_id: str = 'map'
+    takeoff_altitude: float = 0.0
+    land_at_goal: bool = True
+    auto_start: bool = True
+    link_timeout: float = 1.5
+    pre_stream_time: float = 1.0
+    ack_timeout: float = 1.0
+    retry_interval: float = 1.0
+    max_attempts: int = 3
+    mode_confirm_timeout: float = 3.0
+    arm_confirm_timeout: float = 3.0
+    takeoff_tolerance: float = 0.15
+    takeoff_timeout: float = 30.0
+    position_timeout: float = 1.0
+    setpoint_period: float = 0.05
+
+    def __post_init__(self):
+        for name in ('link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
+                     'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
+                     'takeoff_timeout', 'position_timeout', 'setpoint_period'):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0.0):
+                raise ValueError(f'{name} must be finite and > 0, got {v}')
+        if self.max_attempts < 1:
+            raise ValueError('max_attempts must be >= 1')
+        if not math.isfinite(self.takeoff_altitude):
+            raise ValueError('takeoff_altitude must be finite')
+
+
+@dataclass(frozen=True)
+class Output:
+    """One step's decision.
+
+    Attributes:
+        setpoint: what to stream now (None: stream nothing).
+        commands: COMMAND_LONGs to send now.
+        logs: (level, text) lines for the node's logger; level is 'info'|'warn'|'error'.
+        changed: the state changed during this step.
+    """
+
+    state: State
+    detail: str
+    setpoint: Optional[Setpoint]
+    commands: tuple[Command, ...] = ()
+    logs: tuple[tuple[str, str], ...] = ()
+    changed: bool = False
+    waypoint_index: int = -1
+    distance_to_goal: float = math.nan
+
+
+class _Pending:
+    """A command in flight: when sent, how often, what answered it."""
+
+    def __init__(self, command: Command, now: float):
+        self.command = command
+        self.first_sent = now
+        self.sent = now
+        self.attempts = 1
+        self.accepted_at: Optional[float] = None
+        self.last_result: Optional[int] = None
+
+
+#: States in which the controller has the vehicle in OFFBOARD and must stream.
+_FLYING = (State.TAKEOFF, State.FOLLOWING, State.HOLDING)
+
+
+class OffboardController:
+    """The executor's decision logic; see the module docstring."""
+
+    def __init__(self, config: OffboardConfig | None = None):
+        self.config = config or OffboardConfig()
+        self.state = State.CONNECTING
+        self.detail = 'waiting for the vehicle heartbeat'
+        self.path: Optional[list[tuple[float, float, float]]] = None
+        self.follower: Optional[PathFollower] = None
+        self._path_new = False
+        self._start_requested = False
+        self._land_requested = False
+        self._in_control = False
+        self._state_since = 0.0
+        self._pending: Optional[_Pending] = None
+        self._step = ''            # sub-step inside ARMING / LANDING
+        self._hold: Optional[Setpoint] = None
+        self._takeoff_alt = 0.5
+        self._before_loss: Optional[State] = None
+        self._logs: list[tuple[str, str]] = []
+        self._changed = False
+        self._last_out: Optional[object] = None
+        self._yaw = 0.0
+        self._now = 0.0
+        self._last_position: Optional[tuple[float, float, float]] = None
+
+    # -- inputs -------------------------------------------------------------------------
+
+    def set_path(self, points: Sequence[Sequence[float]], frame_id: str = 'map') -> None:
+        """Offer a new path (map ENU [m]); it replaces the current one.
+
+        Raises:
+            PathRejected: the path fails validation; the vehicle then holds where it is.
+        """
+        try:
+            path = validate_path(points, self.config.geofence, frame_id, self.config.frame_id)
+        except PathRejected as e:
+            # The planner's latest word is unusable: drop the old path too and hold.
+            self._log('error', f'path rejected, holding: {e}')
+            self.path = None
+            self._path_new = False
+            if self.state == State.FOLLOWING:
+                self._enter_hold_here('path rejected: ' + str(e))
+            raise
+        self.path = path
+        self._path_new = True
+
+    def request_start(self) -> None:
+        """Arm and take off with the current path (what ``auto_start`` does by itself)."""
+        self._start_requested = True
+
+    def request_land(self) -> None:
+        self._land_requested = True
+
+    @property
+    def in_control(self) -> bool:
+        """True while the vehicle is in OFFBOARD under this controller."""
+        return self._in_control
+
+    # -- helpers ------------------------------------------------------------------------
+
+    def _log(self, level: str, text: str) -> None:
+        self._logs.append((level, text))
+
+    def _set(self, state: State, detail: str, now: Optional[float] = None,
+             level: str = 'info') -> None:
+        if state != self.state or detail != self.detail:
+            self._log(level, f'{state.name}: {detail}' if detail else state.name)
+        if state != self.state:
+            self._changed = True
+            self._state_since = self._now if now is None else now
+        self.state = state
+        self.detail = detail
+
+    def _statustext_since(self, v: VehicleSnapshot, t: float) -> str:
+        texts = [s.text for s in v.statustexts if s.time >= t - 0.5]
+        return texts[-1] if texts else ''
+
+    def _hold_at(self, position: Sequence[float], yaw: Optional[float] = None) -> Setpoint:
+        p = self.config.geofence.clamp(position)
+        return Setpoint(p, self._yaw if yaw is None else yaw)
+
+    def _enter_hold_here(self, detail: str) -> None:
+        pos = self._last_position
+        if pos is not None:
+            self._hold = self._hold_at(pos)
+        self.follower = None
+        self._set(State.HOLDING, detail)
+
+    def _send(self, cmd: Command, now: float, commands: list) -> None:
+        self._pending = _Pending(cmd, now)
+        commands.append(cmd)
+        self._log('info', f'sending {cmd.label}')
+
+    def _check_pending(self, v: VehicleSnapshot, now: float, commands: list) -> Optional[str]:
+        """Advance the pending command; returns 'accepted', 'waiting' or a failure reason."""
+        p = self._pending
+        if p is None:
+            return 'none'
+        if p.accepted_at is not None:
+            return 'accepted'
+        ack = v.acks.get(p.command.command)
+        if ack is not None and ack.time >= p.sent - 1e-9:
+            if ack.result in (px4.RESULT_ACCEPTED,):
+                p.accepted_at = ack.time
+                return 'accepted'
+            if ack.result == px4.RESULT_IN_PROGRESS:
+                return 'waiting'
+            p.last_result = ack.result
+            why = self._statustext_since(v, p.sent)
+            reason = (f'{p.command.label} refused: {px4.result_name(ack.result)}'
+                      + (f' ("{why}")' if why else ''))
+            if ack.result == px4.RESULT_UNSUPPORTED or p.attempts >= self.config.max_attempts:
+                return reason + (f' after {p.attempts} attempts' if p.attempts > 1 else '')
+            if now - ack.time >= self.config.retry_interval:
+                self._log('warn', reason + '; retrying')
+                p.attempts += 1
+                p.sent = now
+                commands.append(p.command)
+            return 'waiting'
+        if now - p.sent >= self.config.ack_timeout:
+            if p.attempts >= self.config.max_attempts:
+                last = (f' (last answer {px4.result_name(p.last_result)})'
+                        if p.last_result is not None else '')
+                why = self._statustext_since(v, p.first_sent)
+                return (f'no ACK for {p.command.label} after {p.attempts} attempts' + last
+                        + (f' ("{why}")' if why else ''))
+            self._log('warn', f'no ACK for {p.command.label} within '
+                              f'{self.config.ack_timeout:.1f} s; resending')
+            p.attempts += 1
+            p.sent = now
+            commands.append(p.command)
+        return 'waiting'
+
+    def _fail(self, reason: str) -> None:
+        self._pending = None
+        self._set(State.ERROR, reason, level='error')
+
+    def _abort(self, reason: str) -> None:
+        self._in_control = False
+        self._pending = None
+        self.follower = None
+        self._set(State.ABORTED, reason + '; stopped commanding', level='warn')
+
+    def _takeoff_altitude(self) -> float:
+        if self.config.takeoff_altitude > 0.0:
+            return self.config.takeoff_altitude
+        if self.path:
+            return max(self.path[0][2], 0.3)
+        return 0.5
+
+    # -- the step -----------------------------------------------------------------------
+
+    def step(self, now: float, v: VehicleSnapshot) -> Output:
+        """Decide the setpoint and commands for time ``now`` [s]."""
+        self._now = now
+        self._logs = []
+        self._changed = False
+        commands: list[Command] = []
+        c = self.config
+
+        fresh_pos = (v.position is not None and v.position_time is not None
+                     and now - v.position_time <= c.position_timeout
+                     and all(math.isfinite(x) for x in v.position))
+        if fresh_pos:
+            self._last_position = tuple(float(x) for x in v.position)
+        if v.yaw is not None and math.isfinite(v.yaw) and self.state not in _FLYING:
+            self._yaw = v.yaw
+        link_ok = v.heartbeat_time is not None and now - v.heartbeat_time <= c.link_timeout
+        offboard = px4.is_offboard(v.custom_mode)
+
+        # Link loss overrides everything; keep holding if we were in control.
+        if not link_ok:
+            if self.state not in (State.LINK_LOST, State.CONNECTING):
+                self._before_loss = self.state
+                self._pending = None
+                if self._in_control and self._last_position is not None:
+                    # Hover where the vehicle was last seen: if only our downlink died,
+                    # PX4 keeps receiving a harmless hold instead of triggering failsafe.
+                    self._hold = self._hold_at(self._last_position, self._yaw)
+                age = 'never' if v.heartbeat_time is None else f'{now - v.heartbeat_time:.1f} s ago'
+                self._set(State.LINK_LOST, f'no heartbeat from the vehicle (last {age})',
+                          level='error')
+            sp = self._hold if self._in_control else None
+            return self._output(sp, commands)
+        if self.state == State.LINK_LOST:
+            self._recover_link(v, offboard)
+
+        handler = getattr(self, f'_on_{self.state.name.lower()}')
+        sp = handler(now, v, fresh_pos, offboard, commands)
+        return self._output(sp, commands)
+
+    def _output(self, sp: Optional[Setpoint], commands: list) -> Output:
+        idx, dist = -1, math.nan
+        if self.follower is not None and self._last_out is not None:
+            idx = self._last_out.waypoint_index
+            dist = self._last_out.distance_to_goal
+        return Output(self.state, self.detail, sp, tuple(commands), tuple(self._logs),
+                      self._changed, idx, dist)
+
+    def _recover_link(self, v: VehicleSnapshot, offboard: bool) -> None:
+        prev = self._before_loss or State.IDLE
+        if self._in_control:
+            if v.armed and offboard:
+                if prev == State.FOLLOWING and self.path:
+                    self._path_new = True      # re-project onto the path from here
+                    self._set(State.HOLDING, 'link recovered; resuming the path')
+                elif prev in _FLYING:
+                    self._set(prev, 'link recovered')
+                else:
+                    self._set(State.HOLDING, 'link recovered; holding')
+                return
+            if v.armed:
+                self._abort(f'link recovered but the vehicle is in {px4.mode_name(v.custom_mode)}'
+                            ' (pilot or failsafe took over)')
+                return
+            self._in_control = False
+            if prev == State.LANDING:
+                self._set(State.LANDED, 'link recovered; vehicle landed and disarmed')
+            else:
+                self._abort('link recovered but the vehicle is disarmed')
+            return
+        self._set(State.CONNECTING, 'link recovered; waiting for a position estimate')
+
+    # Each handler returns the setpoint to stream (or None).
+
+    def _on_connecting(self, now, v, fresh_pos, offboard, commands):
+        if not fresh_pos:
+            self._set(State.CONNECTING, 'heartbeat received; waiting for a position estimate')
+            return None
+        self._set(State.IDLE, 'vehicle connected; waiting for a path')
+        return self._on_idle(now, v, fresh_pos, offboard, commands)
+
+    def _wants_start(self) -> bool:
+        return bool(self.path) and (self._start_requested
+                                    or (self.config.auto_start and self._path_new))
+
+    def _on_idle(self, now, v, fresh_pos, offboard, commands):
+        if not fresh_pos:
+            self._set(State.CONNECTING, 'position estimate lost; waiting for it')
+            return None
+        if self._start_requested and not self.path:
+            self._start_requested = False
+            self._log('warn', 'start requested without a path; ignored')
+        if self._wants_start():
+            return self._begin(now, v)
+        return None
+
+    def _begin(self, now, v):
+        # The offer is consumed: a refusal later must not relaunch by itself.
+        self._start_requested = False
+        self._path_new = False
+        self._land_requested = False
+        self._takeoff_alt = self._takeoff_altitude()
+        self._hold = self._hold_at(self._last_position)
+        self._pending = None
+        self._set(State.PRE_STREAM, f'streaming hold setpoints for {self.config.pre_stream_time:.1f}'
+                                    ' s before OFFBOARD', now)
+        return self._hold
+
+    def _on_pre_stream(self, now, v, fresh_pos, offboard, commands):
+        if now - self._state_since >= self.config.pre_stream_time:
+            self._step = 'mode'
+            self._set(State.ARMING, 'switching to OFFBOARD', now)
+            self._send(cmd_set_offboard(), now, commands)
+        return self._hold
+
+    def _on_arming(self, now, v, fresh_pos, offboard, commands):
+        c = self.config
+        if self._step == 'mode':
+            if offboard and v.heartbeat_time is not None and v.heartbeat_time >= self._pending.first_sent:
+                # The heartbeat shows OFFBOARD: ours now (an ACK may still be on its way).
+                self._in_control = True
+                self._pending = None
+                if v.armed:
+                    return self._start_climb(now, v)
+                self._step = 'arm'
+                self._set(State.ARMING, 'OFFBOARD confirmed; arming')
+                self._send(cmd_arm(), now, commands)
+                return self._hold
+            res = self._check_pending(v, now, commands)
+            if res == 'accepted':
+                if now - self._pending.accepted_at > c.mode_confirm_timeout:
+                    self._fail(f'DO_SET_MODE OFFBOARD accepted but the heartbeat still shows '
+                               f'{px4.mode_name(v.custom_mode)} after {c.mode_confirm_timeout:.1f} s')
+                    return None
+            elif res != 'waiting':
+                self._fail(res)
+                return None
+            return self._hold
+        # arming
+        if not offboard:
+            self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} while arming')
+            return None
+        if v.armed and v.heartbeat_time is not None and v.heartbeat_time >= self._pending.first_sent:
+            self._pending = None
+            return self._start_climb(now, v)
+        res = self._check_pending(v, now, commands)
+        if res == 'accepted':
+            if now - self._pending.accepted_at > c.arm_confirm_timeout:
+                self._fail(f'ARM accepted but the vehicle is not armed after '
+                           f'{c.arm_confirm_timeout:.1f} s')
+                return None
+        elif res != 'waiting':
+            self._fail(res)
+            return None
+        return self._hold
+
+    def _start_climb(self, now, v):
+        p = self._last_position
+        self._hold = self._hold_at((p[0], p[1], self._takeoff_alt))
+        self._set(State.TAKEOFF, f'armed; climbing to {self._takeoff_alt:.2f} m', now)
+        return self._hold
+
+    def _check_control(self, v, offboard) -> bool:
+        if not v.armed:
+            self._abort('vehicle disarmed in flight')
+            return False
+        if not offboard:
+            self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} '
+                        '(pilot or failsafe took over)')
+            return False
+        return True
+
+    def _on_takeoff(self, now, v, fresh_pos, offboard, commands):
+        if not self._check_control(v, offboard):
+            return None
+        c = self.config
+        if self._land_requested:
+            return self._begin_landing(now, commands)
+        if fresh_pos and abs(self._last_position[2] - self._takeoff_alt) <= c.takeoff_tolerance:
+            if self.path:
+                return self._start_following(now, v)
+            self._set(State.HOLDING, 'at takeoff altitude; no path, holding', now)
+            return self._hold
+        if now - self._state_since > c.takeoff_timeout:
+            self._log('error', f'takeoff did not reach {self._takeoff_alt:.2f} m within '
+                               f'{c.takeoff_timeout:.0f} s; landing')
+            return self._begin_landing(now, commands)
+        return self._hold
+
+    def _start_following(self, now, v):
+        self._path_new = False
+        self.follower = PathFollower(self.path, self.config.follower, self._last_position, now,
+                                     yaw=self._yaw, hold_time=self.config.setpoint_period)
+        self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
+                                   f'{self.follower.length:.1f} m', now)
+        return self._follow(now)
+
+    def _follow(self, now):
+        out = self.follower.update(self._last_position, now)
+        self._last_out = out
+        vel = out.velocity if self.config.follower.velocity_feedforward else None
+        sp = Setpoint(self.config.geofence.clamp(out.position), out.yaw, vel)
+        self._yaw = out.yaw
+        self._hold = Setpoint(sp.position, sp.yaw)
+        return sp
+
+    def _on_following(self, now, v, fresh_pos, offboard, commands):
+        if not self._check_control(v, offboard):
+            return None
+        if self._land_requested:
+            return self._begin_landing(now, commands)
+        if self._path_new and self.path:
+            self._path_new = False
+            n0 = self.follower.length
+            self.follower.replace(self.path, self._last_position, now)
+            self._log('info', f'path replaced ({n0:.1f} m -> {self.follower.length:.1f} m), '
+                              'continuing from the current position')
+            self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
+                                       f'{self.follower.length:.1f} m')
+        if not fresh_pos:
+            # No new measurement: keep the last setpoint rather than extrapolate.
+            return self._hold
+        sp = self._follow(now)
+        if self._last_out.reached:
+            goal = self.follower.goal
+            if self.config.land_at_goal:
+                self._log('info', 'goal reached')
+                return self._begin_landing(now, commands)
+            self._hold = self._hold_at(goal, self._yaw)
+            self._set(State.HOLDING, 'goal reached; holding at the goal', now)
+            return self._hold
+        return sp
+
+    def _on_holding(self, now, v, fresh_pos, offboard, commands):
+        if not self._check_control(v, offboard):
+            return None
+        if self._land_requested:
+            return self._begin_landing(now, commands)
+        if self._path_new and self.path and fresh_pos:
+            return self._start_following(now, v)
+        return self._hold
+
+    def _begin_landing(self, now, commands):
+        self._land_requested = False
+        self.follower = None
+        self._step = 'land'
+        if self._last_position is not None:
+            self._hold = self._hold_at(self._last_position, self._yaw)
+        self._set(State.LANDING, 'sending NAV_LAND', now)
+        self._send(cmd_land(), now, commands)
+        return self._hold
+
+    def _on_landing(self, now, v, fresh_pos, offboard, commands):
+        self._path_new = False      # a path offered while landing does not relaunch
+        if self._step == 'land':
+            if px4.is_auto_land(v.custom_mode) and v.heartbeat_time >= self._pending.first_sent:
+                # PX4 lands by itself now: the stream is no longer ours to send.
+                self._in_control = False
+                self._pending = None
+                self._step = 'descend'
+                self._set(State.LANDING, 'AUTO.LAND confirmed; waiting for touchdown')
+                return None
+            if not v.armed:
+                self._in_control = False
+                self._set(State.LANDED, 'vehicle disarmed')
+                return None
+            if not offboard:
+                self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} '
+                            'while landing')
+                return None
+            res = self._check_pending(v, now, commands)
+            if res == 'accepted' and now - self._pending.accepted_at > self.config.mode_confirm_timeout:
+                res = (f'NAV_LAND accepted but the vehicle is still in '
+                       f'{px4.mode_name(v.custom_mode)} after {self.config.mode_confirm_timeout:.1f} s')
+            if res not in ('accepted', 'waiting'):
+                # Still in OFFBOARD and ours: keep the hold stream, report the refusal.
+                self._pending = None
+                self._set(State.ERROR, res + '; holding', level='error')
+            return self._hold
+        # descending in AUTO.LAND
+        if not v.armed and v.landed_state in (px4.LANDED_ON_GROUND, px4.LANDED_UNDEFINED):
+            self._set(State.LANDED, 'landed and disarmed')
+            return None
+        if v.armed and not px4.is_auto_land(v.custom_mode):
+            self._abort(f'vehicle left AUTO.LAND for {px4.mode_name(v.custom_mode)} while landing')
+        return None
+
+    def _on_landed(self, now, v, fresh_pos, offboard, commands):
+        if self._wants_start() and not v.armed and fresh_pos:
+            return self._begin(now, v)
+        return None
+
+    def _on_aborted(self, now, v, fresh_pos, offboard, commands):
+        if self._wants_start() and not v.armed and fresh_pos:
+            return self._begin(now, v)
+        self._path_new = False
+        self._start_requested = False
+        return None
+
+    def _on_error(self, now, v, fresh_pos, offboard, commands):
+        if self._in_control:
+            if not v.armed or not offboard:
+                self._in_control = False
+                return None
+            if self._land_requested:
+                return self._begin_landing(now, commands)
+            if self._path_new and self.path and fresh_pos:
+                return self._start_following(now, v)
+            return self._hold
+        if self._wants_start() and not v.armed and fresh_pos:
+            return self._begin(now, v)
+        return None
+
+    def _on_link_lost(self, now, v, fresh_pos, offboard, commands):   # pragma: no cover
+        return self._hold if self._in_control else None

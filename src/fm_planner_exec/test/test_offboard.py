@@ -1,0 +1,296 @@
+"""Offboard state machine against an in-process PX4 stand-in (simulated time)."""
+
+import math
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+from fakepx4 import LAND, OFFBOARD, POSCTL, RTL, FakePX4, run  # noqa: E402
+from fm_planner_exec import px4  # noqa: E402
+from fm_planner_exec.offboard import (OffboardConfig, OffboardController, State,  # noqa: E402
+                                      VehicleSnapshot)
+from fm_planner_exec.safety import PathRejected, RejectReason  # noqa: E402
+
+PATH = [(0.0, 0.0, 1.0), (0.0, 3.0, 1.0), (2.0, 3.0, 1.0)]
+
+
+def _states(outs):
+    seq = []
+    for _, o in outs:
+        if not seq or seq[-1] != o.state:
+            seq.append(o.state)
+    return seq
+
+
+def _ctrl(**kw):
+    return OffboardController(OffboardConfig(**kw))
+
+
+def test_full_mission_order_and_landing():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    outs = run(ctrl, fake, 3.0)
+    assert ctrl.state == State.IDLE                   # connected, no path: nothing streamed
+    assert all(o.setpoint is None and not o.commands for _, o in outs)
+    ctrl.set_path(PATH)
+    outs = run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED)
+    assert _states(outs) == [State.PRE_STREAM, State.ARMING, State.TAKEOFF,
+                             State.FOLLOWING, State.LANDING, State.LANDED]
+    # Streamed >= 1 s before the mode switch, mode before arm, land last.
+    t_mode = next(t for t, o in outs if any(c.command == px4.CMD_DO_SET_MODE for c in o.commands))
+    t_stream = next(t for t, o in outs if o.setpoint is not None)
+    assert t_mode - t_stream >= 1.0 - 1e-9
+    assert fake.commands == [px4.CMD_DO_SET_MODE, px4.CMD_COMPONENT_ARM_DISARM, px4.CMD_NAV_LAND]
+    # Never a gap in the stream while in OFFBOARD before AUTO.LAND was confirmed.
+    streaming = [(t, o) for t, o in outs if State.PRE_STREAM <= o.state <= State.FOLLOWING]
+    assert all(o.setpoint is not None for _, o in streaming)
+    assert math.dist(fake.pos[:2], PATH[-1][:2]) < 0.35
+    assert not fake.armed
+
+
+def test_takeoff_altitude_defaults_to_first_path_z_and_hold_at_goal():
+    fake = FakePX4()
+    ctrl = _ctrl(land_at_goal=False)
+    ctrl.set_path([(0.0, 0.0, 1.7), (0.0, 2.0, 1.7)])
+    outs = run(ctrl, fake, 40.0, stop=lambda o: o.state == State.HOLDING)
+    assert ctrl.state == State.HOLDING
+    takeoff = [o for _, o in outs if o.state == State.TAKEOFF]
+    assert takeoff[0].setpoint.position[2] == pytest.approx(1.7)
+    outs = run(ctrl, fake, fake.t + 3.0)
+    assert all(o.setpoint is not None and not o.commands for _, o in outs)
+    assert outs[-1][1].setpoint.position == pytest.approx((0.0, 2.0, 1.7))
+
+
+def test_offboard_refused_ends_in_error_with_vehicle_reason():
+    fake = FakePX4(refuse_offboard=True)
+    ctrl = _ctrl(max_attempts=3)
+    ctrl.set_path(PATH)
+    outs = run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
+    assert ctrl.state == State.ERROR
+    assert 'TEMPORARILY_REJECTED' in ctrl.detail
+    assert 'Offboard is currently not available' in ctrl.detail
+    assert fake.commands.count(px4.CMD_DO_SET_MODE) == 3
+    assert px4.CMD_COMPONENT_ARM_DISARM not in fake.commands
+    later = run(ctrl, fake, fake.t + 2.0)
+    assert all(o.setpoint is None and not o.commands for _, o in later)
+
+
+def test_arming_refused_reports_statustext():
+    fake = FakePX4(refuse_arm=True)
+    ctrl = _ctrl(max_attempts=2)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
+    assert ctrl.state == State.ERROR
+    assert 'ARM refused' in ctrl.detail and 'Arming denied' in ctrl.detail
+    assert fake.commands.count(px4.CMD_COMPONENT_ARM_DISARM) == 2
+
+
+def test_missing_ack_is_retried_then_error():
+    fake = FakePX4(silent={px4.CMD_DO_SET_MODE})
+    ctrl = _ctrl(max_attempts=3, ack_timeout=0.5)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
+    assert ctrl.state == State.ERROR
+    assert 'no ACK for DO_SET_MODE OFFBOARD after 3 attempts' in ctrl.detail
+
+
+def test_arm_accepted_but_bit_never_set_is_an_error():
+    fake = FakePX4(never_arm_bit=True)
+    ctrl = _ctrl(arm_confirm_timeout=2.0)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
+    assert 'not armed after 2.0 s' in ctrl.detail
+
+
+def test_unsupported_is_not_retried():
+    fake = FakePX4()
+    fake.handle_orig = fake.handle
+    ctrl = _ctrl()
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 20.0, stop=lambda o: o.state == State.FOLLOWING)
+    fake.silent.add(px4.CMD_NAV_LAND)
+    ctrl.request_land()
+    # Answer NAV_LAND with UNSUPPORTED ourselves.
+    out = ctrl.step(fake.t, fake.snapshot())
+    assert out.commands[0].command == px4.CMD_NAV_LAND
+    fake.acks[px4.CMD_NAV_LAND] = fakepx4_ack(px4.CMD_NAV_LAND, px4.RESULT_UNSUPPORTED, fake.t)
+    fake.handle(out)
+    outs = run(ctrl, fake, fake.t + 1.0)
+    assert ctrl.state == State.ERROR and 'UNSUPPORTED' in ctrl.detail
+    # Still OFFBOARD and armed: keep streaming the hold setpoint, never pause it.
+    assert all(o.setpoint is not None for _, o in outs)
+    assert fake.mode == OFFBOARD
+
+
+def fakepx4_ack(cmd, result, t):
+    from fm_planner_exec.offboard import Ack
+    return Ack(cmd, result, t)
+
+
+def test_pilot_takeover_stops_commanding():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    n_cmd = len(fake.commands)
+
+    def pilot(f, c):
+        f.mode = POSCTL
+    outs = run(ctrl, fake, fake.t + 4.0, hooks={fake.t + 0.5: pilot})
+    assert ctrl.state == State.ABORTED
+    assert 'POSCTL' in ctrl.detail
+    first_abort = next(i for i, (_, o) in enumerate(outs) if o.state == State.ABORTED)
+    assert all(o.setpoint is None and not o.commands for _, o in outs[first_abort:])
+    assert len(fake.commands) == n_cmd and fake.mode == POSCTL
+    # A new path while the pilot flies is not taken.
+    ctrl.set_path(PATH)
+    outs = run(ctrl, fake, fake.t + 3.0)
+    assert ctrl.state == State.ABORTED and all(o.setpoint is None for _, o in outs)
+
+
+def test_failsafe_rtl_is_not_fought():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+
+    def failsafe(f, c):
+        f.mode = RTL
+    run(ctrl, fake, fake.t + 3.0, hooks={fake.t + 0.2: failsafe})
+    assert ctrl.state == State.ABORTED and 'AUTO.RTL' in ctrl.detail
+    assert fake.mode == RTL
+
+
+def test_link_loss_and_recovery():
+    fake = FakePX4()
+    ctrl = _ctrl(link_timeout=1.5)
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 6.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    t_loss = fake.t
+
+    def cut(f, c):
+        f.link_up = False
+    outs = run(ctrl, fake, fake.t + 4.0, hooks={t_loss: cut})
+    assert ctrl.state == State.LINK_LOST
+    assert 'no heartbeat' in ctrl.detail
+    lost = [o for _, o in outs if o.state == State.LINK_LOST]
+    # While we believe we are in control we keep a hold setpoint going (never pause it).
+    assert lost and all(o.setpoint is not None and o.setpoint.velocity is None for o in lost)
+    # Link back while still OFFBOARD + armed (fake kept getting nothing, so it went RTL).
+    fake.link_up = True
+    fake.mode = OFFBOARD
+    fake.last_sp_time = fake.t
+    run(ctrl, fake, fake.t + 3.0)
+    assert ctrl.state == State.FOLLOWING
+
+
+def test_link_never_up_stays_connecting():
+    ctrl = _ctrl()
+    out = ctrl.step(10.0, VehicleSnapshot())
+    assert out.state == State.CONNECTING and out.setpoint is None
+
+
+def test_rejected_path_while_following_holds():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    run(ctrl, fake, fake.t + 1.0)
+    with pytest.raises(PathRejected) as e:
+        ctrl.set_path([(0.0, 0.0, 1.0), (0.0, math.nan, 1.0)])
+    assert e.value.reason == RejectReason.NON_FINITE
+    assert ctrl.state == State.HOLDING and 'NON_FINITE' in ctrl.detail
+    outs = run(ctrl, fake, fake.t + 3.0)
+    holds = {o.setpoint.position for _, o in outs}
+    assert len(holds) == 1                      # one fixed hold setpoint, streamed on
+    with pytest.raises(PathRejected) as e:
+        ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 20.0, 1.0)])
+    assert e.value.reason == RejectReason.OUT_OF_GEOFENCE
+    assert ctrl.state == State.HOLDING
+    # A good path afterwards is flown.
+    ctrl.set_path([(0.0, 2.0, 1.0), (1.0, 2.0, 1.0)])
+    outs = run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.LANDED)
+    assert _states(outs) == [State.FOLLOWING, State.LANDING, State.LANDED]
+    assert math.dist(fake.pos[:2], (1.0, 2.0)) < 0.35
+
+
+def test_rejected_path_before_start_does_not_start():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    run(ctrl, fake, 2.0)
+    with pytest.raises(PathRejected):
+        ctrl.set_path([(0.0, 0.0, 1.0), (math.inf, 0.0, 1.0)])
+    with pytest.raises(PathRejected):
+        ctrl.set_path(PATH, frame_id='odom')
+    with pytest.raises(PathRejected):
+        ctrl.set_path([])
+    outs = run(ctrl, fake, 5.0)
+    assert ctrl.state == State.IDLE and all(o.setpoint is None for _, o in outs)
+
+
+def test_new_path_replaces_current_one_smoothly():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    outs = run(ctrl, fake, fake.t + 2.0)
+    here = tuple(fake.pos)
+    last_sp = outs[-1][1].setpoint.position
+    ctrl.set_path([here, (2.0, here[1] + 1.0, 1.0)])
+    out = ctrl.step(fake.t, fake.snapshot())
+    assert out.state == State.FOLLOWING
+    assert math.dist(out.setpoint.position, last_sp) < 1.0
+    run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.LANDED)
+    assert ctrl.state == State.LANDED
+    assert math.dist(fake.pos[:2], (2.0, here[1] + 1.0)) < 0.35
+
+
+def test_restart_after_landing_with_a_new_path():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 2.0, 1.0)])
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED)
+    # After a disarm PX4 returns to OFFBOARD; the next mission must still stream first.
+    fake.mode = OFFBOARD
+    ctrl.set_path([(0.0, 2.0, 1.0), (0.0, 0.0, 1.0)])
+    outs = run(ctrl, fake, fake.t + 60.0, stop=lambda o: o.state == State.LANDED)
+    assert _states(outs)[:2] == [State.PRE_STREAM, State.ARMING]
+    assert ctrl.state == State.LANDED
+
+
+def test_without_auto_start_waits_for_request():
+    fake = FakePX4()
+    ctrl = _ctrl(auto_start=False)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 5.0)
+    assert ctrl.state == State.IDLE
+    ctrl.request_start()
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    assert ctrl.state == State.FOLLOWING
+
+
+def test_disarm_in_flight_aborts():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+
+    def kill(f, c):
+        f.armed = False
+    run(ctrl, fake, fake.t + 3.0, hooks={fake.t: kill})
+    assert ctrl.state == State.ABORTED and 'disarmed' in ctrl.detail
+
+
+def test_rate_does_not_change_the_mission():
+    results = {}
+    for rate in (5.0, 50.0, 200.0):
+        fake = FakePX4()
+        ctrl = _ctrl(setpoint_period=1.0 / rate)
+        ctrl.set_path(PATH)
+        run(ctrl, fake, 60.0, rate=rate, stop=lambda o: o.state == State.LANDED)
+        assert ctrl.state == State.LANDED, rate
+        results[rate] = fake.t
+    assert max(results.values()) - min(results.values()) < 2.5
