@@ -1,0 +1,141 @@
+"""Start and stop a local llama.cpp server (llama-cpp-python) for tests and benchmarks.
+
+``python -m llama_cpp.server --model X.gguf --host 127.0.0.1 --port P`` serves the
+OpenAI routes (/v1/models, /v1/completions, /v1/chat/completions). This module
+runs it as a separate process on loopback, waits until ``/v1/models`` answers,
+and stops it (its whole process group) afterwards.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import httpx
+
+
+class ServerStartError(RuntimeError):
+    """The server process exited or did not answer in time (message has its log tail)."""
+
+
+def llama_cpp_available() -> bool:
+    """Whether llama-cpp-python with its server extra is installed."""
+    return all(importlib.util.find_spec(m) is not None
+               for m in ('llama_cpp', 'uvicorn', 'fastapi', 'sse_starlette'))
+
+
+def free_tcp_port() -> int:
+    """A TCP port on 127.0.0.1 that was free a moment ago."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+def wait_http_ready(url: str, timeout: float, proc: subprocess.Popen | None = None) -> bool:
+    """Poll ``url`` until it answers 200 (False on timeout or when ``proc`` exits)."""
+    end = time.monotonic() + timeout
+    with httpx.Client(timeout=1.0, trust_env=False) as client:
+        while time.monotonic() < end:
+            if proc is not None and proc.poll() is not None:
+                return False
+            try:
+                if client.get(url).status_code == 200:
+                    return True
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.1)
+    return False
+
+
+class LlamaServer:
+    """A llama.cpp server process serving one GGUF model on 127.0.0.1.
+
+    Args:
+        model: GGUF file.
+        alias: model name the server reports and accepts (``model`` field).
+        port: TCP port (0: pick a free one).
+        n_ctx: context length [tokens].
+        n_threads: CPU threads (default 1: leave cores to the rest).
+        log_path: server stdout/stderr (default: a file next to the model).
+        extra_args: more ``llama_cpp.server`` options.
+    """
+
+    def __init__(self, model: str | os.PathLike, alias: str = 'fmp-planner-small',
+                 port: int = 0, n_ctx: int = 512, n_threads: int = 1,
+                 log_path: str | os.PathLike | None = None, extra_args: tuple = ()):
+        self.model = Path(model)
+        self.alias = alias
+        self.port = port or free_tcp_port()
+        self.n_ctx = n_ctx
+        self.n_threads = n_threads
+        self.log_path = Path(log_path) if log_path else self.model.with_suffix(
+            f'.server-{self.port}.log')
+        self.extra_args = tuple(str(a) for a in extra_args)
+        self.proc: subprocess.Popen | None = None
+        self._log = None
+
+    @property
+    def origin(self) -> str:
+        return f'http://127.0.0.1:{self.port}'
+
+    @property
+    def base_url(self) -> str:
+        return f'{self.origin}/v1'
+
+    def start(self, timeout: float = 60.0) -> 'LlamaServer':
+        if not self.model.exists():
+            raise ServerStartError(f'model file {self.model} does not exist')
+        cmd = [sys.executable, '-m', 'llama_cpp.server', '--model', str(self.model),
+               '--model_alias', self.alias, '--host', '127.0.0.1', '--port', str(self.port),
+               '--n_ctx', str(self.n_ctx), '--n_threads', str(self.n_threads),
+               '--n_threads_batch', str(self.n_threads), *self.extra_args]
+        self._log = open(self.log_path, 'w')
+        self.proc = subprocess.Popen(cmd, stdout=self._log, stderr=subprocess.STDOUT,
+                                     start_new_session=True,
+                                     env={**os.environ, 'PYTHONUNBUFFERED': '1'})
+        if not wait_http_ready(f'{self.base_url}/models', timeout, self.proc):
+            tail = self.log_tail()
+            self.stop()
+            raise ServerStartError(f'llama.cpp server did not come up on {self.origin} '
+                                   f'within {timeout:.0f} s:\n{tail}')
+        return self
+
+    def log_tail(self, n: int = 3000) -> str:
+        try:
+            return self.log_path.read_text(errors='replace')[-n:]
+        except OSError:
+            return ''
+
+    def kill(self) -> None:
+        """SIGKILL the server (a crash, for fault tests)."""
+        if self.proc is not None and self.proc.poll() is None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            self.proc.wait(10)
+
+    def stop(self) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGINT)
+                self.proc.wait(10)
+            except subprocess.TimeoutExpired:
+                self.kill()
+            except ProcessLookupError:
+                pass
+        if self._log is not None:
+            self._log.close()
+            self._log = None
+
+    def __enter__(self) -> 'LlamaServer':
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
