@@ -1,0 +1,458 @@
+"""The simulator process: PX4-like vehicle on a MAVLink UDP link, optional ROS ground truth.
+
+Run ``vehicle --help`` for the flags; config/sim.yaml holds every default. The sim runs
+on its own clock (sim time = ``speed_factor`` x wall time since start); physics, PX4
+timers, telemetry rates and MAVLink ``time_boot_ms`` all use it, and ``--clock``
+publishes it on ``/clock``. ``--no-ros`` makes a pure MAVLink process (rclpy is never
+imported).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import dataclasses
+import math
+import os
+import select
+import signal
+import sys
+import time
+from pathlib import Path
+from typing import Callable, Optional
+
+import yaml
+
+from fm_planner_core.frames import ned_to_enu, enu_to_ned, quat_ned_frd_to_enu_flu
+from fm_planner_core.scenarios import load_scenario
+
+from .dynamics import ControlCommand, DynamicsParams, Quadrotor, VehicleState
+from .ground_truth import GroundTruth, Outcome, Report
+from .mavlink_server import DEFAULT_RATES, MavlinkLink, MavlinkServer
+from .px4_model import Px4Model, Px4Params
+
+#: Built-in defaults; config/sim.yaml repeats them with comments.
+DEFAULTS: dict = {
+    'link': {'host': '127.0.0.1', 'send_port': 14540, 'listen_port': 14580,
+             'bind_address': '0.0.0.0', 'sysid': 1, 'compid': 1},
+    'sim': {'scenario': 's1', 'start': None, 'start_yaw_deg': 0.0, 'speed_factor': 1.0,
+            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0, 'max_lag_s': 0.1},
+    'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
+    'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
+    'dynamics': {f.name: f.default for f in dataclasses.fields(DynamicsParams)},
+    'ground_truth': {'vehicle_radius': 0.2, 'arrival_tolerance': 0.3, 'arrival_mode': 'xy',
+                     'bounds_are_walls': True, 'bounds_tolerance': 0.1},
+    'ros': {'node_name': 'sim_vehicle', 'frame_id': 'map', 'pose_rate_hz': 50.0,
+            'report_rate_hz': 2.0, 'clock_rate_hz': 250.0, 'clock': False},
+}
+
+
+class ConfigError(ValueError):
+    """A config file or flag value the simulator cannot use."""
+
+
+def default_config_path() -> Optional[Path]:
+    """config/sim.yaml of the installed package (or of the source tree)."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        p = Path(get_package_share_directory('fm_planner_sim')) / 'config' / 'sim.yaml'
+        if p.is_file():
+            return p
+    except Exception:  # not installed through ament: fall back to the source tree
+        pass
+    p = Path(__file__).resolve().parents[1] / 'config' / 'sim.yaml'
+    return p if p.is_file() else None
+
+
+def load_config(path: Optional[str | os.PathLike]) -> dict:
+    """Defaults, overlaid with the YAML file at ``path`` (section by section)."""
+    cfg = copy.deepcopy(DEFAULTS)
+    if path is None:
+        return cfg
+    try:
+        with open(path, encoding='utf-8') as f:
+            data = yaml.safe_load(f) or {}
+    except (OSError, yaml.YAMLError) as e:
+        raise ConfigError(f'cannot read config {path}: {e}') from e
+    if not isinstance(data, dict):
+        raise ConfigError(f'config {path} must be a mapping of sections')
+    for section, values in data.items():
+        if section not in cfg:
+            raise ConfigError(f'config {path}: unknown section {section!r} '
+                              f'(known: {", ".join(cfg)})')
+        if not isinstance(values, dict):
+            raise ConfigError(f'config {path}: section {section!r} must be a mapping')
+        unknown = set(values) - set(cfg[section])
+        if unknown:
+            raise ConfigError(f'config {path}: unknown keys in {section}: '
+                              f'{", ".join(sorted(unknown))}')
+        cfg[section].update(values)
+    return cfg
+
+
+class Simulator:
+    """Everything but the sockets' pacing and ROS: model, physics, judge, MAVLink server.
+
+    Args:
+        cfg: a config as returned by :func:`load_config` (with flags applied).
+        log: one-line logger.
+        on_report: called with the new :class:`Report` whenever the result changes.
+    """
+
+    def __init__(self, cfg: dict, log: Callable[[str], None] = print,
+                 on_report: Optional[Callable[[Report], None]] = None):
+        self.cfg = cfg
+        self.log = log
+        self.on_report = on_report
+        sim = cfg['sim']
+        self.scenario = load_scenario(sim['scenario'])
+        start = sim['start']
+        if start is None:
+            start = (self.scenario.start[0], self.scenario.start[1], 0.0)
+        if len(start) != 3 or not all(math.isfinite(float(v)) for v in start):
+            raise ConfigError(f'start must be three finite numbers, got {start!r}')
+        self.start_enu = tuple(max(float(v), 0.0) if i == 2 else float(v)
+                               for i, v in enumerate(start))
+        self.rate = float(sim['physics_rate_hz'])
+        if not (math.isfinite(self.rate) and self.rate >= 250.0):
+            raise ConfigError(f'physics_rate_hz must be >= 250, got {self.rate}')
+        self.dt = 1.0 / self.rate
+        self.bias = (0.0, 0.0, float(sim['estimator_bias_z']))
+        if not math.isfinite(self.bias[2]):
+            raise ConfigError('estimator_bias_z must be finite')
+        self.model = Px4Model(Px4Params.from_dict(cfg['px4']))
+        self.quad = Quadrotor(DynamicsParams.from_dict(cfg['dynamics']),
+                              enu_to_ned(self.start_enu),
+                              math.radians(float(sim['start_yaw_deg'])))
+        gt = cfg['ground_truth']
+        self.truth = GroundTruth(self.scenario.obstacles, self.scenario.goal,
+                                 self.scenario.bounds, float(gt['vehicle_radius']),
+                                 float(gt['arrival_tolerance']), str(gt['arrival_mode']),
+                                 bool(gt['bounds_are_walls']), float(gt['bounds_tolerance']))
+        link = cfg['link']
+        self.link = MavlinkLink(str(link['host']), int(link['send_port']),
+                                int(link['listen_port']), str(link['bind_address']),
+                                int(link['sysid']), int(link['compid']))
+        self.server = MavlinkServer(self.link, self.model, cfg['telemetry'], log)
+        self.t = 0.0
+        self.steps = 0
+        self.cmd = ControlCommand(motors=False)
+        self.est = self._estimate(self.quad.state)
+        self.model.update(0.0, self.est)
+        self._vision_logged = 0.0
+
+    def _estimate(self, s: VehicleState) -> VehicleState:
+        """What PX4's estimator reports: the truth plus a constant bias (NED)."""
+        if self.bias == (0.0, 0.0, 0.0):
+            return s
+        p = s.pos
+        return dataclasses.replace(s, pos=(p[0] + self.bias[0], p[1] + self.bias[1],
+                                           p[2] + self.bias[2]))
+
+    @property
+    def pose_enu(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
+        """True position (map, ENU) [m] and FLU attitude quaternion (w, x, y, z)."""
+        s = self.quad.state
+        return ned_to_enu(s.pos), quat_ned_frd_to_enu_flu(s.quaternion)
+
+    def receive(self, wall_now: float) -> None:
+        self.server.set_wall(wall_now)
+        for msg, addr in self.link.receive(wall_now):
+            self.server.handle(msg, addr, self.t)
+
+    def step(self) -> None:
+        """One physics step of ``dt`` [s]."""
+        self.t += self.dt
+        self.steps += 1
+        m = self.model
+        m.update(self.t, self.est)
+        self.cmd = m.control()
+        true_cmd = self.cmd.shifted((-self.bias[0], -self.bias[1], -self.bias[2]))
+        s = self.quad.step(self.dt, true_cmd)
+        self.est = self._estimate(s)
+        for e in m.pop_events():
+            if not e.startswith(('INFO:', 'CRITICAL:', 'WARNING:')):
+                self.log(e)  # statustexts are logged when sent
+        self.server.flush_statustexts()
+        self.server.tick(self.t, self.est, self.cmd)
+        rep = self.truth.update(self.t, ned_to_enu(s.pos))
+        if rep is not None:
+            self.log(rep.log_line())
+            if self.on_report is not None:
+                self.on_report(rep)
+        if m.vision_count and self.t - self._vision_logged >= 5.0:
+            self._vision_logged = self.t
+            self.log(f'VISION_POSITION_ESTIMATE: {m.vision_rate():.1f} Hz '
+                     f'({m.vision_count} received)')
+
+    def close(self) -> None:
+        self.link.close()
+
+
+class RosBridge:
+    """Ground-truth topics (and /clock) for a :class:`Simulator`; imports rclpy lazily."""
+
+    def __init__(self, sim: Simulator, ros_args: list[str], publish_clock: bool):
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
+                               qos_profile_sensor_data)
+        from rclpy.signals import SignalHandlerOptions
+        from geometry_msgs.msg import PoseStamped
+        from rosgraph_msgs.msg import Clock
+        from fm_planner_msgs.msg import MissionReport, Obstacle, ObstacleArray
+
+        self._rclpy = rclpy
+        self.sim = sim
+        rc = sim.cfg['ros']
+        rclpy.init(args=['vehicle', '--ros-args', *ros_args] if ros_args else None,
+                   signal_handler_options=SignalHandlerOptions.NO)
+        self.node = rclpy.create_node(str(rc['node_name']))
+        self.frame = str(rc['frame_id'])
+        self.use_sim_stamps = publish_clock
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.pose_pub = self.node.create_publisher(PoseStamped, 'sim/pose',
+                                                   qos_profile_sensor_data)
+        self.obst_pub = self.node.create_publisher(ObstacleArray, 'sim/obstacles', latched)
+        self.report_pub = self.node.create_publisher(MissionReport, 'sim/report', latched)
+        self.clock_pub = None
+        if publish_clock:
+            self.clock_pub = self.node.create_publisher(
+                Clock, '/clock', QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+        self._PoseStamped, self._Clock, self._Report = PoseStamped, Clock, MissionReport
+        self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
+                        'report': 1.0 / float(rc['report_rate_hz']),
+                        'clock': 1.0 / float(rc['clock_rate_hz'])}
+        self.next = {k: 0.0 for k in self.periods}
+        arr = ObstacleArray()
+        arr.header.frame_id = self.frame
+        arr.header.stamp = self._stamp()
+        for b in sim.scenario.obstacles:
+            o = Obstacle(id=b.id, label=b.label, confidence=float(b.confidence))
+            o.center.x, o.center.y, o.center.z = b.center
+            o.size.x, o.size.y, o.size.z = b.size
+            arr.obstacles.append(o)
+        self.obst_pub.publish(arr)
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+        import threading
+        self._thread = threading.Thread(target=self._spin, daemon=True)
+        self._thread.start()
+
+    def _spin(self) -> None:
+        try:
+            self.executor.spin()
+        except Exception:  # shutdown races end the spin thread; nothing to recover
+            pass
+
+    def log(self, line: str) -> None:
+        self.node.get_logger().info(line)
+
+    def _stamp(self):
+        from builtin_interfaces.msg import Time
+        t = self.sim.t if self.use_sim_stamps else time.time()
+        sec = int(math.floor(t))
+        return Time(sec=sec, nanosec=int((t - sec) * 1e9))
+
+    def publish_report(self, rep: Report) -> None:
+        msg = self._Report()
+        msg.header.stamp = self._stamp()
+        msg.header.frame_id = self.frame
+        msg.result = int(rep.result)
+        msg.detail = rep.detail
+        msg.elapsed = float(rep.elapsed)
+        msg.path_length = float(rep.path_length)
+        msg.min_clearance = float(rep.min_clearance)
+        msg.obstacle_id = rep.obstacle_id
+        self.report_pub.publish(msg)
+
+    def tick(self) -> None:
+        """Publish whatever is due at the sim's current time."""
+        t = self.sim.t
+        if self.clock_pub is not None and t >= self.next['clock']:
+            self.next['clock'] = t + self.periods['clock']
+            c = self._Clock()
+            c.clock = self._stamp()
+            self.clock_pub.publish(c)
+        if t >= self.next['pose']:
+            self.next['pose'] = t + self.periods['pose']
+            (x, y, z), (qw, qx, qy, qz) = self.sim.pose_enu
+            msg = self._PoseStamped()
+            msg.header.stamp = self._stamp()
+            msg.header.frame_id = self.frame
+            p, q = msg.pose.position, msg.pose.orientation
+            p.x, p.y, p.z = x, y, z
+            q.w, q.x, q.y, q.z = qw, qx, qy, qz
+            self.pose_pub.publish(msg)
+        if t >= self.next['report']:
+            self.next['report'] = t + self.periods['report']
+            self.publish_report(self.sim.truth.report)
+
+    def close(self) -> None:
+        try:
+            self.executor.shutdown(timeout_sec=1.0)
+        except Exception:
+            pass
+        self.node.destroy_node()
+        self._rclpy.try_shutdown()
+
+
+def split_ros_args(argv: list[str]) -> tuple[list[str], list[str]]:
+    """Split ``argv`` into our flags and the ``--ros-args ... [--]`` part."""
+    ours, ros = [], []
+    i = 0
+    while i < len(argv):
+        if argv[i] == '--ros-args':
+            i += 1
+            while i < len(argv) and argv[i] != '--':
+                ros.append(argv[i])
+                i += 1
+        else:
+            ours.append(argv[i])
+        i += 1
+    return ours, ros
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(
+        prog='vehicle', description='Embedded PX4-compatible vehicle simulator '
+        '(MAVLink 2 over UDP like PX4 SITL; ground truth on ROS topics).')
+    ap.add_argument('--scenario', help='scenario name (s1, s2, obs4, ...) or YAML path')
+    ap.add_argument('--host', help='address telemetry is sent to (default 127.0.0.1)')
+    ap.add_argument('--send-port', type=int, help='port telemetry is sent to (14540)')
+    ap.add_argument('--listen-port', type=int, help='local port to listen on (14580)')
+    ap.add_argument('--speed-factor', type=float, help='sim time / wall time (1.0)')
+    ap.add_argument('--no-ros', action='store_true', help='pure MAVLink process, no rclpy')
+    ap.add_argument('--clock', action='store_true', help='publish sim time on /clock')
+    ap.add_argument('--config', help='YAML config (default: the package config/sim.yaml)')
+    ap.add_argument('--start', type=float, nargs=3, metavar=('X', 'Y', 'Z'),
+                    help='start position, map ENU [m] (default: below the scenario start)')
+    ap.add_argument('--failsafe', choices=('land', 'rtl', 'hold'),
+                    help='offboard-loss action (land)')
+    ap.add_argument('--arrival-tolerance', type=float, help='arrival distance [m] (0.3)')
+    ap.add_argument('--estimator-bias-z', type=float,
+                    help='constant offset added to the reported NED z [m] (0.0)')
+    ap.add_argument('--seed', type=int, help='RNG seed (reserved; the model is deterministic)')
+    return ap
+
+
+def apply_flags(cfg: dict, a: argparse.Namespace) -> dict:
+    """Overlay command-line flags on a config."""
+    if a.scenario is not None:
+        cfg['sim']['scenario'] = a.scenario
+    if a.host is not None:
+        cfg['link']['host'] = a.host
+    if a.send_port is not None:
+        cfg['link']['send_port'] = a.send_port
+    if a.listen_port is not None:
+        cfg['link']['listen_port'] = a.listen_port
+    if a.speed_factor is not None:
+        cfg['sim']['speed_factor'] = a.speed_factor
+    if a.clock:
+        cfg['ros']['clock'] = True
+    if a.start is not None:
+        cfg['sim']['start'] = list(a.start)
+    if a.failsafe is not None:
+        cfg['px4']['failsafe_action'] = a.failsafe
+    if a.arrival_tolerance is not None:
+        cfg['ground_truth']['arrival_tolerance'] = a.arrival_tolerance
+    if a.estimator_bias_z is not None:
+        cfg['sim']['estimator_bias_z'] = a.estimator_bias_z
+    k = float(cfg['sim']['speed_factor'])
+    if not (math.isfinite(k) and 0.01 <= k <= 100.0):
+        raise ConfigError(f'speed factor must be within 0.01..100, got {k}')
+    return cfg
+
+
+def run(sim: Simulator, speed_factor: float, stop: Callable[[], bool],
+        ros: Optional[RosBridge] = None) -> None:
+    """Pace the simulator against the wall clock until ``stop()`` is true."""
+    k = speed_factor
+    dt = sim.dt
+    max_lag = float(sim.cfg['sim']['max_lag_s'])
+    wall0 = time.monotonic() - sim.t / k
+    slipped = 0.0
+    fd = sim.link.fileno()
+    while not stop():
+        now = time.monotonic()
+        sim.receive(now)
+        target = (now - wall0) * k
+        if target - sim.t > max_lag:
+            # Fell behind (CPU contention): slow sim time down rather than burst.
+            slip = target - sim.t - max_lag
+            wall0 += slip / k
+            slipped += slip
+            target = sim.t + max_lag
+        while sim.t + dt <= target + 1e-12:
+            sim.step()
+            if ros is not None:
+                ros.tick()
+        next_wall = wall0 + (sim.t + dt) / k
+        timeout = max(next_wall - time.monotonic(), 0.0)
+        # Wake at least every 2 ms only when stepping faster than that; packets wake us.
+        if timeout < 0.002 and k > 1.0:
+            timeout = 0.002
+        try:
+            select.select([fd], [], [], timeout)
+        except InterruptedError:
+            pass
+    if slipped > 0.0:
+        sim.log(f'sim time lagged the wall clock by {slipped:.3f} s in total (CPU load)')
+
+
+def main(argv: Optional[list[str]] = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    ours, ros_args = split_ros_args(argv)
+    a = build_parser().parse_args(ours)
+    try:
+        cfg = apply_flags(load_config(a.config if a.config else default_config_path()), a)
+    except ConfigError as e:
+        print(f'vehicle: {e}', file=sys.stderr)
+        return 2
+    stopping = {'flag': False}
+
+    def on_signal(signum, frame):
+        stopping['flag'] = True
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    ros: Optional[RosBridge] = None
+    logger: list[Callable[[str], None]] = [lambda s: print(f'[vehicle] {s}', flush=True)]
+
+    def log(line: str) -> None:
+        logger[0](line)
+
+    def on_report(rep: Report) -> None:
+        if ros is not None:
+            ros.publish_report(rep)
+
+    try:
+        sim = Simulator(cfg, log=log, on_report=on_report)
+    except (ConfigError, ValueError, FileNotFoundError, OSError) as e:
+        print(f'vehicle: {e}', file=sys.stderr)
+        return 2
+    try:
+        if not a.no_ros:
+            ros = RosBridge(sim, ros_args, bool(cfg['ros']['clock']))
+            logger[0] = ros.log
+        lk = cfg['link']
+        log(f'scenario {sim.scenario.name}: start {sim.start_enu} goal {sim.scenario.goal}, '
+            f'{len(sim.scenario.obstacles)} obstacles; MAVLink sends to '
+            f'{lk["host"]}:{lk["send_port"]}, listens on {lk["bind_address"]}:'
+            f'{lk["listen_port"]}; speed factor {cfg["sim"]["speed_factor"]}; '
+            f'ROS {"off" if ros is None else "on"}'
+            f'{", /clock" if ros is not None and cfg["ros"]["clock"] else ""}')
+        run(sim, float(cfg['sim']['speed_factor']), lambda: stopping['flag'], ros)
+        log(f'shutting down at sim t={sim.t:.2f} s; rx {sim.link.rx_packets} packets '
+            f'({sim.link.rx_bad} bad), setpoints accepted {sim.model.setpoints_accepted} '
+            f'ignored {sim.model.setpoints_ignored}; {sim.truth.report.log_line()}')
+    finally:
+        if ros is not None:
+            ros.close()
+        sim.close()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
