@@ -1,0 +1,295 @@
+"""ROS 2 node ``camera``: the synthetic RealSense-like RGB-D camera of the simulator.
+
+Subscribes the simulator's ground truth, ``sim/pose`` (geometry_msgs/PoseStamped, map
+ENU, best effort) and ``sim/obstacles`` (fm_planner_msgs/ObstacleArray, transient
+local) -- or loads a scenario itself (parameter ``scenario`` or ``--scenario NAME``)
+when run standalone. Publishes with the RealSense driver's names (sensor QoS):
+
+* ``camera/color/image_raw`` (rgb8)
+* ``camera/aligned_depth_to_color/image_raw`` (16UC1 mm, 0 = no data; or 32FC1 m)
+* ``camera/color/camera_info`` (D435i-like 640x480 intrinsics)
+* ``camera/ground_truth/obstacles`` (ObstacleArray, map: only boxes in view; for
+  evaluation, never for the planner)
+
+Every frame is stamped with the stamp of the pose it was rendered from (sim time when
+the simulator runs with sim time), so a detector can look the pose up exactly.
+"""
+
+from __future__ import annotations
+
+import array
+import math
+import sys
+import threading
+
+import rclpy
+from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from geometry_msgs.msg import PoseStamped
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_sensor_data)
+from sensor_msgs.msg import CameraInfo, Image
+
+from fm_planner_core.frames import quat_from_yaw
+from fm_planner_core.geometry import Bounds, Box
+from fm_planner_core.scenarios import load_scenario
+
+from .camera import (CameraInfoData, Imperfections, Intrinsics, Mount, RGBDCamera,
+                     room_from_bounds)
+
+
+def _fp(lo, hi):
+    return [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
+
+
+def _int(lo, hi):
+    return [IntegerRange(from_value=int(lo), to_value=int(hi), step=1)]
+
+
+_RS = Imperfections.realsense()
+# name: (default, description, range, read_only)
+PARAMS = {
+    'scenario': ('', "scenario name or YAML path to load obstacles from ('' = sim/obstacles)",
+                 None, True),
+    'rate': (15.0, 'frames per second [Hz]', _fp(0.1, 120.0), True),
+    'width': (640, 'image width [px]', _int(16, 4096), True),
+    'height': (480, 'image height [px]', _int(16, 4096), True),
+    'fx': (615.0, 'focal length x at width x height [px]', _fp(1.0, 1e5), True),
+    'fy': (615.0, 'focal length y [px]', _fp(1.0, 1e5), True),
+    'cx': (-1.0, 'principal point x [px] (-1 = centre)', _fp(-1.0, 1e5), True),
+    'cy': (-1.0, 'principal point y [px] (-1 = centre)', _fp(-1.0, 1e5), True),
+    'depth_encoding': ('16UC1', "'16UC1' (mm, 0 = no data) or '32FC1' (m, NaN = no data)",
+                       None, True),
+    'camera_mount_xyz': ([0.1, 0.0, 0.0], 'camera in base_link (FLU) [m]', None, True),
+    'camera_mount_rpy': ([0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]', None, True),
+    'frame_id': ('camera_color_optical_frame', 'frame of the images', None, True),
+    'bounds': ([0.0], 'workspace [xmin, xmax, ymin, ymax, zmin, zmax] the walls surround, '
+               'with sim/obstacles; [0.0] = the paper workspace', None, True),
+    'wall_margin': (1.0, 'walls this far outside the scenario bounds [m]; < 0 = no walls',
+                    _fp(-1.0, 100.0), True),
+    'pose_topic': ('sim/pose', 'ground-truth vehicle pose (PoseStamped)', None, True),
+    'initial_pose': ([0.0], "[x, y, z, yaw] used until a pose arrives; [0.0] = none "
+                     "(with a scenario: its start, facing the goal)", None, True),
+    'imperfections': (False, 'enable the sensor imperfections below', None, False),
+    'min_range': (_RS.min_range, 'depth nearer than this reads 0 [m]', _fp(0.0, 100.0), False),
+    'max_range': (_RS.max_range, 'depth farther than this reads 0 [m]', _fp(0.1, 100.0), False),
+    'depth_noise_base': (_RS.depth_noise_base, 'depth sigma constant part [m]',
+                         _fp(0.0, 1.0), False),
+    'depth_noise_coeff': (_RS.depth_noise_coeff, 'depth sigma = base + coeff * z^2 [1/m]',
+                          _fp(0.0, 1.0), False),
+    'edge_hole_px': (_RS.edge_hole_px, 'half-width of hole bands at depth edges [px]',
+                     _int(0, 50), False),
+    'edge_hole_prob': (_RS.edge_hole_prob, 'hole probability in those bands',
+                       _fp(0.0, 1.0), False),
+    'dropout_prob': (_RS.dropout_prob, 'probability of a pixel without depth',
+                     _fp(0.0, 1.0), False),
+    'color_noise_std': (_RS.color_noise_std, 'colour noise sigma [0-255]', _fp(0.0, 255.0), False),
+    'exposure_std': (_RS.exposure_std, 'relative per-frame gain jitter', _fp(0.0, 1.0), False),
+    'seed': (0, 'noise seed', _int(0, 2 ** 31 - 1), True),
+    'ground_truth_min_px': (20, 'pixels a box needs to count as in view', _int(1, 100000),
+                            False),
+}
+
+
+class CameraNode(Node):
+    """Renders and publishes one RGB-D frame per timer tick from the newest pose."""
+
+    def __init__(self, scenario: str | None = None, **kwargs):
+        super().__init__('camera', **kwargs)
+        for name, (default, desc, rng, ro) in PARAMS.items():
+            d = ParameterDescriptor(description=desc, read_only=ro)
+            if rng and isinstance(rng[0], FloatingPointRange):
+                d.floating_point_range = rng
+            elif rng:
+                d.integer_range = rng
+            self.declare_parameter(name, default, d)
+        g = {n: self.get_parameter(n).value for n in PARAMS}
+        if scenario:
+            g['scenario'] = scenario
+        if g['depth_encoding'] not in ('16UC1', '32FC1'):
+            raise ValueError("depth_encoding must be '16UC1' or '32FC1'")
+        w, h = g['width'], g['height']
+        self.intr = Intrinsics(w, h, g['fx'], g['fy'], g['cx'] if g['cx'] >= 0 else w / 2.0,
+                               g['cy'] if g['cy'] >= 0 else h / 2.0)
+        if len(g['camera_mount_xyz']) != 3 or len(g['camera_mount_rpy']) != 3:
+            raise ValueError('camera_mount_xyz and camera_mount_rpy need 3 values each')
+        mount = Mount(tuple(g['camera_mount_xyz']), tuple(g['camera_mount_rpy']))
+        self.cam = RGBDCamera((), None, self.intr, mount, self._imperfections(g), g['seed'])
+        self.wall_margin = g['wall_margin']
+        b = list(g['bounds'])
+        if len(b) == 6:
+            self.bounds = Bounds(*[float(v) for v in b])
+        elif b == [0.0]:
+            self.bounds = Bounds()
+        else:
+            raise ValueError(f'bounds needs 6 values, got {b}')
+        self.encoding = g['depth_encoding']
+        self.frame_id = g['frame_id']
+        self.info = CameraInfoData.from_intrinsics(self.intr)
+        self._lock = threading.Lock()
+        self._pose = None  # (stamp msg or None, position, quaternion)
+        self._rendered_stamp = None
+        if g['scenario']:
+            sc = load_scenario(g['scenario'])
+            self._set_world(sc.obstacles, sc.bounds)
+            yaw = math.atan2(sc.goal[1] - sc.start[1], sc.goal[0] - sc.start[0])
+            self._pose = (None, sc.start, quat_from_yaw(yaw))
+            self.get_logger().info(f"camera: scenario {sc.name}, {len(sc.obstacles)} obstacles")
+        ip = list(g['initial_pose'])
+        if len(ip) == 4:
+            self._pose = (None, tuple(ip[:3]), quat_from_yaw(ip[3]))
+        elif ip != [0.0]:
+            raise ValueError(f'initial_pose needs [x, y, z, yaw], got {ip}')
+        self.add_on_set_parameters_callback(self._on_set)
+
+        inputs = MutuallyExclusiveCallbackGroup()
+        render = MutuallyExclusiveCallbackGroup()
+        self.create_subscription(PoseStamped, g['pose_topic'], self._on_pose,
+                                 qos_profile_sensor_data, callback_group=inputs)
+        if not g['scenario']:
+            latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                                 durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                                 history=HistoryPolicy.KEEP_LAST)
+            self.create_subscription(ObstacleArray, 'sim/obstacles', self._on_obstacles,
+                                     latched, callback_group=inputs)
+        sensor = qos_profile_sensor_data
+        self.pub_color = self.create_publisher(Image, 'camera/color/image_raw', sensor)
+        self.pub_depth = self.create_publisher(
+            Image, 'camera/aligned_depth_to_color/image_raw', sensor)
+        self.pub_info = self.create_publisher(CameraInfo, 'camera/color/camera_info', sensor)
+        self.pub_gt = self.create_publisher(ObstacleArray, 'camera/ground_truth/obstacles',
+                                            sensor)
+        self.frames = 0
+        self.create_timer(1.0 / g['rate'], self._tick, callback_group=render)
+
+    @staticmethod
+    def _imperfections(g: dict) -> Imperfections:
+        if not g['imperfections']:
+            return Imperfections(min_range=g['min_range'], max_range=g['max_range'])
+        return Imperfections(g['min_range'], g['max_range'], g['depth_noise_base'],
+                             g['depth_noise_coeff'], g['edge_hole_px'], g['edge_hole_prob'],
+                             dropout_prob=g['dropout_prob'],
+                             color_noise_std=g['color_noise_std'],
+                             exposure_std=g['exposure_std'])
+
+    def _on_set(self, params) -> SetParametersResult:
+        g = {n: self.get_parameter(n).value for n in PARAMS}
+        g.update({q.name: q.value for q in params if q.name in PARAMS})
+        try:
+            imp = self._imperfections(g)
+        except ValueError as e:
+            return SetParametersResult(successful=False, reason=str(e))
+        self.cam.imperfections = imp
+        return SetParametersResult(successful=True)
+
+    def _set_world(self, boxes, bounds=None) -> None:
+        with self._lock:
+            self.cam.set_obstacles(boxes)
+            if bounds is not None and self.wall_margin >= 0.0:
+                self.cam.room = room_from_bounds(bounds, self.wall_margin)
+
+    def _on_obstacles(self, msg: ObstacleArray) -> None:
+        boxes = []
+        for o in msg.obstacles:
+            try:
+                boxes.append(Box((o.center.x, o.center.y, o.center.z),
+                                 (o.size.x, o.size.y, o.size.z), id=o.id, label=o.label))
+            except ValueError as e:
+                self.get_logger().warn(f'ignoring obstacle {o.id!r}: {e}')
+        self._set_world(boxes, self.bounds)
+
+    def _on_pose(self, msg: PoseStamped) -> None:
+        p, q = msg.pose.position, msg.pose.orientation
+        vals = (p.x, p.y, p.z, q.w, q.x, q.y, q.z)
+        if not all(math.isfinite(v) for v in vals) or (q.w, q.x, q.y, q.z) == (0, 0, 0, 0):
+            self.get_logger().warn('ignoring a non-finite pose', throttle_duration_sec=5.0)
+            return
+        with self._lock:
+            self._pose = (msg.header.stamp, (p.x, p.y, p.z), (q.w, q.x, q.y, q.z))
+
+    def _tick(self) -> None:
+        with self._lock:
+            pose = self._pose
+            if pose is None:
+                return
+            stamp, pos, quat = pose
+            if stamp is not None and stamp == self._rendered_stamp:
+                return  # no new pose since the last frame (paused sim): nothing new to see
+            self._rendered_stamp = stamp
+            frame = self.cam.render(pos, quat)
+            boxes = self.cam.obstacles
+        if stamp is None:
+            stamp = self.get_clock().now().to_msg()
+        self._publish(frame, stamp, boxes)
+
+    def _publish(self, frame, stamp, boxes) -> None:
+        h, w = self.intr.height, self.intr.width
+        color = Image()
+        color.header.stamp, color.header.frame_id = stamp, self.frame_id
+        color.height, color.width, color.encoding, color.step = h, w, 'rgb8', 3 * w
+        color.data = array.array('B', frame.color.tobytes())
+        depth = Image()
+        depth.header = color.header
+        depth.height, depth.width = h, w
+        if self.encoding == '16UC1':
+            depth.encoding, depth.step = '16UC1', 2 * w
+            raw = frame.depth_16uc1()
+        else:
+            depth.encoding, depth.step = '32FC1', 4 * w
+            raw = frame.depth_32fc1()
+        depth.is_bigendian = int(sys.byteorder == 'big')
+        depth.data = array.array('B', raw.tobytes())
+        info = CameraInfo()
+        info.header = color.header
+        info.width, info.height = w, h
+        info.distortion_model = self.info.distortion_model
+        info.d, info.k, info.r, info.p = (list(self.info.d), list(self.info.k),
+                                          list(self.info.r), list(self.info.p))
+        gt = ObstacleArray()
+        gt.header.stamp, gt.header.frame_id = stamp, 'map'
+        min_px = self.get_parameter('ground_truth_min_px').value
+        for i, b in enumerate(boxes):
+            if frame.visible.get(b.id or str(i), 0) >= min_px:
+                o = Obstacle()
+                o.id, o.label, o.confidence = b.id or str(i), b.label, 1.0
+                o.center.x, o.center.y, o.center.z = b.center
+                o.size.x, o.size.y, o.size.z = b.size
+                gt.obstacles.append(o)
+        self.pub_color.publish(color)
+        self.pub_depth.publish(depth)
+        self.pub_info.publish(info)
+        self.pub_gt.publish(gt)
+        self.frames += 1
+
+
+def main(args=None):
+    argv = list(sys.argv if args is None else args)
+    scenario = None
+    if '--scenario' in argv:  # convenience flag besides -p scenario:=NAME
+        i = argv.index('--scenario')
+        if i + 1 >= len(argv):
+            print('--scenario needs a name or a YAML path', file=sys.stderr)
+            return 2
+        scenario = argv[i + 1]
+        del argv[i:i + 2]
+    rclpy.init(args=argv)
+    node = None
+    try:
+        node = CameraNode(scenario=scenario)
+        executor = MultiThreadedExecutor(num_threads=2)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,363 @@
+"""ROS 2 node ``obstacle_detector``: RGB-D frames -> fm_planner_msgs/ObstacleArray.
+
+Subscribes (sensor QoS, best effort; RealSense driver names, relative):
+  camera/color/image_raw (rgb8/bgr8), camera/aligned_depth_to_color/image_raw
+  (16UC1 with ``depth_unit_scale`` m per unit, or 32FC1 m), camera/color/camera_info,
+  and the vehicle pose (``pose_topic``, geometry_msgs/PoseStamped, map ENU).
+Publishes (reliable): ``obstacles`` (fm_planner_msgs/ObstacleArray, map frame, stamped
+with the image stamp) and ``obstacles/markers`` (visualization_msgs/MarkerArray).
+
+Colour, depth and camera info are matched by stamp (:mod:`.sync`); the vehicle pose at
+the image stamp is interpolated from a short buffer. All logic lives in the pure
+modules; this file only adapts messages.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import rclpy
+from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from geometry_msgs.msg import PoseStamped
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_sensor_data)
+from rclpy.time import Time
+from sensor_msgs.msg import CameraInfo, Image
+from visualization_msgs.msg import Marker, MarkerArray
+
+from fm_planner_core.geometry import Bounds
+
+from .depth_detector import DepthConfig
+from .pipeline import Pipeline, make_backend
+from .projection import (CameraModel, FrameError, Mount, PoseBuffer, PoseLookupError,
+                         depth_to_meters)
+from .sync import ApproximateSync
+from .tracking import TrackerConfig
+
+_THROTTLE = 5.0  # [s] between repeats of one warning
+
+
+def _fp(lo, hi, step=0.0):
+    return [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=float(step))]
+
+
+def _int(lo, hi, step=1):
+    return [IntegerRange(from_value=int(lo), to_value=int(hi), step=int(step))]
+
+
+# name: (default, description, range or None, read_only)
+PARAMS = {
+    'backend': ('depth', "detector backend: 'depth' (no weights) or 'yolo_onnx'", None, True),
+    'model_path': ('', 'YOLOv8/YOLO11 .onnx file (backend yolo_onnx)', None, True),
+    'classes': (['__all__'], "class names or ids to keep (yolo_onnx); ['__all__'] = all",
+                None, True),
+    'onnx_runtime': ('opencv', "'opencv' (OpenCV DNN) or 'onnxruntime'", None, True),
+    'imgsz': (640, 'network input size [px] (yolo_onnx)', _int(32, 2048, 32), True),
+    'confidence_threshold': (0.25, 'least detection confidence kept [0-1]', _fp(0, 1), False),
+    'iou_threshold': (0.45, 'NMS IoU threshold (yolo_onnx) [0-1]', _fp(0, 1), False),
+    'depth_unit_scale': (0.001, 'metres per unit of integer depth (16UC1: 0.001)',
+                         _fp(1e-6, 1.0), False),
+    'min_range': (0.3, 'nearest depth used [m]', _fp(0.0, 20.0), False),
+    'max_range': (8.0, 'farthest depth used [m]', _fp(0.1, 50.0), False),
+    'floor_height': (0.10, 'points below this map z are floor [m]', _fp(-1.0, 2.0), False),
+    'max_height': (3.0, 'points above this map z are ignored [m]', _fp(0.1, 50.0), False),
+    'roi': ([0.0], 'map crop [xmin, xmax, ymin, ymax, zmin, zmax] [m]; [0.0] = none',
+            None, False),
+    'min_region_px': (300, 'smallest obstacle region at full resolution [px]',
+                      _int(1, 1000000), False),
+    'edge_rel': (0.04, 'relative depth jump that separates regions', _fp(0.001, 1.0), False),
+    'max_obstacle_size': (3.0, 'wider regions are structure (walls) [m]', _fp(0.1, 50.0), False),
+    'max_obstacle_height': (2.5, 'taller regions are structure [m]', _fp(0.1, 50.0), False),
+    'downsample': (2, 'process every n-th pixel (1, 2 or 4)', _int(1, 4), False),
+    'median_ksize': (5, 'depth median filter size (0, 3 or 5)', _int(0, 5), False),
+    'noise_coeff': (0.005, 'expected depth noise sigma = 0.002 + coeff * z^2 [1/m]',
+                    _fp(0.0, 1.0), False),
+    'sync_slop': (0.02, 'largest stamp difference of colour, depth and info [s]',
+                  _fp(0.0, 1.0), False),
+    'sync_queue_size': (10, 'messages kept per synchronised stream', _int(1, 100), True),
+    'pose_topic': ('vehicle/pose', 'vehicle pose (PoseStamped, map ENU)', None, True),
+    'pose_buffer_length': (2.0, 'pose history kept [s]', _fp(0.1, 60.0), False),
+    'pose_tolerance': (0.1, 'how far an image stamp may lie outside the pose history [s]',
+                       _fp(0.0, 5.0), False),
+    'tracker_confirm_frames': (3, 'frames an obstacle must be seen before it is published (k)',
+                               _int(1, 100), False),
+    'tracker_max_misses': (5, 'expected-but-unseen frames before it is dropped (m)',
+                           _int(1, 1000), False),
+    'tracker_gate': (0.6, 'association gate on the horizontal centre distance [m]',
+                     _fp(0.01, 10.0), False),
+    'tracker_smoothing': (0.3, 'weight of a new observation (1 = no smoothing)',
+                          _fp(0.01, 1.0), False),
+    'camera_mount_xyz': ([0.1, 0.0, 0.0], 'camera in base_link (FLU) [m]', None, True),
+    'camera_mount_rpy': ([0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]', None, True),
+    'map_frame': ('map', 'frame of the published obstacles', None, True),
+}
+
+
+def image_to_array(msg: Image) -> np.ndarray:
+    """sensor_msgs/Image -> numpy (HxW or HxWx3), honouring step and endianness."""
+    enc = msg.encoding.lower()
+    h, w, step = msg.height, msg.width, msg.step
+    if enc in ('rgb8', 'bgr8'):
+        ch, dt = 3, np.dtype(np.uint8)
+    elif enc in ('16uc1', 'mono16'):
+        ch, dt = 1, np.dtype('>u2' if msg.is_bigendian else '<u2')
+    elif enc == '32fc1':
+        ch, dt = 1, np.dtype('>f4' if msg.is_bigendian else '<f4')
+    else:
+        raise FrameError(f'unsupported image encoding {msg.encoding!r}')
+    if h == 0 or w == 0 or step < w * ch * dt.itemsize or len(msg.data) < h * step:
+        raise FrameError(f'{msg.encoding} image {w}x{h} step {step} holds {len(msg.data)} '
+                         f'bytes: size mismatch')
+    buf = np.frombuffer(msg.data, dtype=np.uint8, count=h * step).reshape(h, step)
+    arr = buf[:, :w * ch * dt.itemsize].copy().view(dt)
+    arr = arr.reshape(h, w, ch) if ch == 3 else arr.reshape(h, w)
+    if enc == 'bgr8':
+        arr = arr[:, :, ::-1]
+    return arr.astype(dt.newbyteorder('='), copy=False)
+
+
+def stamp_s(stamp) -> float:
+    return Time.from_msg(stamp).nanoseconds * 1e-9
+
+
+class ObstacleDetectorNode(Node):
+    """Thin ROS adapter around :class:`~.pipeline.Pipeline`."""
+
+    def __init__(self, **kwargs):
+        super().__init__('obstacle_detector', **kwargs)
+        for name, (default, desc, rng, ro) in PARAMS.items():
+            d = ParameterDescriptor(description=desc, read_only=ro)
+            if rng and isinstance(rng[0], FloatingPointRange):
+                d.floating_point_range = rng
+            elif rng:
+                d.integer_range = rng
+            self.declare_parameter(name, default, d)
+        self._validate(self._values({}))  # raises on bad launch parameters
+        p = self._values({})
+        mount = Mount(tuple(p['camera_mount_xyz']), tuple(p['camera_mount_rpy']))
+        depth_cfg, trk_cfg = self._configs(p)
+        classes = [c for c in p['classes'] if c != '__all__']
+        backend = make_backend(p['backend'], depth_cfg, p['model_path'], classes,
+                               p['confidence_threshold'], p['iou_threshold'],
+                               p['onnx_runtime'], p['imgsz'])
+        self.pipeline = Pipeline(backend, depth_cfg, trk_cfg, mount,
+                                 min_confidence=0.0 if p['backend'] == 'depth'
+                                 else p['confidence_threshold'])
+        self.poses = PoseBuffer(p['pose_buffer_length'], p['pose_tolerance'])
+        self.unit_scale = p['depth_unit_scale']
+        self.frame_id = p['map_frame']
+        self.add_on_set_parameters_callback(self._on_set)
+
+        self.sync = ApproximateSync(3, p['sync_slop'], p['sync_queue_size'], self._on_frame)
+        self._last = {'color': 0.0, 'depth': 0.0, 'info': 0.0}
+        self.frames = 0
+        images = MutuallyExclusiveCallbackGroup()
+        other = MutuallyExclusiveCallbackGroup()
+        sensor = QoSProfile(reliability=ReliabilityPolicy.BEST_EFFORT,
+                            history=HistoryPolicy.KEEP_LAST, depth=2,
+                            durability=DurabilityPolicy.VOLATILE)
+        self.create_subscription(Image, 'camera/color/image_raw',
+                                 lambda m: self._on_msg(0, 'color', m), sensor,
+                                 callback_group=images)
+        self.create_subscription(Image, 'camera/aligned_depth_to_color/image_raw',
+                                 lambda m: self._on_msg(1, 'depth', m), sensor,
+                                 callback_group=images)
+        self.create_subscription(CameraInfo, 'camera/color/camera_info',
+                                 lambda m: self._on_msg(2, 'info', m), sensor,
+                                 callback_group=images)
+        self.create_subscription(PoseStamped, p['pose_topic'], self._on_pose,
+                                 qos_profile_sensor_data, callback_group=other)
+        reliable = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                              history=HistoryPolicy.KEEP_LAST, depth=10)
+        self.pub = self.create_publisher(ObstacleArray, 'obstacles', reliable)
+        self.pub_markers = self.create_publisher(MarkerArray, 'obstacles/markers', reliable)
+        self.create_timer(1.0, self._watchdog, callback_group=other)
+        self.get_logger().info(
+            f"obstacle_detector: backend {p['backend']}, pose from '{p['pose_topic']}', "
+            f"k={trk_cfg.confirm_frames} m={trk_cfg.max_misses}")
+
+    # ------------------------------------------------------------ parameters
+    def _values(self, changes: dict) -> dict:
+        vals = {n: self.get_parameter(n).value for n in PARAMS}
+        vals.update(changes)
+        return vals
+
+    @staticmethod
+    def _configs(p: dict) -> tuple[DepthConfig, TrackerConfig]:
+        roi = list(p['roi'])
+        bounds = None
+        if len(roi) == 6:
+            bounds = Bounds(*[float(v) for v in roi])
+        elif roi not in ([], [0.0]):
+            raise ValueError(f'roi needs 6 values [xmin, xmax, ymin, ymax, zmin, zmax], '
+                             f'got {roi}')
+        depth = DepthConfig(
+            min_range=p['min_range'], max_range=p['max_range'],
+            floor_height=p['floor_height'], max_height=p['max_height'], roi=bounds,
+            min_region_px=p['min_region_px'], edge_rel=p['edge_rel'],
+            max_obstacle_size=p['max_obstacle_size'],
+            max_obstacle_height=p['max_obstacle_height'], downsample=p['downsample'],
+            median_ksize=p['median_ksize'], noise_coeff=p['noise_coeff'])
+        trk = TrackerConfig(p['tracker_confirm_frames'], p['tracker_max_misses'],
+                            p['tracker_gate'], p['tracker_smoothing'])
+        return depth, trk
+
+    def _validate(self, p: dict) -> None:
+        if p['backend'] not in ('depth', 'yolo_onnx'):
+            raise ValueError(f"backend must be 'depth' or 'yolo_onnx', got {p['backend']!r}")
+        if p['onnx_runtime'] not in ('opencv', 'onnxruntime'):
+            raise ValueError("onnx_runtime must be 'opencv' or 'onnxruntime'")
+        if len(p['camera_mount_xyz']) != 3 or len(p['camera_mount_rpy']) != 3:
+            raise ValueError('camera_mount_xyz and camera_mount_rpy need 3 values each')
+        if not p['pose_topic']:
+            raise ValueError('pose_topic must not be empty')
+        self._configs(p)
+
+    def _on_set(self, params) -> SetParametersResult:
+        changes = {q.name: q.value for q in params if q.name in PARAMS}
+        try:
+            p = self._values(changes)
+            self._validate(p)
+            depth_cfg, trk_cfg = self._configs(p)
+        except (ValueError, TypeError) as e:
+            return SetParametersResult(successful=False, reason=str(e))
+        self.pipeline.depth_config = depth_cfg
+        if hasattr(self.pipeline.backend, 'config'):
+            self.pipeline.backend.config = depth_cfg
+        self.pipeline.tracker.config = trk_cfg
+        self.unit_scale = p['depth_unit_scale']
+        self.sync.slop = p['sync_slop']
+        self.poses.length = p['pose_buffer_length']
+        self.poses.tolerance = p['pose_tolerance']
+        if 'confidence_threshold' in changes and p['backend'] != 'depth':
+            self.pipeline.min_confidence = p['confidence_threshold']
+            self.pipeline.backend.conf_threshold = p['confidence_threshold']
+        if 'iou_threshold' in changes and p['backend'] != 'depth':
+            self.pipeline.backend.iou_threshold = p['iou_threshold']
+        return SetParametersResult(successful=True)
+
+    # ------------------------------------------------------------ inputs
+    def _on_pose(self, msg: PoseStamped) -> None:
+        p, q = msg.pose.position, msg.pose.orientation
+        try:
+            self.poses.add(stamp_s(msg.header.stamp), (p.x, p.y, p.z), (q.w, q.x, q.y, q.z))
+        except ValueError as e:
+            self.get_logger().warn(f'ignoring pose: {e}', throttle_duration_sec=_THROTTLE)
+
+    def _on_msg(self, stream: int, key: str, msg) -> None:
+        self._last[key] = time.monotonic()
+        try:
+            self.sync.add(stream, stamp_s(msg.header.stamp), msg)
+        except ValueError as e:
+            self.get_logger().warn(f'{key}: {e}', throttle_duration_sec=_THROTTLE)
+
+    def _watchdog(self) -> None:
+        now = time.monotonic()
+        images = now - max(self._last['color'], self._last['depth']) < 2.0
+        if images and now - self._last['info'] > 2.0:
+            self.get_logger().warn('images arrive but no camera_info on '
+                                   'camera/color/camera_info: no detections',
+                                   throttle_duration_sec=_THROTTLE)
+        if images and len(self.poses) == 0:
+            self.get_logger().warn(f"images arrive but no vehicle pose on "
+                                   f"'{self.get_parameter('pose_topic').value}'",
+                                   throttle_duration_sec=_THROTTLE)
+
+    # ------------------------------------------------------------ processing
+    def _on_frame(self, color: Image, depth: Image, info: CameraInfo) -> None:
+        log = self.get_logger()
+        t = stamp_s(depth.header.stamp)
+        try:
+            cam = CameraModel.from_k(info.width, info.height, list(info.k))
+            d_raw = image_to_array(depth)
+            rgb = image_to_array(color)
+            if d_raw.ndim != 2:
+                raise FrameError(f'depth encoding {depth.encoding} is not single-channel')
+            if rgb.ndim != 3:
+                raise FrameError(f'colour encoding {color.encoding} is not rgb8/bgr8')
+            if d_raw.shape != (cam.height, cam.width) or rgb.shape[:2] != d_raw.shape:
+                raise FrameError(f'size mismatch: colour {rgb.shape[1]}x{rgb.shape[0]}, '
+                                 f'depth {d_raw.shape[1]}x{d_raw.shape[0]}, camera_info '
+                                 f'{cam.width}x{cam.height}')
+            depth_m = depth_to_meters(d_raw, depth.encoding, self.unit_scale)
+        except FrameError as e:
+            log.warn(f'frame dropped: {e}', throttle_duration_sec=_THROTTLE)
+            return
+        try:
+            pos, quat = self.poses.lookup(t)
+        except PoseLookupError as e:
+            log.warn(f'frame dropped, no pose for it: {e}', throttle_duration_sec=_THROTTLE)
+            return
+        try:
+            res = self.pipeline.process(depth_m, cam, pos, quat, rgb, t)
+        except (FrameError, ValueError) as e:
+            log.warn(f'frame dropped: {e}', throttle_duration_sec=_THROTTLE)
+            return
+        if res.warning:
+            log.warn(f'no detections from this frame: {res.warning}',
+                     throttle_duration_sec=_THROTTLE)
+        self.frames += 1
+        self._publish(res.obstacles, depth.header.stamp)
+
+    def _publish(self, boxes, stamp) -> None:
+        arr = ObstacleArray()
+        arr.header.stamp = stamp
+        arr.header.frame_id = self.frame_id
+        markers = MarkerArray()
+        clear = Marker()
+        clear.header = arr.header
+        clear.action = Marker.DELETEALL
+        markers.markers.append(clear)
+        for i, b in enumerate(boxes):
+            o = Obstacle()
+            o.id, o.label, o.confidence = b.id, b.label, float(b.confidence)
+            o.center.x, o.center.y, o.center.z = (float(v) for v in b.center)
+            o.size.x, o.size.y, o.size.z = (float(v) for v in b.size)
+            arr.obstacles.append(o)
+            cube = Marker()
+            cube.header = arr.header
+            cube.ns, cube.id, cube.type, cube.action = 'obstacles', i, Marker.CUBE, Marker.ADD
+            cube.pose.position = o.center
+            cube.pose.orientation.w = 1.0
+            cube.scale = o.size
+            cube.color.r, cube.color.g, cube.color.b, cube.color.a = 0.9, 0.3, 0.1, 0.6
+            text = Marker()
+            text.header = arr.header
+            text.ns, text.id = 'labels', i
+            text.type, text.action = Marker.TEXT_VIEW_FACING, Marker.ADD
+            text.pose.position.x, text.pose.position.y = o.center.x, o.center.y
+            text.pose.position.z = o.center.z + 0.5 * o.size.z + 0.2
+            text.pose.orientation.w = 1.0
+            text.scale.z = 0.25
+            text.color.r = text.color.g = text.color.b = text.color.a = 1.0
+            text.text = f'{b.id} {b.label} {b.confidence:.2f}'
+            markers.markers += [cube, text]
+        self.pub.publish(arr)
+        self.pub_markers.publish(markers)
+
+
+def main(args=None):
+    rclpy.init(args=args)
+    node = None
+    try:
+        node = ObstacleDetectorNode()
+        executor = MultiThreadedExecutor(num_threads=2)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+if __name__ == '__main__':
+    main()
