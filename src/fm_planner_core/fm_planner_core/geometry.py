@@ -278,6 +278,10 @@ class CollisionChecker:
                     for i in range(len(pts) - 1)), default=math.inf)
 
     # -- predicates ----------------------------------------------------------------
+    def _too_close(self, d: float) -> bool:
+        """Closer than the clearance, or touching/inside (so clearance 0 still blocks)."""
+        return d < self.clearance or d <= 0.0
+
     def in_bounds(self, p: Point) -> bool:
         return self.bounds is None or self.bounds.contains(p)
 
@@ -285,12 +289,12 @@ class CollisionChecker:
         """True when ``p`` is finite, in bounds and at least ``clearance`` from obstacles."""
         if not is_finite_point(p) or not self.in_bounds(p):
             return False
-        return self.point_clearance(p) >= self.clearance
+        return not self._too_close(self.point_clearance(p))
 
     def blocking_obstacle(self, p: Point) -> Box | None:
         """The obstacle whose clearance zone contains ``p``, if any."""
         d = self.point_distances(p)
-        if d.size and d.min() < self.clearance:
+        if d.size and self._too_close(d.min()):
             return self.obstacles[int(d.argmin())]
         return None
 
@@ -299,7 +303,7 @@ class CollisionChecker:
             return False
         if not (self.in_bounds(a) and self.in_bounds(b)):
             return False  # bounds are convex: inside at both ends = inside throughout
-        return self.segment_clearance(a, b) >= self.clearance
+        return not self._too_close(self.segment_clearance(a, b))
 
     def first_violation(self, path: Sequence[Point]) -> Violation | None:
         """The first rule a polyline breaks, or None when it is collision-free."""
@@ -311,12 +315,12 @@ class CollisionChecker:
                 return Violation('out_of_bounds', i)
         if len(pts) == 1:
             d = self.point_distances(pts[0])
-            if d.size and d.min() < self.clearance:
+            if d.size and self._too_close(d.min()):
                 return Violation('collision', 0, self.obstacles[int(d.argmin())].id,
                                  float(d.min()))
         for i in range(len(pts) - 1):
             d = self.segment_distances(pts[i], pts[i + 1])
-            if d.size and d.min() < self.clearance:
+            if d.size and self._too_close(d.min()):
                 j = int(d.argmin())
                 return Violation('collision', i, self.obstacles[j].id, float(d[j]))
         return None

@@ -242,6 +242,8 @@ def finalize_path(problem: PlanningProblem, waypoints: Sequence[Sequence[float]]
     if violation is not None:
         raise PlanningError(ErrorCode.NO_VALID_PATH, f'path rejected: {violation}')
     dense = interpolate(pts, problem.step)
+    if len(dense) < 2:  # start == goal: keep the trivial two-point path
+        dense = [pts[0], pts[-1]]
     violation = checker.first_violation(dense)  # cheap, and guards rounding
     if violation is not None:
         raise PlanningError(ErrorCode.NO_VALID_PATH, f'refined path rejected: {violation}')

@@ -5,7 +5,7 @@ linearly along the path when the goal's altitude differs). In that plane, obstac
 ``j`` forbids the points closer than ``radius[j]`` to its footprint rectangle
 (surface mode) or its centre (centre mode, a degenerate rectangle), where
 ``radius[j] = sqrt(c^2 - dz^2)`` and dz is how far the box's z-range misses the
-altitude interval [z_start, z_goal]; boxes with dz >= c are dropped. For boxes that
+altitude interval [z_start, z_goal]; boxes with dz >= c (and dz > 0) are dropped. For boxes that
 span the flight altitude (every shipped scenario) this is exactly the shared
 :class:`~fm_planner_core.geometry.CollisionChecker`; otherwise it is conservative
 over the whole altitude interval. Every returned path is re-checked in 3D by
@@ -78,6 +78,41 @@ def points_rects_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.n
     return np.sqrt(np.sum(d * d, axis=-1))
 
 
+def _segment_rect_distance(ax: float, ay: float, bx: float, by: float, lx: float,
+                           ly: float, hx: float, hy: float) -> float:
+    """Scalar 2D distance between segment a-b and rectangle [lx, hx] x [ly, hy]."""
+    dx, dy = bx - ax, by - ay
+    t0, t1 = 0.0, 1.0
+    hit = True
+    for p, d, lo, hi in ((ax, dx, lx, hx), (ay, dy, ly, hy)):
+        if d == 0.0:
+            if p < lo or p > hi:
+                hit = False
+                break
+        else:
+            ta, tb = (lo - p) / d, (hi - p) / d
+            if ta > tb:
+                ta, tb = tb, ta
+            t0, t1 = max(t0, ta), min(t1, tb)
+            if t0 > t1:
+                hit = False
+                break
+    if hit:
+        return 0.0
+
+    def pt_rect(x, y):
+        ex = lx - x if x < lx else (x - hx if x > hx else 0.0)
+        ey = ly - y if y < ly else (y - hy if y > hy else 0.0)
+        return math.hypot(ex, ey)
+
+    best = min(pt_rect(ax, ay), pt_rect(bx, by))
+    dd = dx * dx + dy * dy
+    for qx, qy in ((lx, ly), (hx, ly), (hx, hy), (lx, hy)):
+        t = 0.0 if dd == 0.0 else min(1.0, max(0.0, ((qx - ax) * dx + (qy - ay) * dy) / dd))
+        best = min(best, math.hypot(ax + t * dx - qx, ay + t * dy - qy))
+    return best
+
+
 class PlanarWorld:
     """The obstacles of a problem as planar zones, with vectorised free-space tests.
 
@@ -100,7 +135,7 @@ class PlanarWorld:
             else:
                 blo, bhi = box.lo, box.hi
             dz = max(blo[2] - zhi, zlo - bhi[2], 0.0)
-            if dz >= c:
+            if dz > 0.0 and dz >= c:
                 continue
             lo.append(blo[:2])
             hi.append(bhi[:2])
@@ -113,6 +148,8 @@ class PlanarWorld:
         b = problem.bounds
         self.bounds = (b.xmin, b.xmax, b.ymin, b.ymax)
         self.z0, self.z1 = z0, z1
+        self._rects = [(float(l[0]), float(l[1]), float(h[0]), float(h[1]), float(r))
+                       for l, h, r in zip(self.lo, self.hi, self.radius)]
 
     def in_bounds(self, p: np.ndarray) -> np.ndarray:
         p = np.atleast_2d(p)
@@ -131,7 +168,9 @@ class PlanarWorld:
         ok = self.in_bounds(p)
         if self.radius.size:
             need = np.sqrt(self.radius ** 2 + inflate ** 2)
-            ok &= np.all(points_rects_distance(p, self.lo, self.hi) >= need[None, :], axis=1)
+            d = points_rects_distance(p, self.lo, self.hi)
+            # Touching or inside is a collision even at zero clearance (as in the checker).
+            ok &= np.all((d >= need[None, :]) & (d > 0.0), axis=1)
         return ok
 
     def segments_free(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -141,11 +180,25 @@ class PlanarWorld:
         ok = self.in_bounds(a) & self.in_bounds(b)
         if self.radius.size:
             d = segments_rects_distance(a, b, self.lo, self.hi)
-            ok &= np.all(d >= self.radius[None, :], axis=1)
+            ok &= np.all((d >= self.radius[None, :]) & (d > 0.0), axis=1)
         return ok
 
     def segment_free(self, a, b) -> bool:
-        return bool(self.segments_free(np.asarray(a)[None, :2], np.asarray(b)[None, :2])[0])
+        """One segment (pure Python: ~10x faster than the vectorised form for one)."""
+        ax, ay, bx, by = float(a[0]), float(a[1]), float(b[0]), float(b[1])
+        x0, x1, y0, y1 = self.bounds
+        for x, y in ((ax, ay), (bx, by)):
+            if not (x0 - 1e-9 <= x <= x1 + 1e-9 and y0 - 1e-9 <= y <= y1 + 1e-9):
+                return False
+        for lx, ly, hx, hy, r in self._rects:
+            # Bounding-box reject: farther than r on some axis -> cannot be too close.
+            if (min(ax, bx) - hx > r or lx - max(ax, bx) > r
+                    or min(ay, by) - hy > r or ly - max(ay, by) > r):
+                continue
+            d = _segment_rect_distance(ax, ay, bx, by, lx, ly, hx, hy)
+            if d < r or d <= 0.0:
+                return False
+        return True
 
     def lift(self, xy: Sequence[Sequence[float]], start, goal) -> list[tuple[float, float, float]]:
         """Planar polyline -> 3D waypoints, z linear in planar arc length, ends pinned."""
