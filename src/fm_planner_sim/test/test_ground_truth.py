@@ -1,0 +1,81 @@
+"""Pure tests of the ground-truth judge."""
+
+import math
+
+import pytest
+
+from fm_planner_core.geometry import Bounds, Box
+from fm_planner_core.scenarios import load_scenario
+from fm_planner_sim.ground_truth import GroundTruth, Outcome
+
+BOX = Box((0.0, 0.0, 0.5), (1.0, 1.0, 1.0), id='o1')
+
+
+def fly_line(gt, a, b, t0=0.0, speed=1.0, dt=0.01):
+    n = max(1, int(math.dist(a, b) / (speed * dt)))
+    events = []
+    for k in range(n + 1):
+        p = tuple(a[i] + (b[i] - a[i]) * k / n for i in range(3))
+        r = gt.update(t0 + k * dt, p)
+        if r is not None:
+            events.append(r)
+    return events
+
+
+def test_collision_uses_vehicle_radius():
+    gt = GroundTruth([BOX], goal=None, vehicle_radius=0.2)
+    # Passing 0.25 m from the face: clear, min clearance 0.05 m.
+    assert fly_line(gt, (0.75, -3, 0.5), (0.75, 0.0, 0.5)) == []
+    assert gt.report.min_clearance == pytest.approx(0.05, abs=1e-6)
+    # 0.15 m from the face: the 0.2 m body touches it.
+    gt = GroundTruth([BOX], goal=None, vehicle_radius=0.2)
+    ev = fly_line(gt, (0.65, -3, 0.5), (0.65, 3.0, 0.5))
+    assert len(ev) == 1 and ev[0].result == Outcome.COLLISION and ev[0].obstacle_id == 'o1'
+    assert 'COLLISION with o1' in ev[0].log_line()
+    assert gt.report.result == Outcome.COLLISION          # final
+
+
+def test_arrival_length_and_elapsed():
+    gt = GroundTruth([BOX], goal=(3.0, 4.0, 0.5), arrival_tolerance=0.3)
+    gt.update(0.0, (0.0, 4.0, 0.0))                      # on the ground: not airborne
+    assert gt.report.result == Outcome.IN_PROGRESS and gt.takeoff_time is None
+    ev = fly_line(gt, (0.0, 4.0, 0.5), (3.0, 4.0, 0.5), t0=1.0, speed=1.0)
+    assert [e.result for e in ev] == [Outcome.ARRIVED]
+    r = ev[0]
+    assert r.path_length == pytest.approx(2.7, abs=0.02)
+    assert r.elapsed == pytest.approx(2.7, abs=0.02)
+    assert r.min_clearance == pytest.approx(4.0 - 0.5 - 0.2, abs=1e-6)   # at x = 0
+    assert gt.report is r                                 # frozen at arrival
+    # A collision afterwards still overrides the arrival.
+    ev = fly_line(gt, (3.0, 4.0, 0.5), (0.0, 0.0, 0.5), t0=5.0)
+    assert ev and ev[-1].result == Outcome.COLLISION
+
+
+def test_arrival_xyz_mode_needs_altitude():
+    gt = GroundTruth([], goal=(0.0, 0.0, 1.0), arrival_mode='xyz', arrival_tolerance=0.3)
+    assert fly_line(gt, (-2.0, 0.0, 0.2), (0.0, 0.0, 0.2)) == []   # 0.8 m below
+    ev = fly_line(gt, (0.0, 0.0, 0.2), (0.0, 0.0, 1.0))
+    assert ev and ev[0].result == Outcome.ARRIVED
+
+
+def test_leaving_bounds_is_a_collision():
+    gt = GroundTruth([], goal=None, bounds=Bounds(), bounds_are_walls=True)
+    ev = fly_line(gt, (0.0, 0.0, 1.0), (3.5, 0.0, 1.0))
+    assert ev and ev[0].result == Outcome.COLLISION and 'workspace' in ev[0].detail
+    gt = GroundTruth([], goal=None, bounds=Bounds(), bounds_are_walls=False)
+    assert fly_line(gt, (0.0, 0.0, 1.0), (3.5, 0.0, 1.0)) == []
+
+
+def test_scenario_start_is_clear():
+    s = load_scenario('s1')
+    gt = GroundTruth(s.obstacles, s.goal, s.bounds)
+    assert gt.update(0.0, (s.start[0], s.start[1], 0.0)) is None
+
+
+def test_bad_arguments():
+    with pytest.raises(ValueError):
+        GroundTruth([], vehicle_radius=-1)
+    with pytest.raises(ValueError):
+        GroundTruth([], arrival_tolerance=0.0)
+    with pytest.raises(ValueError):
+        GroundTruth([], arrival_mode='z')
