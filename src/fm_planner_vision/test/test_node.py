@@ -1,0 +1,127 @@
+"""Node tests over real DDS: the synthetic camera and the detector as installed
+executables in their own processes; the test plays the vehicle (publishes its pose)."""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+
+import pytest
+
+from fm_planner_core.frames import quat_from_yaw
+from fm_planner_core.scenarios import load_scenario
+from fm_planner_core.testing import executable, wait_for
+
+pytestmark = pytest.mark.node
+
+
+class _Peer:
+    """Test-side node: publishes the vehicle pose, collects obstacles."""
+
+    def __init__(self, ctx, pose_topics=('sim/pose', 'vehicle/pose')):
+        import rclpy
+        from fm_planner_msgs.msg import ObstacleArray
+        from geometry_msgs.msg import PoseStamped
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+        self.node = rclpy.create_node('vision_test_peer', context=ctx)
+        self.PoseStamped = PoseStamped
+        self.pubs = [self.node.create_publisher(PoseStamped, t, qos_profile_sensor_data)
+                     for t in pose_topics]
+        self.obstacles = []
+        self.gt = []
+        self.node.create_subscription(ObstacleArray, 'obstacles', self.obstacles.append,
+                                      QoSProfile(depth=10,
+                                                 reliability=ReliabilityPolicy.RELIABLE))
+        self.node.create_subscription(ObstacleArray, 'camera/ground_truth/obstacles',
+                                      self.gt.append, qos_profile_sensor_data)
+        self.pose = None
+        self.executor = SingleThreadedExecutor(context=ctx)
+        self.executor.add_node(self.node)
+        self._stop = threading.Event()
+        self.node.create_timer(1.0 / 30.0, self._tick)
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+        self.thread.start()
+
+    def _spin(self):
+        while not self._stop.is_set():
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def _tick(self):
+        if self.pose is None:
+            return
+        pos, yaw = self.pose
+        m = self.PoseStamped()
+        m.header.stamp = self.node.get_clock().now().to_msg()
+        m.header.frame_id = 'map'
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = pos
+        q = quat_from_yaw(yaw)
+        m.pose.orientation.w, m.pose.orientation.x = q[0], q[1]
+        m.pose.orientation.y, m.pose.orientation.z = q[2], q[3]
+        for p in self.pubs:
+            p.publish(m)
+
+    def close(self):
+        self._stop.set()
+        self.thread.join(2)
+        self.executor.shutdown()
+        self.node.destroy_node()
+
+
+def _start(processes, scenario, extra_cam=(), extra_det=()):
+    cam = processes.start([executable('fm_planner_sim', 'camera'), '--ros-args',
+                           '-p', f'scenario:={scenario}', *extra_cam], 'camera')
+    det = processes.start([executable('fm_planner_vision', 'obstacle_detector'), '--ros-args',
+                           '-p', 'tracker_confirm_frames:=2', *extra_det], 'detector')
+    return cam, det
+
+
+def _matches(msg, expected, tol):
+    got = [(o.center.x, o.center.y) for o in msg.obstacles]
+    if len(got) != len(expected):
+        return False
+    return all(min(math.dist(e, g) for g in got) <= tol for e in expected)
+
+
+def test_camera_to_detector_matches_scenario(processes, rclpy_context):
+    """Vehicle at (0, 3, 0.5) facing -y sees S1's first cube 4 m ahead (second hidden)."""
+    sc = load_scenario('s1')
+    cam, det = _start(processes, 's1', extra_cam=['-p', 'imperfections:=true'])
+    peer = _Peer(rclpy_context)
+    try:
+        peer.pose = ((0.0, 3.0, 0.5), -math.pi / 2)
+        expected = [sc.obstacles[0].center[:2]]
+        ok = wait_for(lambda: peer.obstacles and _matches(peer.obstacles[-1], expected, 0.15),
+                      timeout=40.0, period=0.2)
+        assert ok, (f'last obstacles: {peer.obstacles[-1] if peer.obstacles else None}\n'
+                    + processes.log(det)[-3000:])
+        last = peer.obstacles[-1]
+        assert last.header.frame_id == 'map'
+        o = last.obstacles[0]
+        assert o.id.startswith('v') and 0.0 < o.confidence <= 1.0
+        assert abs(o.size.x - 1.0) < 0.2 and abs(o.size.y - 1.0) < 0.2
+        # ground truth lists only what is in view: o1 (o2 is hidden behind it)
+        assert wait_for(lambda: peer.gt, 5.0)
+        assert [g.id for g in peer.gt[-1].obstacles] == ['o1']
+        # the vehicle turns around: nothing new in view, and the cube stays tracked
+        # (it is out of view, not gone)
+        peer.pose = ((0.0, 3.0, 0.5), math.pi / 2)
+        n = len(peer.obstacles)
+        assert wait_for(lambda: len(peer.obstacles) > n + 10, 20.0)
+        assert _matches(peer.obstacles[-1], expected, 0.15)
+    finally:
+        peer.close()
+    assert cam.poll() is None and det.poll() is None
+
+
+def test_detector_without_pose_publishes_nothing_and_warns(processes, rclpy_context):
+    """Images but no pose: no obstacles invented, a warning in the log."""
+    cam, det = _start(processes, 's1')
+    peer = _Peer(rclpy_context, pose_topics=('unused/pose',))
+    try:
+        assert wait_for(lambda: 'no vehicle pose' in processes.log(det)
+                        or 'no pose for it' in processes.log(det), 30.0)
+        assert not any(m.obstacles for m in peer.obstacles)
+    finally:
+        peer.close()
