@@ -23,6 +23,9 @@ setup(
     entry_points={
         'console_scripts': [
             'planner = fm_planner_llm.planner_node:main',
+            'gguf_export = fm_planner_llm.gguf_export:main',
+            'fault_proxy = fm_planner_llm.fault_proxy:main',
+            'bench_endpoints = fm_planner_llm.bench_endpoints:main',
         ],
     },
 )
