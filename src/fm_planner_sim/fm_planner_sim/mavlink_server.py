@@ -67,7 +67,6 @@ class MavlinkLink:
                 raise ValueError(f'{name} must be a UDP port 1..65535, got {port!r}')
         self.target = (socket.gethostbyname(host), int(send_port))
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         self.sock.bind((bind_address, int(listen_port)))
         self.sock.setblocking(False)
         self.mav = mavlink.MAVLink(None, srcSystem=sysid, srcComponent=compid)

@@ -172,7 +172,18 @@ class MavClient:
         return None if m is None else (m.x, m.y, m.z)
 
     def statustexts(self, since: float = 0.0) -> list[str]:
-        return [r.msg.text for r in self.messages('STATUSTEXT', since)]
+        """STATUSTEXT texts, chunks (MAVLink 2 ``id``/``chunk_seq``) joined again."""
+        out: list[str] = []
+        open_id = None
+        for r in self.messages('STATUSTEXT', since):
+            m = r.msg
+            sid = getattr(m, 'id', 0)
+            if sid and sid == open_id and getattr(m, 'chunk_seq', 0) > 0:
+                out[-1] += m.text
+            else:
+                out.append(m.text)
+            open_id = sid or None
+        return out
 
 
 def rate(received: list[Received], skip: float = 0.0) -> float:
