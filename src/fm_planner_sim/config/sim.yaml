@@ -16,6 +16,9 @@ sim:
   speed_factor: 1.0         # --speed-factor: sim time runs this many times wall time
   physics_rate_hz: 250.0    # >= 250
   estimator_bias_z: 0.0     # --estimator-bias-z: added to the reported NED z (SITL: ~-0.4)
+  position_noise_std: 0.0   # estimator drift std [m] (first-order Gauss-Markov); 0 = perfect
+  position_noise_tau: 2.0   # its time constant [s]
+  seed: 0                   # --seed: drift RNG seed
   max_lag_s: 0.1            # when the CPU can't keep up, sim time slows instead of bursting
 
 telemetry:                  # stream rates [Hz]; 0 disables (PX4 onboard link in comments)

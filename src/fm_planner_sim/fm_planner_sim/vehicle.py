@@ -14,6 +14,7 @@ import copy
 import dataclasses
 import math
 import os
+import random
 import select
 import signal
 import sys
@@ -36,7 +37,8 @@ DEFAULTS: dict = {
     'link': {'host': '127.0.0.1', 'send_port': 14540, 'listen_port': 14580,
              'bind_address': '0.0.0.0', 'sysid': 1, 'compid': 1},
     'sim': {'scenario': 's1', 'start': None, 'start_yaw_deg': 0.0, 'speed_factor': 1.0,
-            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0, 'max_lag_s': 0.1},
+            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0, 'position_noise_std': 0.0,
+            'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1},
     'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
     'dynamics': {f.name: f.default for f in dataclasses.fields(DynamicsParams)},
@@ -120,6 +122,15 @@ class Simulator:
         self.bias = (0.0, 0.0, float(sim['estimator_bias_z']))
         if not math.isfinite(self.bias[2]):
             raise ConfigError('estimator_bias_z must be finite')
+        # Estimator error: a first-order Gauss-Markov drift (std sigma, time constant tau),
+        # seeded, so runs are repeatable; sigma 0 = a perfect estimate.
+        self.noise_std = float(sim['position_noise_std'])
+        self.noise_tau = float(sim['position_noise_tau'])
+        if not (math.isfinite(self.noise_std) and self.noise_std >= 0.0
+                and math.isfinite(self.noise_tau) and self.noise_tau > 0.0):
+            raise ConfigError('position_noise_std must be >= 0 and position_noise_tau > 0')
+        self.rng = random.Random(int(sim['seed']))
+        self.noise = [0.0, 0.0, 0.0]
         self.model = Px4Model(Px4Params.from_dict(cfg['px4']))
         self.quad = Quadrotor(DynamicsParams.from_dict(cfg['dynamics']),
                               enu_to_ned(self.start_enu),
@@ -141,13 +152,23 @@ class Simulator:
         self.model.update(0.0, self.est)
         self._vision_logged = 0.0
 
+    @property
+    def offset(self) -> tuple[float, float, float]:
+        """Estimate minus truth (NED) [m]: the constant bias plus the drift."""
+        return (self.bias[0] + self.noise[0], self.bias[1] + self.noise[1],
+                self.bias[2] + self.noise[2])
+
     def _estimate(self, s: VehicleState) -> VehicleState:
-        """What PX4's estimator reports: the truth plus a constant bias (NED)."""
-        if self.bias == (0.0, 0.0, 0.0):
+        """What PX4's estimator reports: the truth plus bias and drift (NED)."""
+        if self.noise_std > 0.0:
+            a = self.dt / self.noise_tau
+            k = self.noise_std * math.sqrt(2.0 * a)
+            self.noise = [n * (1.0 - a) + k * self.rng.gauss(0.0, 1.0) for n in self.noise]
+        o = self.offset
+        if o == (0.0, 0.0, 0.0):
             return s
         p = s.pos
-        return dataclasses.replace(s, pos=(p[0] + self.bias[0], p[1] + self.bias[1],
-                                           p[2] + self.bias[2]))
+        return dataclasses.replace(s, pos=(p[0] + o[0], p[1] + o[1], p[2] + o[2]))
 
     @property
     def pose_enu(self) -> tuple[tuple[float, float, float], tuple[float, float, float, float]]:
@@ -167,7 +188,8 @@ class Simulator:
         m = self.model
         m.update(self.t, self.est)
         self.cmd = m.control()
-        true_cmd = self.cmd.shifted((-self.bias[0], -self.bias[1], -self.bias[2]))
+        o = self.offset
+        true_cmd = self.cmd.shifted((-o[0], -o[1], -o[2]))
         s = self.quad.step(self.dt, true_cmd)
         self.est = self._estimate(s)
         for e in m.pop_events():
@@ -267,16 +289,21 @@ class RosBridge:
         msg.obstacle_id = rep.obstacle_id
         self.report_pub.publish(msg)
 
+    def _due(self, key: str) -> bool:
+        """Whether ``key`` is due now; keeps the phase so rates don't drift down."""
+        t, nxt, period = self.sim.t, self.next[key], self.periods[key]
+        if t + 0.5 * self.sim.dt < nxt:
+            return False
+        self.next[key] = nxt + period if t - nxt < period else t + period
+        return True
+
     def tick(self) -> None:
         """Publish whatever is due at the sim's current time."""
-        t = self.sim.t
-        if self.clock_pub is not None and t >= self.next['clock']:
-            self.next['clock'] = t + self.periods['clock']
+        if self.clock_pub is not None and self._due('clock'):
             c = self._Clock()
             c.clock = self._stamp()
             self.clock_pub.publish(c)
-        if t >= self.next['pose']:
-            self.next['pose'] = t + self.periods['pose']
+        if self._due('pose'):
             (x, y, z), (qw, qx, qy, qz) = self.sim.pose_enu
             msg = self._PoseStamped()
             msg.header.stamp = self._stamp()
@@ -285,8 +312,7 @@ class RosBridge:
             p.x, p.y, p.z = x, y, z
             q.w, q.x, q.y, q.z = qw, qx, qy, qz
             self.pose_pub.publish(msg)
-        if t >= self.next['report']:
-            self.next['report'] = t + self.periods['report']
+        if self._due('report'):
             self.publish_report(self.sim.truth.report)
 
     def close(self) -> None:
@@ -333,7 +359,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--arrival-tolerance', type=float, help='arrival distance [m] (0.3)')
     ap.add_argument('--estimator-bias-z', type=float,
                     help='constant offset added to the reported NED z [m] (0.0)')
-    ap.add_argument('--seed', type=int, help='RNG seed (reserved; the model is deterministic)')
+    ap.add_argument('--seed', type=int,
+                    help='seed of the estimator drift (sim.position_noise_std > 0) (0)')
     return ap
 
 
@@ -357,6 +384,8 @@ def apply_flags(cfg: dict, a: argparse.Namespace) -> dict:
         cfg['px4']['failsafe_action'] = a.failsafe
     if a.arrival_tolerance is not None:
         cfg['ground_truth']['arrival_tolerance'] = a.arrival_tolerance
+    if a.seed is not None:
+        cfg['sim']['seed'] = a.seed
     if a.estimator_bias_z is not None:
         cfg['sim']['estimator_bias_z'] = a.estimator_bias_z
     k = float(cfg['sim']['speed_factor'])

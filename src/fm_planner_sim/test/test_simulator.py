@@ -1,0 +1,88 @@
+"""The Simulator object stepped directly (no pacing, no peer): config, bias, drift."""
+
+import math
+
+import pytest
+
+from fm_planner_core.testing import free_udp_port
+from fm_planner_sim.vehicle import (ConfigError, Simulator, apply_flags, build_parser,
+                                    default_config_path, load_config, split_ros_args)
+
+
+def make(*flags, **sim):
+    cfg = load_config(default_config_path())
+    a = build_parser().parse_args(['--send-port', str(free_udp_port()),
+                                   '--listen-port', str(free_udp_port()), *flags])
+    cfg = apply_flags(cfg, a)
+    cfg['sim'].update(sim)
+    return Simulator(cfg, log=lambda s: None)
+
+
+def fly_offboard(sim, target_ned, seconds):
+    m = sim.model
+    for _ in range(int(seconds / sim.dt)):
+        if sim.steps % 12 == 0:
+            m.handle_setpoint(1, 2552, target_ned, (0, 0, 0), (0, 0, 0), 0.0, 0.0, sim.t)
+        if sim.t > 2.0 and m.mode.main != 6:
+            assert m.handle_command(176, (1, 6, 0, 0, 0, 0, 0), sim.t).result == 0
+            assert m.handle_command(400, (1, 0, 0, 0, 0, 0, 0), sim.t).result == 0
+        sim.step()
+
+
+def test_shipped_config_matches_code_defaults():
+    from fm_planner_sim.vehicle import DEFAULTS
+    assert load_config(default_config_path()) == DEFAULTS
+
+
+def test_estimator_bias_shifts_the_true_altitude():
+    sim = make('--estimator-bias-z', '-0.4', '--start', '1', '2', '0')
+    try:
+        assert sim.est.pos[2] == pytest.approx(-0.4)          # reads -0.4 m on the ground
+        fly_offboard(sim, (2.0, 1.0, -1.0), 12.0)
+        assert sim.est.pos == pytest.approx((2.0, 1.0, -1.0), abs=0.02)
+        assert sim.quad.state.pos[2] == pytest.approx(-0.6, abs=0.02)   # truth: 0.6 m up
+        (x, y, z), _ = sim.pose_enu
+        assert (x, y, z) == pytest.approx((1.0, 2.0, 0.6), abs=0.02)
+    finally:
+        sim.close()
+
+
+def test_drift_is_seeded():
+    runs = []
+    for seed in (1, 1, 2):
+        sim = make('--seed', str(seed), position_noise_std=0.05)
+        try:
+            for _ in range(500):
+                sim.step()
+            runs.append(sim.offset)
+        finally:
+            sim.close()
+    assert runs[0] == runs[1] and runs[0] != runs[2]
+    assert all(abs(v) < 0.3 for v in runs[0])
+
+
+def test_config_errors(tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('px4: {no_such_param: 1}\n')
+    with pytest.raises(ConfigError, match='no_such_param'):
+        load_config(bad)
+    bad.write_text('nonsense: {}\n')
+    with pytest.raises(ConfigError, match='unknown section'):
+        load_config(bad)
+    bad.write_text('px4: [1, 2]\n')
+    with pytest.raises(ConfigError):
+        load_config(bad)
+    with pytest.raises(ConfigError):
+        load_config(tmp_path / 'missing.yaml')
+    with pytest.raises(ConfigError, match='physics_rate_hz'):
+        make(physics_rate_hz=100.0)
+    with pytest.raises(ConfigError, match='speed factor'):
+        make('--speed-factor', '0')
+    with pytest.raises(FileNotFoundError):
+        make('--scenario', 'nope')
+
+
+def test_split_ros_args():
+    ours, ros = split_ros_args(['--no-ros', '--ros-args', '-r', '__ns:=/uav1', '--',
+                                '--clock'])
+    assert ours == ['--no-ros', '--clock'] and ros == ['-r', '__ns:=/uav1']
