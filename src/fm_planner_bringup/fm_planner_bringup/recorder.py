@@ -132,6 +132,9 @@ class Recorder(Node):
         self._skipped: Dict[str, str] = {}
         self._seq: Dict[str, List[int]] = {}  # [first, last, count, unordered] seq numbers
         self._max_publishers: Dict[str, int] = {}
+        self._known_publishers: Dict[str, int] = {}
+        self._sub_qos: Dict[str, QoSProfile] = {}
+        self._qos_warned: set = set()
         self._queue: queue.SimpleQueue = queue.SimpleQueue()
         self._closing = False
         self._finished = False
@@ -228,6 +231,31 @@ class Recorder(Node):
         for topic in self._subs:
             n = self.count_publishers(topic)
             self._max_publishers[topic] = max(self._max_publishers.get(topic, 0), n)
+            if n > self._known_publishers.get(topic, 0):
+                self._check_late_publishers(topic)
+            self._known_publishers[topic] = n
+
+    def _check_late_publishers(self, topic: str):
+        """Warn about a publisher that joined later with QoS our subscription cannot match."""
+        sub_qos = self._sub_qos[topic]
+        for info in self.get_publishers_info_by_topic(topic):
+            q = qos_spec_from_rclpy(info.qos_profile)
+            who = f'{info.node_namespace.rstrip("/")}/{info.node_name}'
+            if sub_qos.reliability == ReliabilityPolicy.RELIABLE and \
+                    q.reliability == 'best_effort':
+                reason = 'best_effort (recording reliable)'
+            elif sub_qos.durability == DurabilityPolicy.TRANSIENT_LOCAL and \
+                    q.durability == 'volatile':
+                reason = 'volatile (recording transient_local)'
+            else:
+                continue
+            key = (topic, who, reason)
+            if key not in self._qos_warned:
+                self._qos_warned.add(key)
+                self.get_logger().warning(
+                    f'{topic}: publisher {who} offers {reason}: its messages are NOT '
+                    'recorded (QoS incompatible with the subscription made for the first '
+                    'publishers; restart the recorder to match all)')
 
     def _skip(self, topic: str, why: str):
         self._skipped[topic] = why
@@ -249,6 +277,8 @@ class Recorder(Node):
         qos = subscription_qos(offered, self.queue_depth)
         self._seq[topic] = [0, 0, 0, 0]
         self._max_publishers[topic] = len(infos)
+        self._known_publishers[topic] = len(infos)
+        self._sub_qos[topic] = qos
 
         def callback(data, info, topic=topic):
             self._on_message(topic, data, info)

@@ -228,3 +228,38 @@ def test_bad_parameters_fail_clearly(processes, tmp_path):
                           'recorder_bad2')
     rec.wait(20)
     assert rec.returncode == 2 and 'regex' in processes.log(rec)
+
+
+def test_sigterm_topic_list_and_incompatible_late_publisher(processes, tmp_path,
+                                                             rclpy_context):
+    """SIGTERM finishes the file; `topics` limits recording; a late QoS mismatch is reported."""
+    import rclpy
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import String
+    node = rclpy.create_node('term_pub', context=rclpy_context)
+    try:
+        pub = node.create_publisher(String, '/thing', QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        other = node.create_publisher(String, '/other', 10)
+        out = tmp_path / 'term' / 'term.mcap'
+        rec = processes.start([executable('fm_planner_bringup', 'recorder'), '--ros-args',
+                               '-p', f'output:={out}', '-p', 'topics:=["/thing"]'], 'recorder')
+        assert wait_for(lambda: pub.get_subscription_count() > 0, 20), processes.log(rec)
+        time.sleep(0.5)
+        for i in range(5):
+            pub.publish(String(data=str(i)))
+            other.publish(String(data='x'))
+        node.create_publisher(String, '/thing', QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.BEST_EFFORT))
+        assert wait_for(lambda: 'offers best_effort' in processes.log(rec), 10), \
+            processes.log(rec)
+        time.sleep(0.3)
+        assert processes.stop(rec, signal.SIGTERM) == 0
+    finally:
+        node.destroy_node()
+    from mcap.reader import make_reader
+    with open(out, 'rb') as f:
+        r = make_reader(f)
+        topics = [c.topic for _, c, _ in r.iter_messages()]
+    assert topics == ['/thing'] * 5
+    assert (out.parent / 'metadata.yaml').is_file()
