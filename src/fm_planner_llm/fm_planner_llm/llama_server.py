@@ -139,3 +139,43 @@ class LlamaServer:
 
     def __exit__(self, *exc) -> None:
         self.stop()
+
+
+def tiny_random_gguf(cache_dir: str | os.PathLike | None = None, seed: int = 0) -> Path:
+    """A tiny random-weight Llama (the small model's SentencePiece tokenizer) as GGUF.
+
+    For tests and smoke checks of the serving path: the server loads it in well
+    under a second and answers with garbage, which is what fault tests need. Built
+    once per cache directory (default: the system temp dir) and reused; the file
+    is written atomically, so concurrent test runs can share it.
+    """
+    import tempfile
+    from .gguf_export import export_gguf
+    cache = Path(cache_dir) if cache_dir else Path(tempfile.gettempdir()) / 'fm_planner_test_cache'
+    cache.mkdir(parents=True, exist_ok=True)
+    out = cache / f'tiny-llama-s{seed}.gguf'
+    if out.exists():
+        return out
+    with tempfile.TemporaryDirectory(dir=cache) as tmp:
+        model_dir = Path(tmp) / 'hf'
+        build_tiny_random_llama(model_dir, seed)
+        export_gguf(model_dir, Path(tmp) / 'model.gguf')
+        os.replace(Path(tmp) / 'model.gguf', out)
+    return out
+
+
+def build_tiny_random_llama(out_dir: str | os.PathLike, seed: int = 0) -> Path:
+    """A Hugging Face Llama directory with random weights (1 layer, d=32)."""
+    import torch
+    from transformers import LlamaConfig, LlamaForCausalLM
+    from .tokenizer import build_tokenizer, load_tokenizer
+    out = build_tokenizer(out_dir)
+    tok = load_tokenizer(out)
+    torch.manual_seed(seed)
+    cfg = LlamaConfig(vocab_size=len(tok), hidden_size=32, intermediate_size=64,
+                      num_hidden_layers=1, num_attention_heads=2, num_key_value_heads=2,
+                      max_position_embeddings=512, bos_token_id=tok.bos_token_id,
+                      eos_token_id=tok.eos_token_id, pad_token_id=tok.pad_token_id,
+                      tie_word_embeddings=False)
+    LlamaForCausalLM(cfg).save_pretrained(out, safe_serialization=True)
+    return out

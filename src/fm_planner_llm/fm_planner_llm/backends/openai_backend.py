@@ -392,6 +392,27 @@ _ENDPOINT_OVERRIDES = ('base_url', 'model', 'api_key_env', 'api', 'prompt_format
                        'seed', 'max_retries', 'max_concurrency', 'vision')
 
 
+def _clean_overrides(params: Mapping[str, Any]) -> dict:
+    """Endpoint overrides from planner parameters; "unset" values are dropped.
+
+    ROS parameters cannot be None, so the node passes '' for unset strings and 0
+    (or -1 for temperature/seed/top_p) for unset numbers; those keep the preset's value.
+    """
+    out = {}
+    for k in _ENDPOINT_OVERRIDES:
+        v = params.get(k)
+        if v is None or (isinstance(v, str) and v == ''):
+            continue
+        if k in ('timeout', 'max_tokens', 'max_concurrency') and v <= 0:
+            continue
+        if k in ('temperature', 'seed', 'top_p', 'max_retries') and v < 0:
+            continue
+        if k == 'top_p' and v == 0:
+            continue
+        out[k] = v
+    return out
+
+
 class OpenAIPlanner(Planner):
     """``llm_openai``: an LLM behind an OpenAI-compatible endpoint.
 
@@ -406,6 +427,7 @@ class OpenAIPlanner(Planner):
         few_shot: number of solved examples in the paper prompt (default 0).
         refine: repair the model's waypoints before the final check (default True).
         plus any endpoint field as an override: base_url, model, temperature, ...
+            ('' / 0 / -1 mean "keep the preset", see :func:`_clean_overrides`).
     """
 
     id = 'llm_openai'
@@ -414,7 +436,7 @@ class OpenAIPlanner(Planner):
     def __init__(self, **params):
         super().__init__(**params)
         spec = params.get('endpoint') or self.default_endpoint
-        overrides = {k: params.get(k) for k in _ENDPOINT_OVERRIDES}
+        overrides = _clean_overrides(params)
         try:
             self.endpoint = resolve_endpoint(spec, params.get('endpoints_file') or None,
                                              **overrides)
@@ -493,9 +515,13 @@ class OpenAIPlanner(Planner):
     def decode(self, text: str, problem: PlanningProblem, context: Any) -> list:
         """Waypoints from the model's text (PlanningError NO_VALID_PATH if none)."""
         from .. import parser
-        if context is not None:
-            return list(parser.parse_dialect(text, context))
-        return list(parser.parse_waypoints(text))
+        res = (parser.parse_dialect(text, problem) if context is not None
+               else parser.parse_response(text, problem))
+        if not res.ok:
+            kind = res.error.value if res.error is not None else 'NO_WAYPOINTS'
+            raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                f'unusable answer ({kind}): {res.message}', text)
+        return list(res.waypoints)
 
     def refine_path(self, problem: PlanningProblem, waypoints: list) -> list:
         """The refined path, or PlanningError(NO_VALID_PATH)."""
