@@ -45,6 +45,10 @@ class DepthConfig:
         median_ksize: median filter on depth before anything else (0, 3 or 5): takes the
             range-squared stereo noise down without blurring depth edges.
         min_valid_fraction: a frame with fewer valid depth pixels is rejected.
+        reject_side_regions: drop regions that touch the left or right image border.
+            Walls seen beside a near obstacle are cut by the border into patches that
+            look like box faces; an obstacle cut by the border cannot be measured
+            anyway, and is seen whole once the vehicle turns towards it.
         noise_base, noise_coeff: expected depth noise sigma = base + coeff * z**2 [m]
             (D435i-like by default); depth edges must also exceed 3 sigma of the
             filtered depth, so range noise does not shatter far walls into fragments.
@@ -62,6 +66,7 @@ class DepthConfig:
     downsample: int = 2
     median_ksize: int = 5
     min_valid_fraction: float = 0.01
+    reject_side_regions: bool = True
     noise_base: float = 0.002
     noise_coeff: float = 0.005
 
@@ -215,6 +220,8 @@ class DepthDetector:
         for i in range(1, n):
             x0, y0, w, h, area = (int(v) for v in stats[i])
             if area < min_px:
+                continue
+            if cfg.reject_side_regions and (x0 == 0 or x0 + w >= geom.depth.shape[1]):
                 continue
             mask = labels == i
             inr = mask & geom.in_range

@@ -1,0 +1,71 @@
+"""Accuracy targets on a small set of synthetic-camera frames (the full evaluation is
+``python -m fm_planner_vision.eval_accuracy``, written to docs/benchmarks/vision.md)."""
+
+import math
+
+import numpy as np
+import pytest
+
+pytest.importorskip('fm_planner_sim.camera')
+
+from fm_planner_core.frames import quat_from_yaw  # noqa: E402
+from fm_planner_core.geometry import Bounds, Box  # noqa: E402
+from fm_planner_sim.camera import Imperfections, RGBDCamera  # noqa: E402
+from fm_planner_vision.depth_detector import (DepthConfig, DepthDetector,  # noqa: E402
+                                              FrameGeometry, detect_boxes)
+from fm_planner_vision.eval_accuracy import binned, evaluate  # noqa: E402
+from fm_planner_vision.pipeline import Pipeline  # noqa: E402
+from fm_planner_vision.projection import CameraModel, Mount, camera_in_map  # noqa: E402
+
+MODEL = CameraModel(640, 480, 615.0, 615.0, 320.0, 240.0)
+
+
+@pytest.mark.parametrize('noise', [False, True])
+def test_targets_on_paper_and_physical_scenarios(noise):
+    t = evaluate(['s2', 'obs5', 't1', 't3'], n_poses=5, noise=noise, seed=11)
+    med, n = binned(t, 5.0)
+    assert n >= 8
+    assert med <= 0.10, f'median horizontal error {med:.3f} m at <= 5 m'
+    assert t.fp_structure == 0, 'false obstacle from floor or walls'
+    assert t.misses <= 0.2 * t.expected
+
+
+def test_floor_and_walls_alone_give_no_obstacle():
+    room = Bounds(-3, 3, -2, 6, 0, 3)
+    cam = RGBDCamera([], room, imperfections=Imperfections.realsense(), seed=1)
+    det = DepthDetector()
+    for pos, yaw in [((0, 0, 0.5), math.pi / 2), ((2.5, 5.0, 0.5), math.pi / 4),
+                     ((-2.5, -1.5, 1.5), -2.5), ((0, 4, 0.3), 0.0)]:
+        q = quat_from_yaw(yaw)
+        f = cam.render(pos, q)
+        o, r = camera_in_map(pos, q, Mount())
+        assert detect_boxes(det, FrameGeometry(f.depth, MODEL, o, r, DepthConfig())) == []
+
+
+def test_bad_frames_invent_nothing_and_cost_no_track():
+    box = Box((0.0, 3.6, 0.5), (1.0, 1.0, 1.0), id='b')
+    room = Bounds(-3, 3, -2, 7, 0, 3)
+    cam = RGBDCamera([box], room)
+    q = quat_from_yaw(math.pi / 2)
+    f = cam.render((0, 0, 0.5), q)
+    pipe = Pipeline(DepthDetector())
+    from fm_planner_vision.tracking import TrackerConfig
+    pipe.tracker.config = TrackerConfig(confirm_frames=2, max_misses=1)
+    for _ in range(2):
+        res = pipe.process(f.depth, MODEL, (0, 0, 0.5), q)
+    assert len(res.obstacles) == 1 and not res.warning
+    assert np.allclose(res.obstacles[0].center, box.center, atol=0.05)
+    empty = np.full((480, 640), np.nan, np.float32)
+    res = pipe.process(empty, MODEL, (0, 0, 0.5), q)
+    assert 'valid' in res.warning and res.estimates == []
+    assert len(res.obstacles) == 1  # the known cube survives a blank frame
+    from fm_planner_vision.projection import FrameError
+    with pytest.raises(FrameError):
+        pipe.process(f.depth[:240], MODEL, (0, 0, 0.5), q)
+    # sky where the cube was: no data, can't tell: kept
+    g = RGBDCamera([], None).render((0, 0, 0.5), q)
+    assert len(pipe.process(g.depth, MODEL, (0, 0, 0.5), q).obstacles) == 1
+    # the cube is removed from the room (the wall behind shows): one expected miss
+    # drops it (m = 1)
+    g = RGBDCamera([], room).render((0, 0, 0.5), q)
+    assert pipe.process(g.depth, MODEL, (0, 0, 0.5), q).obstacles == []
