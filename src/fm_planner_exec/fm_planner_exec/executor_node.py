@@ -246,8 +246,14 @@ class ExecutorNode(Node):
         return self.get_clock().now().nanoseconds * 1e-9
 
     def _link_log(self, level: str, text: str) -> None:
+        # One call site per severity: rclpy refuses to change a call site's severity.
         log = self.get_logger()
-        {'info': log.info, 'warn': log.warning, 'error': log.error}.get(level, log.info)(text)
+        if level == 'error':
+            log.error(text)
+        elif level == 'warn':
+            log.warning(text)
+        else:
+            log.info(text)
 
     # -- callbacks ------------------------------------------------------------------------
 
@@ -389,7 +395,10 @@ class ExecutorNode(Node):
         line = (f"SETPOINT STATS: n={s['n']} rate={s['rate']:.2f} Hz "
                 f"p50={s['p50'] * 1e3:.2f} ms p99={s['p99'] * 1e3:.2f} ms "
                 f"max={s['max'] * 1e3:.2f} ms")
-        (self.get_logger().debug if level == 'debug' else self.get_logger().info)(line)
+        if level == 'debug':
+            self.get_logger().debug(line)
+        else:
+            self.get_logger().info(line)
 
     def destroy_node(self):
         s = self.setpoint_stats()

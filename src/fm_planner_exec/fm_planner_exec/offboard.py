@@ -273,17 +273,23 @@ class OffboardController:
         self.detail = detail
 
     def _statustext_since(self, v: VehicleSnapshot, t: float) -> str:
-        texts = [s.text for s in v.statustexts if s.time >= t - 0.5]
-        return texts[-1] if texts else ''
+        # PX4 explains a refusal in one or two STATUSTEXTs right around its ACK.
+        texts = [s.text for s in v.statustexts if s.time >= t - 0.05]
+        return '; '.join(texts[-3:])
 
     def _hold_at(self, position: Sequence[float], yaw: Optional[float] = None) -> Setpoint:
         p = self.config.geofence.clamp(position)
         return Setpoint(p, self._yaw if yaw is None else yaw)
 
     def _enter_hold_here(self, detail: str) -> None:
+        # Following: hold at the last setpoint (the carrot, just ahead of the vehicle), so
+        # the vehicle brakes onto it instead of overshooting and coming back.
         pos = self._last_position
-        if pos is not None:
-            self._hold = self._hold_at(pos)
+        if self.state != State.FOLLOWING or self._hold is None:
+            if pos is not None:
+                self._hold = self._hold_at(pos)
+        else:
+            self._hold = Setpoint(self._hold.position, self._hold.yaw)
         self.follower = None
         self._set(State.HOLDING, detail)
 

@@ -1,0 +1,177 @@
+"""Flight harness: simulator + executor processes and a ROS observer (tests, benchmark).
+
+Not used by the executor itself. :class:`Observer` is a small rclpy node that publishes a
+latched ``planned_path`` and records ``executor/state``, ``sim/report``, ``sim/pose`` and
+``vehicle/pose``; :func:`sim_command` / :func:`executor_command` build the two process
+command lines with matching UDP ports.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from typing import Iterable, Optional, Sequence
+
+from fm_planner_core.testing import executable
+
+
+def sim_command(send_port: int, listen_port: int, scenario: str = 's1',
+                speed_factor: float = 1.0, extra: Sequence[str] = ()) -> list[str]:
+    return [str(executable('fm_planner_sim', 'vehicle')), '--scenario', scenario,
+            '--send-port', str(send_port), '--listen-port', str(listen_port),
+            '--speed-factor', str(speed_factor), *extra]
+
+
+def executor_command(send_port: int, rate_hz: float = 20.0, params: dict | None = None
+                     ) -> list[str]:
+    args = [str(executable('fm_planner_exec', 'executor')), '--ros-args',
+            '-p', f'connection:=udpin:127.0.0.1:{send_port}',
+            '-p', f'setpoint_rate_hz:={float(rate_hz)}']
+    for k, v in (params or {}).items():
+        if isinstance(v, bool):
+            v = 'true' if v else 'false'
+        args += ['-p', f'{k}:={v}']
+    return args
+
+
+class Observer:
+    """Test-side node: publishes paths, records what the executor and simulator say."""
+
+    def __init__(self, context=None, name: str = 'flight_observer'):
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
+                               qos_profile_sensor_data)
+        from geometry_msgs.msg import PoseStamped
+        from nav_msgs.msg import Path
+        from fm_planner_msgs.msg import ExecutorState, MissionReport
+
+        self._Path, self._PoseStamped = Path, PoseStamped
+        self.node = rclpy.create_node(name, context=context)
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.path_pub = self.node.create_publisher(Path, 'planned_path', latched)
+        self.lock = threading.Lock()
+        self.states: list[tuple[float, object]] = []
+        self.reports: list[object] = []
+        self.sim_poses: list[tuple[float, tuple]] = []
+        self.vehicle_poses: list[tuple[float, tuple]] = []
+        self.node.create_subscription(ExecutorState, 'executor/state', self._on_state, 50)
+        self.node.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
+        self.node.create_subscription(PoseStamped, 'sim/pose', self._on_sim_pose,
+                                      qos_profile_sensor_data)
+        self.node.create_subscription(PoseStamped, 'vehicle/pose', self._on_vehicle_pose,
+                                      qos_profile_sensor_data)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self._thread = threading.Thread(target=self._spin, daemon=True)
+        self._thread.start()
+
+    def _spin(self):
+        try:
+            self.executor.spin()
+        except Exception:   # shutdown races end the spin thread
+            pass
+
+    def _on_state(self, m):
+        with self.lock:
+            self.states.append((time.monotonic(), m))
+
+    def _on_report(self, m):
+        with self.lock:
+            self.reports.append(m)
+
+    @staticmethod
+    def _xyz(m):
+        p = m.pose.position
+        return (p.x, p.y, p.z)
+
+    def _on_sim_pose(self, m):
+        with self.lock:
+            self.sim_poses.append((time.monotonic(), self._xyz(m)))
+
+    def _on_vehicle_pose(self, m):
+        with self.lock:
+            self.vehicle_poses.append((time.monotonic(), self._xyz(m), m.header.frame_id))
+
+    def publish_path(self, points: Iterable[Sequence[float]], frame_id: str = 'map') -> None:
+        msg = self._Path()
+        msg.header.frame_id = frame_id
+        msg.header.stamp = self.node.get_clock().now().to_msg()
+        for x, y, z in points:
+            ps = self._PoseStamped()
+            ps.header = msg.header
+            ps.pose.position.x, ps.pose.position.y, ps.pose.position.z = (
+                float(x), float(y), float(z))
+            ps.pose.orientation.w = 1.0
+            msg.poses.append(ps)
+        self.path_pub.publish(msg)
+
+    # -- queries ----------------------------------------------------------------------
+
+    @property
+    def state(self) -> Optional[str]:
+        with self.lock:
+            return self.states[-1][1].state_name if self.states else None
+
+    @property
+    def last_state(self):
+        with self.lock:
+            return self.states[-1][1] if self.states else None
+
+    def state_names(self) -> list[str]:
+        seq: list[str] = []
+        with self.lock:
+            for _, m in self.states:
+                if not seq or seq[-1] != m.state_name:
+                    seq.append(m.state_name)
+        return seq
+
+    def wait_state(self, names, timeout: float) -> bool:
+        names = {names} if isinstance(names, str) else set(names)
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self.state in names:
+                return True
+            time.sleep(0.05)
+        return self.state in names
+
+    def wait_for_subscriber(self, timeout: float = 10.0) -> bool:
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self.path_pub.get_subscription_count() > 0:
+                return True
+            time.sleep(0.05)
+        return False
+
+    def report(self):
+        with self.lock:
+            return self.reports[-1] if self.reports else None
+
+    def collided(self) -> bool:
+        with self.lock:
+            return any(r.result == 2 for r in self.reports)
+
+    def arrived(self) -> bool:
+        with self.lock:
+            return any(r.result == 1 for r in self.reports)
+
+    def sim_track(self) -> list[tuple]:
+        with self.lock:
+            return [p for _, p in self.sim_poses]
+
+    def sim_pose(self) -> Optional[tuple]:
+        with self.lock:
+            return self.sim_poses[-1][1] if self.sim_poses else None
+
+    def close(self) -> None:
+        try:
+            self.executor.shutdown(timeout_sec=1.0)
+        except Exception:
+            pass
+        self.node.destroy_node()
+
+
+def track_length(points: Sequence[Sequence[float]]) -> float:
+    return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
