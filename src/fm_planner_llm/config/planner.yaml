@@ -1,0 +1,39 @@
+# Defaults of the planner node (fm_planner_llm/planner); the same values are the
+# defaults in planner_node.py and backend_params.py.
+#   ros2 run fm_planner_llm planner --ros-args --params-file config/planner.yaml
+/**:
+  ros__parameters:
+    default_planner: astar          # used when PlanPath.planner_id is empty, and for goal_pose
+    fallback_planner: ""            # tried when the chosen backend fails ("" = none)
+    planners: [astar, rrt, greedy, visibility]   # enabled backend ids
+    clearance: 0.7                  # [m] box surface -> vehicle centre (0.2 m radius + 0.5 m margin)
+    clearance_mode: surface         # surface | center (paper: 1.2 m from obstacle centres)
+    interpolation_step: 0.5         # [m] spacing of the refined path (paper: 0.5)
+    timeout: 10.0                   # [s] per request (the fallback gets its own)
+    bounds:
+      x: [-3.0, 3.0]                # [m] paper workspace
+      y: [-8.0, 8.0]
+      z: [0.0, 3.0]
+    frame_id: map                   # read-only; requests/obstacles must be in it (or empty)
+    replan_on_obstacles: true       # replan the goal_pose goal when new obstacles block the path
+    replan_min_interval: 1.0        # [s] at most one replan per interval
+    goal_tolerance: 0.3             # [m] goal reached: stop replanning
+
+    # Per-backend parameters <planner_id>.<name> (table: fm_planner_llm/backend_params.py).
+    astar:
+      cells: 50                     # paper: 50 x 50 grid (0.12 m x 0.32 m cells)
+      cell_size: 0.0                # [m] square cells instead; 0 = use cells
+      connectivity: 4               # 4 (paper) or 8
+    greedy:
+      cells: 50
+      cell_size: 0.0
+      max_steps: 500                # K_max (paper)
+      seed: 0
+    rrt:
+      step: 0.12                    # [m] delta = one paper cell
+      goal_tolerance: 0.24          # [m] epsilon = two cells
+      max_iterations: 20000
+      seed: 0
+      goal_bias: 0.0
+    visibility:
+      arc_segments: 1               # octagons

@@ -1,0 +1,61 @@
+"""Per-backend node parameters: ``<planner_id>.<name>`` -> constructor keyword ``name``.
+
+The planner node declares every entry of :data:`BACKEND_PARAMS` as the ROS parameter
+``<planner_id>.<name>`` with its descriptor, and passes the current values as keyword
+arguments to :func:`fm_planner_core.planning.create_planner`. Adding a backend's
+parameters is adding an entry here (and, for the defaults file, to
+``config/planner.yaml``); nothing in the node changes.
+
+ROS parameters cannot be None: use 0 / '' where the backend means "not set" and say so
+in the description (the classical planners read ``cell_size = 0`` as "use ``cells``").
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+
+
+def param(default: Any, description: str, lo: float | None = None, hi: float | None = None,
+          step: float = 0, read_only: bool = False) -> tuple[Any, ParameterDescriptor]:
+    """A (default, descriptor) pair; ``lo``/``hi`` set an integer or floating range."""
+    d = ParameterDescriptor(description=description, read_only=read_only)
+    if lo is not None and hi is not None:
+        if isinstance(default, bool):
+            pass
+        elif isinstance(default, int):
+            d.integer_range = [IntegerRange(from_value=int(lo), to_value=int(hi),
+                                            step=int(step))]
+        elif isinstance(default, float):
+            d.floating_point_range = [FloatingPointRange(from_value=float(lo),
+                                                         to_value=float(hi), step=float(step))]
+    return default, d
+
+
+#: planner id -> {parameter name: (default, ParameterDescriptor)}.
+BACKEND_PARAMS: dict[str, dict[str, tuple[Any, ParameterDescriptor]]] = {
+    'astar': {
+        'cells': param(50, 'grid cells per axis over the bounds (paper: 50)', 2, 2000),
+        'cell_size': param(0.0, 'square cell edge [m]; 0 = use cells', 0.0, 5.0),
+        'connectivity': param(4, '4 (paper, Manhattan heuristic) or 8 (octile)', 4, 8, 4),
+    },
+    'greedy': {
+        'cells': param(50, 'grid cells per axis (paper: 50)', 2, 2000),
+        'cell_size': param(0.0, 'square cell edge [m]; 0 = use cells', 0.0, 5.0),
+        'max_steps': param(500, 'step budget K_max (paper: 500)', 1, 1_000_000),
+        'seed': param(0, 'seed of the random moves at local minima', 0, 2 ** 31 - 1),
+    },
+    'rrt': {
+        'step': param(0.12, 'steering step delta [m] (paper: one 0.12 m cell)', 0.001, 10.0),
+        'goal_tolerance': param(0.24, 'goal radius epsilon [m] (paper: two cells)',
+                                0.001, 10.0),
+        'max_iterations': param(20000, 'samples before giving up', 1, 10_000_000),
+        'seed': param(0, 'sampling seed', 0, 2 ** 31 - 1),
+        'goal_bias': param(0.0, 'probability of sampling the goal (paper: 0)', 0.0, 0.99),
+    },
+    'visibility': {
+        'arc_segments': param(1, 'polygon edges per 90 deg of a rounded corner (1 = octagon)',
+                              1, 32),
+    },
+}

@@ -1,0 +1,290 @@
+"""The installed planner node over real DDS: plan_path, latched planned_path, error codes,
+parameter validation, and replanning on goal_pose / new obstacles."""
+
+import math
+import time
+from pathlib import Path as FsPath
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip('rclpy')
+
+from fm_planner_core.geometry import Box, CollisionChecker  # noqa: E402
+from fm_planner_core.scenarios import load_scenario  # noqa: E402
+from fm_planner_core.testing import executable, wait_for  # noqa: E402
+from fm_planner_msgs.msg import ObstacleArray  # noqa: E402
+from fm_planner_msgs.srv import PlanPath  # noqa: E402
+from geometry_msgs.msg import PoseStamped  # noqa: E402
+from nav_msgs.msg import Path  # noqa: E402
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue  # noqa: E402
+from rcl_interfaces.srv import SetParameters  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
+
+from fm_planner_llm.conversions import (obstacles_to_msg, path_from_msg,  # noqa: E402
+                                        point_to_pose)
+
+CONFIG = FsPath(__file__).resolve().parents[1] / 'config' / 'planner.yaml'
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+RELIABLE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
+
+
+class Client:
+    """Test-side node: service calls and topic I/O with a private executor."""
+
+    def __init__(self, context):
+        self.node = rclpy.create_node('planner_test_client', context=context)
+        self.executor = SingleThreadedExecutor(context=context)
+        self.executor.add_node(self.node)
+        self.plan = self.node.create_client(PlanPath, 'plan_path')
+        self.params = self.node.create_client(SetParameters, 'planner/set_parameters')
+
+    def call(self, client, request, timeout=30.0):
+        future = client.call_async(request)
+        self.executor.spin_until_future_complete(future, timeout_sec=timeout)
+        assert future.done(), 'service call timed out'
+        return future.result()
+
+    def spin(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def spin_until(self, pred, timeout):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if pred():
+                return True
+            self.executor.spin_once(timeout_sec=0.05)
+        return pred()
+
+    def set_param(self, name, value):
+        v = ParameterValue()
+        if isinstance(value, bool):
+            v.type, v.bool_value = ParameterType.PARAMETER_BOOL, value
+        elif isinstance(value, int):
+            v.type, v.integer_value = ParameterType.PARAMETER_INTEGER, value
+        elif isinstance(value, float):
+            v.type, v.double_value = ParameterType.PARAMETER_DOUBLE, value
+        else:
+            v.type, v.string_value = ParameterType.PARAMETER_STRING, value
+        res = self.call(self.params, SetParameters.Request(parameters=[Parameter(name=name,
+                                                                                  value=v)]))
+        return res.results[0]
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+
+
+def _assert_same(a, b):
+    np.testing.assert_allclose(np.asarray(a), np.asarray(b), atol=1e-9)
+
+
+def _request(scenario, planner_id='', **over):
+    sc = load_scenario(scenario)
+    req = PlanPath.Request()
+    req.start = point_to_pose(over.get('start', sc.start), 'map')
+    req.goal = point_to_pose(over.get('goal', sc.goal), 'map')
+    req.obstacles = obstacles_to_msg(sc.obstacles, 'map')
+    req.planner_id = planner_id
+    return req, sc
+
+
+def _start_node(processes):
+    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+                            '--params-file', CONFIG], 'planner')
+    return proc
+
+
+@pytest.mark.node
+def test_plan_path_service(processes, rclpy_context):
+    proc = _start_node(processes)
+    cl = Client(rclpy_context)
+    try:
+        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
+
+        # S2 with the default planner: a collision-free dense path in frame map.
+        req, sc = _request('s2')
+        res = cl.call(cl.plan, req)
+        assert res.error_code == PlanPath.Response.ERROR_NONE, res.error_msg
+        assert res.planner_used == 'astar' and not res.fallback_used
+        assert res.path.header.frame_id == 'map' and res.waypoints.header.frame_id == 'map'
+        pts = path_from_msg(res.path)
+        checker = CollisionChecker(sc.obstacles, sc.bounds, 0.7)
+        assert len(pts) >= 10 and checker.path_free(pts)
+        assert pts[0] == pytest.approx(sc.start) and pts[-1] == pytest.approx(sc.goal)
+        assert max(math.dist(a, b) for a, b in zip(pts, pts[1:])) <= 0.5 + 1e-9
+        assert res.path_length == pytest.approx(
+            sum(math.dist(a, b) for a, b in zip(pts, pts[1:])), rel=1e-9)
+        assert 0.0 < res.planning_time < 30.0 and len(res.waypoints.poses) >= 2
+
+        # planned_path is latched: a subscriber that joins late still gets the plan.
+        got = []
+        cl.node.create_subscription(Path, 'planned_path', got.append, LATCHED)
+        assert cl.spin_until(lambda: got, 10.0), 'no latched planned_path'
+        _assert_same(path_from_msg(got[-1]), pts)
+
+        # every other backend by id
+        for pid in ('visibility', 'rrt', 'greedy'):
+            r = cl.call(cl.plan, _request('s2', pid)[0])
+            assert r.error_code == 0 and r.planner_used == pid, (pid, r.error_msg)
+            assert checker.path_free(path_from_msg(r.path))
+
+        # error codes; the node stays up after each
+        cases = [
+            (_request('s2', start=(0.0, -1.5, 0.5))[0], PlanPath.Response.ERROR_START_IN_COLLISION),
+            (_request('s2', goal=(-2.5, -3.5, 0.5))[0], PlanPath.Response.ERROR_GOAL_IN_COLLISION),
+            (_request('s2', 'no_such_planner')[0], PlanPath.Response.ERROR_UNKNOWN_PLANNER),
+            (_request('s2', 'llm_openai')[0], PlanPath.Response.ERROR_UNKNOWN_PLANNER),  # not enabled
+            (_request('s2', start=(math.nan, 6.0, 0.5))[0], PlanPath.Response.ERROR_INVALID_REQUEST),
+            (_request('s2', goal=(0.0, math.inf, 0.5))[0], PlanPath.Response.ERROR_INVALID_REQUEST),
+            (_request('s2', start=(9.0, 6.0, 0.5))[0], PlanPath.Response.ERROR_OUT_OF_BOUNDS),
+        ]
+        bad_frame = _request('s2')[0]
+        bad_frame.start.header.frame_id = 'odom'
+        cases.append((bad_frame, PlanPath.Response.ERROR_INVALID_REQUEST))
+        bad_box = _request('s2')[0]
+        bad_box.obstacles.obstacles[0].size.x = -1.0
+        cases.append((bad_box, PlanPath.Response.ERROR_INVALID_REQUEST))
+        nan_box = _request('s2')[0]
+        nan_box.obstacles.obstacles[1].center.y = math.nan
+        cases.append((nan_box, PlanPath.Response.ERROR_INVALID_REQUEST))
+        latest = _request('s2')[0]
+        latest.use_latest_obstacles = True          # nothing received on obstacles yet
+        cases.append((latest, PlanPath.Response.ERROR_INVALID_REQUEST))
+        for req, code in cases:
+            r = cl.call(cl.plan, req)
+            assert r.error_code == code, (code, r.error_code, r.error_msg)
+            assert r.error_msg and len(r.path.poses) == 0 and r.path_length == 0.0
+            assert proc.poll() is None, processes.log(proc)
+
+        # use_latest_obstacles: the obstacles topic replaces the request's (empty) list.
+        pub = cl.node.create_publisher(ObstacleArray, 'obstacles', RELIABLE)
+        assert cl.spin_until(lambda: pub.get_subscription_count() > 0, 10.0)
+        pub.publish(obstacles_to_msg(sc.obstacles, 'map'))
+        cl.spin(0.5)
+        latest.obstacles = ObstacleArray()
+        r = cl.call(cl.plan, latest)
+        assert r.error_code == 0, r.error_msg
+        assert checker.path_free(path_from_msg(r.path))
+        _assert_same(path_from_msg(r.path), pts)   # same as with explicit obstacles
+
+        # parameters: validated on change, backend parameters rebuild the backend
+        assert not cl.set_param('default_planner', 'nope').successful
+        assert not cl.set_param('clearance', -1.0).successful          # descriptor range
+        assert not cl.set_param('clearance_mode', 'edges').successful
+        assert not cl.set_param('fallback_planner', 'llm_local').successful  # not enabled
+        assert not cl.set_param('astar.connectivity', 6).successful
+        assert cl.set_param('astar.connectivity', 8).successful
+        r8 = cl.call(cl.plan, _request('s2')[0])
+        assert r8.error_code == 0 and r8.path_length < res.path_length - 1.0
+        assert cl.set_param('default_planner', 'visibility').successful
+        rv = cl.call(cl.plan, _request('s2')[0])
+        assert rv.planner_used == 'visibility' and rv.path_length < r8.path_length
+        assert cl.set_param('clearance_mode', 'center').successful
+        assert cl.set_param('clearance', 1.2).successful
+        rc = cl.call(cl.plan, _request('s2')[0])
+        assert rc.error_code == 0
+        cen = CollisionChecker(sc.obstacles, sc.bounds, 1.2, mode='center')
+        assert cen.path_free(path_from_msg(rc.path))
+        assert proc.poll() is None
+    finally:
+        cl.close()
+
+
+@pytest.mark.node
+def test_fallback_and_timeout(processes, rclpy_context):
+    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'fallback_planner:=visibility',
+                            '-p', 'greedy.max_steps:=5'], 'planner')
+    cl = Client(rclpy_context)
+    try:
+        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
+        r = cl.call(cl.plan, _request('s1', 'greedy')[0])   # 5 steps cannot reach the goal
+        assert r.error_code == 0 and r.fallback_used and r.planner_used == 'visibility'
+        assert cl.set_param('fallback_planner', '').successful
+        r = cl.call(cl.plan, _request('s1', 'greedy')[0])
+        assert r.error_code == PlanPath.Response.ERROR_NO_VALID_PATH and not r.fallback_used
+        assert cl.set_param('timeout', 0.001).successful
+        assert cl.set_param('rrt.max_iterations', 10_000_000).successful
+        wall = _request('s1', 'rrt')[0]
+        wall.obstacles = obstacles_to_msg(
+            [Box((x, 0, 0.5), (1.0, 1.0, 1.0)) for x in (-2.5, -1.5, -0.5, 0.5, 1.5, 2.5)])
+        r = cl.call(cl.plan, wall)
+        assert r.error_code == PlanPath.Response.ERROR_TIMEOUT, r.error_msg
+        assert proc.poll() is None
+    finally:
+        cl.close()
+
+
+@pytest.mark.node
+def test_replanning_on_goal_and_new_obstacles(processes, rclpy_context):
+    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'replan_min_interval:=1.5',
+                            '-p', 'default_planner:=visibility'], 'planner')
+    cl = Client(rclpy_context)
+    try:
+        paths = []
+        cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
+        obs_pub = cl.node.create_publisher(ObstacleArray, 'obstacles', RELIABLE)
+        pose_pub = cl.node.create_publisher(PoseStamped, 'vehicle/pose', RELIABLE)
+        goal_pub = cl.node.create_publisher(PoseStamped, 'goal_pose', RELIABLE)
+        assert cl.spin_until(lambda: goal_pub.get_subscription_count() > 0
+                             and obs_pub.get_subscription_count() > 0
+                             and pose_pub.get_subscription_count() > 0, 30.0), \
+            processes.log(proc)
+        start, goal = (0.0, 6.0, 0.5), (0.0, -7.0, 0.5)
+        first = [Box((0.0, -1.5, 0.5), id='o1')]
+        obs_pub.publish(obstacles_to_msg(first))
+        vehicle = [start]   # streamed at 10 Hz like the executor's pose
+        cl.node.create_timer(0.1, lambda: pose_pub.publish(point_to_pose(vehicle[0], 'map')))
+        cl.spin(0.8)
+        goal_pub.publish(point_to_pose(goal, 'map'))
+        assert cl.spin_until(lambda: len(paths) >= 1, 15.0), processes.log(proc)
+        p1 = path_from_msg(paths[-1])
+        assert p1[0] == pytest.approx(start) and p1[-1] == pytest.approx(goal)
+        assert CollisionChecker(first, None, 0.7).path_free(p1)
+
+        # Obstacles that leave the path valid: no replan.
+        harmless = first + [Box((-2.5, 3.0, 0.5), id='far')]
+        obs_pub.publish(obstacles_to_msg(harmless))
+        cl.spin(1.0)
+        assert len(paths) == 1
+
+        # A new obstacle on the path, after the vehicle moved on: replan from the vehicle.
+        moved = (p1[3][0], p1[3][1], 0.5)
+        vehicle[0] = moved
+        cl.spin(0.5)
+        blocked_at = next(p for p in p1 if p[1] < -3.0)
+        blocker = Box((blocked_at[0], blocked_at[1] - 1.0, 0.5), id='new')
+        now_obs = first + [blocker]
+        obs_pub.publish(obstacles_to_msg(now_obs))
+        assert cl.spin_until(lambda: len(paths) >= 2, 10.0), processes.log(proc)
+        p2 = path_from_msg(paths[-1])
+        assert p2[0] == pytest.approx(moved) and p2[-1] == pytest.approx(goal)
+        assert CollisionChecker(now_obs, None, 0.7).path_free(p2)
+        assert not CollisionChecker(now_obs, None, 0.7).path_free(p1)
+        log = processes.log(proc)
+        assert 'new obstacles invalidate the current path' in log
+        assert wait_for(lambda: 'replanning' in processes.log(proc), 5.0)
+
+        # Rate limit: another blocker right after that replan waits for the interval.
+        n = len(paths)
+        on_p2 = next(p for p in p2 if -1.0 > p[1] > -3.0)
+        later = now_obs + [Box((on_p2[0], on_p2[1], 0.5), (0.4, 0.4, 1.0), id='later')]
+        obs_pub.publish(obstacles_to_msg(later))
+        cl.spin(0.7)
+        assert len(paths) == n, 'replanned before replan_min_interval'
+        assert cl.spin_until(lambda: len(paths) > n, 10.0), processes.log(proc)
+        assert CollisionChecker(later, None, 0.7).path_free(path_from_msg(paths[-1]))
+        assert 'replan deferred' in processes.log(proc)
+
+        # The service still answers while the replanner is active.
+        r = cl.call(cl.plan, _request('s1')[0])
+        assert r.error_code == 0
+        assert proc.poll() is None
+    finally:
+        cl.close()
