@@ -19,6 +19,14 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <exec_depend>fm_planner_llm</exec_depend>
+  <exec_depend>fm_planner_exec</exec_depend>
+  <exec_depend>fm_planner_vision</exec_depend>
+  <exec_depend>fm_planner_sim</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <!-- launch files (real ROS installs) -->
+  <exec_depend>launch</exec_depend>
+  <exec_depend>launch_ros</exec_depend>
   <!-- pip: mcap, mcap-ros2-support, zstandard (requirements.txt) -->
 
   <test_depend>python3-pytest</test_depend>

@@ -12,6 +12,7 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/config', glob('config/*.yaml') + glob('config/*.xml')),
+        ('share/' + package_name + '/launch', glob('launch/*.launch.py')),
     ],
     install_requires=['setuptools'],
     zip_safe=False,
@@ -25,6 +26,8 @@ setup(
             'replayer = fm_planner_bringup.replayer:main',
             'recover = fm_planner_bringup.mcap_io:main',
             'bench_recorder = fm_planner_bringup.bench_recorder:main',
+            'mission = fm_planner_bringup.mission:main',
+            'record_fixtures = fm_planner_bringup.record_fixtures:main',
         ],
     },
 )

@@ -1,0 +1,431 @@
+"""The whole mission in the embedded simulator, one command (`make demo`).
+
+Starts, each as its own process (what ``sim_mission.launch.py`` declares):
+the vehicle simulator, the synthetic RGB-D camera, the obstacle detector, the planner
+(default backend: the shipped small LM with A* as fallback), the executor and the
+recorder. Then it sends the scenario's goal on ``goal_pose``, prints a live status line,
+and at the end reports SR, ACT, PL, ESS and the reasoning time, and writes the MCAP, a
+trajectory plot and ``result.json``. Obstacles reach the planner only through the
+camera and the detector, never from ground truth.
+
+Ctrl-C, or any process exiting, stops everything (no orphans: see ``launcher``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import signal
+import socket
+import sys
+import threading
+import time
+from dataclasses import dataclass, field
+from datetime import datetime
+from pathlib import Path
+
+import yaml
+
+from fm_planner_core.frames import yaw_enu_to_ned
+from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
+from fm_planner_core.metrics import Trial, summarize
+from fm_planner_core.scenarios import load_scenario
+
+from .launcher import ProcessFailure, ProcessSpec, Supervisor
+
+#: Executable of each node: (package, executable), as `ros2 run` names them.
+NODES = {
+    'vehicle': ('fm_planner_sim', 'vehicle'),
+    'camera': ('fm_planner_sim', 'camera'),
+    'obstacle_detector': ('fm_planner_vision', 'obstacle_detector'),
+    'planner': ('fm_planner_llm', 'planner'),
+    'executor': ('fm_planner_exec', 'executor'),
+    'recorder': ('fm_planner_bringup', 'recorder'),
+}
+#: Default params file of each ROS node inside its package's share/ (as the launch files use).
+NODE_CONFIGS = {
+    'camera': None,
+    'obstacle_detector': ('fm_planner_vision', 'config/detector.yaml'),
+    'planner': ('fm_planner_llm', 'config/planner.yaml'),
+    'executor': ('fm_planner_exec', 'config/sim.yaml'),
+    'recorder': ('fm_planner_bringup', 'config/recorder.yaml'),
+}
+#: Executor states (fm_planner_msgs/ExecutorState) that end a mission.
+FINAL_STATES = {'LANDED', 'HOLDING', 'ABORTED', 'LINK_LOST', 'ERROR'}
+
+
+def share_file(pkg: str, rel: str) -> Path:
+    from ament_index_python.packages import get_package_share_directory
+    return Path(get_package_share_directory(pkg)) / rel
+
+
+def executable(pkg: str, exe: str) -> Path:
+    from ament_index_python.packages import get_package_prefix
+    return Path(get_package_prefix(pkg)) / 'lib' / pkg / exe
+
+
+def free_udp_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(('127.0.0.1', 0))
+        return s.getsockname()[1]
+
+
+@dataclass
+class MissionOptions:
+    """What one mission run needs (command-line flags map 1:1)."""
+
+    scenario: str = 's2'
+    planner: str = 'llm_local'
+    fallback: str = 'astar'
+    setpoint_rate: float = 20.0
+    speed_factor: float = 1.0
+    timeout: float = 300.0
+    out_dir: str = 'out/mission'
+    record: bool = True
+    mission_config: str = ''
+    obstacle_settle: float = 2.0
+    quiet: bool = False
+    extra_params: dict = field(default_factory=dict)
+
+
+def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpec], dict]:
+    """Process specs of the mission graph (same executables/params as the launch file)."""
+    scenario = load_scenario(opt.scenario)
+    send_port, listen_port = free_udp_port(), free_udp_port()
+    use_sim_time = opt.speed_factor != 1.0
+    mission_cfg = Path(opt.mission_config) if opt.mission_config else share_file(
+        'fm_planner_bringup', 'config/sim_mission.yaml')
+    # Face the goal at boot, as a pilot would place the drone, so the camera sees ahead.
+    dx, dy = (scenario.goal[0] - scenario.start[0], scenario.goal[1] - scenario.start[1])
+    sim_cfg = run_dir / 'sim_vehicle.yaml'
+    sim_cfg.write_text(yaml.safe_dump({'sim': {
+        'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}))
+    bounds = scenario.bounds
+    common = {'use_sim_time': use_sim_time}
+    per_node = {
+        'camera': {'scenario': ''},
+        'planner': {'default_planner': opt.planner, 'fallback_planner': opt.fallback,
+                    'bounds.x': [bounds.xmin, bounds.xmax],
+                    'bounds.y': [bounds.ymin, bounds.ymax],
+                    'bounds.z': [bounds.zmin, bounds.zmax]},
+        'executor': {'connection': f'udpin:127.0.0.1:{send_port}',
+                     'setpoint_rate_hz': float(opt.setpoint_rate),
+                     'geofence.x': [bounds.xmin - 0.5, bounds.xmax + 0.5],
+                     'geofence.y': [bounds.ymin - 0.5, bounds.ymax + 0.5],
+                     'geofence.z': [bounds.zmin, bounds.zmax]},
+        'recorder': {'output': str(run_dir / 'mission.mcap')},
+    }
+    for node, params in opt.extra_params.items():
+        per_node.setdefault(node, {}).update(params)
+
+    specs = [ProcessSpec('vehicle', [
+        executable(*NODES['vehicle']), '--scenario', opt.scenario,
+        '--send-port', str(send_port), '--listen-port', str(listen_port),
+        '--speed-factor', str(opt.speed_factor), '--config', str(sim_cfg)]
+        + (['--clock'] if use_sim_time else []))]
+    for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder'):
+        if node == 'recorder' and not opt.record:
+            continue
+        cmd = [str(executable(*NODES[node])), '--ros-args']
+        if NODE_CONFIGS.get(node):
+            cmd += ['--params-file', str(share_file(*NODE_CONFIGS[node]))]
+        if mission_cfg.is_file():
+            cmd += ['--params-file', str(mission_cfg)]
+        for k, v in {**common, **per_node.get(node, {})}.items():
+            cmd += ['-p', f'{k}:={_param_literal(v)}']
+        specs.append(ProcessSpec(node, cmd))
+    info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
+            'use_sim_time': use_sim_time}
+    return specs, info
+
+
+def _param_literal(v) -> str:
+    """A value as `-p name:=value` expects it (YAML)."""
+    if isinstance(v, bool):
+        return 'true' if v else 'false'
+    if isinstance(v, (list, tuple)):
+        return '[' + ','.join(_param_literal(x) for x in v) + ']'
+    if isinstance(v, float):
+        return repr(float(v))
+    return str(v)
+
+
+class MissionMonitor:
+    """The runner's own ROS node: sends the goal, watches the flight, collects results."""
+
+    def __init__(self, scenario, use_sim_time: bool):
+        import rclpy
+        from rclpy.node import Node
+        from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
+                               qos_profile_sensor_data)
+        from geometry_msgs.msg import PoseStamped
+        from nav_msgs.msg import Path as PathMsg
+        from fm_planner_msgs.msg import ExecutorState, MissionReport, ObstacleArray
+
+        self.scenario = scenario
+        self.ctx = rclpy.context.Context()
+        rclpy.init(context=self.ctx)
+        self.node = Node('mission', context=self.ctx, parameter_overrides=[
+            rclpy.parameter.Parameter('use_sim_time', value=use_sim_time)])
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.lock = threading.Lock()
+        self.state = None
+        self.report = None
+        self.flown: list[tuple[float, float, float]] = []
+        self.planned: list[list[tuple[float, float, float]]] = []
+        self.plan_times: list[float] = []
+        self.detected: list[Box] = []
+        self.obstacle_updates = 0
+        self.goal_sent_at: float | None = None
+        self.first_path_latency: float | None = None
+        n = self.node
+        n.create_subscription(ExecutorState, 'executor/state', self._on_state, 10)
+        n.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
+        n.create_subscription(PoseStamped, 'sim/pose', self._on_pose, qos_profile_sensor_data)
+        n.create_subscription(PathMsg, 'planned_path', self._on_path, latched)
+        n.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, 10)
+        self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
+        self._PoseStamped = PoseStamped
+        self._executor = rclpy.executors.SingleThreadedExecutor(context=self.ctx)
+        self._executor.add_node(n)
+        self._spin = threading.Thread(target=self._spin_loop, daemon=True)
+        self._running = True
+        self._spin.start()
+
+    def _spin_loop(self):
+        while self._running and self.ctx.ok():
+            try:
+                self._executor.spin_once(timeout_sec=0.1)
+            except Exception:  # shutdown races
+                break
+
+    def _on_state(self, msg):
+        with self.lock:
+            self.state = msg
+
+    def _on_report(self, msg):
+        with self.lock:
+            self.report = msg
+
+    def _on_pose(self, msg):
+        p = msg.pose.position
+        with self.lock:
+            if not self.flown or math.dist(self.flown[-1], (p.x, p.y, p.z)) > 0.02:
+                self.flown.append((p.x, p.y, p.z))
+
+    def _on_path(self, msg):
+        pts = [(q.pose.position.x, q.pose.position.y, q.pose.position.z) for q in msg.poses]
+        with self.lock:
+            self.planned.append(pts)
+            self.plan_times.append(time.monotonic())
+            if self.goal_sent_at is not None and self.first_path_latency is None:
+                self.first_path_latency = time.monotonic() - self.goal_sent_at
+
+    def _on_obstacles(self, msg):
+        boxes = []
+        for o in msg.obstacles:
+            try:
+                boxes.append(Box((o.center.x, o.center.y, o.center.z),
+                                 (o.size.x, o.size.y, o.size.z), id=o.id, label=o.label,
+                                 confidence=o.confidence))
+            except ValueError:
+                continue
+        with self.lock:
+            if [b.center for b in boxes] != [b.center for b in self.detected]:
+                self.obstacle_updates += 1
+            self.detected = boxes
+
+    def send_goal(self):
+        msg = self._PoseStamped()
+        msg.header.frame_id = 'map'
+        msg.header.stamp = self.node.get_clock().now().to_msg()
+        msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = self.scenario.goal
+        msg.pose.orientation.w = 1.0
+        self.goal_pub.publish(msg)
+        with self.lock:
+            if self.goal_sent_at is None:
+                self.goal_sent_at = time.monotonic()
+
+    def goal_subscribed(self) -> bool:
+        return self.goal_pub.get_subscription_count() > 0
+
+    def close(self):
+        self._running = False
+        self._spin.join(timeout=2.0)
+        self.node.destroy_node()
+        import rclpy
+        rclpy.try_shutdown(context=self.ctx)
+
+
+def _state_name(state) -> str:
+    return state.state_name if state is not None else 'STARTING'
+
+
+def run_mission(opt: MissionOptions) -> dict:
+    """Run one mission; returns the result dict (also written to result.json)."""
+    stamp = datetime.now().strftime('%Y%m%d_%H%M%S')
+    run_dir = Path(opt.out_dir) / f'run_{stamp}'
+    run_dir.mkdir(parents=True, exist_ok=True)
+    specs, info = build_processes(opt, run_dir)
+    scenario = info['scenario']
+    say = (lambda *_a, **_k: None) if opt.quiet else print
+    say(f'FM-Planner mission: scenario {scenario.name} ({scenario.description}), planner '
+        f'{opt.planner} (fallback {opt.fallback or "none"}), setpoints {opt.setpoint_rate:g} Hz, '
+        f'speed factor {opt.speed_factor:g}')
+    say(f'  logs and outputs: {run_dir}')
+    interesting = ('ERROR', 'WARN', 'SIM REPORT', 'fallback', 'replan', 'plan ', 'rejected')
+    sup = Supervisor(run_dir / 'logs', echo=None if opt.quiet else sys.stdout,
+                     echo_filter=lambda line: any(k in line for k in interesting))
+    stop = threading.Event()
+    old_handlers = {s: signal.signal(s, lambda *_: stop.set())
+                    for s in (signal.SIGINT, signal.SIGTERM)}
+    monitor = None
+    outcome, reason = 'ERROR', ''
+    t_start = time.monotonic()
+    try:
+        for spec in specs:
+            sup.start(spec)
+        monitor = MissionMonitor(scenario, info['use_sim_time'])
+        deadline = t_start + opt.timeout
+        phase = 'waiting for the vehicle link'
+        settle_until = None
+        last_status = 0.0
+        while not stop.is_set():
+            failure = sup.poll_failures()
+            if failure is not None:
+                raise failure
+            now = time.monotonic()
+            if now > deadline:
+                outcome, reason = 'TIMEOUT', f'mission did not finish within {opt.timeout:.0f} s'
+                break
+            with monitor.lock:
+                state, report = monitor.state, monitor.report
+                n_obs = len(monitor.detected)
+            if phase == 'waiting for the vehicle link' and state is not None and state.link_ok:
+                phase = 'looking for obstacles'
+                settle_until = now + opt.obstacle_settle * max(1.0, 1.0 / opt.speed_factor)
+            if phase == 'looking for obstacles' and now >= settle_until \
+                    and monitor.goal_subscribed():
+                monitor.send_goal()
+                phase = 'planning'
+                say(f'  goal {scenario.goal} sent with {n_obs} obstacle(s) detected so far')
+            if phase == 'planning' and monitor.planned:
+                phase = 'flying'
+            if phase == 'planning' and now - (monitor.goal_sent_at or now) > 5.0 \
+                    and not monitor.planned and int(now) % 5 == 0:
+                monitor.send_goal()  # a goal lost before the planner's subscription matched
+            if report is not None and report.result == report.RESULT_COLLISION:
+                outcome, reason = 'COLLISION', report.detail
+                break
+            if state is not None and _state_name(state) in FINAL_STATES and phase == 'flying':
+                name = _state_name(state)
+                arrived = report is not None and report.result == report.RESULT_ARRIVED
+                if name in ('LANDED', 'HOLDING') and arrived:
+                    outcome, reason = 'SUCCESS', f'executor {name}, simulator reports ARRIVED'
+                else:
+                    outcome, reason = 'FAILED', f'executor {name}: {state.detail}'
+                break
+            if not opt.quiet and now - last_status > 0.5:
+                last_status = now
+                d = state.distance_to_goal if state is not None else float('nan')
+                line = (f'  [{now - t_start:6.1f} s] {phase:<22} executor '
+                        f'{_state_name(state):<10} mode {getattr(state, "flight_mode", "-"):<11}'
+                        f' to goal {d:5.1f} m  obstacles {n_obs}')
+                sys.stdout.write('\r' + line[:118].ljust(118) if sys.stdout.isatty()
+                                 else line + '\n')
+                sys.stdout.flush()
+        else:
+            outcome, reason = 'INTERRUPTED', 'stopped by the user (Ctrl-C)'
+    except ProcessFailure as exc:
+        outcome = 'ERROR'
+        reason = f'{exc}; last output:\n    ' + '\n    '.join(exc.tail[-15:])
+    finally:
+        if not opt.quiet and sys.stdout.isatty():
+            sys.stdout.write('\n')
+        codes = sup.stop_all()
+        for s, h in old_handlers.items():
+            signal.signal(s, h)
+    result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes)
+    if monitor is not None:
+        monitor.close()
+    (run_dir / 'result.json').write_text(json.dumps(result, indent=2))
+    if not opt.quiet:
+        _print_result(result)
+    return result
+
+
+def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
+    report = monitor.report if monitor else None
+    success = outcome == 'SUCCESS'
+    act = float(report.elapsed) if report is not None else math.nan
+    pl = float(report.path_length) if report is not None else (
+        path_length(monitor.flown) if monitor else math.nan)
+    summary = summarize([Trial(success, act, pl)])
+    plot = None
+    if monitor is not None:
+        from .mission_plot import plot_mission
+        with monitor.lock:
+            plot = plot_mission(run_dir / 'trajectory.png', scenario.bounds,
+                                scenario.obstacles, monitor.detected, monitor.planned,
+                                monitor.flown, scenario.start, scenario.goal,
+                                DEFAULT_CLEARANCE,
+                                title=f'{scenario.name}: {outcome} ({opt.planner})')
+    mcap = run_dir / 'mission.mcap'
+    return {
+        'scenario': scenario.name, 'planner': opt.planner, 'fallback': opt.fallback,
+        'setpoint_rate_hz': opt.setpoint_rate, 'speed_factor': opt.speed_factor,
+        'outcome': outcome, 'reason': reason, 'SR': summary.sr, 'ACT': act, 'PL': pl,
+        'ESS': summary.ess,
+        'reasoning_time': monitor.first_path_latency if monitor else None,
+        'plans_received': len(monitor.planned) if monitor else 0,
+        'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
+        'min_clearance': float(report.min_clearance) if report is not None else math.nan,
+        'mcap': str(mcap) if mcap.exists() else None,
+        'plot': str(plot) if plot else None,
+        'exit_codes': codes,
+    }
+
+
+def _print_result(r: dict) -> None:
+    def f(v, unit=''):
+        return '-' if v is None or (isinstance(v, float) and math.isnan(v)) else f'{v:.2f}{unit}'
+    print(f'\nMission {r["outcome"]}: {r["reason"]}')
+    print('| scenario | planner | SR | ACT [s] | PL [m] | ESS [%/s] | reasoning time [s] | '
+          'plans | min clearance [m] |')
+    print('|---|---|---|---|---|---|---|---|---|')
+    print(f'| {r["scenario"]} | {r["planner"]} | {100 * r["SR"]:.0f} % | {f(r["ACT"])} | '
+          f'{f(r["PL"])} | {f(r["ESS"])} | {f(r["reasoning_time"])} | {r["plans_received"]} | '
+          f'{f(r["min_clearance"])} |')
+    print(f'MCAP recording: {r["mcap"] or "(none)"}')
+    print(f'Trajectory plot: {r["plot"] or "(none)"}')
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+    ap.add_argument('--scenario', default='s2',
+                    help='shipped scenario name (s1, s2, obs4, obs5, t1, t2, t3) or a YAML path')
+    ap.add_argument('--planner', default='llm_local', help='planner backend id')
+    ap.add_argument('--fallback', default='astar', help="fallback backend id ('' = none)")
+    ap.add_argument('--setpoint-rate', type=float, default=20.0, help='executor rate [Hz]')
+    ap.add_argument('--speed-factor', type=float, default=1.0,
+                    help='simulation speed / wall clock (> 1 runs faster, uses /clock)')
+    ap.add_argument('--timeout', type=float, default=300.0, help='mission time limit [s]')
+    ap.add_argument('--out', default='out/mission', help='output directory')
+    ap.add_argument('--no-record', action='store_true', help='do not start the recorder')
+    ap.add_argument('--config', default='', help='mission params file (ROS params YAML)')
+    ap.add_argument('--quiet', action='store_true')
+    args = ap.parse_args(argv)
+    opt = MissionOptions(scenario=args.scenario, planner=args.planner, fallback=args.fallback,
+                         setpoint_rate=args.setpoint_rate, speed_factor=args.speed_factor,
+                         timeout=args.timeout, out_dir=args.out, record=not args.no_record,
+                         mission_config=args.config, quiet=args.quiet)
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    result = run_mission(opt)
+    return 0 if result['outcome'] == 'SUCCESS' else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
