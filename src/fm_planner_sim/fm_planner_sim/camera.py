@@ -197,6 +197,7 @@ class RGBDCamera:
         self.room = room
         self.rng = np.random.default_rng(seed)
         self._pool = None
+        self._ipool, self._ipool_std = None, None
         self.set_obstacles(obstacles)
         k = self.intrinsics
         u = (np.arange(k.width, dtype=np.float32) - k.cx) / k.fx
@@ -333,13 +334,14 @@ class RGBDCamera:
             dsl[hit] = tn[hit]
             surface[sl][hit] = index
             # Face index 2*axis + (normal points +axis, i.e. the ray runs -axis).
-            neg = np.choose(axis, [d[0][sl] < 0.0, d[1][sl] < 0.0, d[2][sl] < 0.0])
-            code[sl][hit] = (8 + 6 * index + 2 * axis + neg)[hit]
+            ax = axis[hit]
+            dh = np.where(ax == 0, d[0][sl][hit], np.where(ax == 1, d[1][sl][hit],
+                                                            d[2][sl][hit]))
+            code[sl][hit] = 8 + 6 * index + 2 * ax + (dh < 0.0)
 
         color = self._shade(code)
         depth[~np.isfinite(depth)] = np.nan
         depth = self._degrade_depth(depth)
-        color = self._degrade_color(color)
         counts = np.bincount(surface[surface >= 0].ravel(), minlength=len(self.obstacles))
         visible = {(box.id or str(i)): int(counts[i]) for i, box in enumerate(self.obstacles)
                    if counts[i] > 0}
@@ -363,7 +365,34 @@ class RGBDCamera:
         return self._lut
 
     def _shade(self, code: np.ndarray) -> np.ndarray:
-        return self._color_table()[code]
+        """RGB uint8 image from the per-pixel colour codes, with exposure and noise.
+
+        Exposure scales the (tiny) colour table, not the image; colour noise is added
+        in int16 from a pool of pre-drawn values.
+        """
+        imp = self.imperfections
+        lut = self._color_table()
+        if imp.exposure_std > 0.0:
+            lut = lut * np.float32(max(0.2, 1.0 + imp.exposure_std * self.rng.standard_normal()))
+        lut8 = np.clip(lut, 0.0, 255.0).astype(np.uint8)
+        rgb = lut8[code]
+        if imp.color_noise_std <= 0.0:
+            return rgb
+        noise = self._int_noise(rgb.shape, imp.color_noise_std)
+        out = rgb.astype(np.int16)
+        out += noise
+        np.clip(out, 0, 255, out=out)
+        return out.astype(np.uint8)
+
+    def _int_noise(self, shape, std: float) -> np.ndarray:
+        """Rounded N(0, std) int16 noise of ``shape`` from a seeded pool (see _normal)."""
+        n = int(np.prod(shape))
+        if self._ipool is None or self._ipool.size < 2 * n or self._ipool_std != std:
+            self._ipool = np.rint(self.rng.standard_normal(2 * n + 1, dtype=np.float32)
+                                  * np.float32(std)).astype(np.int16)
+            self._ipool_std = std
+        off = int(self.rng.integers(0, self._ipool.size - n))
+        return self._ipool[off:off + n].reshape(shape)
 
     def _degrade_depth(self, depth: np.ndarray) -> np.ndarray:
         imp = self.imperfections
@@ -411,14 +440,6 @@ class RGBDCamera:
         edge[1:, :] |= dy
         edge[:-1, :] |= dy
         return edge
-
-    def _degrade_color(self, rgb: np.ndarray) -> np.ndarray:
-        imp = self.imperfections
-        if imp.exposure_std > 0.0:
-            rgb *= np.float32(max(0.2, 1.0 + imp.exposure_std * self.rng.standard_normal()))
-        if imp.color_noise_std > 0.0:
-            rgb += self._normal(rgb.shape) * np.float32(imp.color_noise_std)
-        return np.clip(rgb, 0.0, 255.0).astype(np.uint8)
 
 
 @dataclass(frozen=True)

@@ -347,7 +347,12 @@ def main(args=None):
     rclpy.init(args=args)
     node = None
     try:
-        node = ObstacleDetectorNode()
+        try:
+            node = ObstacleDetectorNode()
+        except (ValueError, RuntimeError) as e:  # bad parameters, model that won't load
+            import sys
+            print(f'obstacle_detector: {e}', file=sys.stderr)
+            return 2
         executor = MultiThreadedExecutor(num_threads=2)
         executor.add_node(node)
         executor.spin()
@@ -360,4 +365,5 @@ def main(args=None):
 
 
 if __name__ == '__main__':
-    main()
+    import sys
+    sys.exit(main())

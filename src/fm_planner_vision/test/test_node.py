@@ -125,3 +125,79 @@ def test_detector_without_pose_publishes_nothing_and_warns(processes, rclpy_cont
         assert not any(m.obstacles for m in peer.obstacles)
     finally:
         peer.close()
+
+
+def test_with_the_vehicle_simulator_process(processes, rclpy_context):
+    """vehicle (sim/pose, sim/obstacles) -> camera -> detector -> obstacles ~ T1's o1."""
+    try:
+        vehicle_exe = executable('fm_planner_sim', 'vehicle')
+    except FileNotFoundError:
+        pytest.skip('fm_planner_sim vehicle not installed')
+    from fm_planner_core.testing import free_udp_port
+    sc = load_scenario('t1')
+    # On the ground 2 m in front of o1's face, heading north (+y) as the vehicle boots.
+    veh = processes.start([vehicle_exe, '--scenario', 't1', '--start', '0.5', '0.0', '0.0',
+                           '--send-port', str(free_udp_port()),
+                           '--listen-port', str(free_udp_port())], 'vehicle')
+    cam = processes.start([executable('fm_planner_sim', 'camera'), '--ros-args',
+                           '-p', 'bounds:=[-3.0, 5.0, -1.0, 9.0, 0.0, 5.0]',
+                           '-p', 'imperfections:=true'], 'camera')
+    det = processes.start([executable('fm_planner_vision', 'obstacle_detector'), '--ros-args',
+                           '-p', 'pose_topic:=sim/pose', '-p', 'tracker_confirm_frames:=2'],
+                          'detector')
+    peer = _Peer(rclpy_context, pose_topics=())
+    try:
+        o1 = sc.obstacles[0].center[:2]
+
+        def seen():
+            return peer.obstacles and any(
+                math.dist(o1, (o.center.x, o.center.y)) < 0.15
+                for o in peer.obstacles[-1].obstacles)
+        assert wait_for(seen, 45.0, 0.2), (processes.log(veh)[-1500:] + processes.log(cam)[-1500:]
+                                           + processes.log(det)[-2000:])
+        # every published obstacle is one of the scenario's (no floor/wall obstacles)
+        for o in peer.obstacles[-1].obstacles:
+            assert min(math.dist(b.center[:2], (o.center.x, o.center.y))
+                       for b in sc.obstacles) < 0.3
+    finally:
+        peer.close()
+    assert veh.poll() is None and cam.poll() is None and det.poll() is None
+
+
+def test_bad_parameters_are_refused(processes, rclpy_context):
+    """A missing model stops the node with a clear error; bad runtime values are refused."""
+    import rclpy
+    from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    bad = processes.start([executable('fm_planner_vision', 'obstacle_detector'), '--ros-args',
+                           '-p', 'backend:=yolo_onnx', '-p', 'model_path:=/nonexistent.onnx'],
+                          'bad')
+    assert bad.wait(30) == 2
+    assert 'no ONNX model' in processes.log(bad)
+    det = processes.start([executable('fm_planner_vision', 'obstacle_detector')], 'detector')
+    from rclpy.executors import SingleThreadedExecutor
+    node = rclpy.create_node('param_client', context=rclpy_context)
+    ex = SingleThreadedExecutor(context=rclpy_context)
+    ex.add_node(node)
+    try:
+        cli = node.create_client(SetParameters, '/obstacle_detector/set_parameters')
+        assert cli.wait_for_service(timeout_sec=20.0)
+
+        def set_(name, value):
+            if isinstance(value, list):
+                v = ParameterValue(type=ParameterType.PARAMETER_DOUBLE_ARRAY,
+                                   double_array_value=value)
+            else:
+                v = ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=value)
+            fut = cli.call_async(SetParameters.Request(
+                parameters=[Parameter(name=name, value=v)]))
+            ex.spin_until_future_complete(fut, timeout_sec=10.0)
+            return fut.result().results[0]
+        assert not set_('roi', [1.0, 2.0, 3.0]).successful  # needs 6 values
+        assert not set_('min_range', 9.0).successful  # >= max_range 8.0
+        assert not set_('tracker_smoothing', 0.0).successful  # outside its range
+        assert set_('max_range', 6.0).successful
+    finally:
+        ex.shutdown()
+        node.destroy_node()
+    assert det.poll() is None

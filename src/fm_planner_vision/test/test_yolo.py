@@ -61,7 +61,7 @@ class TinyYolo(torch.nn.Module):
     input-dependent term (so inference really runs the convolution).
     """
 
-    def __init__(self, nc=3, n=64):
+    def __init__(self, nc=3, n=64, box=(320.0, 320.0, 100.0, 80.0)):
         super().__init__()
         self.nc, self.n = nc, n
         self.conv = torch.nn.Conv2d(3, 4, 3, stride=16)
@@ -71,7 +71,7 @@ class TinyYolo(torch.nn.Module):
             self.head.weight.mul_(0.01)
             b = torch.zeros(4 + nc, n)
             b[4:, :] = -8.0  # logits: nothing detected ...
-            b[:4, 0] = torch.tensor([320.0, 320.0, 100.0, 80.0])  # ... except anchor 0
+            b[:4, 0] = torch.tensor(box)  # ... except anchor 0
             b[4 + 1, 0] = 4.0  # class 1, sigmoid = 0.98
             self.head.bias.copy_(b.flatten())
 
@@ -124,3 +124,31 @@ def test_onnx_class_filter_and_errors(onnx_model, tmp_path):
     bad.write_bytes(b'not a model')
     with pytest.raises(ModelError):
         YoloOnnxDetector(str(bad))
+
+
+def test_yolo_backend_end_to_end_on_a_synthetic_frame(tmp_path):
+    """A YOLO box around a cube (plus floor and sky) lifts to the cube's 3D box."""
+    import math
+    camera = pytest.importorskip('fm_planner_sim.camera')
+    from fm_planner_core.frames import quat_from_yaw
+    from fm_planner_core.geometry import Box
+    from fm_planner_vision.pipeline import Pipeline
+    from fm_planner_vision.projection import CameraModel
+    # The cube's face spans u 218..422, v 138..342 at 3 m; the network's box is larger
+    # (letterboxed input: v + 80 px of padding).
+    path = tmp_path / 'around_cube.onnx'
+    torch.onnx.export(TinyYolo(box=(320.0, 320.0, 260.0, 250.0)).eval(),
+                      torch.rand(1, 3, 640, 640), str(path), opset_version=12,
+                      input_names=['images'], output_names=['output0'], dynamo=False)
+    cube = Box((0.0, 3.6, 0.5), (1.0, 1.0, 1.0), id='b')
+    q = quat_from_yaw(math.pi / 2)
+    f = camera.RGBDCamera([cube], None, imperfections=camera.Imperfections.realsense(),
+                          seed=2).render((0.0, 0.0, 0.5), q)
+    pipe = Pipeline(YoloOnnxDetector(str(path), class_names=['box', 'chair', 'person']))
+    res = pipe.process(f.depth, CameraModel(640, 480, 615.0, 615.0, 320.0, 240.0),
+                       (0.0, 0.0, 0.5), q, f.color)
+    assert len(res.estimates) == 1
+    b = res.estimates[0].box
+    assert b.label == 'chair'
+    assert math.dist(b.center[:2], cube.center[:2]) < 0.06
+    assert np.allclose(b.size, cube.size, atol=0.1)
