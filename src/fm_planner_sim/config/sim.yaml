@@ -74,6 +74,7 @@ ground_truth:               # judging the flight (sim/report)
   arrival_mode: xy          # xy (horizontal distance to the goal) | xyz
   bounds_are_walls: true    # leaving the scenario bounds counts as a collision
   bounds_tolerance: 0.1
+  timeout: 0.0              # RESULT_TIMEOUT when not arrived this long after take-off; 0 = off
 
 ros:                        # only without --no-ros
   node_name: sim_vehicle

@@ -74,13 +74,14 @@ class GroundTruth:
         bounds_are_walls: leaving ``bounds`` (by more than ``bounds_tolerance``) counts
             as a collision.
         liftoff_height: height [m] above which the vehicle counts as airborne.
+        timeout: TIMEOUT when not arrived this long after take-off [s] (0 = never).
     """
 
     def __init__(self, obstacles: Sequence[Box], goal: Optional[Sequence[float]] = None,
                  bounds: Optional[Bounds] = None, vehicle_radius: float = 0.2,
                  arrival_tolerance: float = 0.3, arrival_mode: str = 'xy',
                  bounds_are_walls: bool = True, bounds_tolerance: float = 0.1,
-                 liftoff_height: float = 0.05):
+                 liftoff_height: float = 0.05, timeout: float = 0.0):
         if not (math.isfinite(vehicle_radius) and vehicle_radius >= 0.0):
             raise ValueError(f'vehicle_radius must be >= 0, got {vehicle_radius}')
         if not (math.isfinite(arrival_tolerance) and arrival_tolerance > 0.0):
@@ -97,6 +98,9 @@ class GroundTruth:
         self.walls = bool(bounds_are_walls) and bounds is not None
         self.bounds_tol = float(bounds_tolerance)
         self.liftoff_height = float(liftoff_height)
+        if not (math.isfinite(timeout) and timeout >= 0.0):
+            raise ValueError(f'timeout must be >= 0, got {timeout}')
+        self.timeout = float(timeout)
         self.takeoff_time: Optional[float] = None
         self.length = 0.0
         self.min_clearance = math.inf
@@ -158,4 +162,10 @@ class GroundTruth:
                 self._report = Report(Outcome.ARRIVED, f'within {dist:.2f} m of the goal',
                                       self.elapsed, self.length, self.min_clearance, '', p)
                 return self._report
+        if (result == Outcome.IN_PROGRESS and self.timeout > 0.0
+                and self.takeoff_time is not None and self.elapsed >= self.timeout):
+            self._report = Report(Outcome.TIMEOUT, f'not arrived {self.timeout:.1f} s after '
+                                  'take-off', self.elapsed, self.length, self.min_clearance,
+                                  '', p)
+            return self._report
         return None

@@ -89,7 +89,24 @@ CMD_COMPONENT_ARM_DISARM = 400
 FORCE_MAGIC = 21196
 
 MAV_MODE_FLAG_CUSTOM_MODE_ENABLED = 1
+MAV_MODE_FLAG_AUTO_ENABLED = 4
+MAV_MODE_FLAG_GUIDED_ENABLED = 8
+MAV_MODE_FLAG_STABILIZE_ENABLED = 16
+MAV_MODE_FLAG_MANUAL_INPUT_ENABLED = 64
 MAV_MODE_FLAG_SAFETY_ARMED = 128
+_AUTO_FLAGS = MAV_MODE_FLAG_AUTO_ENABLED | MAV_MODE_FLAG_GUIDED_ENABLED | \
+    MAV_MODE_FLAG_STABILIZE_ENABLED
+#: The legacy base_mode flags PX4's mavlink module adds per main mode (multicopter).
+_MODE_FLAGS = {
+    1: MAV_MODE_FLAG_MANUAL_INPUT_ENABLED | MAV_MODE_FLAG_STABILIZE_ENABLED,   # MANUAL
+    2: MAV_MODE_FLAG_MANUAL_INPUT_ENABLED | MAV_MODE_FLAG_STABILIZE_ENABLED,   # ALTCTL
+    3: (MAV_MODE_FLAG_MANUAL_INPUT_ENABLED | MAV_MODE_FLAG_STABILIZE_ENABLED
+        | MAV_MODE_FLAG_GUIDED_ENABLED),                                      # POSCTL
+    4: _AUTO_FLAGS,                                                           # AUTO.*
+    5: MAV_MODE_FLAG_MANUAL_INPUT_ENABLED,                                    # ACRO
+    6: _AUTO_FLAGS,                                                           # OFFBOARD
+    7: MAV_MODE_FLAG_MANUAL_INPUT_ENABLED | MAV_MODE_FLAG_STABILIZE_ENABLED,   # STABILIZED
+}
 MAV_FRAME_LOCAL_NED = 1
 MAV_FRAME_BODY_NED = 8
 
@@ -313,8 +330,14 @@ class Px4Model:
 
     @property
     def base_mode(self) -> int:
-        return MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | (MAV_MODE_FLAG_SAFETY_ARMED if self.armed
-                                                    else 0)
+        """HEARTBEAT.base_mode as PX4 fills it: custom-mode bit, armed bit, mode flags.
+
+        PX4 also sets the legacy AUTO/GUIDED/STABILIZE/MANUAL_INPUT flags per mode, so
+        clients must test bits (``& 128``), never compare the whole value.
+        """
+        flags = _MODE_FLAGS.get(self.mode.main, 0)
+        return (MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | flags
+                | (MAV_MODE_FLAG_SAFETY_ARMED if self.armed else 0))
 
     @property
     def system_status(self) -> int:

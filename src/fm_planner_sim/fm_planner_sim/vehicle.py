@@ -43,7 +43,7 @@ DEFAULTS: dict = {
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
     'dynamics': {f.name: f.default for f in dataclasses.fields(DynamicsParams)},
     'ground_truth': {'vehicle_radius': 0.2, 'arrival_tolerance': 0.3, 'arrival_mode': 'xy',
-                     'bounds_are_walls': True, 'bounds_tolerance': 0.1},
+                     'bounds_are_walls': True, 'bounds_tolerance': 0.1, 'timeout': 0.0},
     'ros': {'node_name': 'sim_vehicle', 'frame_id': 'map', 'pose_rate_hz': 50.0,
             'report_rate_hz': 2.0, 'clock_rate_hz': 250.0, 'clock': False},
 }
@@ -139,7 +139,8 @@ class Simulator:
         self.truth = GroundTruth(self.scenario.obstacles, self.scenario.goal,
                                  self.scenario.bounds, float(gt['vehicle_radius']),
                                  float(gt['arrival_tolerance']), str(gt['arrival_mode']),
-                                 bool(gt['bounds_are_walls']), float(gt['bounds_tolerance']))
+                                 bool(gt['bounds_are_walls']), float(gt['bounds_tolerance']),
+                                 timeout=float(gt['timeout']))
         link = cfg['link']
         self.link = MavlinkLink(str(link['host']), int(link['send_port']),
                                 int(link['listen_port']), str(link['bind_address']),
@@ -259,13 +260,17 @@ class RosBridge:
         self.executor = SingleThreadedExecutor()
         self.executor.add_node(self.node)
         import threading
+        self._stop = threading.Event()
         self._thread = threading.Thread(target=self._spin, daemon=True)
         self._thread.start()
 
     def _spin(self) -> None:
+        # Only the node's own services (parameters) need spinning; a short timeout lets
+        # close() stop and join this thread before the node is destroyed.
         try:
-            self.executor.spin()
-        except Exception:  # shutdown races end the spin thread; nothing to recover
+            while not self._stop.is_set() and self._rclpy.ok():
+                self.executor.spin_once(timeout_sec=0.1)
+        except Exception:  # context shut down under us: nothing left to serve
             pass
 
     def log(self, line: str) -> None:
@@ -316,9 +321,11 @@ class RosBridge:
             self.publish_report(self.sim.truth.report)
 
     def close(self) -> None:
+        self._stop.set()
+        self._thread.join(2.0)
         try:
             self.executor.shutdown(timeout_sec=1.0)
-        except Exception:
+        except Exception:  # already shut down
             pass
         self.node.destroy_node()
         self._rclpy.try_shutdown()

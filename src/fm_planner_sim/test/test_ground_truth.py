@@ -66,6 +66,13 @@ def test_leaving_bounds_is_a_collision():
     assert fly_line(gt, (0.0, 0.0, 1.0), (3.5, 0.0, 1.0)) == []
 
 
+def test_timeout():
+    gt = GroundTruth([], goal=(10.0, 0.0, 0.5), timeout=2.0)
+    ev = fly_line(gt, (0.0, 0.0, 0.5), (5.0, 0.0, 0.5), speed=1.0)
+    assert [e.result for e in ev] == [Outcome.TIMEOUT]
+    assert ev[0].elapsed == pytest.approx(2.0, abs=0.02)
+
+
 def test_scenario_start_is_clear():
     s = load_scenario('s1')
     gt = GroundTruth(s.obstacles, s.goal, s.bounds)

@@ -65,7 +65,7 @@ def test_custom_mode_encoding_and_boot():
     assert FlightMode.from_custom_mode(84148224) == RTL
     assert RTL.name == 'AUTO.RTL' and OFFBOARD.name == 'OFFBOARD'
     m = Px4Model()
-    assert m.mode == LOITER and m.base_mode == 1 and not m.armed
+    assert m.mode == LOITER and m.base_mode == 29 and not m.armed     # as PX4: 1|4|8|16
     assert m.landed_state == LandedState.ON_GROUND
 
 
@@ -129,7 +129,7 @@ def test_arm_in_offboard_without_stream_rejected_and_arm_delay():
     assert not h.m.armed
     t = h.run(2.0, until=lambda h: h.m.armed)
     assert t - t0 == pytest.approx(0.5, abs=0.01)
-    assert h.m.base_mode == 129
+    assert h.m.base_mode == 157 and h.m.base_mode & 128
 
 
 def test_takeoff_detected_about_two_seconds_after_arming():

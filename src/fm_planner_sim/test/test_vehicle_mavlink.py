@@ -51,7 +51,7 @@ def test_boot_commands_and_robustness(vehicle, processes):
     p, c = vehicle(speed=2.0)
     hb = c.wait('HEARTBEAT', timeout=5.0, since=0.0).msg
     assert hb.autopilot == 12 and hb.type == 2                    # PX4, quadrotor
-    assert hb.custom_mode == LOITER and hb.base_mode == 1         # AUTO.LOITER, disarmed
+    assert hb.custom_mode == LOITER and hb.base_mode == 29        # AUTO.LOITER, disarmed
     # LOCAL_POSITION_NED only once the estimate is valid (1.5 s after boot).
     first = c.wait('LOCAL_POSITION_NED', timeout=5.0, since=0.0).msg
     assert 1.4 <= first.time_boot_ms / 1000.0 <= 1.8
