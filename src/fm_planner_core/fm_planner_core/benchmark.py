@@ -275,8 +275,10 @@ def main(argv=None) -> int:
     table = markdown_table(records, planners, groups, scenarios)
     paper_names = [n for n in scenarios if n in PAPER_SCENARIOS]
     note = clearance_note(paper_names, args.clearance, args.mode) if paper_names else ''
-    infeasible = sum(1 for r in records if r.group == 'random' and r.planner == 'visibility'
-                     and not r.ok)
+    vis_failed = {r.scenario for r in records if r.group == 'random'
+                  and r.planner == 'visibility' and not r.ok}
+    others_ok = sorted({f'{r.planner}@{r.scenario}' for r in records
+                        if r.scenario in vis_failed and r.ok})
     plots = []
     if not args.no_plots:
         from .plotting import plot_paths
@@ -302,8 +304,10 @@ def main(argv=None) -> int:
           'on the same problem. Paper numbers: Xiao et al., Tables 1-2 (flights).', '',
           table, '']
     if args.random:
-        md += [f'Random scenarios where even `visibility` finds no path (obstacles close '
-               f'the workspace): {infeasible} of {args.random}; every planner fails there.', '']
+        md += [f'Random scenarios where `visibility` finds no path (the generator does not '
+               f'guarantee a route): {len(vis_failed)} of {args.random}; other planners '
+               f'succeeded on {len(others_ok)} of them'
+               + (f' ({", ".join(others_ok)})' if others_ok else '') + '.', '']
     if note:
         md += ['## Why A* is longer than the paper\'s 14.3 m', '',
                'A 4-connected path is a staircase: its length is |dy| plus each sideways '

@@ -166,3 +166,17 @@ def test_expired_deadline_times_out():
     with pytest.raises(PlanningError) as err:
         VisibilityPlanner().plan(prob, d)
     assert err.value.code == ErrorCode.TIMEOUT
+
+
+def test_narrow_gap_found_by_refining_polygons():
+    # random_scenario(71): the only route squeezes between two zones; every octagon
+    # vertex in the gap lies in the neighbour's zone, so k = 1 alone finds nothing.
+    prob = random_scenario(71).problem()
+    coarse = run_planner(VisibilityPlanner(max_arc_segments=1), prob, 10.0)
+    assert coarse.error == ErrorCode.NO_VALID_PATH
+    res = run_planner(VisibilityPlanner(), prob, 10.0)
+    assert res.ok and res.info['arc_segments'] == 2
+    assert prob.checker().path_free(res.path)
+    for (oi, vi), w in zip(res.info['vertex_ids'], res.waypoints[1:-1]):
+        v = inflated_vertices(prob.obstacles[oi], prob.clearance + EPSILON, 2)[vi]
+        assert v == pytest.approx(w[:2], abs=1e-9)

@@ -37,3 +37,4 @@
       goal_bias: 0.0
     visibility:
       arc_segments: 1               # octagons
+      max_arc_segments: 8           # refine x2 up to this when no path is found (narrow gaps)

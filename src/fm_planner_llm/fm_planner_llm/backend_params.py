@@ -57,5 +57,7 @@ BACKEND_PARAMS: dict[str, dict[str, tuple[Any, ParameterDescriptor]]] = {
     'visibility': {
         'arc_segments': param(1, 'polygon edges per 90 deg of a rounded corner (1 = octagon)',
                               1, 32),
+        'max_arc_segments': param(8, 'refine the polygons (x2) up to this when no path is '
+                                  'found (narrow gaps)', 1, 64),
     },
 }

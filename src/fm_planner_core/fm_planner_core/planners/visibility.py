@@ -106,6 +106,12 @@ class VisibilityPlanner(Planner):
     Parameters (keyword arguments):
         arc_segments (int, default 1): polygon edges per 90 deg of a rounded corner
             (surface mode) / per quadrant of a disc (centre mode); 1 = octagons.
+        max_arc_segments (int, default 8): when no path exists with ``arc_segments``,
+            retry with twice as many, up to this many. A narrow gap between two
+            zones can be passable although every coarse polygon vertex in it lies in
+            the neighbour's zone; finer polygons hug the zones and find it. Set it to
+            ``arc_segments`` to never refine (fixed vertex ids).
+            ``info['arc_segments']`` says which resolution produced the path.
 
     ``result.info['vertex_ids']`` holds ``(obstacle_index, vertex_index)`` for each
     interior waypoint (indices into ``problem.obstacles`` and into
@@ -114,13 +120,25 @@ class VisibilityPlanner(Planner):
 
     id = 'visibility'
 
-    def __init__(self, arc_segments: int = 1, **params):
-        super().__init__(arc_segments=arc_segments, **params)
+    def __init__(self, arc_segments: int = 1, max_arc_segments: int = 8, **params):
+        super().__init__(arc_segments=arc_segments, max_arc_segments=max_arc_segments,
+                         **params)
         if int(arc_segments) < 1:
             raise ValueError(f'arc_segments must be >= 1, got {arc_segments}')
         self.arc_segments = int(arc_segments)
+        self.max_arc_segments = max(int(max_arc_segments), self.arc_segments)
 
     def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
+        k = self.arc_segments
+        while True:
+            try:
+                return self._plan_k(problem, deadline, k)
+            except PlanningError as exc:
+                if exc.code != ErrorCode.NO_VALID_PATH or 2 * k > self.max_arc_segments:
+                    raise
+                k *= 2
+
+    def _plan_k(self, problem: PlanningProblem, deadline: Deadline, k: int) -> PlanResult:
         start = np.asarray(problem.start, dtype=float)
         goal = np.asarray(problem.goal, dtype=float)
         world = PlanarWorld(problem)
@@ -131,7 +149,7 @@ class VisibilityPlanner(Planner):
         ids: list[tuple[int, int] | None] = [None, None]
         for j, i in enumerate(world.owners):
             verts = inflated_vertices(problem.obstacles[i], world.radius[j] + EPSILON,
-                                      self.arc_segments, problem.mode)
+                                      k, problem.mode)
             for v_idx, (x, y) in enumerate(verts):
                 nodes.append(np.array((x, y)))
                 ids.append((i, v_idx))
@@ -142,12 +160,12 @@ class VisibilityPlanner(Planner):
         ok[:2] = True
         keep = np.flatnonzero(ok)
         pts = pts[keep]
-        ids = [ids[k] for k in keep]
+        ids = [ids[m] for m in keep]
         n = len(pts)
 
         # Straight line first: the common easy case.
         if free_edges(pts[0:1], pts[1:2])[0]:
-            return self._result(world, problem, [start, goal], [], 0)
+            return self._result(world, problem, [start, goal], [], 0, k)
 
         iu, ju = np.triu_indices(n, k=1)
         visible = np.zeros(len(iu), dtype=bool)
@@ -182,19 +200,21 @@ class VisibilityPlanner(Planner):
                     heapq.heappush(heap, (nd + h[v], nd, v))
         if not math.isfinite(dist[1]):
             raise PlanningError(ErrorCode.NO_VALID_PATH,
-                                'goal is not reachable around the inflated obstacles')
+                                f'goal is not reachable around the inflated obstacles '
+                                f'(polygons with {k} edge(s) per quarter turn)')
         order = [1]
         while order[-1] != 0:
             order.append(int(prev[order[-1]]))
         order.reverse()
         interior = order[1:-1]
-        return self._result(world, problem, [start] + [pts[k] for k in interior] + [goal],
-                            [ids[k] for k in interior], len(pts))
+        return self._result(world, problem, [start] + [pts[m] for m in interior] + [goal],
+                            [ids[m] for m in interior], len(pts), k)
 
     def _result(self, world: PlanarWorld, problem: PlanningProblem,
-                pts2d: Sequence[np.ndarray], vertex_ids: list, n_nodes: int) -> PlanResult:
+                pts2d: Sequence[np.ndarray], vertex_ids: list, n_nodes: int,
+                k: int) -> PlanResult:
         return PlanResult(waypoints=world.lift(pts2d, problem.start, problem.goal),
                           planner_id=self.id,
                           info={'vertex_ids': [tuple(v) for v in vertex_ids],
                                 'graph_nodes': n_nodes,
-                                'arc_segments': self.arc_segments})
+                                'arc_segments': k})
