@@ -70,6 +70,10 @@ if [[ -z "$wheel" ]]; then
     wheel="$(find_wheel "$WHEELS")"
     cp "$wheel" "$CACHE/" 2>/dev/null || true
 fi
+# keep a copy outside the work tree, for fresh clones on this machine
+for f in "$wheel" "$WHEELS/$SDIST"; do
+    [[ -f "$CACHE/$(basename "$f")" ]] || cp "$f" "$CACHE/" 2>/dev/null || true
+done
 if [[ "${1:-}" == "--build-only" ]]; then
     echo "wheel: $wheel"
     exit 0

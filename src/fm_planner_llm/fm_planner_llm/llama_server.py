@@ -67,7 +67,7 @@ class LlamaServer:
     """
 
     def __init__(self, model: str | os.PathLike, alias: str = 'fmp-planner-small',
-                 port: int = 0, n_ctx: int = 512, n_threads: int = 1,
+                 port: int = 0, n_ctx: int = 2048, n_threads: int = 1,
                  log_path: str | os.PathLike | None = None, extra_args: tuple = ()):
         self.model = Path(model)
         self.alias = alias
@@ -153,7 +153,7 @@ def tiny_random_gguf(cache_dir: str | os.PathLike | None = None, seed: int = 0) 
     from .gguf_export import export_gguf
     cache = Path(cache_dir) if cache_dir else Path(tempfile.gettempdir()) / 'fm_planner_test_cache'
     cache.mkdir(parents=True, exist_ok=True)
-    out = cache / f'tiny-llama-s{seed}.gguf'
+    out = cache / f'tiny-llama-bytefb-s{seed}.gguf'
     if out.exists():
         return out
     with tempfile.TemporaryDirectory(dir=cache) as tmp:
@@ -165,11 +165,47 @@ def tiny_random_gguf(cache_dir: str | os.PathLike | None = None, seed: int = 0) 
 
 
 def build_tiny_random_llama(out_dir: str | os.PathLike, seed: int = 0) -> Path:
-    """A Hugging Face Llama directory with random weights (1 layer, d=32)."""
+    """A Hugging Face Llama directory with random weights (1 layer, d=32).
+
+    The tokenizer is SentencePiece BPE over the small model's task words (as in
+    :mod:`fm_planner_llm.tokenizer`) but *with byte fallback*, so any text (the
+    paper prompt's newlines, non-ASCII) tokenizes. Without byte fallback llama.cpp
+    aborts the whole server process (``std::out_of_range`` in its SPM tokenizer) on
+    a character outside the vocabulary.
+    """
+    import json
+    import random
+    import tempfile
+
+    import sentencepiece as spm
     import torch
     from transformers import LlamaConfig, LlamaForCausalLM
-    from .tokenizer import build_tokenizer, load_tokenizer
-    out = build_tokenizer(out_dir)
+
+    from .tokenizer import SPECIAL, _BASE_CHARS, load_tokenizer, task_words
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    rng = random.Random(seed)
+    words = task_words()
+    lines = [' '.join(_BASE_CHARS)]
+    for _ in range(20):
+        w = words[:]
+        rng.shuffle(w)
+        lines.append(' '.join(w))
+    with tempfile.TemporaryDirectory() as tmp:
+        corpus = Path(tmp) / 'corpus.txt'
+        corpus.write_text('\n'.join(lines) + '\n', encoding='utf-8')
+        spm.SentencePieceTrainer.train(
+            input=str(corpus), model_prefix=str(Path(tmp) / 'spm'), model_type='bpe',
+            vocab_size=1000, hard_vocab_limit=False, character_coverage=1.0,
+            unk_id=0, bos_id=1, eos_id=2, pad_id=3,
+            unk_piece=SPECIAL['unk_token'], bos_piece=SPECIAL['bos_token'],
+            eos_piece=SPECIAL['eos_token'], pad_piece=SPECIAL['pad_token'],
+            byte_fallback=True, add_dummy_prefix=True, num_threads=1, minloglevel=2)
+        (out / 'tokenizer.model').write_bytes((Path(tmp) / 'spm.model').read_bytes())
+    (out / 'tokenizer_config.json').write_text(json.dumps({
+        'tokenizer_class': 'LlamaTokenizer', **SPECIAL, 'add_bos_token': True,
+        'add_eos_token': False, 'legacy': False, 'model_max_length': 512}))
+    (out / 'special_tokens_map.json').write_text(json.dumps(SPECIAL))
     tok = load_tokenizer(out)
     torch.manual_seed(seed)
     cfg = LlamaConfig(vocab_size=len(tok), hidden_size=32, intermediate_size=64,

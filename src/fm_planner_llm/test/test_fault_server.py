@@ -1,0 +1,227 @@
+"""Faults between the planner and a real llama.cpp server, injected by the fault proxy.
+
+Processes: llama.cpp server <- fault proxy <- planner (in this process, or the
+installed planner node over DDS). Every fault must end in a typed error or the
+fallback path, the next request must be answered, and no invalid path may ever
+come back.
+"""
+
+import json
+import math
+import sys
+import threading
+import time
+
+import pytest
+
+from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create_planner,
+                                      run_planner)
+from fm_planner_core.scenarios import load_scenario
+from fm_planner_core.testing import wait_for
+from fm_planner_llm.backends.openai_backend import EndpointClient
+from fm_planner_llm.endpoints import EndpointConfig
+from fm_planner_llm.fault_proxy import DEFAULT_GARBAGE_CONTENT, FaultProxyControl
+from fm_planner_llm.llama_server import LlamaServer, llama_cpp_available, tiny_random_gguf
+
+pytestmark = [pytest.mark.node,
+              pytest.mark.skipif(not llama_cpp_available(),
+                                 reason='llama-cpp-python[server] missing: '
+                                        'run scripts/build_llama_cpp.sh')]
+
+TYPED = {ErrorCode.TIMEOUT, ErrorCode.BACKEND_UNAVAILABLE, ErrorCode.NO_VALID_PATH}
+#: (name, fault spec, deadline [s]) - each fault is permanent until cleared.
+FAULTS = [
+    ('drop', {'mode': 'drop'}, 3.0),
+    ('drop_mid', {'mode': 'drop_mid'}, 3.0),
+    ('http500', {'mode': 'status', 'status': 500}, 3.0),
+    ('http429', {'mode': 'status', 'status': 429, 'retry_after': 1}, 3.0),
+    ('slow', {'mode': 'slow', 'delay_s': 6.0}, 2.0),
+    ('drip', {'mode': 'drip', 'delay_s': 0.4, 'chunk': 4}, 2.0),
+    ('truncate', {'mode': 'truncate'}, 3.0),
+    ('garbage', {'mode': 'garbage'}, 3.0),
+    ('garbage_json', {'mode': 'garbage_json'}, 3.0),
+    ('garbage_content', {'mode': 'garbage_content'}, 3.0),
+]
+
+
+def start_proxy(processes, tmp_path, upstream):
+    port_file = tmp_path / f'proxy-{time.monotonic_ns()}.port'
+    proc = processes.start([sys.executable, '-m', 'fm_planner_llm.fault_proxy',
+                            '--upstream', upstream, '--port-file', port_file], 'proxy')
+    assert wait_for(lambda: port_file.exists() or proc.poll() is not None, 20)
+    assert proc.poll() is None, processes.log(proc)
+    url = f'http://127.0.0.1:{port_file.read_text()}'
+    return proc, url, FaultProxyControl(url)
+
+
+@pytest.fixture(scope='module')
+def server(tmp_path_factory):
+    log = tmp_path_factory.mktemp('llama') / 'server.log'
+    with LlamaServer(tiny_random_gguf(), alias='tiny', log_path=log) as s:
+        yield s
+
+
+@pytest.fixture
+def proxy(processes, tmp_path, server):
+    proc, url, ctl = start_proxy(processes, tmp_path, server.origin)
+    yield url, ctl
+    ctl.close()
+
+
+def endpoint(url, **kw):
+    return {'name': 'via-proxy', 'base_url': url + '/v1', 'model': 'tiny', 'max_tokens': 32,
+            'temperature': 0.0, 'timeout': 10.0, 'max_retries': 2, 'backoff_initial': 0.1,
+            'backoff_max': 0.5, **kw}
+
+
+def assert_safe(problem, res):
+    if res.ok:
+        assert math.dist(res.path[0], problem.start) < 1e-6
+        assert math.dist(res.path[-1], problem.goal) < 1e-6
+        assert problem.checker().first_violation(res.path) is None
+    else:
+        assert res.path == [] and res.error in TYPED, (res.error, res.message)
+
+
+@pytest.mark.parametrize('name, spec, deadline', FAULTS, ids=[f[0] for f in FAULTS])
+def test_fault_gives_typed_error_or_fallback_and_the_next_request_is_answered(
+        proxy, name, spec, deadline):
+    url, ctl = proxy
+    problem = load_scenario('s1').problem()
+    planner = create_planner('llm_openai', endpoint=endpoint(url))
+    fallback = create_planner('astar')
+    ctl.set(**spec)
+    t0 = time.monotonic()
+    res = run_planner(planner, problem, deadline)
+    took = time.monotonic() - t0
+    assert not res.ok and res.error in TYPED, (res.error, res.message)
+    assert took < deadline + 0.3, f'{name}: {took:.2f} s for a {deadline} s deadline'
+    assert_safe(problem, res)
+    res = run_planner(planner, problem, deadline, fallback=fallback)
+    assert res.ok and res.fallback_used and res.planner_id == 'astar', res.message
+    assert_safe(problem, res)
+    # the same planner object answers the next request once the fault is gone
+    ctl.clear()
+    before = ctl.stats()['counts'].get('pass', 0)
+    res = run_planner(planner, problem, 20.0)
+    assert ctl.stats()['counts'].get('pass', 0) == before + 1     # one clean round trip
+    assert res.raw_output and DEFAULT_GARBAGE_CONTENT not in res.raw_output
+    assert_safe(problem, res)
+
+
+@pytest.mark.parametrize('spec', [
+    {'mode': 'status', 'status': 503, 'count': 1},
+    {'mode': 'status', 'status': 429, 'retry_after': 0.5, 'count': 1},
+    {'mode': 'drop', 'count': 1},
+    {'mode': 'drop_mid', 'count': 2},
+    {'mode': 'truncate', 'count': 1},
+    {'mode': 'garbage', 'count': 1},
+], ids=lambda s: f'{s["mode"]}x{s["count"]}')
+def test_transient_faults_are_retried_to_success(proxy, spec):
+    url, ctl = proxy
+    ctl.set(**spec)
+    client = EndpointClient(EndpointConfig.from_dict('p', endpoint(url)))
+    body = {'model': 'tiny', 'prompt': 'S 0.0 6.0 G 0.0 -7.0 C 0.7 >', 'max_tokens': 8}
+    call = client.call('completions', body, Deadline(15.0))
+    assert len(call.attempts) == spec['count'] + 1
+    assert call.attempts[-1]['status'] == 200 and isinstance(call.text, str)
+    if spec.get('retry_after'):
+        assert call.latency_s >= spec['retry_after']
+
+
+def test_server_killed_mid_request_then_restarted(processes, tmp_path):
+    """SIGKILL the real server while a request is in flight (held by the proxy),
+    fall back, bring the server back on the same port and plan again."""
+    gguf = tiny_random_gguf()
+    srv = LlamaServer(gguf, alias='tiny', log_path=tmp_path / 'a.log').start()
+    try:
+        _, url, ctl = start_proxy(processes, tmp_path, srv.origin)
+        ctl.set('slow', delay_s=1.0, count=1)
+        problem = load_scenario('s2').problem()
+        planner = create_planner('llm_openai', endpoint=endpoint(url))
+        out = {}
+        t = threading.Thread(target=lambda: out.setdefault('res', run_planner(
+            planner, problem, 6.0, fallback=create_planner('astar'))))
+        t.start()
+        time.sleep(0.4)
+        srv.kill()                                   # the request is in flight now
+        t.join(30)
+        res = out['res']
+        assert res.ok and res.fallback_used
+        assert res.info['primary_error'] in ('BACKEND_UNAVAILABLE', 'TIMEOUT')
+        assert_safe(problem, res)
+        srv2 = LlamaServer(gguf, alias='tiny', port=srv.port,
+                           log_path=tmp_path / 'b.log').start()
+        try:
+            res = run_planner(planner, problem, 20.0)
+            assert res.raw_output and res.error in (ErrorCode.NONE, ErrorCode.NO_VALID_PATH)
+            assert_safe(problem, res)
+        finally:
+            srv2.stop()
+        ctl.close()
+    finally:
+        srv.stop()
+
+
+rclpy = pytest.importorskip('rclpy')
+
+
+@pytest.mark.e2e
+def test_planner_node_stays_up_across_faults(processes, tmp_path, rclpy_context, server):
+    """The installed planner node (llm_openai via the proxy, fallback A*) answers every
+    request during and after each fault, and never publishes an invalid path."""
+    from fm_planner_core.testing import executable
+    from fm_planner_llm.conversions import obstacles_to_msg, path_from_msg, point_to_pose
+    from fm_planner_msgs.srv import PlanPath
+    from rclpy.executors import SingleThreadedExecutor
+
+    _, url, ctl = start_proxy(processes, tmp_path, server.origin)
+    eps = tmp_path / 'endpoints.yaml'
+    eps.write_text(json.dumps({'endpoints': {'llamacpp-fmp-small': {
+        **endpoint(url), 'name': 'llamacpp-fmp-small', 'api': 'completions',
+        'prompt_format': 'fmp'}}}))
+    params = tmp_path / 'planner.yaml'
+    params.write_text('planner:\n  ros__parameters:\n'
+                      '    planners: [astar, llm_openai]\n'
+                      '    fallback_planner: astar\n'
+                      '    timeout: 2.5\n')
+    node = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+                            '--params-file', params], 'planner',
+                           env={'FMP_ENDPOINTS_FILE': str(eps)})
+    test_node = rclpy.create_node('fault_test_client', context=rclpy_context)
+    ex = SingleThreadedExecutor(context=rclpy_context)
+    ex.add_node(test_node)
+    client = test_node.create_client(PlanPath, 'plan_path')
+    try:
+        assert client.wait_for_service(timeout_sec=30.0), processes.log(node)
+        sc = load_scenario('s1')
+        problem = sc.problem()
+
+        def plan():
+            req = PlanPath.Request()
+            req.start = point_to_pose(sc.start, 'map')
+            req.goal = point_to_pose(sc.goal, 'map')
+            req.obstacles = obstacles_to_msg(sc.obstacles, 'map')
+            req.planner_id = 'llm_openai'
+            fut = client.call_async(req)
+            ex.spin_until_future_complete(fut, timeout_sec=30.0)
+            assert fut.done(), 'plan_path timed out: ' + processes.log(node)[-2000:]
+            return fut.result()
+
+        for name, spec, _ in FAULTS:
+            ctl.set(**spec)
+            r = plan()
+            assert node.poll() is None, f'node died on {name}: ' + processes.log(node)[-2000:]
+            assert r.error_code == 0 and r.fallback_used and r.planner_used == 'astar', \
+                (name, r.error_code, r.error_msg)
+            pts = path_from_msg(r.path)
+            assert problem.checker().first_violation(pts) is None
+            assert math.dist(pts[0], sc.start) < 1e-6 and math.dist(pts[-1], sc.goal) < 1e-6
+            ctl.clear()
+            r = plan()                              # answered by the model again
+            assert r.error_code == 0 and r.raw_output, (name, r.error_msg)
+        assert node.poll() is None
+    finally:
+        ex.shutdown()
+        test_node.destroy_node()
+        ctl.close()
