@@ -359,6 +359,16 @@ class PlannerNode(Node):
                 self._vehicle = p
 
     def _on_goal(self, msg: PoseStamped):
+        self._guarded('goal_pose', self._handle_goal, msg)
+
+    def _guarded(self, what: str, fn, *args) -> None:
+        """Run a replanner callback; log (not raise) unexpected errors so the node stays up."""
+        try:
+            fn(*args)
+        except Exception as exc:  # noqa: BLE001
+            self.get_logger().error(f'{what} handler failed: {type(exc).__name__}: {exc}')
+
+    def _handle_goal(self, msg: PoseStamped):
         with self._lock:
             config = self.config
             vehicle = self._vehicle
@@ -392,6 +402,9 @@ class PlannerNode(Node):
             self._publish(res, config)
 
     def _on_obstacles(self, msg: ObstacleArray):
+        self._guarded('obstacles', self._handle_obstacles, msg)
+
+    def _handle_obstacles(self, msg: ObstacleArray):
         try:
             boxes = obstacles_from_msg(msg, self.config.frame_id)
         except ConversionError as exc:
@@ -437,6 +450,9 @@ class PlannerNode(Node):
         self._replan(vehicle, goal, obstacles, config, 'replan')
 
     def _on_retry_timer(self):
+        self._guarded('replan timer', self._handle_retry)
+
+    def _handle_retry(self):
         with self._lock:
             pending = self._replan_pending
             due = (self._last_replan + self.config.replan_min_interval <= time.monotonic())
