@@ -40,7 +40,7 @@ import numpy as np
 
 from .geometry import DEFAULT_CLEARANCE
 from .metrics import percentile
-from .planning import (ErrorCode, Planner, PlanningError, PlanningProblem, create_planner,
+from .planning import (Planner, PlanningError, PlanningProblem, create_planner,
                        run_planner)
 from .scenarios import PAPER_SCENARIOS, Scenario, load_scenario, random_scenario
 

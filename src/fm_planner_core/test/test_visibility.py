@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from fm_planner_core.geometry import Box, CollisionChecker, path_length, point_box_distance
+from fm_planner_core.geometry import Box, CollisionChecker
 from fm_planner_core.planners.planar import segments_rects_distance
 from fm_planner_core.planners.visibility import EPSILON, VisibilityPlanner, inflated_vertices
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, PlanningProblem,
