@@ -22,6 +22,7 @@ setup(
     entry_points={
         'console_scripts': [
             'vehicle = fm_planner_sim.vehicle:main',
+            'sim_bench = fm_planner_sim.bench:main',
             'camera = fm_planner_sim.camera_node:main',
         ],
     },

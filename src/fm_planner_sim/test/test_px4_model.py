@@ -191,6 +191,20 @@ def test_land_landed_auto_disarm_and_return_to_user_mode():
     assert 'Landing detected' in texts and 'Disarmed by landing' in texts
 
 
+def test_rtl_climbs_returns_and_lands():
+    h = Harness(failsafe_action='rtl', rtl_return_alt=1.5)
+    h.takeoff_offboard(z=-1.0)                          # home = (0, 0), where it armed
+    h.target = (4.0, -3.0, -1.0)
+    assert h.run(10.0, until=lambda h: math.dist(h.q.state.pos, (4, -3, -1)) < 0.05)
+    h.target = None
+    h.run(3.0, until=lambda h: h.m.mode == RTL)
+    climbed = []
+    h.run(30.0, until=lambda h: climbed.append(h.q.state.pos[2]) or not h.m.armed)
+    assert min(climbed) == pytest.approx(-1.5, abs=0.1)   # climbed to the return altitude
+    assert not h.m.armed and h.q.state.on_ground
+    assert math.hypot(*h.q.state.pos[:2]) < 0.1        # landed at home
+
+
 def test_land_descends_at_land_speed():
     h = Harness(land_speed=0.7)
     h.takeoff_offboard(z=-2.5)

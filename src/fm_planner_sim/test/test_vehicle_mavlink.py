@@ -218,6 +218,16 @@ def test_collision_log_line(vehicle, processes):
     assert processes.stop(p) == 0
 
 
+def test_nobody_listening(processes):
+    # Telemetry into a closed port (ICMP port unreachable) must not hurt the vehicle.
+    p = processes.start([executable('fm_planner_sim', 'vehicle'), '--no-ros', '--send-port',
+                         free_udp_port(), '--listen-port', free_udp_port(),
+                         '--speed-factor', 5], 'lonely')
+    time.sleep(3.0)
+    assert p.poll() is None, processes.log(p)
+    assert processes.stop(p, signal.SIGTERM) == 0
+
+
 def test_bad_flags_fail_cleanly(processes):
     exe = executable('fm_planner_sim', 'vehicle')
     p = processes.start([exe, '--no-ros', '--scenario', 'no_such_scenario'], 'bad_scenario')
