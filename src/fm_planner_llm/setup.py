@@ -23,6 +23,10 @@ setup(
     entry_points={
         'console_scripts': [
             'planner = fm_planner_llm.planner_node:main',
+            'dataset = fm_planner_llm.dataset:main',
+            'train = fm_planner_llm.train:main',
+            'evaluate_llm = fm_planner_llm.evaluate:main',
+            'build_tokenizer = fm_planner_llm.tokenizer:main',
             'gguf_export = fm_planner_llm.gguf_export:main',
             'fault_proxy = fm_planner_llm.fault_proxy:main',
             'bench_endpoints = fm_planner_llm.bench_endpoints:main',

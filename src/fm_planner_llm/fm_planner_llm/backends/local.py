@@ -1,0 +1,241 @@
+"""``llm_local``: a local transformers model (optionally + LoRA adapter) as a planner.
+
+Default model: the shipped small planner model ``models/fmp-planner-small`` (a small
+task-specific Llama-architecture model trained from scratch, *not* Llama-3.1). A
+model directory with ``fmp.json`` (``{"fmp_format": "dialect"}``) speaks the token
+dialect of :mod:`fm_planner_llm.prompt` and is decoded with a grammar mask (only
+``o<i>`` of existing obstacles, ``v<j>`` and ``G`` can follow each other); any
+other causal LM gets the paper's chat prompt and answers in JSON.
+
+Per query, ``samples`` answers are drawn in one batch (the first greedy, the others
+at ``temperature``), parsed, checked, refined, and the shortest valid one wins
+(:mod:`fm_planner_llm.sampling`). Generation stops when the deadline passes.
+torch and transformers are imported here only, when the backend is created.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+
+from fm_planner_core.planning import (Deadline, ErrorCode, Planner, PlanningError,
+                                      PlanningProblem, PlanResult)
+
+from ..parser import parse_dialect, parse_response
+from ..prompt import build_messages, dialect_frame, dialect_prompt
+from ..sampling import select
+from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
+
+#: The shipped model, inside the package.
+DEFAULT_MODEL_DIR = Path(__file__).resolve().parent.parent / 'models' / 'fmp-planner-small'
+MAX_DIALECT_WAYPOINTS = 16
+
+
+def default_model_path() -> str:
+    return str(DEFAULT_MODEL_DIR)
+
+
+class LocalLLMPlanner(Planner):
+    """Planner backed by a local Hugging Face causal LM.
+
+    Parameters (keyword arguments):
+        model_path (str): model directory; '' = the shipped small model.
+        adapter_path (str): PEFT LoRA adapter directory ('' = none).
+        samples (int, default 4): answers per query (self-consistency).
+        temperature (float, default 0.7): sampling temperature of samples 2..n.
+        max_new_tokens (int, default 0 = 40 for the dialect, 512 for chat models).
+        device (str): 'cpu', 'cuda' or 'auto'.
+        seed (int): torch RNG seed, re-applied per query (reproducible plans).
+        threads (int): torch CPU threads (0 = leave torch's default).
+    """
+
+    id = 'llm_local'
+
+    def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
+                 temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
+                 seed: int = 0, threads: int = 0, **params):
+        super().__init__(model_path=model_path, adapter_path=adapter_path, samples=samples,
+                         temperature=temperature, max_new_tokens=max_new_tokens,
+                         device=device, seed=seed, threads=threads, **params)
+        if int(samples) < 1:
+            raise ValueError(f'samples must be >= 1, got {samples}')
+        if not (math.isfinite(float(temperature)) and float(temperature) >= 0.0):
+            raise ValueError(f'temperature must be >= 0, got {temperature}')
+        if int(max_new_tokens) < 0:
+            raise ValueError(f'max_new_tokens must be >= 0, got {max_new_tokens}')
+        self.samples = int(samples)
+        self.temperature = float(temperature)
+        self.seed = int(seed)
+        path = Path(model_path or DEFAULT_MODEL_DIR).expanduser()
+        if not (path / 'config.json').is_file():
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
+                                f'no model at {path} (config.json missing)')
+        self.model_path = path
+        fmp = path / 'fmp.json'
+        self.format = json.loads(fmp.read_text()).get('fmp_format', 'chat') \
+            if fmp.is_file() else 'chat'
+        self.max_new_tokens = int(max_new_tokens) or (4 + 2 * MAX_DIALECT_WAYPOINTS
+                                                      if self.format == 'dialect' else 512)
+        try:
+            import torch
+            from transformers import AutoModelForCausalLM, AutoTokenizer
+        except ImportError as exc:
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
+                                f'llm_local needs torch and transformers: {exc}') from exc
+        self._torch = torch
+        if threads:
+            torch.set_num_threads(int(threads))
+        if device == 'auto':
+            device = 'cuda' if torch.cuda.is_available() else 'cpu'
+        if device.startswith('cuda') and not torch.cuda.is_available():
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE, 'device cuda: CUDA unavailable')
+        self.device = device
+        t0 = time.monotonic()
+        self.tok = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
+        dtype = torch.float32 if device == 'cpu' else torch.bfloat16
+        model = AutoModelForCausalLM.from_pretrained(str(path), local_files_only=True,
+                                                     dtype=dtype)
+        if adapter_path:
+            from peft import PeftModel
+            model = PeftModel.from_pretrained(model, str(Path(adapter_path).expanduser()))
+        self.model = model.to(device).eval()
+        self.load_seconds = time.monotonic() - t0
+        if self.format == 'dialect':
+            vocab = self.tok.get_vocab()
+            self._word = {p[1:]: i for p, i in vocab.items() if p.startswith('▁')}
+            self._o = [self._word[f'o{i}'] for i in range(MAX_OBSTACLES)]
+            self._v = [self._word[f'v{j}'] for j in range(MAX_VERTICES)]
+            self._id_word = {i: w for w, i in self._word.items()}
+
+    # -- planning -----------------------------------------------------------------------
+    def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
+        t0 = time.monotonic()
+        self._torch.manual_seed(self.seed)
+        if self.format == 'dialect':
+            texts = self._generate_dialect(problem, deadline)
+            sel = select(problem, texts, parse=lambda t: parse_dialect(t, problem))
+        else:
+            texts = self._generate_chat(problem, deadline)
+            sel = select(problem, texts, parse=lambda t: parse_response(t, problem))
+        latency = time.monotonic() - t0
+        info = {'samples': len(sel.samples), 'valid_samples': sel.valid_samples,
+                'raw_valid_samples': sel.raw_valid_samples,
+                'raw_valid': bool(sel.best is not None and sel.best.raw_valid),
+                'greedy_raw_valid': bool(sel.samples and sel.samples[0].raw_valid),
+                'latency': latency, 'format': self.format, 'texts': texts}
+        if sel.best is None:
+            raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                f'no valid path among {len(texts)} samples: {sel.failure()}',
+                                sel.raw_output())
+        best = sel.best
+        info['repaired'] = best.refined.repaired
+        info['repairs'] = best.refined.actions
+        return PlanResult(path=best.refined.waypoints, waypoints=best.parsed.waypoints,
+                          planner_id=self.id, raw_output=best.text, info=info)
+
+    def _generate_dialect(self, problem: PlanningProblem, deadline: Deadline) -> list[str]:
+        torch = self._torch
+        frame = dialect_frame(problem)
+        n_obs = len(frame.problem.obstacles)
+        if n_obs > MAX_OBSTACLES:
+            raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                f'the small model plans among at most {MAX_OBSTACLES} '
+                                f'obstacles, got {n_obs}')
+        prompt = dialect_prompt(frame)
+        ids = [self.tok.bos_token_id] + [self._word[w] for w in prompt.split()]
+        n = self.samples
+        x = torch.tensor([ids] * n, device=self.device)
+        vocab = self.model.config.vocab_size
+        w_id, g_id, eos = self._word['W'], self._word['G'], self.tok.eos_token_id
+        allow_o = torch.full((vocab,), -math.inf, device=self.device)
+        allow_o[self._o[:n_obs]] = 0.0
+        allow_o[g_id] = 0.0
+        allow_g = torch.full((vocab,), -math.inf, device=self.device)
+        allow_g[g_id] = 0.0
+        allow_v = torch.full((vocab,), -math.inf, device=self.device)
+        allow_v[self._v] = 0.0
+        out = [[w_id] for _ in range(n)]
+        done = [False] * n
+        past = None
+        step_in = torch.cat([x, torch.full((n, 1), w_id, device=self.device)], dim=1)
+        temps = torch.tensor([0.0] + [self.temperature] * (n - 1), device=self.device)
+        with torch.no_grad():
+            for t in range(self.max_new_tokens):
+                if deadline.expired():
+                    raise PlanningError(ErrorCode.TIMEOUT,
+                                        f'generation exceeded the {deadline.seconds:.3f} s '
+                                        'deadline', '\n---\n'.join(self._words(o) for o in out))
+                res = self.model(input_ids=step_in, past_key_values=past, use_cache=True)
+                past = res.past_key_values
+                logits = res.logits[:, -1, :].float()
+                nxt = []
+                for r in range(n):
+                    if done[r]:
+                        nxt.append(eos)
+                        continue
+                    last = out[r][-1]
+                    n_pairs = (len(out[r]) - 1) // 2
+                    if last in self._o:
+                        mask = allow_v
+                    elif n_pairs >= MAX_DIALECT_WAYPOINTS or t >= self.max_new_tokens - 2:
+                        mask = allow_g
+                    else:
+                        mask = allow_o
+                    lg = logits[r] + mask
+                    if temps[r] <= 0.0:
+                        k = int(torch.argmax(lg))
+                    else:
+                        k = int(torch.multinomial(torch.softmax(lg / temps[r], -1), 1))
+                    out[r].append(k)
+                    if k == g_id:
+                        done[r] = True
+                    nxt.append(k)
+                if all(done):
+                    break
+                step_in = torch.tensor(nxt, device=self.device).view(n, 1)
+        return [self._words(o) for o in out]
+
+    def _words(self, ids: list[int]) -> str:
+        return ' '.join(self._id_word.get(i, '?') for i in ids)
+
+    def _generate_chat(self, problem: PlanningProblem, deadline: Deadline) -> list[str]:
+        torch = self._torch
+        from transformers import StoppingCriteria, StoppingCriteriaList
+
+        class _Deadline(StoppingCriteria):
+            def __call__(self, input_ids, scores, **kw):
+                return torch.full((input_ids.shape[0],), deadline.expired(),
+                                  dtype=torch.bool, device=input_ids.device)
+
+        msgs = build_messages(problem)
+        if getattr(self.tok, 'chat_template', None):
+            enc = self.tok.apply_chat_template(msgs, add_generation_prompt=True,
+                                               return_tensors='pt', return_dict=True)
+            ids = enc['input_ids']
+        else:
+            text = '\n\n'.join(m['content'] for m in msgs) + '\n\n'
+            ids = self.tok(text, return_tensors='pt')['input_ids']
+        ids = ids.to(self.device)
+        pad = self.tok.pad_token_id if self.tok.pad_token_id is not None \
+            else self.tok.eos_token_id
+        texts = []
+        kw = dict(max_new_tokens=self.max_new_tokens, pad_token_id=pad,
+                  stopping_criteria=StoppingCriteriaList([_Deadline()]))
+        with torch.no_grad():
+            greedy = self.model.generate(ids, attention_mask=torch.ones_like(ids),
+                                         do_sample=False, **kw)
+            texts.append(self.tok.decode(greedy[0, ids.shape[1]:], skip_special_tokens=True))
+            if self.samples > 1 and not deadline.expired():
+                more = self.model.generate(ids, attention_mask=torch.ones_like(ids),
+                                           do_sample=True,
+                                           temperature=max(self.temperature, 1e-3),
+                                           num_return_sequences=self.samples - 1, **kw)
+                texts += [self.tok.decode(s[ids.shape[1]:], skip_special_tokens=True)
+                          for s in more]
+        if deadline.expired():
+            raise PlanningError(ErrorCode.TIMEOUT,
+                                f'generation exceeded the {deadline.seconds:.3f} s deadline',
+                                '\n---\n'.join(texts))
+        return texts

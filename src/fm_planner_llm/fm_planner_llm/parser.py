@@ -1,0 +1,310 @@
+"""Turn model text into waypoints, or a typed parse error; never raises.
+
+Accepted answers, in order of preference:
+
+1. the small model's dialect ``W o2 v5 o0 v1 G`` (needs the problem to decode the
+   named obstacle corners, see :mod:`fm_planner_llm.prompt`);
+2. JSON: ``{"waypoints": [[x, y, z], ...]}`` (also ``path``/``points``/``waypoint``
+   keys, lists of ``{"x":, "y":, "z":}`` objects, or a bare list of points), inside
+   code fences or surrounded by chatter;
+3. points in prose: ``(x, y, z)`` tuples or ``[x, y, z]`` lists.
+
+``<think>...</think>`` blocks (DeepSeek-R1 style) are dropped first; an unclosed
+one means the answer was cut off (``TRUNCATED``). Points with 2 coordinates get the
+altitude of the start (or ``default_z``); non-finite values, other arities and
+magnitudes beyond ``max_abs`` [m] are errors, not guesses.
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, Sequence
+
+from fm_planner_core.planning import PlanningProblem
+
+from .tokenizer import MAX_OBSTACLES, MAX_VERTICES
+
+#: Coordinates beyond this magnitude [m] are rejected as absurd.
+DEFAULT_MAX_ABS = 1000.0
+_NUM = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|NaN|inf|Infinity|infinity)'
+_TUPLE = re.compile(r'[\(\[]\s*(' + _NUM + r')\s*,\s*(' + _NUM + r')\s*(?:,\s*(' + _NUM
+                    + r')\s*)?(?:,\s*(' + _NUM + r')\s*)?[\)\]]')
+_FENCE = re.compile(r'```[a-zA-Z0-9_-]*\s*\n?(.*?)```', re.S)
+_THINK = re.compile(r'<think>.*?</think>', re.S | re.I)
+_DIALECT = re.compile(r'(?:^|\s)W(?:\s+o\d+\s+v\d+)*(?:\s+G(?:\s|$)|\s*$)|(?:^|\s)W\s+o\d+')
+_KEYS = ('waypoints', 'path', 'points', 'waypoint', 'trajectory')
+
+
+class ParseErrorKind(str, enum.Enum):
+    """Why a model answer gave no waypoints."""
+
+    EMPTY = 'EMPTY'                  # nothing (or only whitespace / reasoning) to parse
+    NO_WAYPOINTS = 'NO_WAYPOINTS'    # no point list found
+    TRUNCATED = 'TRUNCATED'          # the answer stops mid-way (unclosed JSON/think/dialect)
+    NON_FINITE = 'NON_FINITE'        # NaN or inf in a coordinate
+    WRONG_ARITY = 'WRONG_ARITY'      # a point without 2 or 3 coordinates
+    OUT_OF_RANGE = 'OUT_OF_RANGE'    # absurd magnitudes
+    BAD_TOKEN = 'BAD_TOKEN'          # dialect: a word out of place
+    BAD_INDEX = 'BAD_INDEX'          # dialect: obstacle/vertex index that does not exist
+
+
+@dataclass
+class ParseResult:
+    """Parsed waypoints [m] (map frame) or an error; ``format`` says what was found."""
+
+    waypoints: list[tuple[float, float, float]] = field(default_factory=list)
+    error: ParseErrorKind | None = None
+    message: str = ''
+    format: str = ''
+    vertex_ids: list[tuple[int, int]] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None and len(self.waypoints) >= 1
+
+
+def _fail(kind: ParseErrorKind, msg: str, fmt: str = '') -> ParseResult:
+    return ParseResult(error=kind, message=msg, format=fmt)
+
+
+def parse_response(text: Any, problem: PlanningProblem | None = None,
+                   max_abs: float = DEFAULT_MAX_ABS,
+                   default_z: float | None = None) -> ParseResult:
+    """Parse a model answer (JSON, dialect, or points in prose). Never raises."""
+    try:
+        return _parse(text, problem, max_abs, default_z)
+    except Exception as exc:  # a parser bug must surface as a typed error, not a crash
+        return _fail(ParseErrorKind.NO_WAYPOINTS, f'parser error: {type(exc).__name__}: {exc}')
+
+
+def _parse(text, problem, max_abs, default_z) -> ParseResult:
+    if not isinstance(text, str):
+        return _fail(ParseErrorKind.EMPTY, f'expected text, got {type(text).__name__}')
+    body = _THINK.sub(' ', text)
+    m = re.search(r'<think>', body, re.I)
+    if m:
+        rest = body[:m.start()]
+        if not rest.strip():
+            return _fail(ParseErrorKind.TRUNCATED, 'the reasoning block never ends (<think> '
+                         'without </think>)')
+        body = rest
+    body = body.replace('</think>', ' ')
+    if not body.strip():
+        return _fail(ParseErrorKind.EMPTY, 'the answer is empty')
+    if default_z is None and problem is not None:
+        default_z = float(problem.start[2])
+
+    if problem is not None and _DIALECT.search(body) and not re.search(r'[\[\{\(]', body):
+        return parse_dialect(body, problem)
+
+    fences = _FENCE.findall(body)
+    candidates = fences + [body]
+    saw_json_start = False
+    for cand in candidates:
+        pts, started = _json_points(cand)
+        saw_json_start = saw_json_start or started
+        if pts is not None:
+            return _validate(pts, 'json', max_abs, default_z)
+    # Unterminated fence: ``` without a closing one.
+    if body.count('```') % 2 == 1:
+        tail = body[body.rfind('```') + 3:]
+        pts, _ = _json_points(tail)
+        if pts is not None:
+            return _validate(pts, 'json', max_abs, default_z)
+        return _fail(ParseErrorKind.TRUNCATED, 'code fence is never closed', 'json')
+    if saw_json_start and _looks_truncated(body):
+        return _fail(ParseErrorKind.TRUNCATED, 'the JSON answer stops before it is complete',
+                     'json')
+    tuples = [[g for g in m.groups() if g is not None] for m in _TUPLE.finditer(body)]
+    if tuples:
+        pts = [[_to_float(v) for v in t] for t in tuples]
+        return _validate(pts, 'tuples', max_abs, default_z)
+    if problem is not None and re.search(r'(?:^|\s)W(?:\s|$)', body):
+        return parse_dialect(body, problem)
+    if saw_json_start:
+        return _fail(ParseErrorKind.NO_WAYPOINTS, 'JSON found but no point list in it', 'json')
+    return _fail(ParseErrorKind.NO_WAYPOINTS, 'no waypoints found in the answer')
+
+
+def _looks_truncated(body: str) -> bool:
+    s = body.rstrip()
+    opens = s.count('[') + s.count('{')
+    closes = s.count(']') + s.count('}')
+    return opens > closes
+
+
+def _to_float(v: Any) -> float:
+    if isinstance(v, bool):
+        raise TypeError('booleans are not coordinates')
+    if isinstance(v, (int, float)):
+        return float(v)
+    if isinstance(v, str):
+        s = v.strip().lower()
+        if s in ('nan', '+nan', '-nan'):
+            return math.nan
+        if s in ('inf', '+inf', 'infinity', '+infinity'):
+            return math.inf
+        if s in ('-inf', '-infinity'):
+            return -math.inf
+        return float(s)
+    raise TypeError(f'{type(v).__name__} is not a coordinate')
+
+
+def _as_points(obj: Any) -> list | None:
+    """A list of coordinate lists from a decoded JSON value, or None when it is not one."""
+    if isinstance(obj, dict):
+        for key in _KEYS:
+            for k, v in obj.items():
+                if isinstance(k, str) and k.lower() == key:
+                    return _as_points(v)
+        for v in obj.values():  # e.g. {"answer": {"waypoints": ...}}
+            if isinstance(v, (dict, list)):
+                pts = _as_points(v)
+                if pts is not None:
+                    return pts
+        return None
+    if isinstance(obj, list) and obj:
+        out = []
+        for p in obj:
+            if isinstance(p, dict) and any(k in p for k in ('x', 'y')):
+                out.append([p.get(k) for k in ('x', 'y', 'z') if k in p])
+            elif isinstance(p, (list, tuple)) and all(
+                    isinstance(v, (int, float, str)) and not isinstance(v, bool) for v in p):
+                out.append(list(p))
+            else:
+                return None
+        return out
+    return None
+
+
+def _json_points(text: str) -> tuple[list | None, bool]:
+    """First JSON value in ``text`` that holds points; (points or None, saw '{'/'[' start)."""
+    dec = json.JSONDecoder()
+    started = False
+    i = 0
+    n = len(text)
+    while i < n:
+        j = min((k for k in (text.find('{', i), text.find('[', i)) if k >= 0), default=-1)
+        if j < 0:
+            break
+        started = True
+        try:
+            obj, end = dec.raw_decode(text, j)
+        except (json.JSONDecodeError, RecursionError):
+            obj = _try_relaxed(text[j:])
+            if obj is None:
+                i = j + 1
+                continue
+            end = n
+        pts = _as_points(obj)
+        if pts is not None:
+            return pts, started
+        i = max(end, j + 1)
+    return None, started
+
+
+def _try_relaxed(s: str) -> Any:
+    """Single quotes / Python tuples / trailing commas: a second, lenient JSON attempt."""
+    m = re.match(r'[\[\{][^`]*[\]\}]', s, re.S)
+    if not m:
+        return None
+    t = m.group(0).replace("'", '"').replace('(', '[').replace(')', ']')
+    t = re.sub(r',\s*([\]\}])', r'\1', t)
+    try:
+        return json.loads(t)
+    except (json.JSONDecodeError, RecursionError):
+        return None
+
+
+def _validate(pts: list, fmt: str, max_abs: float, default_z: float | None) -> ParseResult:
+    if not pts:
+        return _fail(ParseErrorKind.NO_WAYPOINTS, 'the point list is empty', fmt)
+    out = []
+    for k, p in enumerate(pts):
+        try:
+            vals = [_to_float(v) for v in p]
+        except (TypeError, ValueError) as exc:
+            return _fail(ParseErrorKind.NO_WAYPOINTS, f'point {k}: {exc}', fmt)
+        if len(vals) == 2:
+            vals.append(0.0 if default_z is None else default_z)
+        if len(vals) != 3:
+            return _fail(ParseErrorKind.WRONG_ARITY,
+                         f'point {k} has {len(vals)} coordinates, expected 3', fmt)
+        if not all(math.isfinite(v) for v in vals):
+            return _fail(ParseErrorKind.NON_FINITE, f'point {k} is not finite: {vals}', fmt)
+        if any(abs(v) > max_abs for v in vals):
+            return _fail(ParseErrorKind.OUT_OF_RANGE,
+                         f'point {k} {vals} exceeds {max_abs:g} m', fmt)
+        out.append(tuple(vals))
+    return ParseResult(waypoints=out, format=fmt)
+
+
+def parse_dialect(text: str, problem: PlanningProblem) -> ParseResult:
+    """Decode ``W o<i> v<j> ... G`` against ``problem``; start and goal included."""
+    from fm_planner_core.planners.visibility import EPSILON, inflated_vertices
+
+    from .prompt import dialect_frame
+    if not isinstance(text, str):
+        return _fail(ParseErrorKind.EMPTY, 'expected text', 'dialect')
+    words = text.split()
+    if 'W' not in words:
+        return _fail(ParseErrorKind.NO_WAYPOINTS, 'no W (waypoints) marker', 'dialect')
+    words = words[words.index('W') + 1:]
+    frame = dialect_frame(problem)
+    n_obs = len(frame.problem.obstacles)
+    ids: list[tuple[int, int]] = []
+    k = 0
+    done = False
+    while k < len(words):
+        w = words[k]
+        if w == 'G':
+            done = True
+            break
+        m = re.fullmatch(r'o(\d+)', w)
+        if not m:
+            return _fail(ParseErrorKind.BAD_TOKEN, f'expected o<i> or G, got {w!r}', 'dialect')
+        if k + 1 >= len(words):
+            break
+        mv = re.fullmatch(r'v(\d+)', words[k + 1])
+        if not mv:
+            return _fail(ParseErrorKind.BAD_TOKEN,
+                         f'expected v<j> after {w}, got {words[k + 1]!r}', 'dialect')
+        i, j = int(m.group(1)), int(mv.group(1))
+        if i >= min(n_obs, MAX_OBSTACLES):
+            return _fail(ParseErrorKind.BAD_INDEX,
+                         f'obstacle o{i} does not exist ({n_obs} obstacles)', 'dialect')
+        if j >= MAX_VERTICES:
+            return _fail(ParseErrorKind.BAD_INDEX,
+                         f'vertex v{j} does not exist (v0..v{MAX_VERTICES - 1})', 'dialect')
+        ids.append((i, j))
+        k += 2
+    if not done:
+        return _fail(ParseErrorKind.TRUNCATED, 'the answer ends before G', 'dialect')
+    p = frame.problem
+    xy = [tuple(p.start[:2])]
+    for i, j in ids:
+        xy.append(inflated_vertices(p.obstacles[i], p.clearance + EPSILON, 1, p.mode)[j])
+    xy.append(tuple(p.goal[:2]))
+    pts = _lift(xy, p.start[2], p.goal[2])
+    pts = [frame.to_original(q) for q in pts]
+    pts[0], pts[-1] = tuple(problem.start), tuple(problem.goal)
+    orig_ids = [(frame.order[i], j) for i, j in ids]
+    return ParseResult(waypoints=pts, format='dialect', vertex_ids=orig_ids)
+
+
+def _lift(xy: Sequence[Sequence[float]], z0: float, z1: float) -> list[tuple[float, float, float]]:
+    """Planar points to 3D, z linear in planar arc length (as the visibility planner does)."""
+    seg = [math.dist(a, b) for a, b in zip(xy[:-1], xy[1:])]
+    total = sum(seg)
+    out = []
+    acc = 0.0
+    for k, (x, y) in enumerate(xy):
+        f = (acc / total) if total > 0 else (k / max(1, len(xy) - 1))
+        out.append((float(x), float(y), float(z0 + (z1 - z0) * f)))
+        if k < len(seg):
+            acc += seg[k]
+    return out

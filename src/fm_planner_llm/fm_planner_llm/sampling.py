@@ -1,0 +1,122 @@
+"""Self-consistency: parse, check and refine n sampled answers; keep the shortest valid one.
+
+:func:`select` is backend-independent: it takes the answer texts (from a local model,
+an HTTP server, anything) and the problem. Each sample is parsed
+(:func:`~fm_planner_llm.parser.parse_response`), checked as the model wrote it
+(``raw_valid``), and refined (:func:`~fm_planner_llm.refine.refine`). The winner is
+the shortest raw-valid sample if there is one, else the shortest repaired one.
+:func:`self_consistency` adds the generation loop and the deadline.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Callable, Sequence
+
+from fm_planner_core.planning import Deadline, ErrorCode, PlanningError, PlanningProblem
+
+from .parser import ParseResult, parse_response
+from .refine import RefineResult, raw_valid, refine
+
+
+@dataclass
+class Sample:
+    """One model answer and what became of it."""
+
+    text: str
+    parsed: ParseResult
+    raw_valid: bool = False
+    refined: RefineResult | None = None
+    error: str = ''
+
+    @property
+    def valid(self) -> bool:
+        return self.refined is not None
+
+
+@dataclass
+class Selection:
+    """The samples of one query and the chosen one (``best`` is None when none is valid)."""
+
+    samples: list[Sample] = field(default_factory=list)
+    best: Sample | None = None
+
+    @property
+    def valid_samples(self) -> int:
+        return sum(s.valid for s in self.samples)
+
+    @property
+    def raw_valid_samples(self) -> int:
+        return sum(s.raw_valid for s in self.samples)
+
+    def raw_output(self) -> str:
+        """The chosen sample's text, or every sample's text when none was valid."""
+        if self.best is not None:
+            return self.best.text
+        return '\n---\n'.join(s.text for s in self.samples)
+
+    def failure(self) -> str:
+        reasons = [s.parsed.message if not s.parsed.ok else s.error for s in self.samples]
+        return '; '.join(dict.fromkeys(r for r in reasons if r)) or 'no samples'
+
+
+def evaluate_sample(problem: PlanningProblem, text: str, checker=None,
+                    parse: Callable[[str], ParseResult] | None = None) -> Sample:
+    """Parse, check and refine one answer (never raises)."""
+    checker = checker or problem.checker()
+    parsed = parse(text) if parse else parse_response(text, problem)
+    s = Sample(text=text, parsed=parsed)
+    if not parsed.ok:
+        s.error = parsed.message
+        return s
+    s.raw_valid = raw_valid(problem, parsed.waypoints, checker)
+    try:
+        s.refined = refine(problem, parsed.waypoints, checker)
+    except PlanningError as exc:
+        s.error = exc.message
+    return s
+
+
+def select(problem: PlanningProblem, texts: Sequence[str], checker=None,
+           parse: Callable[[str], ParseResult] | None = None) -> Selection:
+    """Evaluate every answer; the best is the shortest raw-valid, else shortest repaired."""
+    checker = checker or problem.checker()
+    sel = Selection([evaluate_sample(problem, t, checker, parse) for t in texts])
+    valid = [s for s in sel.samples if s.valid]
+    if valid:
+        pool = [s for s in valid if s.raw_valid] or valid
+        sel.best = min(pool, key=lambda s: s.refined.length)
+    return sel
+
+
+def self_consistency(generate: Callable[[int, Deadline], list[str]], problem: PlanningProblem,
+                     n: int, deadline: Deadline, rounds: int = 1,
+                     parse: Callable[[str], ParseResult] | None = None) -> Selection:
+    """Draw ``n`` samples per round (``generate(n, deadline)``) until one is valid.
+
+    Stops after ``rounds`` rounds or at the deadline; raises TIMEOUT when the deadline
+    passes before any valid sample exists (raw output kept in the error).
+    """
+    if n < 1:
+        raise PlanningError(ErrorCode.INVALID_REQUEST, f'samples must be >= 1, got {n}')
+    checker = problem.checker()
+    sel = Selection()
+    t0 = time.monotonic()
+    for _ in range(max(1, rounds)):
+        if deadline.expired():
+            break
+        texts = generate(n, deadline)
+        more = select(problem, texts, checker, parse)
+        sel.samples += more.samples
+        valid = [s for s in sel.samples if s.valid]
+        if valid:
+            pool = [s for s in valid if s.raw_valid] or valid
+            sel.best = min(pool, key=lambda s: s.refined.length)
+            break
+    if sel.best is None and deadline.expired():
+        raise PlanningError(ErrorCode.TIMEOUT,
+                            f'no valid sample within {deadline.seconds:.3f} s '
+                            f'({len(sel.samples)} drawn in {time.monotonic() - t0:.3f} s)',
+                            sel.raw_output())
+    return sel
