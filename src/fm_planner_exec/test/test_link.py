@@ -1,0 +1,175 @@
+"""MavlinkLink over real UDP against a pymavlink 'vehicle' socket in the test."""
+
+import os
+import socket
+import threading
+import time
+
+import pytest
+
+os.environ.setdefault('MAVLINK20', '1')
+from pymavlink.dialects.v20 import common as mavlink  # noqa: E402
+
+from fm_planner_core.testing import free_udp_port, wait_for  # noqa: E402
+from fm_planner_exec import px4  # noqa: E402
+from fm_planner_exec.mavlink_link import AckTimeout, LinkError, MavlinkLink  # noqa: E402
+
+
+class Vehicle:
+    """A UDP peer that speaks as sysid 1 / compid 1 and answers commands twice."""
+
+    def __init__(self, link_port: int, sysid: int = 1):
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(('127.0.0.1', 0))
+        self.sock.settimeout(0.1)
+        self.dst = ('127.0.0.1', link_port)
+        self.mav = mavlink.MAVLink(None, srcSystem=sysid, srcComponent=1)
+        self.parser = mavlink.MAVLink(None)
+        self.parser.robust_parsing = True
+        self.received = []
+        self.acks = 2
+        self.stop = threading.Event()
+        self.thread = threading.Thread(target=self._rx, daemon=True)
+        self.thread.start()
+
+    def send(self, msg, mav=None):
+        self.sock.sendto(msg.pack(mav or self.mav), self.dst)
+
+    def raw(self, data: bytes):
+        self.sock.sendto(data, self.dst)
+
+    def heartbeat(self, custom_mode, armed=False):
+        base = px4.MODE_FLAG_CUSTOM_MODE_ENABLED | (px4.MODE_FLAG_SAFETY_ARMED if armed else 0)
+        self.send(mavlink.MAVLink_heartbeat_message(2, 12, base, custom_mode, 3, 3))
+
+    def _rx(self):
+        while not self.stop.is_set():
+            try:
+                data, _ = self.sock.recvfrom(4096)
+            except socket.timeout:
+                continue
+            except OSError:
+                return
+            for m in self.parser.parse_buffer(data) or []:
+                self.received.append((time.monotonic(), m))
+                if m.get_type() == 'COMMAND_LONG':
+                    for _ in range(self.acks):
+                        self.send(mavlink.MAVLink_command_ack_message(
+                            m.command, 0, 0, 0, m.get_srcSystem(), m.get_srcComponent()))
+
+    def of_type(self, t):
+        return [m for _, m in self.received if m.get_type() == t]
+
+    def close(self):
+        self.stop.set()
+        self.thread.join(1.0)
+        self.sock.close()
+
+
+@pytest.fixture
+def pair():
+    port = free_udp_port()
+    link = MavlinkLink(f'udpin:127.0.0.1:{port}', heartbeat_period=0.2).open()
+    veh = Vehicle(port)
+    yield link, veh
+    link.close()
+    veh.close()
+
+
+def test_snapshot_from_heartbeat_position_and_landed_state(pair):
+    link, veh = pair
+    offboard = px4.custom_mode(px4.MAIN_OFFBOARD)
+    veh.heartbeat(offboard, armed=True)
+    veh.send(mavlink.MAVLink_local_position_ned_message(10, 1.0, 2.0, -3.0, 0.1, 0.2, -0.3))
+    veh.send(mavlink.MAVLink_attitude_message(10, 0.01, 0.02, 1.5, 0, 0, 0))
+    veh.send(mavlink.MAVLink_extended_sys_state_message(0, px4.LANDED_IN_AIR))
+    assert wait_for(lambda: link.snapshot().landed_state == px4.LANDED_IN_AIR, 3.0)
+    s = link.snapshot()
+    assert s.custom_mode == offboard and s.armed
+    assert s.position_ned == (1.0, 2.0, -3.0)
+    assert s.velocity_ned == pytest.approx((0.1, 0.2, -0.3))
+    assert s.attitude == pytest.approx((0.01, 0.02, 1.5))
+    assert s.link_ok(time.monotonic(), 1.0)
+    time.sleep(0.6)
+    assert not link.snapshot().link_ok(time.monotonic(), 0.5)   # heartbeats stopped
+
+
+def test_own_heartbeat_is_an_onboard_controller(pair):
+    link, veh = pair
+    veh.heartbeat(0)    # udpin answers to whoever spoke last
+    assert wait_for(lambda: len(veh.of_type('HEARTBEAT')) >= 3, 3.0)
+    hb = veh.of_type('HEARTBEAT')[-1]
+    assert hb.type == 18 and hb.autopilot == 8
+    assert hb.get_srcSystem() == 1 and hb.get_srcComponent() == 191
+
+
+def test_double_ack_and_wait_ack(pair):
+    link, veh = pair
+    veh.heartbeat(0)
+    assert wait_for(lambda: veh.of_type('HEARTBEAT'), 3.0)
+    t0 = link.clock()
+    link.send_command(px4.CMD_DO_SET_MODE, (1, 6, 0, 0, 0, 0, 0))
+    ack = link.wait_ack(px4.CMD_DO_SET_MODE, 2.0, since=t0)
+    assert ack.result == px4.RESULT_ACCEPTED and ack.time >= t0
+    time.sleep(0.2)     # the duplicate arrives; it refreshes, it does not confuse
+    assert link.snapshot().acks[px4.CMD_DO_SET_MODE].result == px4.RESULT_ACCEPTED
+    with pytest.raises(AckTimeout):
+        link.wait_ack(px4.CMD_COMPONENT_ARM_DISARM, 0.3)
+    cmds = veh.of_type('COMMAND_LONG')
+    assert cmds[0].target_system == 1 and cmds[0].target_component == 1
+    assert (cmds[0].param1, cmds[0].param2) == (1.0, 6.0)
+
+
+def test_setpoint_encoding(pair):
+    link, veh = pair
+    veh.heartbeat(0)
+    assert wait_for(lambda: veh.of_type('HEARTBEAT'), 3.0)
+    link.send_setpoint((1.0, 2.0, -0.5), 0.3)
+    link.send_setpoint((1.0, 2.0, -0.5), 0.3, velocity_ned=(0.5, 0.0, 0.0))
+    assert wait_for(lambda: len(veh.of_type('SET_POSITION_TARGET_LOCAL_NED')) == 2, 3.0)
+    a, b = veh.of_type('SET_POSITION_TARGET_LOCAL_NED')
+    assert a.type_mask == 2552 and b.type_mask == 2496
+    assert a.coordinate_frame == 1 and (a.x, a.y, a.z) == (1.0, 2.0, -0.5)
+    assert a.yaw == pytest.approx(0.3) and b.vx == 0.5
+    assert a.target_system == 1 and a.target_component == 1
+
+
+def test_junk_and_foreign_systems_are_dropped(pair):
+    link, veh = pair
+    veh.raw(b'\xfd\x09garbage that is not mavlink \x00\xff' * 3)
+    veh.raw(os.urandom(200))
+    other = mavlink.MAVLink(None, srcSystem=42, srcComponent=1)
+    veh.send(mavlink.MAVLink_heartbeat_message(2, 12, 129, 123, 3, 3), mav=other)
+
+    def beat():
+        # A vehicle keeps talking; the parser must resynchronise after the junk.
+        veh.heartbeat(px4.custom_mode(px4.MAIN_AUTO, px4.SUB_AUTO_LOITER))
+        return link.snapshot().custom_mode is not None
+    assert wait_for(beat, 3.0, period=0.05)
+    assert link.rx_bad >= 1
+    s = link.snapshot()
+    assert s.custom_mode == px4.custom_mode(px4.MAIN_AUTO, px4.SUB_AUTO_LOITER)
+    assert not s.armed
+    assert link.rx_foreign >= 1
+    # Still alive after the junk.
+    veh.heartbeat(px4.custom_mode(px4.MAIN_OFFBOARD))
+    assert wait_for(lambda: px4.is_offboard(link.snapshot().custom_mode), 3.0)
+    assert link._threads[0].is_alive()
+
+
+def test_statustext_chunks_are_joined(pair):
+    link, veh = pair
+    long = 'Arming denied: Resolve system health failures first, and then some more'
+    veh.send(mavlink.MAVLink_statustext_message(2, long[:50].encode(), 7, 0))
+    veh.send(mavlink.MAVLink_statustext_message(2, long[50:].encode(), 7, 1))
+    veh.send(mavlink.MAVLink_statustext_message(6, b'Takeoff detected', 0, 0))
+    assert wait_for(lambda: len(link.snapshot().statustexts) == 2, 3.0)
+    texts = [t.text for t in link.snapshot().statustexts]
+    assert texts == [long, 'Takeoff detected']
+
+
+def test_bad_connection_is_a_link_error():
+    with pytest.raises(LinkError):
+        MavlinkLink('/dev/does-not-exist-ttyFMP', 921600).open()
+    with pytest.raises(LinkError):
+        MavlinkLink('udpin:300.1.1.1:14540').open()
