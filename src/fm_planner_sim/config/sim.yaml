@@ -49,6 +49,8 @@ px4:                        # commander / navigator (PX4 parameter names in comm
   vision_timeout: 0.5
   rc_available: false       # manual modes (POSCTL, ...) are refused without RC, as in PX4
   double_set_mode_ack: true # SITL acks DO_SET_MODE twice
+  deny_offboard: false      # fault injection: refuse every switch to OFFBOARD
+  deny_arming: false        # fault injection: refuse every arm command
 
 dynamics:                   # QAV250-like multicopter position control
   xy_vel_max: 3.0           # MPC_XY_VEL_MAX

@@ -199,6 +199,8 @@ class Px4Params:
     vision_timeout: float = 0.5         #: vision data older than this is lost [s]
     rc_available: bool = False          #: manual modes need RC; PX4 refuses them without
     double_set_mode_ack: bool = True    #: accepted DO_SET_MODE is acked twice (as SITL)
+    deny_offboard: bool = False         #: fault injection: OFFBOARD always refused
+    deny_arming: bool = False           #: fault injection: arming always refused
 
     def __post_init__(self):
         for f in fields(self):
@@ -442,7 +444,7 @@ class Px4Model:
         except ValueError:
             return False
         if main == MainMode.OFFBOARD:
-            if not self.offboard_signal:
+            if not self.offboard_signal or self.p.deny_offboard:
                 self._text(Severity.CRITICAL, 'Switching to Offboard is currently not possible')
                 self._text(Severity.INFO, 'No offboard signal')
                 return False
@@ -472,7 +474,7 @@ class Px4Model:
         if p[0] == 1.0:
             if self.armed or self._arm_at is not None:
                 return CommandReply(Result.ACCEPTED)
-            if not self.position_valid:
+            if not self.position_valid or self.p.deny_arming:
                 self._text(Severity.CRITICAL, ARMING_DENIED_HEALTH)
                 return CommandReply(Result.TEMPORARILY_REJECTED)
             if self.mode == OFFBOARD and not self.offboard_signal:

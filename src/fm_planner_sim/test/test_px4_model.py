@@ -279,6 +279,15 @@ def test_vision_position_source():
     assert not h.m.position_valid                     # vision stopped
 
 
+def test_fault_injection():
+    h = Harness(deny_offboard=True, deny_arming=True)
+    h.run(2.0)
+    h.sp(0, 0, -1)
+    assert h.cmd(176, 1, 6).result == Result.TEMPORARILY_REJECTED
+    assert h.cmd(400, 1).result == Result.TEMPORARILY_REJECTED
+    assert h.m.mode == LOITER and not h.m.armed
+
+
 def test_params_validation():
     with pytest.raises(ValueError):
         Px4Params(failsafe_action='explode')

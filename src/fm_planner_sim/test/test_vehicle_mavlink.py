@@ -27,6 +27,7 @@ def vehicle(processes):
                              '--send-port', send, '--listen-port', listen,
                              '--speed-factor', speed, *args], name)
         assert client.wait_vehicle(15.0), processes.log(p)
+        client.listen_port = listen
         return p, client
 
     yield start
@@ -215,6 +216,30 @@ def test_collision_log_line(vehicle, processes):
     assert wait_for(lambda: 'SIM REPORT: COLLISION with o1' in processes.log(p), 10.0), \
         processes.log(p)
     c.stop_stream()
+    assert processes.stop(p) == 0
+
+
+def test_second_client_takes_over(vehicle, processes):
+    # A "pilot" on another port: gets telemetry once heard, its ACKs, and its mode wins.
+    p, c = vehicle(speed=2.0)
+    assert c.wait('LOCAL_POSITION_NED', timeout=5.0, since=0.0)
+    x, y, _ = c.position()
+    c.start_stream(lambda: (x, y, -1.0), 20.0)
+    time.sleep(0.5)
+    assert c.command(176, 1, 6).result == 0
+    pilot = MavClient(free_udp_port(), vehicle=('127.0.0.1', c.listen_port))
+    try:
+        pilot.send(pilot.mav.heartbeat_encode(6, 8, 0, 0, 0))      # a GCS heartbeat
+        assert pilot.wait('HEARTBEAT', timeout=3.0) is not None
+        t0 = time.monotonic()
+        ack = pilot.command(176, 1, 4, 3)                           # AUTO.LOITER
+        assert ack is not None and ack.result == 0
+        time.sleep(0.1)
+        assert not [a for a in c.messages('COMMAND_ACK', t0)]       # ACKs went to the pilot
+        assert c.wait('HEARTBEAT', lambda m: m.custom_mode == LOITER, 2.5, since=t0)
+    finally:
+        pilot.close()
+        c.stop_stream()
     assert processes.stop(p) == 0
 
 
