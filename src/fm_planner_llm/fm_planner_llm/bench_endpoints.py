@@ -80,12 +80,14 @@ class Row:
 
 
 def _raw_valid(problem, result) -> bool:
-    pts = [tuple(map(float, p)) for p in (result.waypoints or [])]
-    if len(pts) < 2:
-        return False
-    if math.dist(pts[0], problem.start) > 0.05 or math.dist(pts[-1], problem.goal) > 0.05:
-        return False
-    return problem.checker().first_violation(pts) is None
+    """The backend's own waypoints, before any repair, are collision-free (LLM
+    backends report it per sample; the first sample counts)."""
+    from .refine import raw_valid
+    flags = result.info.get('raw_valid')
+    if flags:
+        return bool(flags[0])
+    pts = result.waypoints or result.info.get('primary_waypoints') or []
+    return len(pts) >= 2 and raw_valid(problem, pts)
 
 
 def run_trials(planner_factory, label: str, model: str, scenario: str, trials: int,

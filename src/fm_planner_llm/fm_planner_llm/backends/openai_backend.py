@@ -425,7 +425,6 @@ class OpenAIPlanner(Planner):
         samples: model calls per plan (self-consistency): the shortest valid
             refined path wins; stops early at the deadline (default 1).
         few_shot: number of solved examples in the paper prompt (default 0).
-        refine: repair the model's waypoints before the final check (default True).
         plus any endpoint field as an override: base_url, model, temperature, ...
             ('' / 0 / -1 mean "keep the preset", see :func:`_clean_overrides`).
     """
@@ -447,7 +446,6 @@ class OpenAIPlanner(Planner):
             raise PlanningError(ErrorCode.INVALID_REQUEST,
                                 f'samples must be in [1, 64], got {self.samples}')
         self.few_shot = int(params.get('few_shot', 0))
-        self.refine = bool(params.get('refine', True))
         self.client = EndpointClient(self.endpoint, params.get('record_path') or None,
                                      params.get('replay_path') or None,
                                      float(params.get('deadline_reserve', 0.05)))
@@ -512,48 +510,39 @@ class OpenAIPlanner(Planner):
         return self._examples_cache[key]
 
     # -- answer ------------------------------------------------------------------------
-    def decode(self, text: str, problem: PlanningProblem, context: Any) -> list:
-        """Waypoints from the model's text (PlanningError NO_VALID_PATH if none)."""
-        from .. import parser
-        res = (parser.parse_dialect(text, problem) if context is not None
-               else parser.parse_response(text, problem))
-        if not res.ok:
-            kind = res.error.value if res.error is not None else 'NO_WAYPOINTS'
-            raise PlanningError(ErrorCode.NO_VALID_PATH,
-                                f'unusable answer ({kind}): {res.message}', text)
-        return list(res.waypoints)
-
-    def refine_path(self, problem: PlanningProblem, waypoints: list) -> list:
-        """The refined path, or PlanningError(NO_VALID_PATH)."""
-        from .. import refine
-        return list(refine.refine_path(problem, waypoints))
+    def refine_problem(self, problem: PlanningProblem) -> PlanningProblem:
+        """The problem the answers are refined against (the VLM's is finer-stepped)."""
+        return problem
 
     # -- plan --------------------------------------------------------------------------
     def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
-        best: PlanResult | None = None
-        raws: list[str] = []
+        """Draw up to ``samples`` answers within the deadline, then parse, check and
+        refine them with :func:`fm_planner_llm.sampling.select` (shortest raw-valid
+        answer wins, else the shortest repaired one)."""
+        from .. import parser, sampling
+        texts: list[str] = []
         errors: list[str] = []
         info: dict = {'endpoint': self.endpoint.name, 'model': self.endpoint.model,
                       'base_url': self.endpoint.base_url, 'latency_s': [], 'attempts': 0,
                       'usage': {'prompt_tokens': 0, 'completion_tokens': 0},
                       'samples': 0, 'raw_valid': [], 'replayed': False,
                       'finish_reason': []}
-        checker = problem.checker()
         last_exc: PlanningError | None = None
+        dialect = False
         for i in range(self.samples):
             if i > 0 and deadline.remaining() <= self.client.deadline_reserve:
                 break
             api, body, ctx = self.build_request(problem, i)
+            dialect = ctx is not None
             try:
                 call = self.client.call(api, body, deadline)
             except PlanningError as exc:
                 last_exc = exc
                 errors.append(exc.message)
-                if exc.raw_output:
-                    raws.append(exc.raw_output)
-                if best is not None or exc.code == ErrorCode.TIMEOUT:
+                if texts or exc.code == ErrorCode.TIMEOUT:
                     break
                 continue
+            texts.append(call.text)
             info['samples'] += 1
             info['latency_s'].append(call.latency_s)
             info['attempts'] += len(call.attempts)
@@ -561,55 +550,29 @@ class OpenAIPlanner(Planner):
             info['finish_reason'].append(call.finish_reason)
             for k in ('prompt_tokens', 'completion_tokens'):
                 info['usage'][k] += int(call.usage.get(k) or 0)
-            raws.append(call.text)
-            try:
-                waypoints = self.decode(call.text, problem, ctx)
-            except PlanningError as exc:
-                errors.append(f'sample {i + 1}: {exc.message}')
-                info['raw_valid'].append(False)
-                continue
-            raw_valid = _raw_valid(problem, checker, waypoints)
-            info['raw_valid'].append(raw_valid)
-            try:
-                path = self.refine_path(problem, waypoints) if self.refine else waypoints
-            except PlanningError as exc:
-                errors.append(f'sample {i + 1}: {exc.message}')
-                continue
-            cand = PlanResult(path=[tuple(map(float, p)) for p in path],
-                              waypoints=[tuple(map(float, p)) for p in waypoints],
-                              planner_id=self.id, raw_output=call.text)
-            if best is None or cand.length < best.length:
-                best = cand
-        raw_all = '\n---\n'.join(raws)
-        if best is None:
-            if last_exc is not None and info['samples'] == 0:
-                raise PlanningError(last_exc.code, last_exc.message,
-                                    last_exc.raw_output or raw_all)
+        if not texts:
+            assert last_exc is not None
+            raise PlanningError(last_exc.code, last_exc.message, last_exc.raw_output)
+        info['latency_total_s'] = round(sum(info['latency_s']), 4)
+        parse = (lambda t: parser.parse_dialect(t, problem)) if dialect else None
+        sel = sampling.select(self.refine_problem(problem), texts, parse=parse)
+        info['raw_valid'] = [s.raw_valid for s in sel.samples]
+        info['parse_format'] = [s.parsed.format for s in sel.samples]
+        if errors:
+            info['call_errors'] = errors
+        if sel.best is None:
             raise PlanningError(ErrorCode.NO_VALID_PATH,
                                 f'{self.id} ({self.endpoint.name}): no valid path in '
-                                f'{info["samples"]} sample(s): ' + '; '.join(errors[-3:]),
-                                raw_all)
-        info['latency_total_s'] = round(sum(info['latency_s']), 4)
-        best.info.update(info)
-        best.raw_output = raw_all if self.samples > 1 else best.raw_output
-        return best
+                                f'{len(texts)} answer(s): {sel.failure()}', sel.raw_output())
+        best = sel.best
+        info['repaired'] = best.refined.repaired
+        info['refine_actions'] = list(best.refined.actions)
+        return PlanResult(path=list(best.refined.path),
+                          waypoints=[tuple(map(float, p)) for p in best.parsed.waypoints],
+                          planner_id=self.id, raw_output=best.text, info=info)
 
     def close(self) -> None:
         self.client.close()
-
-
-def _raw_valid(problem: PlanningProblem, checker, waypoints) -> bool:
-    """The model's own waypoints, before any repair, are a collision-free path
-    from the start to the goal."""
-    try:
-        pts = [tuple(float(v) for v in p) for p in waypoints]
-        if len(pts) < 2:
-            return False
-        if math.dist(pts[0], problem.start) > 0.05 or math.dist(pts[-1], problem.goal) > 0.05:
-            return False
-        return checker.first_violation(pts) is None
-    except (TypeError, ValueError):
-        return False
 
 
 class VLMPlanner(OpenAIPlanner):
@@ -645,10 +608,8 @@ class VLMPlanner(OpenAIPlanner):
         self._add_response_format(body)
         return 'chat', body, None
 
-    def refine_path(self, problem: PlanningProblem, waypoints: list) -> list:
-        from fm_planner_core.geometry import interpolate
-        path = super().refine_path(problem.with_(step=min(self.step, problem.step)), waypoints)
-        return interpolate(path, min(self.step, problem.step))
+    def refine_problem(self, problem: PlanningProblem) -> PlanningProblem:
+        return problem.with_(step=min(self.step, problem.step))
 
 
 def _image_part(problem: PlanningProblem, height: int, detail: str) -> dict:
