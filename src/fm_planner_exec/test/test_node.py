@@ -1,0 +1,97 @@
+"""Executor node: parameter validation, shipped configs, mocap forwarding over real links."""
+
+import re
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from fm_planner_core.testing import executable, free_udp_port, wait_for
+from fm_planner_exec.executor_node import PARAMS, ExecutorNode
+from fm_planner_exec.harness import Observer, executor_command, sim_command
+
+CONFIG = Path(__file__).resolve().parents[1] / 'config'
+
+
+def _params(overrides):
+    p = {k: v[0] for k, v in PARAMS.items()}
+    p.update(overrides)
+    return ExecutorNode._coerce(p)
+
+
+@pytest.mark.parametrize('name', ['sim.yaml', 'px4_sitl.yaml', 'qav250.yaml'])
+def test_shipped_configs_are_valid_and_complete(name):
+    data = yaml.safe_load((CONFIG / name).read_text())
+    params = data['/**']['ros__parameters']
+    unknown = set(params) - set(PARAMS)
+    assert not unknown, unknown
+    assert ExecutorNode._validate(_params(params)) == ''
+
+
+def test_defaults_in_code_match_sim_yaml():
+    params = yaml.safe_load((CONFIG / 'sim.yaml').read_text())['/**']['ros__parameters']
+    for k, v in params.items():
+        if k == 'connection':
+            continue
+        default = PARAMS[k][0]
+        assert (v == default) or (isinstance(v, (int, float)) and float(v) == default), k
+
+
+@pytest.mark.parametrize('overrides,needle', [
+    ({'cruise_speed': 3.0, 'max_speed': 2.0}, 'exceeds max_speed'),
+    ({'geofence.x': [1.0, -1.0]}, 'lo < hi'),
+    ({'geofence.y': [1.0]}, 'geofence.y must be [lo, hi]'),
+    ({'setpoint_rate_hz': 500.0}, 'setpoint_rate_hz = 500.0 is outside [2.0, 250.0]'),
+    ({'mocap_forward_rate_hz': 120.0}, 'outside [30.0, 50.0]'),
+    ({'yaw_mode': 'spin'}, 'yaw_mode'),
+    ({'local_origin_enu': [0.0, 1.0]}, 'local_origin_enu'),
+    ({'lookahead': float('nan')}, 'lookahead'),
+])
+def test_invalid_parameters_are_refused_with_a_reason(overrides, needle):
+    assert needle in ExecutorNode._validate(_params(overrides))
+
+
+@pytest.mark.node
+def test_node_refuses_to_start_with_bad_parameters(processes):
+    p = processes.start(executor_command(free_udp_port(), 20.0,
+                                         {'cruise_speed': 4.0, 'max_speed': 1.0}), 'executor')
+    assert p.wait(20) == 2
+    assert 'cannot start' in processes.log(p) and 'max_speed' in processes.log(p)
+    p = processes.start([str(executable('fm_planner_exec', 'executor')), '--ros-args',
+                         '-p', 'connection:=udpin:300.0.0.1:1'], 'executor2')
+    assert p.wait(20) == 2
+    assert 'cannot open MAVLink connection' in processes.log(p)
+
+
+@pytest.mark.node
+@pytest.mark.e2e
+def test_mocap_is_forwarded_downsampled_to_px4(processes, rclpy_context):
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.qos import qos_profile_sensor_data
+    sp, lp = free_udp_port(), free_udp_port()
+    sim = processes.start(sim_command(sp, lp, 's1'), 'sim')
+    ex = processes.start(executor_command(sp, 20.0, {'mocap_forward_rate_hz': 30.0}),
+                         'executor')
+    obs = Observer(rclpy_context)
+    try:
+        pub = obs.node.create_publisher(PoseStamped, 'mocap/pose', qos_profile_sensor_data)
+        assert obs.wait_state('IDLE', 20.0)
+        assert wait_for(lambda: pub.get_subscription_count() > 0, 10.0)
+        end = time.monotonic() + 7.0
+        while time.monotonic() < end:         # OptiTrack-like 120 Hz
+            m = PoseStamped()
+            m.header.frame_id = 'map'
+            m.header.stamp = obs.node.get_clock().now().to_msg()
+            m.pose.position.x, m.pose.position.y = 0.0, 6.0
+            m.pose.orientation.w = 1.0
+            pub.publish(m)
+            time.sleep(1.0 / 120.0)
+        assert wait_for(lambda: 'VISION_POSITION_ESTIMATE' in processes.log(sim), 5.0)
+        rates = [float(r) for r in re.findall(r'VISION_POSITION_ESTIMATE: ([\d.]+) Hz',
+                                              processes.log(sim))]
+        # Sleep-paced 120 Hz publishing on a busy machine runs slower: only an upper bound
+        # is sharp (never more than the configured rate), the lower one is loose.
+        assert rates and 15.0 <= rates[-1] <= 31.0, rates
+    finally:
+        obs.close()
