@@ -97,14 +97,19 @@ def run_trials(planner_factory, label: str, model: str, scenario: str, trials: i
     problem = load_scenario(scenario).problem()
     fallback = create_planner('astar')
     row = Row(label, model, scenario, n=trials)
-    ok, lengths, lat, raw, fb, tokens = 0, [], [], 0, 0, []
+    ok, lengths, lat, raw, fb, tokens, replayed = 0, [], [], 0, 0, [], 0
     errors: dict[str, int] = {}
     it = tqdm(range(trials), desc=f'{label} {scenario}', leave=False, disable=not progress,
               file=sys.stderr)
     for i in it:
         planner = planner_factory(i)
         res = run_planner(planner, problem, timeout)
-        lat.append(res.planning_time)
+        if res.info.get('replayed'):
+            # offline re-run: report the latency the model had when recorded
+            replayed += 1
+            lat.append(float(res.info.get('latency_total_s', res.planning_time)))
+        else:
+            lat.append(res.planning_time)
         usage = res.info.get('usage') or {}
         if usage:
             tokens.append(float(usage.get('completion_tokens') or 0))
@@ -127,6 +132,8 @@ def run_trials(planner_factory, label: str, model: str, scenario: str, trials: i
     row.tokens = sum(tokens) / len(tokens) if tokens else math.nan
     if errors:
         row.notes.append(', '.join(f'{k} x{v}' for k, v in sorted(errors.items())))
+    if replayed:
+        row.notes.append(f'replayed {replayed}/{trials} (recorded latency)')
     return row
 
 
@@ -169,12 +176,13 @@ def to_markdown(rows: list[Row], meta: dict) -> str:
            '| fallback | paper SR | paper PL [m] | notes |',
            '|---|---|---|---|---|---|---|---|---|---|---|---|']
     for r in rows:
-        paper = PAPER.get(r.model, {}).get(r.scenario)
-        psr = f'{paper[0]} %' if paper else '–'
-        ppl = _fmt(paper[1]) if paper and paper[1] is not None else '–'
+        scen = r.scenario.split('+')
+        papers = [PAPER.get(r.model, {}).get(sc) for sc in scen]
+        psr = ' / '.join(f'{p[0]} %' for p in papers if p) or '–'
+        ppl = ' / '.join(_fmt(p[1]) for p in papers if p and p[1] is not None) or '–'
         if r.status != 'ran':
-            out.append(f'| {r.label} | `{r.model}` | {r.scenario.upper()} | skipped | | | | '
-                       f'| | {psr} | {ppl} | {r.status} |')
+            out.append(f'| {r.label} | `{r.model}` | {", ".join(x.upper() for x in scen)} '
+                       f'| skipped | | | | | | {psr} | {ppl} | {r.status} |')
             continue
         notes = '; '.join(r.notes)
         if math.isfinite(r.tokens):
@@ -269,11 +277,10 @@ def main(argv: list[str] | None = None) -> int:
         server, base_url, why = (None, eps[local_name].base_url, '') if replay else \
             _served_gguf(args, log)
         try:
-            for sc in args.scenarios:
-                if why:
-                    rows.append(Row('shipped small model (GGUF, llama.cpp)', 'fmp-planner-small',
-                                    sc, status=why))
-                    continue
+            if why:
+                rows.append(Row('shipped small model (GGUF, llama.cpp)', 'fmp-planner-small',
+                                '+'.join(args.scenarios), status=f'skipped: {why}'))
+            for sc in ([] if why else args.scenarios):
                 rows.append(run_trials(llm_factory(local_name, base_url=base_url),
                                        'shipped small model (GGUF, llama.cpp)',
                                        'fmp-planner-small', sc, args.trials, args.timeout,
@@ -289,10 +296,11 @@ def main(argv: list[str] | None = None) -> int:
             cfg = eps[name]
             replay = args.replay_dir and (args.replay_dir / f'{name}.jsonl').exists()
             ok, why = (True, '') if replay else probe(cfg)
+            if not ok:
+                rows.append(Row(name, cfg.model, '+'.join(args.scenarios),
+                                status=f'skipped: {why}'))
+                continue
             for sc in args.scenarios:
-                if not ok:
-                    rows.append(Row(name, cfg.model, sc, status=f'skipped: {why}'))
-                    continue
                 try:
                     rows.append(run_trials(llm_factory(name), name, cfg.model, sc,
                                            args.trials, args.timeout, progress))
