@@ -28,7 +28,7 @@ from fm_planner_core.frames import ned_to_enu, enu_to_ned, quat_ned_frd_to_enu_f
 from fm_planner_core.scenarios import load_scenario
 
 from .dynamics import ControlCommand, DynamicsParams, Quadrotor, VehicleState
-from .ground_truth import GroundTruth, Outcome, Report
+from .ground_truth import GroundTruth, Report
 from .mavlink_server import DEFAULT_RATES, MavlinkLink, MavlinkServer
 from .px4_model import Px4Model, Px4Params
 

@@ -1,7 +1,5 @@
 """The Simulator object stepped directly (no pacing, no peer): config, bias, drift."""
 
-import math
-
 import pytest
 
 from fm_planner_core.testing import free_udp_port

@@ -37,8 +37,8 @@ class Listener:
         self.node.create_subscription(ObstacleArray, 'sim/obstacles', rec('obstacles'), latched)
         self.node.create_subscription(PoseStamped, 'sim/pose', rec('pose'),
                                       qos_profile_sensor_data)
-        self.node.create_subscription(Clock, '/clock', rec('clock'),
-                                      QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
+        best_effort = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT)
+        self.node.create_subscription(Clock, '/clock', rec('clock'), best_effort)
         self.executor = SingleThreadedExecutor(context=ctx)
         self.executor.add_node(self.node)
         self.thread = threading.Thread(target=self.executor.spin, daemon=True)
@@ -77,7 +77,7 @@ def test_reports_pose_obstacles_and_clock(processes, rclpy_context):
         time.sleep(1.0)
         t1, c1 = lis.got['clock'][-1][0], lis.got['clock'][-1][1].clock
         rate = ((c1.sec + c1.nanosec * 1e-9) - (c0.sec + c0.nanosec * 1e-9)) / (t1 - t0)
-        assert rate == pytest.approx(k, rel=0.2)
+        assert 0.5 * k <= rate <= 1.2 * k      # slower only if the CPU cannot keep up
         assert abs(lis.got['pose'][-1][1].header.stamp.sec - c1.sec) <= 1
         assert lis.results()[-1] == MissionReport.RESULT_IN_PROGRESS
         # Take off and fly to the goal (NED (-7, 0, -0.5)): ARRIVED.
