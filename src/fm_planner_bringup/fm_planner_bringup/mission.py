@@ -149,6 +149,8 @@ def _param_literal(v) -> str:
         return '[' + ','.join(_param_literal(x) for x in v) + ']'
     if isinstance(v, float):
         return repr(float(v))
+    if isinstance(v, str) and (v == '' or yaml.safe_load(v) != v):
+        return "'" + v.replace("'", "''") + "'"  # keep it a string ('' , 'true', '1')
     return str(v)
 
 
