@@ -18,7 +18,7 @@
     yaw_mode: path
     land_at_goal: true
     auto_start: true
-    link_timeout: 2.0
+    link_timeout: 2.5           # [s] heartbeat age before LINK_LOST
     pre_stream_time: 1.0
     geofence.x: [-3.5, 3.5]
     geofence.y: [-8.5, 8.5]

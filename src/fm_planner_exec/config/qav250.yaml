@@ -21,7 +21,7 @@
     yaw_mode: fixed                # keep the camera heading of takeoff
     land_at_goal: true
     auto_start: false              # a person calls executor/start after checking the path
-    link_timeout: 1.0
+    link_timeout: 2.0           # [s] heartbeat age before LINK_LOST
     pre_stream_time: 1.0
     geofence.x: [-2.8, 2.8]        # the flight arena, mocap frame = map
     geofence.y: [-0.5, 7.0]

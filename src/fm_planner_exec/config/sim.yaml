@@ -19,7 +19,7 @@
     yaw_mode: path
     land_at_goal: true
     auto_start: true
-    link_timeout: 1.5              # [s]
+    link_timeout: 2.5           # [s] heartbeat age before LINK_LOST
     pre_stream_time: 1.0           # [s] PX4 wants the stream before OFFBOARD
     geofence.x: [-3.5, 3.5]        # paper workspace x in [-3, 3] plus 0.5 m
     geofence.y: [-8.5, 8.5]        # y in [-8, 8] plus 0.5 m

@@ -75,7 +75,8 @@ PARAMS = {
                  None, False),
     'land_at_goal': (True, 'NAV_LAND at the goal (false: hold there)', None, False),
     'auto_start': (True, 'arm and take off as soon as a valid path arrives', None, False),
-    'link_timeout': (1.5, 'vehicle heartbeat timeout before LINK_LOST [s]', (0.5, 10.0), True),
+    'link_timeout': (2.5, 'vehicle heartbeat timeout before LINK_LOST [s] (PX4 beats at '
+                     '1 Hz: 2.5 s survives one lost heartbeat)', (0.5, 10.0), True),
     'pre_stream_time': (1.0, 'hold setpoints streamed before OFFBOARD is requested [s]',
                         (1.0, 10.0), True),
     'geofence.x': ([-3.5, 3.5], 'geofence x range, map ENU [m]', None, True),

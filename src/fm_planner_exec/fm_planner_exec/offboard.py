@@ -136,7 +136,7 @@ class OffboardConfig:
     takeoff_altitude: float = 0.0
     land_at_goal: bool = True
     auto_start: bool = True
-    link_timeout: float = 1.5
+    link_timeout: float = 2.5
     pre_stream_time: float = 1.0
     ack_timeout: float = 1.0
     retry_interval: float = 1.0
@@ -426,6 +426,9 @@ class OffboardController:
             else:
                 self._abort('link recovered but the vehicle is disarmed')
             return
+        if prev in (State.PRE_STREAM, State.ARMING) and self.path:
+            # Lost before takeoff: start over once reconnected (the offer still stands).
+            self._start_requested = True
         self._set(State.CONNECTING, 'link recovered; waiting for a position estimate')
 
     # Each handler returns the setpoint to stream (or None).
@@ -449,6 +452,13 @@ class OffboardController:
             self._start_requested = False
             self._log('warn', 'start requested without a path; ignored')
         if self._wants_start():
+            if v.armed and not px4.is_offboard(v.custom_mode) and not self._start_requested:
+                # Someone is flying it in another mode: a path alone must not take over.
+                if self._path_new:
+                    self._log('warn', f'path not started: the vehicle is armed in '
+                                      f'{px4.mode_name(v.custom_mode)}; call start to take over')
+                self._path_new = False
+                return None
             return self._begin(now, v)
         return None
 
@@ -478,6 +488,9 @@ class OffboardController:
                 # The heartbeat shows OFFBOARD: ours now (an ACK may still be on its way).
                 self._in_control = True
                 self._pending = None
+                if v.armed and v.landed_state == px4.LANDED_IN_AIR and self.path:
+                    # Already flying (e.g. the executor restarted): no takeoff, follow.
+                    return self._start_following(now, v)
                 if v.armed:
                     return self._start_climb(now, v)
                 self._step = 'arm'

@@ -294,3 +294,57 @@ def test_rate_does_not_change_the_mission():
         assert ctrl.state == State.LANDED, rate
         results[rate] = fake.t
     assert max(results.values()) - min(results.values()) < 2.5
+
+
+def test_link_glitch_before_takeoff_starts_over():
+    fake = FakePX4()
+    ctrl = _ctrl(link_timeout=1.5)
+    run(ctrl, fake, 3.0)
+    ctrl.set_path(PATH)
+    t = fake.t
+
+    def cut(f, c):
+        f.link_up = False
+
+    def back(f, c):
+        f.link_up = True
+    outs = run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED,
+               hooks={t + 0.3: cut, t + 3.5: back})
+    names = _states(outs)
+    assert State.LINK_LOST in names and names[-1] == State.LANDED
+    assert names.index(State.LINK_LOST) < names.index(State.TAKEOFF)
+
+
+def _airborne_fake(mode=POSCTL):
+    fake = FakePX4(start=(0.0, 0.0, 1.0))
+    fake.armed = fake.shown_armed = True
+    fake.in_air = True
+    fake.mode = fake.shown_mode = mode
+    return fake
+
+
+def test_a_path_does_not_take_over_a_vehicle_flown_in_another_mode():
+    fake = _airborne_fake()
+    ctrl = _ctrl()
+    run(ctrl, fake, 2.0)
+    ctrl.set_path(PATH)
+    outs = run(ctrl, fake, 5.0)
+    assert ctrl.state == State.IDLE
+    assert all(o.setpoint is None and not o.commands for _, o in outs)
+    assert any('call start to take over' in text for _, o in outs for _, text in o.logs)
+    assert fake.mode == POSCTL
+
+
+def test_explicit_start_in_the_air_follows_without_arming_or_takeoff():
+    fake = _airborne_fake()
+    ctrl = _ctrl()
+    run(ctrl, fake, 2.0)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 3.0)
+    ctrl.request_start()
+    outs = run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED)
+    names = _states(outs)
+    assert names[:3] == [State.PRE_STREAM, State.ARMING, State.FOLLOWING], names
+    assert State.TAKEOFF not in names
+    assert px4.CMD_COMPONENT_ARM_DISARM not in fake.commands
+    assert ctrl.state == State.LANDED
