@@ -217,6 +217,7 @@ class OffboardController:
         self._hold: Optional[Setpoint] = None
         self._takeoff_alt = 0.5
         self._before_loss: Optional[State] = None
+        self.detail_before_loss = ''
         self._logs: list[tuple[str, str]] = []
         self._changed = False
         self._last_out: Optional[object] = None
@@ -379,6 +380,7 @@ class OffboardController:
         if not link_ok:
             if self.state not in (State.LINK_LOST, State.CONNECTING):
                 self._before_loss = self.state
+                self.detail_before_loss = self.detail
                 self._pending = None
                 if self._in_control and self._last_position is not None:
                     # Hover where the vehicle was last seen: if only our downlink died,
@@ -425,6 +427,13 @@ class OffboardController:
                 self._set(State.LANDED, 'link recovered; vehicle landed and disarmed')
             else:
                 self._abort('link recovered but the vehicle is disarmed')
+            return
+        if prev == State.LANDING:
+            # PX4 was landing by itself (AUTO.LAND): keep watching for touchdown.
+            self._set(State.LANDING, 'link recovered; waiting for touchdown')
+            return
+        if prev in (State.LANDED, State.ABORTED, State.ERROR):
+            self._set(prev, f'link recovered; {self.detail_before_loss}')
             return
         if prev in (State.PRE_STREAM, State.ARMING) and self.path:
             # Lost before takeoff: start over once reconnected (the offer still stands).

@@ -348,3 +348,22 @@ def test_explicit_start_in_the_air_follows_without_arming_or_takeoff():
     assert State.TAKEOFF not in names
     assert px4.CMD_COMPONENT_ARM_DISARM not in fake.commands
     assert ctrl.state == State.LANDED
+
+
+def test_link_loss_while_px4_lands_still_ends_landed():
+    fake = FakePX4()
+    ctrl = _ctrl(link_timeout=1.5)
+    ctrl.set_path([(0.0, 0.0, 1.5), (0.0, 1.0, 1.5)])
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDING and o.setpoint is None)
+    assert fake.mode == LAND
+
+    def cut(f, c):
+        f.link_up = False
+
+    def back(f, c):
+        f.link_up = True
+    outs = run(ctrl, fake, fake.t + 20.0, stop=lambda o: o.state == State.LANDED,
+               hooks={fake.t: cut, fake.t + 2.5: back})
+    names = _states(outs)
+    assert State.LINK_LOST in names and names[-1] == State.LANDED, names
+    assert all(o.setpoint is None for _, o in outs)     # AUTO.LAND is PX4's, not ours
