@@ -95,3 +95,38 @@ def test_mocap_is_forwarded_downsampled_to_px4(processes, rclpy_context):
         assert rates and 15.0 <= rates[-1] <= 31.0, rates
     finally:
         obs.close()
+
+
+@pytest.mark.node
+def test_runtime_parameter_changes_are_validated(processes, rclpy_context):
+    import rclpy
+    from rcl_interfaces.msg import Parameter as ParamMsg, ParameterType, ParameterValue
+    from rcl_interfaces.srv import SetParameters
+    ex = processes.start(executor_command(free_udp_port(), 20.0), 'executor')
+    from rclpy.executors import SingleThreadedExecutor
+    node = rclpy.create_node('param_client', context=rclpy_context)
+    spinner = SingleThreadedExecutor(context=rclpy_context)
+    spinner.add_node(node)
+    try:
+        cli = node.create_client(SetParameters, '/executor/set_parameters')
+        assert cli.wait_for_service(timeout_sec=20.0)
+
+        def set_double(name, value):
+            p = ParamMsg(name=name, value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE,
+                                                         double_value=value))
+            fut = cli.call_async(SetParameters.Request(parameters=[p]))
+            spinner.spin_until_future_complete(fut, timeout_sec=10.0)
+            return fut.result().results[0]
+
+        ok = set_double('cruise_speed', 1.5)
+        assert ok.successful, ok.reason
+        too_fast = set_double('cruise_speed', 3.0)          # max_speed is 2.0
+        assert not too_fast.successful and 'max_speed' in too_fast.reason
+        ro = set_double('max_speed', 9.0)                   # flight-critical: read-only
+        assert not ro.successful and 'read-only' in ro.reason.lower()
+        out_of_range = set_double('lookahead', 50.0)
+        assert not out_of_range.successful
+        assert ex.poll() is None
+    finally:
+        spinner.shutdown()
+        node.destroy_node()
