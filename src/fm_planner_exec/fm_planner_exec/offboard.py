@@ -477,7 +477,9 @@ class OffboardController:
         self._path_new = False
         self._land_requested = False
         self._takeoff_alt = self._takeoff_altitude()
-        self._hold = self._hold_at(self._last_position)
+        # Hold exactly where the vehicle is (not clamped into the fence): a ground
+        # estimate a little below the fence floor must not make it lift off on arming.
+        self._hold = Setpoint(tuple(self._last_position), self._yaw)
         self._pending = None
         self._set(State.PRE_STREAM, f'streaming hold setpoints for {self.config.pre_stream_time:.1f}'
                                     ' s before OFFBOARD', now)

@@ -367,3 +367,13 @@ def test_link_loss_while_px4_lands_still_ends_landed():
     names = _states(outs)
     assert State.LINK_LOST in names and names[-1] == State.LANDED, names
     assert all(o.setpoint is None for _, o in outs)     # AUTO.LAND is PX4's, not ours
+
+
+def test_pre_arm_hold_is_the_vehicle_position_even_below_the_fence_floor():
+    fake = FakePX4(start=(0.0, 0.0, -0.3))        # estimator bias: z reads below ground
+    ctrl = _ctrl()
+    run(ctrl, fake, 2.0)
+    ctrl.set_path(PATH)
+    outs = run(ctrl, fake, 10.0, stop=lambda o: o.state == State.TAKEOFF)
+    pre = [o for _, o in outs if o.state in (State.PRE_STREAM, State.ARMING)]
+    assert pre and all(o.setpoint.position[2] == pytest.approx(-0.3) for o in pre)
