@@ -147,21 +147,34 @@ def tiny_random_gguf(cache_dir: str | os.PathLike | None = None, seed: int = 0) 
     For tests and smoke checks of the serving path: the server loads it in well
     under a second and answers with garbage, which is what fault tests need. Built
     once per cache directory (default: the system temp dir) and reused; the file
-    is written atomically, so concurrent test runs can share it.
+    is written atomically, so concurrent test runs can share it. The Hugging Face
+    directory it was converted from is kept beside it (:func:`tiny_random_hf_dir`).
     """
     import tempfile
     from .gguf_export import export_gguf
     cache = Path(cache_dir) if cache_dir else Path(tempfile.gettempdir()) / 'fm_planner_test_cache'
     cache.mkdir(parents=True, exist_ok=True)
     out = cache / f'tiny-llama-bytefb-s{seed}.gguf'
-    if out.exists():
+    hf = cache / f'tiny-llama-bytefb-s{seed}'
+    if out.exists() and (hf / 'config.json').exists():
         return out
     with tempfile.TemporaryDirectory(dir=cache) as tmp:
         model_dir = Path(tmp) / 'hf'
         build_tiny_random_llama(model_dir, seed)
         export_gguf(model_dir, Path(tmp) / 'model.gguf')
+        if not (hf / 'config.json').exists():
+            try:
+                os.replace(model_dir, hf)
+            except OSError:  # a concurrent run got there first
+                pass
         os.replace(Path(tmp) / 'model.gguf', out)
     return out
+
+
+def tiny_random_hf_dir(seed: int = 0, cache_dir: str | os.PathLike | None = None) -> Path:
+    """The Hugging Face directory the tiny GGUF of :func:`tiny_random_gguf` came from."""
+    gguf = tiny_random_gguf(cache_dir, seed)
+    return gguf.with_suffix('')
 
 
 def build_tiny_random_llama(out_dir: str | os.PathLike, seed: int = 0) -> Path:

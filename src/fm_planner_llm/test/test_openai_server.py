@@ -171,3 +171,33 @@ def test_shipped_model_plans_s1_through_the_server(shipped_server):
     assert not res.fallback_used and res.info['raw_valid'] == [True]
     assert_safe(problem, res)
     assert res.length < 1.15 * 14.3
+
+
+def _dialect_prompts(n=12):
+    from fm_planner_llm import prompt
+    out = [prompt.dialect_prompt(prompt.dialect_frame(load_scenario(s).problem()))
+           for s in ('s1', 's2', 'obs5', 't3')]
+    out += [prompt.dialect_prompt(prompt.dialect_frame(random_scenario(i).problem()))
+            for i in range(n)]
+    return out
+
+
+def _assert_same_tokens(server, model_dir):
+    from fm_planner_llm.tokenizer import load_tokenizer
+    tok = load_tokenizer(model_dir)
+    for text in _dialect_prompts():
+        r = httpx.post(server.origin + '/extras/tokenize', json={'input': text},
+                       trust_env=False, timeout=10)
+        assert r.status_code == 200
+        assert r.json()['tokens'] == tok.encode(text), text
+
+
+def test_gguf_tokenizer_matches_hugging_face(tiny_server):
+    """llama.cpp tokenizes the dialect exactly as the HF tokenizer the model was
+    trained with (the conversion kept the vocabulary and merges)."""
+    from fm_planner_llm.llama_server import tiny_random_hf_dir
+    _assert_same_tokens(tiny_server, tiny_random_hf_dir())
+
+
+def test_shipped_gguf_tokenizer_matches_hugging_face(shipped_server):
+    _assert_same_tokens(shipped_server, shipped_model_dir())
