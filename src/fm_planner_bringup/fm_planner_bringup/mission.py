@@ -120,6 +120,12 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     for node, params in opt.extra_params.items():
         per_node.setdefault(node, {}).update(params)
 
+    # Per-run values go into one params file passed last: node-specific entries of later
+    # files win over earlier ones (a plain `-p` would lose to the files' node sections).
+    run_params = run_dir / 'mission_params.yaml'
+    run_params.write_text(yaml.safe_dump(
+        {node: {'ros__parameters': {**common, **per_node.get(node, {})}}
+         for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder')}))
     specs = [ProcessSpec('vehicle', [
         executable(*NODES['vehicle']), '--scenario', opt.scenario,
         '--send-port', str(send_port), '--listen-port', str(listen_port),
@@ -133,25 +139,11 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             cmd += ['--params-file', str(share_file(*NODE_CONFIGS[node]))]
         if mission_cfg.is_file():
             cmd += ['--params-file', str(mission_cfg)]
-        for k, v in {**common, **per_node.get(node, {})}.items():
-            cmd += ['-p', f'{k}:={_param_literal(v)}']
+        cmd += ['--params-file', str(run_params)]
         specs.append(ProcessSpec(node, cmd))
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
             'use_sim_time': use_sim_time}
     return specs, info
-
-
-def _param_literal(v) -> str:
-    """A value as `-p name:=value` expects it (YAML)."""
-    if isinstance(v, bool):
-        return 'true' if v else 'false'
-    if isinstance(v, (list, tuple)):
-        return '[' + ','.join(_param_literal(x) for x in v) + ']'
-    if isinstance(v, float):
-        return repr(float(v))
-    if isinstance(v, str) and (v == '' or yaml.safe_load(v) != v):
-        return "'" + v.replace("'", "''") + "'"  # keep it a string ('' , 'true', '1')
-    return str(v)
 
 
 class MissionMonitor:
@@ -294,7 +286,7 @@ def run_mission(opt: MissionOptions) -> dict:
         deadline = t_start + opt.timeout
         phase = 'waiting for the vehicle link'
         settle_until = None
-        last_status = 0.0
+        last_status = last_goal = 0.0
         while not stop.is_set():
             failure = sup.poll_failures()
             if failure is not None:
@@ -312,12 +304,13 @@ def run_mission(opt: MissionOptions) -> dict:
             if phase == 'looking for obstacles' and now >= settle_until \
                     and monitor.goal_subscribed():
                 monitor.send_goal()
+                last_goal = now
                 phase = 'planning'
                 say(f'  goal {scenario.goal} sent with {n_obs} obstacle(s) detected so far')
             if phase == 'planning' and monitor.planned:
                 phase = 'flying'
-            if phase == 'planning' and now - (monitor.goal_sent_at or now) > 5.0 \
-                    and not monitor.planned and int(now) % 5 == 0:
+            if phase == 'planning' and now - last_goal > 5.0:
+                last_goal = now
                 monitor.send_goal()  # a goal lost before the planner's subscription matched
             if report is not None and report.result == report.RESULT_COLLISION:
                 outcome, reason = 'COLLISION', report.detail
