@@ -27,7 +27,7 @@ from typing import Mapping, Optional, Sequence
 
 from . import px4
 from .follower import FollowerConfig, PathFollower
-from .safety import Geofence, PathRejected, RejectReason, validate_path
+from .safety import Geofence, PathRejected, validate_path
 
 
 class State(enum.IntEnum):
@@ -220,7 +220,7 @@ class OffboardController:
         self.detail_before_loss = ''
         self._logs: list[tuple[str, str]] = []
         self._changed = False
-        self._last_out: Optional[object] = None
+        self._last_out = None
         self._yaw = 0.0
         self._now = 0.0
         self._last_position: Optional[tuple[float, float, float]] = None
@@ -338,6 +338,11 @@ class OffboardController:
             p.sent = now
             commands.append(p.command)
         return 'waiting'
+
+    @staticmethod
+    def _beat_since(v: VehicleSnapshot, t: float) -> bool:
+        """A heartbeat newer than ``t`` [s] (so its mode/armed bits reflect our command)."""
+        return v.heartbeat_time is not None and v.heartbeat_time >= t
 
     def _fail(self, reason: str) -> None:
         self._pending = None
@@ -481,8 +486,8 @@ class OffboardController:
         # estimate a little below the fence floor must not make it lift off on arming.
         self._hold = Setpoint(tuple(self._last_position), self._yaw)
         self._pending = None
-        self._set(State.PRE_STREAM, f'streaming hold setpoints for {self.config.pre_stream_time:.1f}'
-                                    ' s before OFFBOARD', now)
+        self._set(State.PRE_STREAM, 'streaming hold setpoints for '
+                  f'{self.config.pre_stream_time:.1f} s before OFFBOARD', now)
         return self._hold
 
     def _on_pre_stream(self, now, v, fresh_pos, offboard, commands):
@@ -495,7 +500,7 @@ class OffboardController:
     def _on_arming(self, now, v, fresh_pos, offboard, commands):
         c = self.config
         if self._step == 'mode':
-            if offboard and v.heartbeat_time is not None and v.heartbeat_time >= self._pending.first_sent:
+            if offboard and self._beat_since(v, self._pending.first_sent):
                 # The heartbeat shows OFFBOARD: ours now (an ACK may still be on its way).
                 self._in_control = True
                 self._pending = None
@@ -511,8 +516,9 @@ class OffboardController:
             res = self._check_pending(v, now, commands)
             if res == 'accepted':
                 if now - self._pending.accepted_at > c.mode_confirm_timeout:
-                    self._fail(f'DO_SET_MODE OFFBOARD accepted but the heartbeat still shows '
-                               f'{px4.mode_name(v.custom_mode)} after {c.mode_confirm_timeout:.1f} s')
+                    self._fail('DO_SET_MODE OFFBOARD accepted but the heartbeat still shows '
+                               f'{px4.mode_name(v.custom_mode)} after '
+                               f'{c.mode_confirm_timeout:.1f} s')
                     return None
             elif res != 'waiting':
                 self._fail(res)
@@ -522,7 +528,7 @@ class OffboardController:
         if not offboard:
             self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} while arming')
             return None
-        if v.armed and v.heartbeat_time is not None and v.heartbeat_time >= self._pending.first_sent:
+        if v.armed and self._beat_since(v, self._pending.first_sent):
             self._pending = None
             return self._start_climb(now, v)
         res = self._check_pending(v, now, commands)
@@ -635,7 +641,7 @@ class OffboardController:
     def _on_landing(self, now, v, fresh_pos, offboard, commands):
         self._path_new = False      # a path offered while landing does not relaunch
         if self._step == 'land':
-            if px4.is_auto_land(v.custom_mode) and v.heartbeat_time >= self._pending.first_sent:
+            if px4.is_auto_land(v.custom_mode) and self._beat_since(v, self._pending.first_sent):
                 # PX4 lands by itself now: the stream is no longer ours to send.
                 self._in_control = False
                 self._pending = None
@@ -651,9 +657,10 @@ class OffboardController:
                             'while landing')
                 return None
             res = self._check_pending(v, now, commands)
-            if res == 'accepted' and now - self._pending.accepted_at > self.config.mode_confirm_timeout:
-                res = (f'NAV_LAND accepted but the vehicle is still in '
-                       f'{px4.mode_name(v.custom_mode)} after {self.config.mode_confirm_timeout:.1f} s')
+            limit = self.config.mode_confirm_timeout
+            if res == 'accepted' and now - self._pending.accepted_at > limit:
+                res = ('NAV_LAND accepted but the vehicle is still in '
+                       f'{px4.mode_name(v.custom_mode)} after {limit:.1f} s')
             if res not in ('accepted', 'waiting'):
                 # Still in OFFBOARD and ours: keep the hold stream, report the refusal.
                 self._pending = None
@@ -693,5 +700,6 @@ class OffboardController:
             return self._begin(now, v)
         return None
 
-    def _on_link_lost(self, now, v, fresh_pos, offboard, commands):   # pragma: no cover
+    def _on_link_lost(self, now, v, fresh_pos, offboard, commands):
+        # Unreachable: step() handles LINK_LOST before dispatching (kept for completeness).
         return self._hold if self._in_control else None

@@ -8,8 +8,6 @@ disarm 2 s later. Knobs make it refuse things or drop the link.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from fm_planner_exec import px4

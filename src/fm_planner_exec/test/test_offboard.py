@@ -107,7 +107,6 @@ def test_arm_accepted_but_bit_never_set_is_an_error():
 
 def test_unsupported_is_not_retried():
     fake = FakePX4()
-    fake.handle_orig = fake.handle
     ctrl = _ctrl()
     ctrl.set_path(PATH)
     run(ctrl, fake, 20.0, stop=lambda o: o.state == State.FOLLOWING)
