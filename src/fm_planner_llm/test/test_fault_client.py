@@ -154,3 +154,16 @@ def test_missing_key_never_sends(proxy, monkeypatch):
     with pytest.raises(PlanningError, match='FMP_TEST_KEY'):
         c.call('chat', BODY, Deadline(2.0))
     assert ctl.stats()['requests'] == 0
+
+
+def test_client_works_inside_a_running_event_loop(proxy):
+    import asyncio
+    url, ctl = proxy
+    ctl.set('status', status=401)
+
+    async def main():
+        with pytest.raises(PlanningError) as err:
+            client(url).call('chat', BODY, Deadline(5.0))
+        return err.value.code
+
+    assert asyncio.run(main()) == ErrorCode.BACKEND_UNAVAILABLE

@@ -194,8 +194,8 @@ class EndpointClient:
                 raise PlanningError(ErrorCode.TIMEOUT, f'endpoint {self.cfg.name!r}: '
                                     f'deadline passed before the request was sent')
             try:
-                result = asyncio.run(self._call_with_deadline(api, url, body, budget,
-                                                              attempts, t0))
+                result = _run_coroutine(self._call_with_deadline(api, url, body, budget,
+                                                                 attempts, t0))
             except PlanningError as exc:
                 self.stats['errors'] += 1
                 self._record(key, url, body, None, exc, time.monotonic() - t0, attempts)
@@ -357,6 +357,28 @@ class EndpointClient:
         return CallResult(text=text, response=data, usage=usage,
                           latency_s=round(time.monotonic() - t0, 4), attempts=attempts,
                           finish_reason=finish)
+
+
+def _run_coroutine(coro):
+    """``asyncio.run`` that also works when the caller already runs an event loop
+    (a notebook, an async node): then the coroutine runs on a private thread."""
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        return asyncio.run(coro)
+    out: dict = {}
+
+    def target():
+        try:
+            out['value'] = asyncio.run(coro)
+        except BaseException as exc:  # re-raised in the caller's thread
+            out['error'] = exc
+    t = threading.Thread(target=target, name='fmp-http', daemon=True)
+    t.start()
+    t.join()
+    if 'error' in out:
+        raise out['error']
+    return out['value']
 
 
 def _extract(data: Any, api: str) -> tuple[str, dict, str]:
