@@ -227,7 +227,12 @@ class EndpointClient:
             code = ErrorCode.__members__.get(str(err.get('code')), ErrorCode.BACKEND_UNAVAILABLE)
             raise PlanningError(code, f'(replayed) {err.get("message", "recorded failure")}',
                                 str(err.get('raw_output', '')))
-        text, usage, finish = _extract(entry.response, api)
+        try:
+            text, usage, finish = _extract(entry.response, api)
+        except (KeyError, TypeError, IndexError) as exc:
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
+                                f'replay file {self.replayer.path} line {entry.line}: '
+                                f'recorded response is malformed ({exc!r})') from exc
         return CallResult(text=text, response=entry.response, usage=usage,
                           latency_s=entry.latency_s, attempts=entry.attempts,
                           finish_reason=finish, replayed=True)
