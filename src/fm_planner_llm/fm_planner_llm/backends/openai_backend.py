@@ -395,6 +395,8 @@ def _extract(data: Any, api: str) -> tuple[str, dict, str]:
         raise TypeError('choices[0] is not an object')
     if api == 'chat':
         msg = choice['message']
+        if not isinstance(msg, dict):
+            raise TypeError('choices[0].message is not an object')
         content = msg.get('content') or ''
         reasoning = msg.get('reasoning_content') or msg.get('reasoning') or ''
         if not isinstance(content, str) or not isinstance(reasoning, str):
