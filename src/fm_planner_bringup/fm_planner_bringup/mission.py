@@ -90,21 +90,10 @@ class MissionOptions:
     extra_params: dict = field(default_factory=dict)
 
 
-def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpec], dict]:
-    """Process specs of the mission graph (same executables/params as the launch file)."""
-    scenario = load_scenario(opt.scenario)
-    send_port, listen_port = free_udp_port(), free_udp_port()
-    use_sim_time = opt.speed_factor != 1.0
-    mission_cfg = Path(opt.mission_config) if opt.mission_config else share_file(
-        'fm_planner_bringup', 'config/sim_mission.yaml')
-    # Face the goal at boot, as a pilot would place the drone, so the camera sees ahead.
-    dx, dy = (scenario.goal[0] - scenario.start[0], scenario.goal[1] - scenario.start[1])
-    sim_cfg = run_dir / 'sim_vehicle.yaml'
-    sim_cfg.write_text(yaml.safe_dump({'sim': {
-        'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}))
+def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
+    """Per-run parameter values of each node (on top of the packages' and mission YAML)."""
     bounds = scenario.bounds
-    common = {'use_sim_time': use_sim_time}
-    per_node = {
+    return {
         'camera': {'scenario': ''},
         'planner': {'default_planner': opt.planner, 'fallback_planner': opt.fallback,
                     'bounds.x': [bounds.xmin, bounds.xmax],
@@ -117,6 +106,22 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
                      'geofence.z': [bounds.zmin, bounds.zmax]},
         'recorder': {'output': str(run_dir / 'mission.mcap')},
     }
+
+
+def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpec], dict]:
+    """Process specs of the mission graph (same executables/params as the launch file)."""
+    scenario = load_scenario(opt.scenario)
+    send_port, listen_port = free_udp_port(), free_udp_port()
+    use_sim_time = opt.speed_factor != 1.0
+    mission_cfg = Path(opt.mission_config) if opt.mission_config else share_file(
+        'fm_planner_bringup', 'config/sim_mission.yaml')
+    # Face the goal at boot, as a pilot would place the drone, so the camera sees ahead.
+    dx, dy = (scenario.goal[0] - scenario.start[0], scenario.goal[1] - scenario.start[1])
+    sim_cfg = run_dir / 'sim_vehicle.yaml'
+    sim_cfg.write_text(yaml.safe_dump({'sim': {
+        'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}))
+    common = {'use_sim_time': use_sim_time}
+    per_node = mission_overrides(opt, scenario, send_port, run_dir)
     for node, params in opt.extra_params.items():
         per_node.setdefault(node, {}).update(params)
 
