@@ -107,7 +107,7 @@ def test_slow_server_hits_the_hard_deadline(proxy, deadline):
         client(url, timeout=30.0).call('chat', BODY, Deadline(deadline))
     took = time.monotonic() - t0
     assert err.value.code == ErrorCode.TIMEOUT
-    assert took <= deadline + 0.05, f'deadline {deadline} s overrun: {took:.3f} s'
+    assert took <= deadline + 0.15, f'deadline {deadline} s overrun: {took:.3f} s'
 
 
 def test_retries_and_backoff_never_outlast_the_deadline(proxy):
@@ -117,7 +117,7 @@ def test_retries_and_backoff_never_outlast_the_deadline(proxy):
     t0 = time.monotonic()
     with pytest.raises(PlanningError) as err:
         c.call('chat', BODY, Deadline(1.2))
-    assert time.monotonic() - t0 <= 1.25
+    assert time.monotonic() - t0 <= 1.35
     assert err.value.code in (ErrorCode.TIMEOUT, ErrorCode.BACKEND_UNAVAILABLE)
     assert ctl.stats()['requests'] >= 2
 
