@@ -27,6 +27,7 @@ setup(
             'recover = fm_planner_bringup.mcap_io:main',
             'bench_recorder = fm_planner_bringup.bench_recorder:main',
             'mission = fm_planner_bringup.mission:main',
+            'paper_benchmark = fm_planner_bringup.paper_benchmark:main',
             'record_fixtures = fm_planner_bringup.record_fixtures:main',
         ],
     },

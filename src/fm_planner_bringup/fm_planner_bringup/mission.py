@@ -383,6 +383,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
         'plans_received': len(monitor.planned) if monitor else 0,
         'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,
+        'flown': [tuple(round(v, 3) for v in p) for p in monitor.flown[::5]] if monitor else [],
         'mcap': str(mcap) if mcap.exists() else None,
         'plot': str(plot) if plot else None,
         'exit_codes': codes,
