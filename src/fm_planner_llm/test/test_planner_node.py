@@ -42,6 +42,8 @@ class Client:
         self.params = self.node.create_client(SetParameters, 'planner/set_parameters')
 
     def call(self, client, request, timeout=30.0):
+        # A request sent before the server is discovered is lost: wait for it first.
+        assert client.wait_for_service(timeout_sec=timeout), f'{client.srv_name} not available'
         future = client.call_async(request)
         self.executor.spin_until_future_complete(future, timeout_sec=timeout)
         assert future.done(), 'service call timed out'
