@@ -136,14 +136,15 @@ def test_plan_path_service(processes, rclpy_context):
             assert checker.path_free(path_from_msg(r.path))
 
         # error codes; the node stays up after each
+        R = PlanPath.Response
         cases = [
-            (_request('s2', start=(0.0, -1.5, 0.5))[0], PlanPath.Response.ERROR_START_IN_COLLISION),
-            (_request('s2', goal=(-2.5, -3.5, 0.5))[0], PlanPath.Response.ERROR_GOAL_IN_COLLISION),
-            (_request('s2', 'no_such_planner')[0], PlanPath.Response.ERROR_UNKNOWN_PLANNER),
-            (_request('s2', 'llm_openai')[0], PlanPath.Response.ERROR_UNKNOWN_PLANNER),  # not enabled
-            (_request('s2', start=(math.nan, 6.0, 0.5))[0], PlanPath.Response.ERROR_INVALID_REQUEST),
-            (_request('s2', goal=(0.0, math.inf, 0.5))[0], PlanPath.Response.ERROR_INVALID_REQUEST),
-            (_request('s2', start=(9.0, 6.0, 0.5))[0], PlanPath.Response.ERROR_OUT_OF_BOUNDS),
+            (_request('s2', start=(0.0, -1.5, 0.5))[0], R.ERROR_START_IN_COLLISION),
+            (_request('s2', goal=(-2.5, -3.5, 0.5))[0], R.ERROR_GOAL_IN_COLLISION),
+            (_request('s2', 'no_such_planner')[0], R.ERROR_UNKNOWN_PLANNER),
+            (_request('s2', 'llm_openai')[0], R.ERROR_UNKNOWN_PLANNER),  # not enabled
+            (_request('s2', start=(math.nan, 6.0, 0.5))[0], R.ERROR_INVALID_REQUEST),
+            (_request('s2', goal=(0.0, math.inf, 0.5))[0], R.ERROR_INVALID_REQUEST),
+            (_request('s2', start=(9.0, 6.0, 0.5))[0], R.ERROR_OUT_OF_BOUNDS),
         ]
         bad_frame = _request('s2')[0]
         bad_frame.start.header.frame_id = 'odom'
