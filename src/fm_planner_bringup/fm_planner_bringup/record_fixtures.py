@@ -11,6 +11,8 @@ Each fixture is recorded by the installed ``recorder`` from the simulated source
   off, 10 Hz, so a fixture stays far below 2 MB) while this script plays the vehicle,
   publishing ``sim/pose`` (for the camera) and ``vehicle/pose`` (recorded) as it moves from
   the task's start towards its goal (0.1 m/s, 0.3 m);
+* executor fixture: this script publishes the planner's S1 path (the s1_planner golden
+  path) latched on ``/planned_path``, as the planner does;
 * planner fixtures: this script publishes what the mission feeds the planner: the
   scenario's boxes on ``/obstacles`` (2 Hz, as the detector), ``/vehicle/pose`` at the start
   (20 Hz) and one ``/goal_pose`` 1 s into the recording.
@@ -66,7 +68,9 @@ class Source:
         reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
         self.pose_pubs = [self.node.create_publisher(PoseStamped, '/vehicle/pose',
                                                      qos_profile_sensor_data)]
-        if fixture.kind == 'camera':
+        if fixture.kind == 'executor':
+            self._publish_planned_path(context)
+        elif fixture.kind == 'camera':
             self.pose_pubs.append(self.node.create_publisher(PoseStamped, '/sim/pose',
                                                              qos_profile_sensor_data))
             self.node.create_timer(1.0 / 30.0, self._pose_tick)
@@ -88,6 +92,26 @@ class Source:
                 self.executor.spin_once(timeout_sec=0.05)
             except Exception:  # noqa: BLE001 - context gone
                 return
+
+    def _publish_planned_path(self, context):
+        from nav_msgs.msg import Path as PathMsg
+        from geometry_msgs.msg import PoseStamped
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        golden = rg.load_golden('s1_planner')  # the planner's S1 output
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.path_pub = self.node.create_publisher(PathMsg, '/planned_path', latched)
+        m = PathMsg()
+        m.header.frame_id = 'map'
+        m.header.stamp = self.node.get_clock().now().to_msg()
+        for x, y, z in golden['path']:
+            p = PoseStamped()
+            p.header = m.header
+            p.pose.position.x, p.pose.position.y, p.pose.position.z = x, y, z
+            p.pose.orientation.w = 1.0
+            m.poses.append(p)
+        self.path_pub.publish(m)
+        self.pose_pubs = []
 
     def _pose_tick(self):
         s, g = self.sc.start, self.sc.goal
@@ -189,7 +213,7 @@ def main(argv=None) -> int:
     import rclpy
     from tqdm import tqdm
     args.out.mkdir(parents=True, exist_ok=True)
-    names = args.only or sorted(rg.FIXTURES)
+    names = [n for n in rg.FIXTURES if not args.only or n in args.only]  # planner before executor
     ctx = rclpy.context.Context()
     rclpy.init(context=ctx)
     rows = []
@@ -215,6 +239,8 @@ def main(argv=None) -> int:
                 problems = []
                 if fx.kind == 'camera' and not result.get('obstacles'):
                     problems.append('detector found nothing')
+                if fx.kind == 'executor' and result.get('final') != 'LANDED':
+                    problems.append(f'flight did not land: {result}')
                 if fx.kind == 'planner':
                     problems = rg.compare_path(result, result, fx.scenario) \
                         if result.get('path') else ['no path']
@@ -231,8 +257,13 @@ def main(argv=None) -> int:
     print('| fixture | size [kB] | recorded messages | golden |')
     print('|---|---:|---|---|')
     for name, size, counts, result in rows:
-        summary = (f"{len(result['obstacles'])} obstacles" if 'obstacles' in result
-                   else f"path {result['length']:.2f} m, {len(result['path'])} points")
+        if 'obstacles' in result:
+            summary = f"{len(result['obstacles'])} obstacles"
+        elif 'states' in result:
+            summary = ' > '.join(result['states'])
+        else:
+            summary = f"path {result['length']:.2f} m, {len(result['path'])} points"
+
         print(f'| {name} | {size / 1e3:.0f} | {counts} | {summary} |')
     return 0
 

@@ -15,6 +15,10 @@ Fixtures (``test/fixtures/<name>.mcap``, golden ``test/fixtures/<name>.golden.js
   ``fm_planner_llm/planner``; compared: ``/planned_path`` starts/ends at start/goal, is
   collision-free with the scenario's boxes and its length is within a tolerance of the
   golden one.
+* ``s1_executor`` - the latched ``/planned_path`` the planner produced for S1 (its golden
+  path); replayed into ``fm_planner_exec/executor`` flying the embedded simulator
+  ``fm_planner_sim/vehicle`` over UDP MAVLink; compared: the executor's state sequence
+  (``executor/state`` names, repeats collapsed) from PRE_STREAM on, and that it ends LANDED.
 """
 
 from __future__ import annotations
@@ -33,6 +37,7 @@ from typing import Callable, Dict, List, Optional
 CAMERA_TOPICS = ['/camera/color/image_raw', '/camera/aligned_depth_to_color/image_raw',
                  '/camera/color/camera_info', '/vehicle/pose']
 PLANNER_TOPICS = ['/obstacles', '/vehicle/pose', '/goal_pose']
+EXECUTOR_TOPICS = ['/planned_path']
 
 
 @dataclass(frozen=True)
@@ -40,13 +45,14 @@ class Fixture:
     """One fixture: what it records and which node it is replayed into."""
 
     name: str
-    kind: str          # 'camera' | 'planner'
+    kind: str          # 'camera' | 'planner' | 'executor'
     scenario: str
     duration: float    # recorded stream length [s]
 
     @property
     def topics(self) -> List[str]:
-        return CAMERA_TOPICS if self.kind == 'camera' else PLANNER_TOPICS
+        return {'camera': CAMERA_TOPICS, 'planner': PLANNER_TOPICS,
+                'executor': EXECUTOR_TOPICS}[self.kind]
 
 
 FIXTURES: Dict[str, Fixture] = {f.name: f for f in [
@@ -55,7 +61,10 @@ FIXTURES: Dict[str, Fixture] = {f.name: f for f in [
     Fixture('t3_camera', 'camera', 't3', 3.0),
     Fixture('s1_planner', 'planner', 's1', 2.5),
     Fixture('s2_planner', 'planner', 's2', 2.5),
+    Fixture('s1_executor', 'executor', 's1', 1.0),
 ]}
+FINAL_STATES = ('LANDED', 'ABORTED', 'ERROR', 'LINK_LOST')
+FLIGHT_TIMEOUT = 120.0   # [s] wall time for the executor fixture's flight
 
 #: tolerances of the comparisons (documented in the golden files too)
 OBSTACLE_POS_TOL = 0.3   # [m] horizontal centre distance to the golden obstacle
@@ -84,9 +93,21 @@ def large_data_profile() -> Optional[str]:
         return None
 
 
+def node_commands(kind: str) -> List[List[str]]:
+    """Command lines of the process(es) a fixture kind is replayed into."""
+    if kind != 'executor':
+        return [node_command(kind)]
+    from fm_planner_core.testing import free_udp_port
+    from fm_planner_exec.harness import executor_command, sim_command
+    send, listen = free_udp_port(), free_udp_port()
+    return [sim_command(send, listen, 's1', 1.0), executor_command(send, 20.0)]
+
+
 def node_command(kind: str) -> List[str]:
     """Command line of the node a fixture kind is replayed into (installed executable)."""
     from fm_planner_core.testing import executable
+    if kind == 'executor':
+        return [str(executable('fm_planner_exec', 'executor')), '--ros-args']
     if kind == 'camera':
         return [str(executable('fm_planner_vision', 'obstacle_detector')), '--ros-args',
                 '-p', 'tracker_confirm_frames:=2']
@@ -115,7 +136,11 @@ class Collector:
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
         self.node = rclpy.create_node('regression_collector', context=context)
         self.messages: list = []
-        if kind == 'camera':
+        if kind == 'executor':
+            from fm_planner_msgs.msg import ExecutorState
+            self.node.create_subscription(ExecutorState, '/executor/state',
+                                          self.messages.append, 50)
+        elif kind == 'camera':
             from fm_planner_msgs.msg import ObstacleArray
             self.node.create_subscription(ObstacleArray, '/obstacles', self.messages.append,
                                           QoSProfile(depth=100,
@@ -162,6 +187,13 @@ def result_from(kind: str, messages: list) -> dict:
     if not messages:
         return {'messages': 0}
     last = messages[-1]
+    if kind == 'executor':
+        seq = []
+        for m in messages:
+            if not seq or seq[-1] != m.state_name:
+                seq.append(m.state_name)
+        return {'messages': len(messages), 'states': seq, 'final': last.state_name,
+                'detail': last.detail}
     if kind == 'camera':
         return {'messages': len(messages), 'obstacles': obstacles_to_json(last)}
     from fm_planner_core.geometry import path_length
@@ -213,7 +245,8 @@ def replay(fixture: Fixture, bag: Path, context, log_dir: Path,
 
     collector = Collector(context, fixture.kind)
     try:
-        node = launch(node_command(fixture.kind), f'{fixture.kind}_node')
+        nodes = [launch(cmd, f'{fixture.kind}_node{i}')
+                 for i, cmd in enumerate(node_commands(fixture.kind))]
         # half speed for images: the detector keeps up even on a loaded 2-core machine
         rate = 0.5 if fixture.kind == 'camera' else 1.0
         rep = launch(replayer_command(bag, fixture.topics, rate), 'replayer')
@@ -224,9 +257,15 @@ def replay(fixture: Fixture, bag: Path, context, log_dir: Path,
             raise RuntimeError(f'replayer still running after {fixture.duration + 60:.0f} s')
         if rep.returncode != 0:
             raise RuntimeError(f'replayer exited with {rep.returncode}')
+        if fixture.kind == 'executor':  # the flight itself takes a while
+            end = time.monotonic() + FLIGHT_TIMEOUT
+            while time.monotonic() < end and not (
+                    collector.messages and collector.messages[-1].state_name in FINAL_STATES):
+                time.sleep(0.2)
         time.sleep(settle)  # the node finishes the last frames / plan
-        if node.poll() is not None:
-            raise RuntimeError(f'{fixture.kind} node died with {node.returncode}')
+        for node in nodes:
+            if node.poll() is not None:
+                raise RuntimeError(f'{fixture.kind} process died with {node.returncode}')
         return result_from(fixture.kind, list(collector.messages))
     finally:
         collector.close()
@@ -290,7 +329,24 @@ def compare_path(got: dict, golden: dict, scenario: str,
     return diffs
 
 
+def compare_states(got: dict, golden: dict) -> List[str]:
+    """Executor state sequences from PRE_STREAM on must be equal and end LANDED."""
+    def flight(seq):
+        return seq[seq.index('PRE_STREAM'):] if 'PRE_STREAM' in seq else seq
+    if not got.get('states'):
+        return ['executor published no state']
+    diffs = []
+    g, e = flight(got['states']), flight(golden['states'])
+    if g != e:
+        diffs.append(f'state sequence {g} != golden {e} (whole run: {got["states"]})')
+    if got['final'] != 'LANDED':
+        diffs.append(f'final state {got["final"]} ({got.get("detail", "")}), expected LANDED')
+    return diffs
+
+
 def compare(fixture: Fixture, got: dict, golden: dict) -> List[str]:
+    if fixture.kind == 'executor':
+        return compare_states(got, golden)
     if fixture.kind == 'camera':
         return compare_obstacles(got, golden)
     return compare_path(got, golden, fixture.scenario)

@@ -14,13 +14,13 @@ pytestmark = [pytest.mark.node, pytest.mark.e2e]
 
 def _installed(kind):
     try:
-        rg.node_command(kind)
+        rg.node_commands(kind)
         return True
-    except FileNotFoundError:
+    except (FileNotFoundError, ImportError):
         return False
 
 
-@pytest.mark.parametrize('name', sorted(rg.FIXTURES))
+@pytest.mark.parametrize('name', list(rg.FIXTURES))
 def test_replay_matches_golden(name, processes, rclpy_context, tmp_path):
     fx = rg.FIXTURES[name]
     bag = rg.fixtures_dir() / f'{name}.mcap'
