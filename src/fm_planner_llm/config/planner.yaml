@@ -18,6 +18,7 @@
     replan_on_obstacles: true       # replan the goal_pose goal when new obstacles block the path
     replan_min_interval: 1.0        # [s] at most one replan per interval
     goal_tolerance: 0.3             # [m] goal reached: stop replanning
+    plan_at_goal_altitude: true     # goal_pose: plan at the goal altitude (paper: fixed altitude)
 
     # Per-backend parameters <planner_id>.<name> (table: fm_planner_llm/backend_params.py).
     astar:
@@ -38,3 +39,12 @@
     visibility:
       arc_segments: 1               # octagons
       max_arc_segments: 8           # refine x2 up to this when no path is found (narrow gaps)
+    llm_local:
+      model_path: ""                # "" = shipped small planner model (models/fmp-planner-small)
+      adapter_path: ""              # PEFT LoRA adapter ("" = none)
+      samples: 4                    # self-consistency: n answers, shortest valid wins
+      temperature: 0.7              # answers 2..n (answer 1 is greedy)
+      max_new_tokens: 0             # 0 = 36 (dialect) / 512 (chat models)
+      device: cpu                   # cpu | cuda | auto
+      seed: 0
+      threads: 0                    # torch CPU threads (0 = torch default)

@@ -70,6 +70,7 @@ class Config:
     replan_on_obstacles: bool
     replan_min_interval: float
     goal_tolerance: float
+    plan_at_goal_altitude: bool = True
 
     @classmethod
     def from_values(cls, v: dict[str, Any]) -> 'Config':
@@ -110,7 +111,7 @@ class Config:
                    str(v['clearance_mode']), float(v['interpolation_step']),
                    float(v['timeout']), Bounds(*ranges), str(v['frame_id']),
                    bool(v['replan_on_obstacles']), float(v['replan_min_interval']),
-                   float(v['goal_tolerance']))
+                   float(v['goal_tolerance']), bool(v['plan_at_goal_altitude']))
 
     def problem(self, start, goal, obstacles) -> PlanningProblem:
         return PlanningProblem(start, goal, tuple(obstacles), self.bounds, self.clearance,
@@ -155,6 +156,9 @@ NODE_PARAMS: dict[str, tuple[Any, ParameterDescriptor]] = {
     'goal_tolerance': (0.3, ParameterDescriptor(
         description='distance to the goal [m] below which the goal counts as reached '
                     '(stops replanning)', floating_point_range=_range(0.0, 10.0))),
+    'plan_at_goal_altitude': (True, ParameterDescriptor(
+        description='goal_pose/replans: plan from the vehicle x, y at the goal altitude '
+                    '(the paper flies at a fixed altitude; the executor climbs there first)')),
 }
 
 
@@ -393,6 +397,10 @@ class PlannerNode(Node):
         self._replan(vehicle, goal, obstacles, config, 'goal_pose')
 
     def _replan(self, start, goal, obstacles, config: Config, why: str) -> None:
+        if config.plan_at_goal_altitude:
+            # A vehicle still on the ground would otherwise get a path that starts at
+            # z = 0 and "takes off" along the way, skimming the floor into obstacles.
+            start = (start[0], start[1], goal[2])
         res = self._plan(start, goal, obstacles, '', config, why)
         with self._lock:
             self._last_replan = time.monotonic()
