@@ -168,8 +168,10 @@ def main(argv=None) -> int:
     except ImportError:
         print('torch not installed: yolo_onnx rows skipped', file=sys.stderr)
     cpu = os.cpu_count()
-    lines = [f'Detector pipeline at 640×480 (this machine, {cpu} CPU threads visible; '
-             f'16UC1 -> m, backend, 3D lifting, tracker):', '',
+    load = ', '.join(f'{v:.1f}' for v in os.getloadavg())
+    lines = [f'Detector pipeline at 640×480 (this machine: {cpu} CPU threads, load average '
+             f'{load} at the end of the run — other jobs share these cores; 16UC1 -> m, '
+             f'backend, 3D lifting, tracker):', '',
              '| backend | model GMACs | mean ms / frame | p95 ms | fps |', '|---|---|---|---|---|']
     for label, macs, mean, p95 in rows:
         lines.append(f'| {label} | {macs} | {1000 * mean:.1f} | {1000 * p95:.1f} | '

@@ -144,7 +144,10 @@ class FrameGeometry:
         self.points = np.stack([r[i, 0] * x + r[i, 1] * y + r[i, 2] * d + o[i]
                                 for i in range(3)], axis=-1)
         z = self.points[..., 2]
-        fg = valid & (z > cfg.floor_height) & (z < cfg.max_height)
+        # Like the range limit, max_height only marks points as unusable: a wall cut by
+        # it must not leave a thin strip below the cut that looks like an obstacle.
+        fg = valid & (z > cfg.floor_height)
+        self.in_range &= z < cfg.max_height
         if cfg.roi is not None:
             lo, hi = cfg.roi.lo, cfg.roi.hi
             for i in range(3):
@@ -203,6 +206,43 @@ def _is_structure(points: np.ndarray, cfg: DepthConfig) -> bool:
                 or hi[2] - lo[2] > cfg.max_obstacle_height)
 
 
+def _is_background(geom: FrameGeometry, mask: np.ndarray, r0: int, r1: int, c0: int,
+                   c1: int, pad: int = 3) -> bool:
+    """Whether a region is seen only *behind* its neighbours (a wall patch between
+    obstacles), never in front of anything.
+
+    Looks at the pixels just outside the region (``pad`` working pixels, wider than
+    the hole bands a stereo camera leaves along depth edges), ignoring floor, no-data
+    and image-border pixels: an obstacle has farther surfaces (or nothing) around
+    some of its silhouette; a piece of wall framed by nearer obstacles has only
+    nearer ones. No data in the outermost ring (open space, beyond range) counts as
+    farther.
+    """
+    hh, ww = mask.shape
+    R0, R1, C0, C1 = max(0, r0 - pad), min(hh, r1 + pad), max(0, c0 - pad), min(ww, c1 + pad)
+    m = mask[R0:R1, C0:C1].astype(np.uint8)
+    kernel = np.ones((3, 3), np.uint8)
+    ring = cv2.dilate(m, kernel, iterations=pad).astype(bool) & ~m.astype(bool)
+    d = geom.depth[R0:R1, C0:C1]
+    z = geom.points[R0:R1, C0:C1, 2]
+    dz = np.where(m.astype(bool), np.nan_to_num(d, nan=0.0), 0.0).astype(np.float32)
+    near_max = cv2.dilate(dz, kernel, iterations=pad)  # region depth next to each ring px
+    dz_min = np.where(m.astype(bool), np.nan_to_num(d, nan=np.inf), np.inf).astype(np.float32)
+    near_min = cv2.erode(dz_min, kernel, iterations=pad)
+    use = ring & np.isfinite(d) & (z > geom.config.floor_height) & (near_max > 0.0)
+    # No data far from the silhouette (beyond the hole bands) is open space or out of
+    # range: background, i.e. farther.
+    inner = cv2.dilate(m, kernel, iterations=pad - 1).astype(bool)
+    void = ring & ~inner & ~np.isfinite(d)
+    n = int(np.count_nonzero(use)) + int(np.count_nonzero(void))
+    if n < 20:
+        return False
+    rel = geom.config.edge_rel
+    far = np.count_nonzero(use & (d > near_max * (1.0 + rel))) + np.count_nonzero(void)
+    near = np.count_nonzero(use & (d < near_min * (1.0 - rel)))
+    return bool(far < 0.05 * n and near >= 0.3 * n)
+
+
 class DepthDetector:
     """Backend ``depth``: obstacles as connected above-floor regions of the depth image."""
 
@@ -227,8 +267,10 @@ class DepthDetector:
             inr = mask & geom.in_range
             n_in = int(np.count_nonzero(inr))
             if n_in < min_px or n_in < 0.8 * area:
-                continue  # beyond range, or runs on past the range limit
+                continue  # beyond range, or runs on past the range or height limit
             if _is_structure(geom.points[inr], cfg):
+                continue
+            if _is_background(geom, mask, y0, y0 + h, x0, x0 + w):
                 continue
             mask = inr
             # Confidence: how much of the region's box has depth, and how big it is.

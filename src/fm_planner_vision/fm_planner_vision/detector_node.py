@@ -77,6 +77,8 @@ PARAMS = {
     'max_obstacle_height': (2.5, 'taller regions are structure [m]', _fp(0.1, 50.0), False),
     'downsample': (2, 'process every n-th pixel (1, 2 or 4)', _int(1, 4), False),
     'median_ksize': (5, 'depth median filter size (0, 3 or 5)', _int(0, 5), False),
+    'reject_side_regions': (True, 'drop regions touching the left/right image border (wall '
+                            'patches beside near obstacles; cut obstacles)', None, False),
     'noise_coeff': (0.005, 'expected depth noise sigma = 0.002 + coeff * z^2 [1/m]',
                     _fp(0.0, 1.0), False),
     'sync_slop': (0.02, 'largest stamp difference of colour, depth and info [s]',
@@ -204,7 +206,8 @@ class ObstacleDetectorNode(Node):
             min_region_px=p['min_region_px'], edge_rel=p['edge_rel'],
             max_obstacle_size=p['max_obstacle_size'],
             max_obstacle_height=p['max_obstacle_height'], downsample=p['downsample'],
-            median_ksize=p['median_ksize'], noise_coeff=p['noise_coeff'])
+            median_ksize=p['median_ksize'], noise_coeff=p['noise_coeff'],
+            reject_side_regions=p['reject_side_regions'])
         trk = TrackerConfig(p['tracker_confirm_frames'], p['tracker_max_misses'],
                             p['tracker_gate'], p['tracker_smoothing'])
         return depth, trk

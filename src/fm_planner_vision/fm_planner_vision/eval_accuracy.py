@@ -57,6 +57,7 @@ class Tally:
     empty_frames: int = 0
     seconds: float = 0.0
     per_scenario: dict = field(default_factory=dict)
+    structure_fp: list = field(default_factory=list)  # (scenario, pose, yaw, box)
 
 
 def projected_area(box, frame, intr) -> float:
@@ -183,6 +184,7 @@ def evaluate(names, n_poses: int = 40, noise: bool = True, seed: int = 0,
             st['fp'] += 1
             if min(point_box_distance(e.box.center, b) for b in sc.obstacles) > 1.0:
                 tally.fp_structure += 1
+                tally.structure_fp.append((sc.name, p, yaw, e.box))
     return tally
 
 
