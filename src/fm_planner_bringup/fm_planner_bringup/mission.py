@@ -90,6 +90,18 @@ class MissionOptions:
     extra_params: dict = field(default_factory=dict)
 
 
+def configure_dds() -> None:
+    """DDS settings every mission process inherits (unless the user set them).
+
+    Fast DDS's default 0.5 MiB shared-memory segment drops best-effort 640x480 frames
+    under load (see docs/benchmarks/recorder.md); the large-data profile fixes that.
+    Discovery stays on this host: the simulated mission must not reach other machines.
+    """
+    os.environ.setdefault('FASTRTPS_DEFAULT_PROFILES_FILE', str(share_file(
+        'fm_planner_bringup', 'config/fastdds_large_data.xml')))
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+
+
 def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
     """Per-run parameter values of each node (on top of the packages' and mission YAML)."""
     bounds = scenario.bounds
@@ -177,7 +189,8 @@ class MissionMonitor:
         self.planned: list[list[tuple[float, float, float]]] = []
         self.plan_times: list[float] = []
         self.detected: list[Box] = []
-        self.obstacle_updates = 0
+        self.obstacle_msgs = 0
+        self.obstacles_changed_at = time.monotonic()
         self.goal_sent_at: float | None = None
         self.first_path_latency: float | None = None
         n = self.node
@@ -233,8 +246,9 @@ class MissionMonitor:
             except ValueError:
                 continue
         with self.lock:
-            if [b.center for b in boxes] != [b.center for b in self.detected]:
-                self.obstacle_updates += 1
+            self.obstacle_msgs += 1
+            if [b.id for b in boxes] != [b.id for b in self.detected]:
+                self.obstacles_changed_at = time.monotonic()
             self.detected = boxes
 
     def send_goal(self):
@@ -265,6 +279,7 @@ def _state_name(state) -> str:
 
 def run_mission(opt: MissionOptions) -> dict:
     """Run one mission; returns the result dict (also written to result.json)."""
+    configure_dds()
     stamp = datetime.now().strftime('%Y%m%d_%H%M%S')
     run_dir = Path(opt.out_dir) / f'run_{stamp}'
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -290,7 +305,7 @@ def run_mission(opt: MissionOptions) -> dict:
         monitor = MissionMonitor(scenario, info['use_sim_time'])
         deadline = t_start + opt.timeout
         phase = 'waiting for the vehicle link'
-        settle_until = None
+        look_until = math.inf
         last_status = last_goal = 0.0
         while not stop.is_set():
             failure = sup.poll_failures()
@@ -305,8 +320,12 @@ def run_mission(opt: MissionOptions) -> dict:
                 n_obs = len(monitor.detected)
             if phase == 'waiting for the vehicle link' and state is not None and state.link_ok:
                 phase = 'looking for obstacles'
-                settle_until = now + opt.obstacle_settle * max(1.0, 1.0 / opt.speed_factor)
-            if phase == 'looking for obstacles' and now >= settle_until \
+                look_until = now + 20.0
+            # Send the goal once the detector's obstacle set has been stable for a while
+            # (the planner replans when more obstacles come into view during the flight).
+            stable = (monitor.obstacle_msgs > 0 and
+                      now - monitor.obstacles_changed_at >= opt.obstacle_settle)
+            if phase == 'looking for obstacles' and (stable or now >= look_until) \
                     and monitor.goal_subscribed():
                 monitor.send_goal()
                 last_goal = now
@@ -423,7 +442,6 @@ def main(argv=None) -> int:
                          setpoint_rate=args.setpoint_rate, speed_factor=args.speed_factor,
                          timeout=args.timeout, out_dir=args.out, record=not args.no_record,
                          mission_config=args.config, quiet=args.quiet)
-    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     result = run_mission(opt)
     return 0 if result['outcome'] == 'SUCCESS' else 1
 
