@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# The main job. Until the full mission exists, it benchmarks every planner on the
-# paper's S1 and S2 and shows where the table and plots were written.
+# The main job: the full mission in the embedded simulator (vehicle + camera, obstacle
+# detector, planner with the shipped LLM and A* fallback, executor, recorder), paper
+# scenario S2 by default. Any flag of `ros2 run fm_planner_bringup mission` can be passed:
+#   make demo DEMO_ARGS="--scenario s1 --planner astar"
 set -euo pipefail
-out="${FMP_OUT:-out/demo}"
-python -m fm_planner_core.benchmark --scenarios s1 s2 --seeds 10 --random 0 --out "$out" "$@"
+exec "$(dirname "$0")/../install/fm_planner_bringup/lib/fm_planner_bringup/mission" \
+  --out "${FMP_OUT:-out/mission}" "$@"
