@@ -310,7 +310,10 @@ deep port queue, 8 MiB UDP buffers); `default` = Fast DDS's built-in transports.
 - With Fast DDS's defaults the *publisher* drops a large share of the best-effort images
   before the recorder ever sees them: its shared-memory segment (0.5 MiB) holds about half
   an rgb8 frame of 64 KiB fragments, so any delay on the receiving side makes the sender
-  discard samples. The loss appears as gaps in the publication sequence numbers (the
+  discard samples; with the segment full, even the small *reliable* topics (pose,
+  obstacles, executor state) lose samples, because their acknowledgements come too late
+  for the publishers' keep-last histories. The loss appears as gaps in the publication
+  sequence numbers (the
   recorder's own "dropped" column) and happens for any subscriber, not just the recorder
   (the detector sees the same gaps). Setting the profile on the recorder alone does not
   help; setting it on the publisher alone does. So every process of a mission should run
