@@ -60,4 +60,18 @@ BACKEND_PARAMS: dict[str, dict[str, tuple[Any, ParameterDescriptor]]] = {
         'max_arc_segments': param(8, 'refine the polygons (x2) up to this when no path is '
                                   'found (narrow gaps)', 1, 64),
     },
+    'llm_local': {
+        'model_path': param('', "local transformers model directory; '' = the shipped small "
+                            'planner model (fm_planner_llm/models/fmp-planner-small)'),
+        'adapter_path': param('', "PEFT LoRA adapter directory ('' = none)"),
+        'samples': param(4, 'answers drawn per query in one batch (self-consistency: the '
+                         'shortest valid one wins; the first is greedy)', 1, 64),
+        'temperature': param(0.7, 'sampling temperature of answers 2..samples', 0.0, 5.0),
+        'max_new_tokens': param(0, 'generation limit; 0 = 36 (small-model dialect) / 512 '
+                                '(chat models)', 0, 8192),
+        'device': param('cpu', "'cpu', 'cuda' or 'auto'"),
+        'seed': param(0, 'torch seed, re-applied per query (reproducible plans)', 0,
+                      2 ** 31 - 1),
+        'threads': param(0, 'torch CPU threads (0 = torch default)', 0, 256),
+    },
 }

@@ -69,7 +69,11 @@ def label(problem: PlanningProblem, labeler: str = 'visibility', seed: int = 0,
     """
     if labeler == 'visibility':
         frame = dialect_frame(problem)
-        res = create_planner('visibility').plan(frame.problem, Deadline(timeout))
+        # Octagons only (k = 1): the dialect names their 8 vertices.
+        res = create_planner('visibility', arc_segments=1, max_arc_segments=1).plan(
+            frame.problem, Deadline(timeout))
+        if res.info.get('arc_segments', 1) != 1:
+            raise PlanningError(ErrorCode.NO_VALID_PATH, 'label needs finer polygons')
         waypoints = [frame.to_original(p) for p in res.waypoints]
         ids = [tuple(v) for v in res.info['vertex_ids']]
     elif labeler == 'rrt':

@@ -13,9 +13,11 @@
    that obstacle's corner(s): the shortest free chain of up to
    :data:`MAX_DETOUR_VERTICES` consecutive vertices of its clearance octagon
    (:func:`~fm_planner_core.planners.visibility.inflated_vertices`);
-4. shortcut: waypoints whose neighbours see each other are dropped
-   (:func:`~fm_planner_core.geometry.simplify`);
-5. re-check, then interpolate at ``problem.step`` (paper: 0.5 m).
+4. shortcut: waypoints whose neighbours see each other are dropped;
+5. re-check with the shared checker, then interpolate at ``problem.step`` (paper: 0.5 m).
+
+The repair loop screens with fast, conservative planar footprint distances; every
+result is accepted only when the shared 3D checker passes it.
 """
 
 from __future__ import annotations
@@ -26,7 +28,7 @@ from typing import Sequence
 
 import numpy as np
 
-from fm_planner_core.geometry import CollisionChecker, interpolate, path_length, simplify
+from fm_planner_core.geometry import CollisionChecker, interpolate, path_length
 from fm_planner_core.planning import ErrorCode, PlanningError, PlanningProblem
 
 #: Extra distance beyond the clearance for pushed points and detour vertices [m].
@@ -34,7 +36,9 @@ MARGIN = 1e-3
 #: A first/last waypoint closer than this to the start/goal replaces it [m].
 PIN_TOLERANCE = 0.3
 MAX_DETOUR_VERTICES = 4
-MAX_ITERATIONS = 24
+MAX_ITERATIONS = 32
+#: Obstacles a cluster detour may bend around.
+MAX_CLUSTER = 4
 
 
 @dataclass
@@ -86,11 +90,12 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
             continue
         pts.append(q)
     was_valid = raw_valid(problem, [tuple(p) for p in pts], checker) if pts else False
+    planar = _Planar(checker)
     if was_valid:
         out = with_endpoints(problem, [tuple(p) for p in pts])
         if shortcut:
-            out = simplify(out, checker)
-        return RefineResult(out, interpolate(out, problem.step), True, False, actions)
+            out = _checked_shortcut(out, planar, checker)
+        return RefineResult(out, _dense(problem, out), True, False, actions)
 
     start, goal = np.asarray(problem.start, float), np.asarray(problem.goal, float)
     if problem.bounds is not None:
@@ -122,18 +127,24 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
     pts = _dedupe([start] + interior + [goal])
     # 3. detours around the corner of the blocking obstacle
     for _ in range(MAX_ITERATIONS):
-        v = checker.first_violation([tuple(p) for p in pts])
-        if v is None:
+        hit = planar.first_collision(pts)
+        if hit is None:
             break
-        if v.kind != 'collision':
-            raise PlanningError(ErrorCode.NO_VALID_PATH, f'cannot repair: {v}')
-        i = v.segment
-        j = _obstacle_index(checker, pts[i], pts[i + 1])
-        chain = _detour(pts[i], pts[i + 1], j, checker, problem)
+        i, j = hit
+        chain = _detour(pts[i], pts[i + 1], j, checker, planar)
+        if chain is None or not _chain_free(pts[i], chain, pts[i + 1], planar):
+            chain = _cluster_detour(pts[i], pts[i + 1], j, checker, planar) or chain
         if chain is None:
-            raise PlanningError(ErrorCode.NO_VALID_PATH,
-                                f'cannot repair segment {i}: no free detour around '
-                                f'obstacle {checker.obstacles[j].id!r}')
+            # No corner route: give up the waypoint that makes this segment (the
+            # model's, never start or goal) and let the next round re-route.
+            drop = i + 1 if i + 1 < len(pts) - 1 else (i if i > 0 else None)
+            if drop is None:
+                raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                    f'cannot repair segment {i}: no free detour around '
+                                    f'obstacle {checker.obstacles[j].id!r}')
+            actions.append('dropped a waypoint without a free detour')
+            pts = pts[:drop] + pts[drop + 1:]
+            continue
         actions.append(f'detour of {len(chain)} corner(s) around obstacle '
                        f'{checker.obstacles[j].id!r}')
         pts = pts[:i + 1] + chain + pts[i + 1:]
@@ -142,12 +153,113 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
     if violation is not None:
         raise PlanningError(ErrorCode.NO_VALID_PATH, f'refined path still collides: {violation}')
     if shortcut:
-        out = simplify(out, checker)
-    dense = interpolate(out, problem.step)
-    violation = checker.first_violation(dense)
-    if violation is not None:  # interpolation only adds collinear points: a guard
-        raise PlanningError(ErrorCode.NO_VALID_PATH, f'interpolated path collides: {violation}')
-    return RefineResult(out, dense, False, True, actions)
+        out = _checked_shortcut(out, planar, checker)
+    # Interpolation only adds points on checked segments (run_planner re-checks anyway).
+    return RefineResult(out, _dense(problem, out), False, True, actions)
+
+
+def _checked_shortcut(pts: list, planar: '_Planar', checker: CollisionChecker) -> list:
+    """Planar-screened shortcut, kept only if the shared checker agrees."""
+    short = [tuple(float(c) for c in p) for p in planar.shortcut(list(pts))]
+    if len(short) < len(pts) and checker.first_violation(short) is None:
+        return short
+    return [tuple(float(c) for c in p) for p in pts]
+
+
+class _Planar:
+    """Conservative planar tests (pure Python, fast for one segment) for the repair loop.
+
+    The footprint distance in the plane never exceeds the 3D distance, so "free" here
+    implies free for the shared checker; the final verdict is the shared checker's.
+    """
+
+    def __init__(self, checker: CollisionChecker):
+        self.c = float(checker.clearance)
+        if checker.mode == 'center':
+            self.rects = [(o.center[0], o.center[1], o.center[0], o.center[1])
+                          for o in checker.obstacles]
+        else:
+            self.rects = [(float(o.lo[0]), float(o.lo[1]), float(o.hi[0]), float(o.hi[1]))
+                          for o in checker.obstacles]
+        self.checker = checker
+
+    def dists(self, p, q) -> list[float]:
+        return [_seg_rect(p[0], p[1], q[0], q[1], *r) for r in self.rects]
+
+    def in_bounds(self, p) -> bool:
+        b = self.checker.bounds
+        return b is None or (b.xmin - 1e-9 <= p[0] <= b.xmax + 1e-9
+                             and b.ymin - 1e-9 <= p[1] <= b.ymax + 1e-9
+                             and b.zmin - 1e-9 <= p[2] <= b.zmax + 1e-9)
+
+    def shortcut(self, pts: list) -> list:
+        """Greedy shortcutting: from each kept point, jump to the farthest visible one."""
+        if len(pts) <= 2:
+            return list(pts)
+        out = [pts[0]]
+        i = 0
+        while i < len(pts) - 1:
+            j = len(pts) - 1
+            while j > i + 1 and not self.seg(pts[i], pts[j])[1]:
+                j -= 1
+            out.append(pts[j])
+            i = j
+        return out
+
+    def seg(self, p, q) -> tuple[list[float], bool]:
+        d = self.dists(p, q)
+        ok = self.in_bounds(p) and self.in_bounds(q) and all(v >= self.c for v in d)
+        return d, ok
+
+    def first_collision(self, pts) -> tuple[int, int] | None:
+        """(segment, obstacle) of the first too-close segment, or None."""
+        for i in range(len(pts) - 1):
+            d = self.dists(pts[i], pts[i + 1])
+            if d and min(d) < self.c:
+                return i, int(np.argmin(d))
+        return None
+
+
+def _seg_rect(ax: float, ay: float, bx: float, by: float, lx: float, ly: float, hx: float,
+              hy: float) -> float:
+    """Planar distance between segment a-b and rectangle [lx, hx] x [ly, hy] [m]."""
+    dx, dy = bx - ax, by - ay
+    t0, t1 = 0.0, 1.0
+    hit = True
+    for p0, d, lo, hi in ((ax, dx, lx, hx), (ay, dy, ly, hy)):
+        if d == 0.0:
+            if p0 < lo or p0 > hi:
+                hit = False
+                break
+        else:
+            ta, tb = (lo - p0) / d, (hi - p0) / d
+            if ta > tb:
+                ta, tb = tb, ta
+            t0, t1 = max(t0, ta), min(t1, tb)
+            if t0 > t1:
+                hit = False
+                break
+    if hit:
+        return 0.0
+
+    def pt(x, y):
+        ex = lx - x if x < lx else (x - hx if x > hx else 0.0)
+        ey = ly - y if y < ly else (y - hy if y > hy else 0.0)
+        return math.hypot(ex, ey)
+
+    best = min(pt(ax, ay), pt(bx, by))
+    dd = dx * dx + dy * dy
+    for qx, qy in ((lx, ly), (hx, ly), (hx, hy), (lx, hy)):
+        t = 0.0 if dd == 0.0 else min(1.0, max(0.0, ((qx - ax) * dx + (qy - ay) * dy) / dd))
+        best = min(best, math.hypot(ax + t * dx - qx, ay + t * dy - qy))
+    return best
+
+
+def _dense(problem: PlanningProblem, pts: list) -> list[tuple[float, float, float]]:
+    """Interpolated at ``problem.step``, with the exact start and goal at the ends."""
+    dense = interpolate(pts, problem.step)
+    dense[0], dense[-1] = tuple(problem.start), tuple(problem.goal)
+    return dense
 
 
 def _dedupe(pts: list[np.ndarray]) -> list[np.ndarray]:
@@ -198,12 +310,8 @@ def _push_out(p: np.ndarray, checker: CollisionChecker, problem: PlanningProblem
     return q if checker.point_free(q) else None
 
 
-def _obstacle_index(checker: CollisionChecker, a: np.ndarray, b: np.ndarray) -> int:
-    return int(np.argmin(checker.segment_distances(a, b)))
-
-
 def _detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
-            problem: PlanningProblem) -> list[np.ndarray] | None:
+            planar: _Planar) -> list[np.ndarray] | None:
     """Shortest free chain of consecutive octagon vertices of obstacle ``j`` from a to b.
 
     A chain that clears obstacle ``j`` but meets another is accepted as progress
@@ -216,32 +324,107 @@ def _detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
     z = 0.5 * (a[2] + b[2])
     cand = [np.array((x, y, z)) for x, y in verts]
     free_v = [checker.point_free(tuple(v)) for v in cand]
+    cache: dict = {}
+
+    def seg(key, p, q):
+        """(clears obstacle j, free of everything) for segment p-q, cached by key."""
+        if key not in cache:
+            d, ok = planar.seg(p, q)
+            inb = planar.in_bounds(p) and planar.in_bounds(q)
+            cache[key] = (inb and d[j] >= planar.c, ok)
+        return cache[key]
+
     best, best_len = None, math.inf
     partial, partial_len = None, math.inf
     for s in range(n):
+        if not free_v[s] or not seg(('a', s), a, cand[s])[0]:
+            continue
         for direction in (1, -1):
-            chain = []
+            chain = [s]
             for m in range(MAX_DETOUR_VERTICES):
-                k = (s + direction * m) % n
-                if not free_v[k]:
-                    break
-                chain.append(cand[k])
-                seq = [a] + chain + [b]
-                if not all(_clears(checker, p, q, j) for p, q in zip(seq[:-1], seq[1:])):
+                if m:
+                    k = (s + direction * m) % n
+                    prev = chain[-1]
+                    if not free_v[k] or not seg(('e', min(prev, k), max(prev, k)),
+                                                cand[prev], cand[k])[0]:
+                        break
+                    chain.append(k)
+                last = chain[-1]
+                clears_j, free = seg(('b', last), cand[last], b)
+                if not clears_j:
                     continue
-                length = sum(float(np.linalg.norm(q - p)) for p, q in zip(seq[:-1], seq[1:]))
-                if all(checker.segment_free(tuple(p), tuple(q))
-                       for p, q in zip(seq[:-1], seq[1:])):
-                    if length < best_len:
-                        best, best_len = list(chain), length
-                elif length < partial_len:
-                    partial, partial_len = list(chain), length
+                pts = [a] + [cand[k] for k in chain] + [b]
+                length = sum(float(np.linalg.norm(q - p)) for p, q in zip(pts[:-1], pts[1:]))
+                all_free = seg(('a', s), a, cand[s])[1] and free and all(
+                    seg(('e', min(p, q), max(p, q)), cand[p], cand[q])[1]
+                    for p, q in zip(chain[:-1], chain[1:]))
+                if all_free and length < best_len:
+                    best, best_len = [cand[k] for k in chain], length
+                elif not all_free and length < partial_len:
+                    partial, partial_len = [cand[k] for k in chain], length
                 break
     return best if best is not None else partial
 
 
-def _clears(checker: CollisionChecker, p: np.ndarray, q: np.ndarray, j: int) -> bool:
-    """Whether segment p-q keeps the clearance from obstacle ``j`` (and the bounds)."""
-    if not (checker.in_bounds(p) and checker.in_bounds(q)):
-        return False
-    return float(checker.segment_distances(p, q)[j]) >= checker.clearance
+def _chain_free(a, chain, b, planar: '_Planar') -> bool:
+    seq = [a] + list(chain) + [b]
+    return all(planar.seg(p, q)[1] for p, q in zip(seq[:-1], seq[1:]))
+
+
+def _cluster_detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
+                    planar: '_Planar') -> list[np.ndarray] | None:
+    """Shortest free route from a to b around obstacle ``j`` and the obstacles it touches.
+
+    The cluster is ``j`` plus every obstacle whose clearance zone overlaps a cluster
+    member's (narrow gaps the vehicle cannot pass), up to :data:`MAX_CLUSTER`
+    obstacles; the route bends only at their octagon corners (Dijkstra).
+    """
+    import heapq
+    from fm_planner_core.planners.visibility import inflated_vertices
+    c = planar.c
+    cluster = [j]
+    k = 0
+    while k < len(cluster) and len(cluster) < MAX_CLUSTER:
+        lx, ly, hx, hy = planar.rects[cluster[k]]
+        for m, (mx0, my0, mx1, my1) in enumerate(planar.rects):
+            if m in cluster:
+                continue
+            gap = math.hypot(max(mx0 - hx, lx - mx1, 0.0), max(my0 - hy, ly - my1, 0.0))
+            if gap < 2.0 * c and len(cluster) < MAX_CLUSTER:
+                cluster.append(m)
+        k += 1
+    z = 0.5 * (a[2] + b[2])
+    nodes = [a, b]
+    for m in cluster:
+        for x, y in inflated_vertices(checker.obstacles[m], c + MARGIN, 1, checker.mode):
+            v = np.array((x, y, z))
+            if planar.seg(v, v)[1]:
+                nodes.append(v)
+    n = len(nodes)
+    dist = [math.inf] * n
+    prev = [-1] * n
+    dist[0] = 0.0
+    heap = [(0.0, 0)]
+    while heap:
+        d, u = heapq.heappop(heap)
+        if d > dist[u]:
+            continue
+        if u == 1:
+            break
+        for v in range(1, n):
+            if v == u:
+                continue
+            w = float(np.linalg.norm(nodes[v] - nodes[u]))
+            if d + w < dist[v] and planar.seg(nodes[u], nodes[v])[1]:
+                dist[v] = d + w
+                prev[v] = u
+                heapq.heappush(heap, (dist[v], v))
+    if not math.isfinite(dist[1]):
+        return None
+    route = []
+    u = prev[1]
+    while u > 0:
+        route.append(nodes[u])
+        u = prev[u]
+    return route[::-1]
+

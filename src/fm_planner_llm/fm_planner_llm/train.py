@@ -287,8 +287,8 @@ def train(args) -> dict:
     bar = tqdm(total=max_steps, unit='step', mininterval=5.0)
     progress = 0.0
     while progress < 1.0:
-        if stream is not None:
-            for recs in _drain(stream[0]):
+        if stream is not None and len(fresh) < 4 * bs:  # pull only what training consumes
+            for recs in _drain(stream[0], 1):
                 fresh += range(len(data), len(data) + len(recs))
                 data += [enc.example(r) for r in recs]
                 streamed += len(recs)
@@ -354,7 +354,7 @@ def _start_stream(args):
     import multiprocessing as mp
     from .dataset import stream_dialect
     ctx = mp.get_context('spawn')
-    queue = ctx.Queue(maxsize=64)
+    queue = ctx.Queue(maxsize=4)  # workers idle unless training keeps up
     procs = []
     for w in range(args.stream_workers):
         proc = ctx.Process(target=stream_dialect, daemon=True,
@@ -365,9 +365,9 @@ def _start_stream(args):
     return queue, procs
 
 
-def _drain(queue):
+def _drain(queue, max_items: int):
     import queue as q
-    while True:
+    for _ in range(max_items):
         try:
             yield queue.get_nowait()
         except q.Empty:
@@ -446,7 +446,10 @@ def build_argparser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    import signal
     args = build_argparser().parse_args(argv)
+    # SIGTERM ends like Ctrl-C, so that data workers are stopped with the trainer.
+    signal.signal(signal.SIGTERM, signal.default_int_handler)
     if args.batch_size < 1 or args.lr <= 0 or args.epochs <= 0:
         raise SystemExit('--batch-size, --lr and --epochs must be positive')
     train(args)

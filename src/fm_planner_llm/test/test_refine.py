@@ -1,0 +1,110 @@
+"""Refiner: never returns a colliding path; pins, pushes out, detours, interpolates."""
+
+import math
+
+import numpy as np
+import pytest
+
+from fm_planner_core.geometry import Box
+from fm_planner_core.planning import ErrorCode, PlanningError, PlanningProblem
+from fm_planner_core.scenarios import load_scenario, random_scenario
+from fm_planner_llm.refine import raw_valid, refine
+
+
+def _check(problem, res):
+    checker = problem.checker()
+    assert checker.path_free(res.waypoints)
+    assert checker.path_free(res.path)
+    assert res.path[0] == tuple(problem.start) and res.path[-1] == tuple(problem.goal)
+    assert res.waypoints[0] == tuple(problem.start)
+    assert res.waypoints[-1] == tuple(problem.goal)
+    gaps = [math.dist(a, b) for a, b in zip(res.path, res.path[1:])]
+    assert max(gaps) <= problem.step + 1e-9
+
+
+def test_valid_path_is_kept_and_flagged_raw_valid():
+    problem = load_scenario('s1').problem()
+    wps = [problem.start, (1.6, -1.5, 0.5), (1.6, -5.5, 0.5), (1.0, -7.5, 0.5), problem.goal]
+    assert raw_valid(problem, wps)
+    res = refine(problem, wps)
+    assert res.raw_valid and not res.repaired
+    _check(problem, res)
+
+
+def test_straight_line_through_obstacles_gets_detours():
+    problem = load_scenario('s1').problem()
+    wps = [problem.start, problem.goal]
+    assert not raw_valid(problem, wps)
+    res = refine(problem, wps)
+    assert res.repaired and not res.raw_valid
+    assert any('detour' in a for a in res.actions)
+    _check(problem, res)
+    assert res.length < 1.25 * math.dist(problem.start, problem.goal)
+
+
+def test_waypoint_inside_obstacle_is_pushed_out():
+    problem = load_scenario('s1').problem()
+    wps = [problem.start, (0.1, -1.5, 0.5), problem.goal]  # inside the box at (0, -1.5)
+    res = refine(problem, wps)
+    _check(problem, res)
+    assert any('pushed' in a or 'dropped' in a for a in res.actions)
+
+
+def test_missing_and_wrong_endpoints_are_pinned():
+    problem = load_scenario('s2').problem()
+    wps = [(0.1, 5.9, 0.5), (1.6, -1.5, 0.5), (0.0, -5.5, 0.5)]  # no goal, start is off
+    res = refine(problem, wps)
+    _check(problem, res)
+
+
+def test_out_of_bounds_points_are_clipped():
+    problem = load_scenario('s1').problem()
+    wps = [problem.start, (9.0, 0.0, 0.5), problem.goal]
+    res = refine(problem, wps)
+    _check(problem, res)
+
+
+def test_unrepairable_raises_no_valid_path():
+    # A wall across the whole workspace: no detour can exist.
+    wall = tuple(Box((x, 0.0, 0.5), (1.0, 1.0, 1.0), id=f'w{i}')
+                 for i, x in enumerate(np.arange(-3.0, 3.01, 1.0)))
+    problem = PlanningProblem((0.0, 6.0, 0.5), (0.0, -6.0, 0.5), wall)
+    with pytest.raises(PlanningError) as e:
+        refine(problem, [problem.start, problem.goal])
+    assert e.value.code == ErrorCode.NO_VALID_PATH
+
+
+def test_malformed_points_are_dropped():
+    problem = load_scenario('s1').problem()
+    res = refine(problem, [problem.start, (math.nan, 0.0, 0.5), (1.0, 2.0), problem.goal])
+    _check(problem, res)
+    assert any('malformed' in a for a in res.actions)
+
+
+def test_property_never_returns_a_colliding_path():
+    """Random scenarios x random noisy waypoints: a checked path or NO_VALID_PATH."""
+    rng = np.random.default_rng(1234)
+    ok = failed = 0
+    for seed in range(60):
+        sc = random_scenario(50_000 + seed)
+        problem = sc.problem()
+        checker = problem.checker()
+        for _ in range(3):
+            k = int(rng.integers(0, 5))
+            s, g = np.array(problem.start), np.array(problem.goal)
+            wps = [s + (g - s) * t for t in sorted(rng.uniform(0, 1, k))]
+            wps = [w + np.r_[rng.normal(0, 1.5, 2), 0.0] for w in wps]
+            if rng.uniform() < 0.5:
+                wps = [s] + wps + [g]
+            try:
+                res = refine(problem, [tuple(w) for w in wps], checker)
+            except PlanningError as exc:
+                assert exc.code == ErrorCode.NO_VALID_PATH
+                failed += 1
+                continue
+            assert checker.path_free(res.path), (seed, wps)
+            assert checker.path_free(res.waypoints)
+            assert res.path[0] == tuple(problem.start)
+            assert res.path[-1] == tuple(problem.goal)
+            ok += 1
+    assert ok >= 0.8 * (ok + failed)  # it repairs most noisy answers, not just rejects them
