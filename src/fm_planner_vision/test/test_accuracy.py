@@ -69,3 +69,21 @@ def test_bad_frames_invent_nothing_and_cost_no_track():
     # drops it (m = 1)
     g = RGBDCamera([], room).render((0, 0, 0.5), q)
     assert pipe.process(g.depth, MODEL, (0, 0, 0.5), q).obstacles == []
+
+
+@pytest.mark.parametrize('rpy', [(0.0, 0.17, 0.0), (0.05, -0.1, 0.08)])
+def test_mount_transform_agrees_between_camera_and_detector(rpy):
+    """Pitched/rolled/yawed mount (independently implemented in sim and vision)."""
+    from fm_planner_sim.camera import Mount as SimMount
+    box = Box((0.2, 4.5, 0.5), (1.0, 1.0, 1.0), id='b')
+    xyz = (0.12, -0.03, 0.05)
+    cam = RGBDCamera([box], Bounds(-3, 3, -2, 8, 0, 3), mount=SimMount(xyz, rpy),
+                     imperfections=Imperfections.realsense(), seed=4)
+    pos, q = (0.3, 0.2, 0.7), quat_from_yaw(math.radians(92))
+    f = cam.render(pos, q)
+    assert cam.box_fully_in_view(box, f.camera_position, f.camera_rotation)
+    o, r = camera_in_map(pos, q, Mount(xyz, rpy))
+    assert np.allclose(o, f.camera_position) and np.allclose(r, f.camera_rotation)
+    est = detect_boxes(DepthDetector(), FrameGeometry(f.depth, MODEL, o, r, DepthConfig()))
+    assert len(est) == 1
+    assert math.dist(est[0].box.center[:2], box.center[:2]) < 0.06
