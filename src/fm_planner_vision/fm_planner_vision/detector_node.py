@@ -159,6 +159,7 @@ class ObstacleDetectorNode(Node):
 
         self.sync = ApproximateSync(3, p['sync_slop'], p['sync_queue_size'], self._on_frame)
         self._last = {'color': 0.0, 'depth': 0.0, 'info': 0.0}
+        self._emitted_before = 0
         self.frames = 0
         images = MutuallyExclusiveCallbackGroup()
         other = MutuallyExclusiveCallbackGroup()
@@ -268,6 +269,12 @@ class ObstacleDetectorNode(Node):
             self.get_logger().warn('images arrive but no camera_info on '
                                    'camera/color/camera_info: no detections',
                                    throttle_duration_sec=_THROTTLE)
+        all_in = images and now - self._last['info'] < 2.0
+        if all_in and self.sync.emitted == self._emitted_before:
+            self.get_logger().warn(
+                f'colour, depth and camera_info arrive but their stamps never agree within '
+                f'sync_slop = {self.sync.slop:.3f} s', throttle_duration_sec=_THROTTLE)
+        self._emitted_before = self.sync.emitted
         if images and len(self.poses) == 0:
             self.get_logger().warn(f"images arrive but no vehicle pose on "
                                    f"'{self.get_parameter('pose_topic').value}'",

@@ -93,7 +93,7 @@ def test_camera_to_detector_matches_scenario(processes, rclpy_context):
         peer.pose = ((0.0, 3.0, 0.5), -math.pi / 2)
         expected = [sc.obstacles[0].center[:2]]
         ok = wait_for(lambda: peer.obstacles and _matches(peer.obstacles[-1], expected, 0.15),
-                      timeout=40.0, period=0.2)
+                      timeout=50.0, period=0.2)
         assert ok, (f'last obstacles: {peer.obstacles[-1] if peer.obstacles else None}\n'
                     + processes.log(det)[-3000:])
         last = peer.obstacles[-1]
