@@ -101,6 +101,12 @@ class LocalLLMPlanner(Planner):
             from peft import PeftModel
             model = PeftModel.from_pretrained(model, str(Path(adapter_path).expanduser()))
         self.model = model.to(device).eval()
+        # The KV-cache keyword of forward(): 'cache' in transformers 5.x, formerly
+        # 'past_key_values'.
+        import inspect
+        base = getattr(model, 'get_base_model', lambda: model)()
+        self._cache_kw = ('cache' if 'cache' in inspect.signature(type(base).forward).parameters
+                          else 'past_key_values')
         self.load_seconds = time.monotonic() - t0
         if self.format == 'dialect':
             vocab = self.tok.get_vocab()
@@ -167,8 +173,9 @@ class LocalLLMPlanner(Planner):
                     raise PlanningError(ErrorCode.TIMEOUT,
                                         f'generation exceeded the {deadline.seconds:.3f} s '
                                         'deadline', '\n---\n'.join(self._words(o) for o in out))
-                res = self.model(input_ids=step_in, past_key_values=past, use_cache=True)
-                past = res.past_key_values
+                res = self.model(input_ids=step_in, use_cache=True,
+                                 **({} if past is None else {self._cache_kw: past}))
+                past = getattr(res, 'cache', None) or res.past_key_values
                 logits = res.logits[:, -1, :].float()
                 nxt = []
                 for r in range(n):

@@ -1,0 +1,114 @@
+"""Fine-tuning end to end on tiny configs: LoRA on a random Llama, and from scratch."""
+
+import json
+
+import pytest
+
+torch = pytest.importorskip('torch')
+pytest.importorskip('peft')
+
+from fm_planner_core.planning import ErrorCode, create_planner, run_planner  # noqa: E402
+from fm_planner_core.scenarios import load_scenario  # noqa: E402
+from fm_planner_llm import dataset, train  # noqa: E402
+from fm_planner_llm.tokenizer import build_tokenizer, load_tokenizer  # noqa: E402
+
+
+@pytest.fixture(scope='module')
+def tiny_base(tmp_path_factory):
+    """A random 2-layer Llama with the task tokenizer, saved like any HF model."""
+    from transformers import LlamaConfig, LlamaForCausalLM
+    d = tmp_path_factory.mktemp('base')
+    build_tokenizer(d)
+    tok = load_tokenizer(d)
+    cfg = LlamaConfig(vocab_size=len(tok), hidden_size=32, intermediate_size=64,
+                      num_hidden_layers=2, num_attention_heads=2, num_key_value_heads=2,
+                      max_position_embeddings=4096, bos_token_id=tok.bos_token_id,
+                      eos_token_id=tok.eos_token_id, pad_token_id=tok.pad_token_id)
+    torch.manual_seed(0)
+    LlamaForCausalLM(cfg).save_pretrained(d)
+    return d
+
+
+def test_lora_end_to_end(tiny_base, tmp_path):
+    data = tmp_path / 'data'
+    assert dataset.main(['--out', str(data), '--n', '6', '--heldout', '2',
+                         '--min-obstacles', '2', '--max-obstacles', '3']) == 0
+    out = tmp_path / 'adapter'
+    assert train.main(['--model', str(tiny_base), '--data', str(data / 'train.jsonl'),
+                       '--val-data', str(data / 'heldout.jsonl'), '--out', str(out),
+                       '--max-steps', '3', '--batch-size', '2', '--device', 'cpu',
+                       '--lora-r', '4', '--eval-every', '2']) == 0
+    # standard PEFT format + loss curve + log
+    assert (out / 'adapter_config.json').is_file()
+    assert (out / 'adapter_model.safetensors').is_file()
+    assert (out / 'loss.png').stat().st_size > 1000
+    log = json.loads((out / 'train_log.json').read_text())
+    assert log['mode'] == 'lora' and log['steps'] == 3 and log['optimizer'] == 'AdamW'
+    assert log['trained_parameters'] < log['parameters']
+    assert all(v == v for v in log['loss_every_10'])  # finite (not NaN)
+
+    # the adapter loads onto the base and generates
+    from peft import PeftModel
+    from transformers import AutoModelForCausalLM
+    base = AutoModelForCausalLM.from_pretrained(str(tiny_base))
+    model = PeftModel.from_pretrained(base, str(out)).eval()
+    tok = load_tokenizer(tiny_base)
+    ids = tok('S 0.0 6.0', return_tensors='pt')['input_ids']
+    gen = model.generate(ids, max_new_tokens=5, do_sample=False, pad_token_id=tok.pad_token_id)
+    assert gen.shape[1] > ids.shape[1]
+
+    # ... and plans through llm_local (a random model: a typed failure with its raw text)
+    planner = create_planner('llm_local', model_path=str(tiny_base), adapter_path=str(out),
+                             samples=2, max_new_tokens=16)
+    assert planner.format == 'chat'
+    res = run_planner(planner, load_scenario('s1').problem(), timeout=60.0)
+    assert res.ok or res.error == ErrorCode.NO_VALID_PATH
+    assert isinstance(res.raw_output, str) and res.raw_output
+
+
+def test_loss_is_on_the_answer_only(tiny_base):
+    tok = load_tokenizer(tiny_base)
+    problem = load_scenario('s1').problem()
+    from fm_planner_llm.prompt import chat_example
+    rec = chat_example(problem, [problem.start, problem.goal])
+    ids, labels = train.ChatEncoder(tok).example(rec)
+    answer = [t for t, lab in zip(ids, labels) if lab != train.IGNORE]
+    text = tok.decode(answer, skip_special_tokens=True)
+    assert text.strip().startswith('{"waypoints"') and 'Plan a path' not in text
+    d_ids, d_labels = train.DialectEncoder(tok).example(
+        {'prompt': 'S 0.0 6.0 G 0.0 -7.0 C 0.7 o0 0.0 -1.5 0.0 >', 'completion': 'W o0 v1 G'})
+    kept = [t for t, lab in zip(d_ids, d_labels) if lab != train.IGNORE]
+    assert tok.decode(kept, skip_special_tokens=True) == 'W o0 v1 G'
+    assert len(d_ids) == 1 + 14 + 4  # bos, one token per prompt word, answer words + eos
+
+
+def test_from_scratch_end_to_end(tmp_path):
+    data = tmp_path / 'data'
+    assert dataset.main(['--out', str(data), '--n', '64', '--heldout', '8', '--format',
+                         'dialect', '--clearance', '0.7']) == 0
+    out = tmp_path / 'small'
+    assert train.main(['--from-scratch', '--data', str(data / 'train.jsonl'), '--out', str(out),
+                       '--max-steps', '4', '--batch-size', '16', '--lr', '1e-3',
+                       '--hidden', '32', '--layers', '1', '--heads', '2',
+                       '--intermediate', '64', '--device', 'cpu']) == 0
+    for f in ('config.json', 'model.safetensors', 'tokenizer.model', 'tokenizer_config.json',
+              'generation_config.json', 'fmp.json', 'loss.png', 'train_log.json'):
+        assert (out / f).is_file(), f
+    assert json.loads((out / 'fmp.json').read_text())['fmp_format'] == 'dialect'
+    planner = create_planner('llm_local', model_path=str(out), samples=3)
+    assert planner.format == 'dialect'
+    res = run_planner(planner, load_scenario('s1').problem(), timeout=30.0)
+    # 4 steps teach nothing, but every answer is well-formed dialect (grammar mask),
+    # and the result is either a checked path or a typed failure.
+    assert res.ok or res.error == ErrorCode.NO_VALID_PATH
+    for text in (res.info.get('texts') or res.raw_output.split('\n---\n')):
+        assert text.startswith('W') and text.endswith('G'), text
+
+
+def test_bad_arguments_are_refused(tmp_path):
+    with pytest.raises(SystemExit):
+        train.main(['--data', str(tmp_path / 'x.jsonl'), '--out', str(tmp_path), '--lr', '-1'])
+    (tmp_path / 'bad.jsonl').write_text('{"messages": [\n')
+    with pytest.raises(ValueError, match='not JSON'):
+        train.main(['--model', str(tmp_path), '--data', str(tmp_path / 'bad.jsonl'),
+                    '--out', str(tmp_path / 'o')])
