@@ -18,7 +18,8 @@ Each fixture is recorded by the installed ``recorder`` from the simulated source
   (20 Hz) and one ``/goal_pose`` 1 s into the recording.
 
 Golden files are the outputs of the real nodes when the fixture is replayed into them (the
-same :func:`~fm_planner_bringup.regression.replay` the tests use). Every process runs with
+same :func:`~fm_planner_bringup.regression.replay` the tests use); camera fixtures are
+replayed GOLDEN_RUNS times: obstacles found in every run are required, the others optional. Every process runs with
 the large-data Fast DDS profile (config/fastdds_large_data.xml) so no frame is lost.
 """
 
@@ -35,6 +36,8 @@ import time
 from pathlib import Path
 
 from fm_planner_bringup import regression as rg
+
+GOLDEN_RUNS = 3  # replays per camera fixture when making its golden file
 
 
 def _pose_msg(node, pos, yaw):
@@ -224,6 +227,15 @@ def main(argv=None) -> int:
                 bag = args.out / f'{name}.mcap'
                 counts = bag_counts(bag) if args.golden_only else record(fx, bag, ctx, Path(tmp))
                 result = rg.replay(fx, bag, ctx, Path(tmp))
+                if fx.kind == 'camera':
+                    # what the detector finds in every one of GOLDEN_RUNS replays is
+                    # required, what it finds only sometimes is optional
+                    runs = [result] + [rg.replay(fx, bag, ctx, Path(tmp))
+                                       for _ in range(GOLDEN_RUNS - 1)]
+                    required, optional = rg.stable_obstacles(
+                        [r.get('obstacles', []) for r in runs])
+                    result = {'messages': [r['messages'] for r in runs],
+                              'obstacles': required, 'optional_obstacles': optional}
                 golden = {
                     'fixture': name, 'kind': fx.kind, 'scenario': fx.scenario,
                     'node': ' '.join(Path(a).name if i == 0 else a

@@ -9,7 +9,8 @@ Fixtures (``test/fixtures/<name>.mcap``, golden ``test/fixtures/<name>.golden.js
 * ``t1_camera``, ``t2_camera``, ``t3_camera`` - the simulator's RGB-D camera (colour, aligned
   depth, camera_info) and ``/vehicle/pose`` while the vehicle moves 0.3 m from the task's
   start towards its goal; replayed into ``fm_planner_vision/obstacle_detector``; compared:
-  the final ``/obstacles`` set (count, centres and sizes within a tolerance).
+  the final ``/obstacles`` set: every golden obstacle found (centre and size within a
+  tolerance), no detection that is neither golden nor one of the scenario's boxes.
 * ``s1_planner``, ``s2_planner`` - ``/obstacles`` (the scenario's boxes, as a detector would
   publish them), ``/vehicle/pose`` at the start, one ``/goal_pose``; replayed into
   ``fm_planner_llm/planner``; compared: ``/planned_path`` starts/ends at start/goal, is
@@ -275,32 +276,64 @@ def replay(fixture: Fixture, bag: Path, context, log_dir: Path,
 
 # --------------------------------------------------------------------------- comparing
 
+def stable_obstacles(runs: List[List[dict]], pos_tol: float = OBSTACLE_POS_TOL):
+    """Split detections of repeated replays into (required, optional) golden obstacles.
+
+    Detections are clustered across runs by horizontal centre distance; a cluster seen in
+    every run is required (mean centre and size), one seen in only some runs (a box at the
+    edge of the view, a sliver behind another) is optional.
+    """
+    clusters: List[List[dict]] = []
+    for run in runs:
+        for o in run:
+            for c in clusters:
+                if math.dist(c[0]['center'][:2], o['center'][:2]) <= pos_tol:
+                    c.append(o)
+                    break
+            else:
+                clusters.append([o])
+    required, optional = [], []
+    for c in clusters:
+        mean = {'id': c[0]['id'], 'label': c[0]['label'], 'seen_in_runs': len(c),
+                'center': [round(sum(o['center'][k] for o in c) / len(c), 3) for k in range(3)],
+                'size': [round(sum(o['size'][k] for o in c) / len(c), 3) for k in range(3)]}
+        (required if len(c) >= len(runs) else optional).append(mean)
+    return required, optional
+
+
 def compare_obstacles(got: dict, golden: dict, pos_tol: float = OBSTACLE_POS_TOL,
                       size_tol: float = OBSTACLE_SIZE_TOL) -> List[str]:
-    """Differences between a detector result and its golden (empty list = match)."""
+    """Differences between a detector result and its golden (empty list = match).
+
+    Every golden ``obstacles`` entry must be detected (centre within ``pos_tol``, each size
+    within ``size_tol``); every detection must be a golden or ``optional_obstacles`` entry.
+    """
     diffs = []
-    g_obs, e_obs = got.get('obstacles'), golden['obstacles']
+    g_obs = got.get('obstacles')
+    e_obs, optional = golden['obstacles'], golden.get('optional_obstacles', [])
     if g_obs is None:
         return ['detector published no obstacles at all']
-    if len(g_obs) != len(e_obs):
-        diffs.append(f'{len(g_obs)} obstacles, golden has {len(e_obs)}: got '
-                     f'{[o["center"] for o in g_obs]} vs golden {[o["center"] for o in e_obs]}')
     free = list(g_obs)
     for e in e_obs:
-        if not free:
-            diffs.append(f'golden obstacle at {e["center"]} not detected')
-            continue
-        best = min(free, key=lambda g: math.dist(g['center'][:2], e['center'][:2]))
-        d = math.dist(best['center'][:2], e['center'][:2])
+        best = min(free, key=lambda g: math.dist(g['center'][:2], e['center'][:2]),
+                   default=None)
+        d = math.dist(best['center'][:2], e['center'][:2]) if best else math.inf
         if d > pos_tol:
-            diffs.append(f'golden obstacle at {e["center"]}: nearest detection '
-                         f'{best["center"]} is {d:.2f} m away (tolerance {pos_tol} m)')
+            near = f'nearest detection {best["center"]} is {d:.2f} m away' if best else \
+                'nothing left to match'
+            diffs.append(f'golden obstacle at {e["center"]} not detected ({near}, '
+                         f'tolerance {pos_tol} m)')
             continue
         free.remove(best)
         ds = [abs(a - b) for a, b in zip(best['size'], e['size'])]
         if max(ds) > size_tol:
             diffs.append(f'obstacle at {e["center"]}: size {best["size"]} vs golden '
                          f'{e["size"]} (tolerance {size_tol} m)')
+    for g in free:
+        if not any(math.dist(g['center'][:2], o['center'][:2]) <= pos_tol for o in optional):
+            diffs.append(f'unexpected obstacle at {g["center"]} size {g["size"]} (golden: '
+                         f'{[o["center"] for o in e_obs]}, optional: '
+                         f'{[o["center"] for o in optional]})')
     return diffs
 
 
@@ -348,6 +381,11 @@ def compare(fixture: Fixture, got: dict, golden: dict) -> List[str]:
     if fixture.kind == 'executor':
         return compare_states(got, golden)
     if fixture.kind == 'camera':
+        # a detection of a real box of the scenario is never "unexpected", even if the
+        # golden replays missed it (a sliver behind another box, the edge of the view)
+        from fm_planner_core.scenarios import load_scenario
+        truth = [{'center': list(b.center)} for b in load_scenario(fixture.scenario).obstacles]
+        golden = {**golden, 'optional_obstacles': golden.get('optional_obstacles', []) + truth}
         return compare_obstacles(got, golden)
     return compare_path(got, golden, fixture.scenario)
 

@@ -42,8 +42,20 @@ def test_comparisons_can_fail():
     assert rg.compare_obstacles(golden, golden) == []
     moved = {'obstacles': [{'center': [0.5, 3.2, 0.6], 'size': [0.5, 0.5, 0.7]}]}
     assert 'away' in rg.compare_obstacles(moved, golden)[0]
-    assert 'obstacles, golden has' in rg.compare_obstacles({'obstacles': []}, golden)[0]
+    assert 'not detected' in rg.compare_obstacles({'obstacles': []}, golden)[0]
     assert rg.compare_obstacles({}, golden) == ['detector published no obstacles at all']
+    extra = {'obstacles': golden['obstacles'] + [{'center': [2.0, 4.0, 0.6],
+                                                  'size': [0.5, 0.5, 0.7]}]}
+    assert 'unexpected' in rg.compare_obstacles(extra, golden)[0]
+    assert rg.compare_obstacles(extra, {**golden, 'optional_obstacles': [
+        {'center': [2.1, 4.0, 0.6]}]}) == []
+    req, opt = rg.stable_obstacles([[{'id': 'a', 'label': '', 'center': [0, 0, 0],
+                                      'size': [1, 1, 1]}]] * 2 +
+                                   [[{'id': 'a', 'label': '', 'center': [0.1, 0, 0],
+                                      'size': [1, 1, 1]},
+                                     {'id': 'b', 'label': '', 'center': [3, 0, 0],
+                                      'size': [1, 1, 1]}]])
+    assert [o['id'] for o in req] == ['a'] and [o['id'] for o in opt] == ['b']
     line = {'path': [[0.0, 6.0, 0.5], [0.0, -7.0, 0.5]], 'length': 13.0}
     diffs = rg.compare_path(line, {'length': 13.0}, 's1')
     assert any('clearance' in d for d in diffs)  # straight through S1's cubes
