@@ -185,3 +185,38 @@ def test_bad_inputs(processes, tmp_path):
         p.wait(20)
         log = processes.log(p)
         assert p.returncode == code and text in log, f'case {i}: rc {p.returncode}\n{log}'
+
+
+def test_replays_a_bag_written_by_rosbags(processes, listener, tmp_path):
+    """A rosbag2 MCAP bag from an independent writer (rosbags, v9) plays, latched stays latched."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness,
+                                    QosReliability, QosTime)
+    from rosbags.rosbag2 import StoragePlugin, Writer
+    from rosbags.typesys import Stores, get_typestore
+    from std_msgs.msg import String
+    ts = get_typestore(Stores.ROS2_JAZZY)
+    inf = QosTime(9223372036, 854775807)
+    latched = Qos(QosHistory.KEEP_LAST, 1, QosReliability.RELIABLE,
+                  QosDurability.TRANSIENT_LOCAL, inf, inf, QosLiveliness.AUTOMATIC, inf, False)
+    StringT = ts.types['std_msgs/msg/String']
+    bag = tmp_path / 'rosbags_bag'
+    with Writer(bag, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        chat = w.add_connection('/words', 'std_msgs/msg/String', typestore=ts)
+        state = w.add_connection('/state', 'std_msgs/msg/String', typestore=ts,
+                                 offered_qos_profiles=[latched])
+        w.write(state, 1_000_000_000, ts.serialize_cdr(StringT(data='ready'),
+                                                       'std_msgs/msg/String'))
+        for i in range(10):
+            w.write(chat, 1_000_000_000 + i * 20_000_000,
+                    ts.serialize_cdr(StringT(data=f'w{i}'), 'std_msgs/msg/String'))
+    listener.listen(String, '/words')
+    rep = processes.start(replayer_args(bag, 'linger:=20.0', 'wait_for_subscribers:=["/words"]'),
+                          'replayer')
+    assert wait_for(lambda: len(listener.got['/words']) == 10, 20), processes.log(rep)
+    assert [m.data for _, m in listener.got['/words']] == [f'w{i}' for i in range(10)]
+    listener.listen(String, '/state', QoSProfile(
+        depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    assert wait_for(lambda: len(listener.got['/state']) == 1, 10), processes.log(rep)
+    assert listener.got['/state'][0][1].data == 'ready'
