@@ -230,8 +230,8 @@ def run_case(camera_rate: float, compression: str, duration: float, workdir: Pat
 
 
 def table(rows) -> str:
-    lines = ['| camera rate [Hz] | compression | Fast DDS profile | duration [s] | published | recorded | dropped '
-             '| message data [MB/s] | file [MB] | recorder CPU [cores] |',
+    lines = ['| camera rate [Hz] | compression | Fast DDS profile | duration [s] | published '
+             '| recorded | dropped | message data [MB/s] | file [MB] | recorder CPU [cores] |',
              '|---:|---|---|---:|---:|---:|---:|---:|---:|---:|']
     for r in rows:
         drop = str(r['dropped']) + (f" ({r['dropped_by_topic']})" if r['dropped_by_topic']

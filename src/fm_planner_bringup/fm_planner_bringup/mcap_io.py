@@ -612,7 +612,7 @@ class RecoveringReader:
     def records(self) -> Iterator[object]:
         from mcap.data_stream import ReadDataStream
         from mcap.opcode import Opcode
-        from mcap.records import Chunk, Footer, Header
+        from mcap.records import Chunk, Header
 
         rep = self.report
         with open(self.path, 'rb') as f:

@@ -19,8 +19,9 @@ Each fixture is recorded by the installed ``recorder`` from the simulated source
 
 Golden files are the outputs of the real nodes when the fixture is replayed into them (the
 same :func:`~fm_planner_bringup.regression.replay` the tests use); camera fixtures are
-replayed GOLDEN_RUNS times: obstacles found in every run are required, the others optional. Every process runs with
-the large-data Fast DDS profile (config/fastdds_large_data.xml) so no frame is lost.
+replayed GOLDEN_RUNS times: obstacles found in every run are required, the others
+optional. Every process runs with the large-data Fast DDS profile
+(config/fastdds_large_data.xml) so no frame is lost.
 """
 
 from __future__ import annotations
