@@ -18,12 +18,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Sequence
 
 import cv2
 import numpy as np
 
-from fm_planner_core.geometry import Bounds, Box
+from fm_planner_core.geometry import Bounds
 
 from .projection import BoxEstimate, CameraModel, FrameError, box_from_points
 

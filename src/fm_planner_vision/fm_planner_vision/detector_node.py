@@ -14,7 +14,6 @@ modules; this file only adapts messages.
 
 from __future__ import annotations
 
-import math
 import time
 
 import numpy as np

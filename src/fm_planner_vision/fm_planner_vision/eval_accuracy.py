@@ -34,7 +34,8 @@ from fm_planner_core.frames import quat_from_yaw
 from fm_planner_core.geometry import CollisionChecker, point_box_distance
 from fm_planner_core.scenarios import PAPER_SCENARIOS, PHYSICAL_TASKS, load_scenario
 
-from .depth_detector import DepthConfig, DepthDetector, EmptyDepthError, FrameGeometry, detect_boxes
+from .depth_detector import (DepthConfig, DepthDetector, EmptyDepthError, FrameGeometry,
+                             detect_boxes)
 from .projection import CameraModel, Mount, camera_in_map
 
 RANGE_BINS = ((0.0, 1.0), (1.0, 2.0), (2.0, 3.0), (3.0, 4.0), (4.0, 5.0), (5.0, 6.0),

@@ -7,7 +7,6 @@ evaluation all run this same code.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Sequence
 

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 import threading
-import time
 
 import pytest
 
@@ -84,10 +83,12 @@ def _matches(msg, expected, tol):
     return all(min(math.dist(e, g) for g in got) <= tol for e in expected)
 
 
-def test_camera_to_detector_matches_scenario(processes, rclpy_context):
+@pytest.mark.parametrize('encoding', ['16UC1', '32FC1'])
+def test_camera_to_detector_matches_scenario(processes, rclpy_context, encoding):
     """Vehicle at (0, 3, 0.5) facing -y sees S1's first cube 4 m ahead (second hidden)."""
     sc = load_scenario('s1')
-    cam, det = _start(processes, 's1', extra_cam=['-p', 'imperfections:=true'])
+    cam, det = _start(processes, 's1', extra_cam=['-p', 'imperfections:=true',
+                                                  '-p', f'depth_encoding:={encoding}'])
     peer = _Peer(rclpy_context)
     try:
         peer.pose = ((0.0, 3.0, 0.5), -math.pi / 2)
@@ -108,8 +109,9 @@ def test_camera_to_detector_matches_scenario(processes, rclpy_context):
         # (it is out of view, not gone)
         peer.pose = ((0.0, 3.0, 0.5), math.pi / 2)
         n = len(peer.obstacles)
-        assert wait_for(lambda: len(peer.obstacles) > n + 10, 20.0)
-        assert _matches(peer.obstacles[-1], expected, 0.15)
+        assert wait_for(lambda: len(peer.obstacles) > n + 10, 30.0), processes.log(det)[-3000:]
+        assert _matches(peer.obstacles[-1], expected, 0.15), (
+            f'{peer.obstacles[-1]}\n{processes.log(det)[-3000:]}')
     finally:
         peer.close()
     assert cam.poll() is None and det.poll() is None

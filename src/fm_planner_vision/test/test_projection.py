@@ -3,7 +3,7 @@ import math
 import numpy as np
 import pytest
 
-from fm_planner_core.frames import quat_from_euler, quat_from_yaw
+from fm_planner_core.frames import quat_from_yaw
 from fm_planner_vision.projection import (CameraModel, FrameError, Mount, PoseBuffer,
                                           PoseLookupError, box_from_points, camera_in_map,
                                           depth_to_meters)
