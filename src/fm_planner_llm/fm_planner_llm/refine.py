@@ -393,30 +393,43 @@ def _cluster_detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChec
             if gap < 2.0 * c and len(cluster) < MAX_CLUSTER:
                 cluster.append(m)
         k += 1
+    from fm_planner_core.planners.planar import segments_rects_distance
     z = 0.5 * (a[2] + b[2])
     nodes = [a, b]
     for m in cluster:
         for x, y in inflated_vertices(checker.obstacles[m], c + MARGIN, 1, checker.mode):
             v = np.array((x, y, z))
-            if planar.seg(v, v)[1]:
+            if planar.in_bounds(v):
                 nodes.append(v)
-    n = len(nodes)
+    pts = np.asarray(nodes)
+    n = len(pts)
+    rects = np.asarray(planar.rects, dtype=float).reshape(-1, 4)
+    iu, ju = np.triu_indices(n, k=1)
+    d = segments_rects_distance(pts[iu, :2], pts[ju, :2], rects[:, :2], rects[:, 2:])
+    ok = np.all(d >= c, axis=1)
+    # vertices inside another zone are unusable (zero-length segments)
+    dv = segments_rects_distance(pts[:, :2], pts[:, :2], rects[:, :2], rects[:, 2:])
+    node_ok = np.all(dv >= c, axis=1)
+    node_ok[:2] = True
+    ok &= node_ok[iu] & node_ok[ju]
+    w = np.linalg.norm(pts[iu] - pts[ju], axis=1)
+    adj: list[list[tuple[int, float]]] = [[] for _ in range(n)]
+    for u, v, wv in zip(iu[ok], ju[ok], w[ok]):
+        adj[u].append((int(v), float(wv)))
+        adj[v].append((int(u), float(wv)))
     dist = [math.inf] * n
     prev = [-1] * n
     dist[0] = 0.0
     heap = [(0.0, 0)]
     while heap:
-        d, u = heapq.heappop(heap)
-        if d > dist[u]:
+        du, u = heapq.heappop(heap)
+        if du > dist[u]:
             continue
         if u == 1:
             break
-        for v in range(1, n):
-            if v == u:
-                continue
-            w = float(np.linalg.norm(nodes[v] - nodes[u]))
-            if d + w < dist[v] and planar.seg(nodes[u], nodes[v])[1]:
-                dist[v] = d + w
+        for v, wv in adj[u]:
+            if du + wv < dist[v]:
+                dist[v] = du + wv
                 prev[v] = u
                 heapq.heappush(heap, (dist[v], v))
     if not math.isfinite(dist[1]):
@@ -424,7 +437,6 @@ def _cluster_detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChec
     route = []
     u = prev[1]
     while u > 0:
-        route.append(nodes[u])
+        route.append(pts[u])
         u = prev[u]
     return route[::-1]
-

@@ -62,8 +62,9 @@ class Selection:
 
 
 def evaluate_sample(problem: PlanningProblem, text: str, checker=None,
-                    parse: Callable[[str], ParseResult] | None = None) -> Sample:
-    """Parse, check and refine one answer (never raises)."""
+                    parse: Callable[[str], ParseResult] | None = None,
+                    repair: bool = True) -> Sample:
+    """Parse, check and (if ``repair``, or when raw-valid) refine one answer; never raises."""
     checker = checker or problem.checker()
     parsed = parse(text) if parse else parse_response(text, problem)
     s = Sample(text=text, parsed=parsed)
@@ -71,19 +72,43 @@ def evaluate_sample(problem: PlanningProblem, text: str, checker=None,
         s.error = parsed.message
         return s
     s.raw_valid = raw_valid(problem, parsed.waypoints, checker)
+    if s.raw_valid or repair:
+        _refine(problem, s, checker)
+    return s
+
+
+def _refine(problem: PlanningProblem, s: Sample, checker) -> None:
     try:
-        s.refined = refine(problem, parsed.waypoints, checker)
+        s.refined = refine(problem, s.parsed.waypoints, checker)
     except PlanningError as exc:
         s.error = exc.message
-    return s
 
 
 def select(problem: PlanningProblem, texts: Sequence[str], checker=None,
            parse: Callable[[str], ParseResult] | None = None) -> Selection:
-    """Evaluate every answer; the best is the shortest raw-valid, else shortest repaired."""
+    """Evaluate every answer; the best is the shortest raw-valid, else shortest repaired.
+
+    Identical texts are evaluated once. Repair (the expensive part) runs only when no
+    sample is raw-valid, since a raw-valid one would win anyway; the others then keep
+    ``refined = None`` with the reason in ``error``.
+    """
     checker = checker or problem.checker()
-    sel = Selection([evaluate_sample(problem, t, checker, parse) for t in texts])
-    valid = [s for s in sel.samples if s.valid]
+    seen: dict[str, Sample] = {}
+    samples = []
+    for t in texts:
+        if t not in seen:
+            seen[t] = evaluate_sample(problem, t, checker, parse, repair=False)
+        samples.append(seen[t])
+    if not any(s.raw_valid and s.valid for s in seen.values()):
+        for s in seen.values():
+            if s.parsed.ok and s.refined is None:
+                _refine(problem, s, checker)
+    else:
+        for s in seen.values():
+            if s.parsed.ok and not s.raw_valid:
+                s.error = 'not repaired: a raw-valid sample exists'
+    sel = Selection(samples)
+    valid = [s for s in seen.values() if s.valid]
     if valid:
         pool = [s for s in valid if s.raw_valid] or valid
         sel.best = min(pool, key=lambda s: s.refined.length)
