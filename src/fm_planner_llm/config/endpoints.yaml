@@ -111,12 +111,16 @@ endpoints:
     temperature: 0.0
     max_tokens: 96
     timeout: 20.0
+    # llama-cpp-python penalizes repeated tokens by default (1.1): the dialect repeats
+    # obstacle indices by design, and llm_local decodes without a penalty.
+    extra_body: {repeat_penalty: 1.0}
     description: "shipped small planner model, GGUF, llama.cpp server (local)"
   # llama.cpp server with any instruct GGUF (e.g. Llama-3.1-8B-Instruct Q4_K_M)
   llamacpp-chat:
     base_url: http://127.0.0.1:8080/v1
     model: local
     response_format: json_object
+    extra_body: {repeat_penalty: 1.0}
     description: "llama.cpp server, chat model (local)"
   vllm-llama-3.1-8b:
     base_url: http://127.0.0.1:8000/v1

@@ -47,7 +47,7 @@ log = logging.getLogger('fm_planner_llm.openai')
 #: Status codes worth retrying (rate limits, overload, gateway trouble).
 RETRYABLE_STATUS = frozenset({408, 409, 425, 429, 500, 502, 503, 504, 520, 522, 524, 529})
 #: Body fields the server may not know; dropped (and remembered) on a 400/422.
-_OPTIONAL_FIELDS = ('response_format', 'seed')
+_OPTIONAL_FIELDS = ('response_format', 'seed', 'grammar', 'repeat_penalty')
 #: JSON schema of the answer, for servers with structured output.
 WAYPOINT_SCHEMA = {
     'type': 'object',
@@ -421,6 +421,20 @@ _ENDPOINT_OVERRIDES = ('base_url', 'model', 'api_key_env', 'api', 'prompt_format
                        'seed', 'max_retries', 'max_concurrency', 'vision')
 
 
+def dialect_grammar(n_obstacles: int) -> str:
+    """GBNF grammar of a small-model answer for ``n_obstacles`` obstacles:
+    ``W (o<i> v<j>)* G`` with only existing obstacle indices (llama.cpp ``grammar``)."""
+    from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
+    from .local import MAX_DIALECT_WAYPOINTS
+    n = max(0, min(int(n_obstacles), MAX_OBSTACLES))
+    lines = [f'root ::= " W" pair{{0,{MAX_DIALECT_WAYPOINTS}}} " G"' if n else 'root ::= " W G"']
+    if n:
+        lines.append('pair ::= " " obs " " vtx')
+        lines.append('obs ::= ' + ' | '.join(f'"o{i}"' for i in range(n)))
+        lines.append('vtx ::= ' + ' | '.join(f'"v{j}"' for j in range(MAX_VERTICES)))
+    return '\n'.join(lines) + '\n'
+
+
 def _clean_overrides(params: Mapping[str, Any]) -> dict:
     """Endpoint overrides from planner parameters; "unset" values are dropped.
 
@@ -454,6 +468,10 @@ class OpenAIPlanner(Planner):
         samples: model calls per plan (self-consistency): the shortest valid
             refined path wins; stops early at the deadline (default 1).
         few_shot: number of solved examples in the paper prompt (default 0).
+        grammar: send a GBNF grammar of the small-model dialect (llama.cpp; default
+            True; dropped automatically by servers that reject it).
+        sample_temperature: temperature of samples 2..n (default -1: 0.7 when the
+            endpoint is greedy, else the endpoint's temperature).
         plus any endpoint field as an override: base_url, model, temperature, ...
             ('' / 0 / -1 mean "keep the preset", see :func:`_clean_overrides`).
     """
@@ -475,6 +493,14 @@ class OpenAIPlanner(Planner):
             raise PlanningError(ErrorCode.INVALID_REQUEST,
                                 f'samples must be in [1, 64], got {self.samples}')
         self.few_shot = int(params.get('few_shot', 0))
+        # llama.cpp's GBNF grammar restricts the small model to its dialect, as
+        # llm_local's decoding mask does; servers without grammar support drop it.
+        self.grammar = bool(params.get('grammar', True))
+        st = params.get('sample_temperature', -1.0)
+        st = float(-1.0 if st is None else st)
+        if st < 0:
+            st = 0.7 if self.endpoint.temperature == 0.0 else None
+        self.sample_temperature = st
         self.client = EndpointClient(self.endpoint, params.get('record_path') or None,
                                      params.get('replay_path') or None,
                                      float(params.get('deadline_reserve', 0.05)))
@@ -487,9 +513,14 @@ class OpenAIPlanner(Planner):
                       'temperature': cfg.temperature}
         if cfg.top_p is not None:
             body['top_p'] = cfg.top_p
-        if cfg.seed is not None:
-            # Distinct seeds per sample: identical bodies would replay identically.
-            body['seed'] = int(cfg.seed) + sample_index
+        if sample_index > 0 and self.sample_temperature is not None:
+            # As llm_local: the first answer is the endpoint's (greedy for the small
+            # model), the others are sampled.
+            body['temperature'] = self.sample_temperature
+        if cfg.seed is not None or sample_index > 0:
+            # Distinct seeds per sample: identical bodies would be answered (and
+            # replayed) identically.
+            body['seed'] = int(cfg.seed or 0) + sample_index
         if cfg.stop:
             body['stop'] = list(cfg.stop)
         body.update(cfg.extra_body)
@@ -511,6 +542,8 @@ class OpenAIPlanner(Planner):
                 body['messages'] = [{'role': 'user', 'content': text}]
             else:
                 body['prompt'] = text
+            if self.grammar:
+                body['grammar'] = dialect_grammar(len(frame.problem.obstacles))
             return cfg.api, body, frame
         messages = prompt.build_messages(problem, self._examples(problem))
         if cfg.api == 'chat':
