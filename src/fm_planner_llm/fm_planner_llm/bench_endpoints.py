@@ -84,7 +84,9 @@ def _raw_valid(problem, result) -> bool:
     backends report it per sample; the first sample counts)."""
     from .refine import raw_valid
     flags = result.info.get('raw_valid')
-    if flags:
+    if isinstance(flags, bool):          # llm_local: of the chosen answer
+        return flags
+    if flags:                            # llm_openai: per answer
         return bool(flags[0])
     pts = result.waypoints or result.info.get('primary_waypoints') or []
     return len(pts) >= 2 and raw_valid(problem, pts)
@@ -306,6 +308,18 @@ def main(argv: list[str] | None = None) -> int:
                                            args.trials, args.timeout, progress))
                 except PlanningError as exc:
                     rows.append(Row(name, cfg.model, sc, status=f'failed: {exc.message}'))
+    # 2b. the same model in-process (transformers), for the served-vs-local comparison
+    from .gguf_export import shipped_model_dir
+    if args.only in ('all', 'local') and (shipped_model_dir() / 'config.json').is_file():
+        try:
+            local = create_planner('llm_local', samples=1)
+            for sc in args.scenarios:
+                rows.append(run_trials(lambda i: local, 'shipped small model (transformers, '
+                                       'llm_local greedy)', 'fmp-planner-small', sc,
+                                       args.trials, args.timeout, progress))
+        except PlanningError as exc:
+            rows.append(Row('llm_local', 'fmp-planner-small', '+'.join(args.scenarios),
+                            status=f'skipped: {exc.message}'))
     # 3. classical baselines
     if args.only in ('all', 'local'):
         for pid in CLASSICAL:
