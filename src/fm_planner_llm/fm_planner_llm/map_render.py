@@ -183,3 +183,26 @@ def render_map(problem: PlanningProblem | None = None, *,
 
 def _xy_limits(bounds: Bounds) -> tuple[tuple[float, float], tuple[float, float]]:
     return (float(bounds.xmin), float(bounds.xmax)), (float(bounds.ymin), float(bounds.ymax))
+
+
+def main(argv=None) -> int:
+    """``python -m fm_planner_llm.map_render s1 --out s1.png``: the VLM's view of a scenario."""
+    import argparse
+    from fm_planner_core.scenarios import load_scenario
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument('scenario', help="scenario name ('s1', 's2', ...) or YAML file")
+    ap.add_argument('--out', required=True, help='PNG file to write')
+    ap.add_argument('--height', type=int, default=1000, help='image height [px]')
+    ap.add_argument('--labels', action='store_true', help='write obstacle ids')
+    args = ap.parse_args(argv)
+    m = render_map(load_scenario(args.scenario).problem(), height_px=args.height,
+                   label_obstacles=args.labels, title=args.scenario)
+    with open(args.out, 'wb') as f:
+        f.write(m.png)
+    print(f'wrote {args.out} ({m.width}x{m.height} px, {m.metres_per_pixel * 100:.2f} cm/px)')
+    return 0
+
+
+if __name__ == '__main__':
+    import sys
+    sys.exit(main())
