@@ -84,3 +84,31 @@ def test_resolve_by_name_mapping_and_overrides():
         resolve_endpoint('no-such-endpoint')
     with pytest.raises(EndpointConfigError, match='temperature'):
         resolve_endpoint('ollama-llama3.1-8b', temperature=5.0)
+
+
+def test_planner_parameters_unset_values_keep_the_preset():
+    """ROS parameters cannot be None: '' / 0 / -1 (what the node passes) keep the preset."""
+    from fm_planner_core.planning import create_planner
+    unset = dict(endpoint='nim-deepseek-r1', endpoints_file='', base_url='', model='',
+                 temperature=-1.0, max_tokens=0, timeout=0.0, samples=1, few_shot=0,
+                 record_path='', replay_path='')
+    p = create_planner('llm_openai', **unset)
+    assert p.endpoint == load_endpoints()['nim-deepseek-r1']
+    p = create_planner('llm_openai', **{**unset, 'temperature': 0.3, 'max_tokens': 64,
+                                        'model': 'x/y'})
+    assert (p.endpoint.temperature, p.endpoint.max_tokens, p.endpoint.model) == (0.3, 64, 'x/y')
+    v = create_planner('vlm_openai', **{**unset, 'endpoint': '', 'image_height': 768,
+                                        'step': 0.1, 'few_shot': 3})
+    assert v.endpoint.name == 'openai-gpt-4o' and v.step == 0.1
+
+
+def test_bad_planner_parameters_are_typed_errors():
+    import pytest as _pytest
+    from fm_planner_core.planning import ErrorCode, PlanningError, create_planner
+    with _pytest.raises(PlanningError) as err:
+        create_planner('llm_openai', endpoint='no-such')
+    assert err.value.code == ErrorCode.BACKEND_UNAVAILABLE
+    with _pytest.raises(PlanningError):
+        create_planner('llm_openai', samples=0)
+    with _pytest.raises(PlanningError):
+        create_planner('vlm_openai', step=float('nan'))
