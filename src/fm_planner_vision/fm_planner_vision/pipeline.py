@@ -79,19 +79,31 @@ class Pipeline:
         return FrameResult(est, boxes)
 
     @staticmethod
-    def expected(track: Track, geom: FrameGeometry, margin: float = 0.05) -> bool:
-        """Should this frame have shown the track? In view, in range and not hidden."""
+    def expected(track: Track, geom: FrameGeometry, margin: float = 0.02) -> bool:
+        """Should this frame have shown the track? Whole in view, in range, not hidden.
+
+        "Whole" is horizontal: the detector drops regions cut by the left/right image
+        border (see ``DepthConfig.reject_side_regions``), so a box partly beside the
+        image must not count as missed; one cut at the top or bottom is still detected.
+        """
         cam = geom.camera
-        p = geom.rotation.T @ (np.asarray(track.center) - geom.origin)
         cfg = geom.config
-        if not (cfg.min_range < p[2] < cfg.max_range):
+        c = np.asarray(track.center, dtype=float)
+        h = 0.5 * np.asarray(track.size, dtype=float)
+        corners = c + h * np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1)
+                                    for z in (-1, 1)])
+        pc = (corners - geom.origin) @ geom.rotation  # rows: corners in the optical frame
+        if np.any(pc[:, 2] <= cfg.min_range) or np.all(pc[:, 2] >= cfg.max_range):
             return False
-        u = cam.fx * p[0] / p[2] + cam.cx
-        v = cam.fy * p[1] / p[2] + cam.cy
-        if not (margin * cam.width <= u < (1 - margin) * cam.width
-                and margin * cam.height <= v < (1 - margin) * cam.height):
+        u = cam.fx * pc[:, 0] / pc[:, 2] + cam.cx
+        if u.min() < margin * cam.width or u.max() > (1.0 - margin) * cam.width:
             return False
-        r0, c0 = int(v), int(u)
+        p = geom.rotation.T @ (c - geom.origin)
+        uc = cam.fx * p[0] / p[2] + cam.cx
+        vc = cam.fy * p[1] / p[2] + cam.cy
+        if not 0 <= vc < cam.height:
+            return False
+        r0, c0 = int(vc), int(uc)
         win = geom.depth[max(0, r0 - 2):r0 + 3, max(0, c0 - 2):c0 + 3]
         win = win[np.isfinite(win)]
         if win.size == 0:
