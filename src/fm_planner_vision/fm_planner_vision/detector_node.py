@@ -263,12 +263,13 @@ class ObstacleDetectorNode(Node):
 
     def _watchdog(self) -> None:
         now = time.monotonic()
-        images = now - max(self._last['color'], self._last['depth']) < 2.0
-        if images and now - self._last['info'] > 2.0:
-            self.get_logger().warn('images arrive but no camera_info on '
-                                   'camera/color/camera_info: no detections',
-                                   throttle_duration_sec=_THROTTLE)
-        all_in = images and now - self._last['info'] < 2.0
+        fresh = {k: now - t < 2.0 for k, t in self._last.items()}
+        images = fresh['color'] or fresh['depth']
+        if any(fresh.values()) and not all(fresh.values()):
+            missing = ', '.join(k for k, ok in fresh.items() if not ok)
+            self.get_logger().warn(f'no {missing} for 2 s while the other camera topics '
+                                   f'arrive: no detections', throttle_duration_sec=_THROTTLE)
+        all_in = all(fresh.values())
         if all_in and self.sync.emitted == self._emitted_before:
             self.get_logger().warn(
                 f'colour, depth and camera_info arrive but their stamps never agree within '

@@ -87,8 +87,12 @@ def _matches(msg, expected, tol):
 def test_camera_to_detector_matches_scenario(processes, rclpy_context, encoding):
     """Vehicle at (0, 3, 0.5) facing -y sees S1's first cube 4 m ahead (second hidden)."""
     sc = load_scenario('s1')
+    # 32FC1 at 640x480 is 1.2 MB per frame, which best-effort DDS over loopback UDP drops
+    # under load; a 320x240 frame tests the encoding just as well.
+    small = ['-p', 'width:=320', '-p', 'height:=240', '-p', 'fx:=307.5', '-p', 'fy:=307.5']
     cam, det = _start(processes, 's1', extra_cam=['-p', 'imperfections:=true',
-                                                  '-p', f'depth_encoding:={encoding}'])
+                                                  '-p', f'depth_encoding:={encoding}',
+                                                  *(small if encoding == '32FC1' else [])])
     peer = _Peer(rclpy_context)
     try:
         peer.pose = ((0.0, 3.0, 0.5), -math.pi / 2)
