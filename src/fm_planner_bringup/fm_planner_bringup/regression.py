@@ -248,6 +248,14 @@ def replay(fixture: Fixture, bag: Path, context, log_dir: Path,
     try:
         nodes = [launch(cmd, f'{fixture.kind}_node{i}')
                  for i, cmd in enumerate(node_commands(fixture.kind))]
+        if fixture.kind == 'executor':
+            # the state sequence is the result: be matched to the executor before the path
+            # (and with it the flight) starts, however slow discovery is today
+            end = time.monotonic() + 30.0
+            while not collector.messages and time.monotonic() < end:
+                time.sleep(0.05)
+            if not collector.messages:
+                raise RuntimeError('no executor/state within 30 s of starting the executor')
         # half speed for images: the detector keeps up even on a loaded 2-core machine
         rate = 0.5 if fixture.kind == 'camera' else 1.0
         rep = launch(replayer_command(bag, fixture.topics, rate), 'replayer')
