@@ -109,7 +109,7 @@ endpoints:
     api: completions
     prompt_format: fmp
     temperature: 0.0
-    max_tokens: 96
+    max_tokens: 40          # W + 16 corner pairs + G (the model card: context 128)
     timeout: 20.0
     # llama-cpp-python penalizes repeated tokens by default (1.1): the dialect repeats
     # obstacle indices by design, and llm_local decodes without a penalty.
