@@ -12,7 +12,9 @@ when run standalone. Publishes with the RealSense driver's names (sensor QoS):
   evaluation, never for the planner)
 
 Every frame is stamped with the stamp of the pose it was rendered from (sim time when
-the simulator runs with sim time), so a detector can look the pose up exactly.
+the simulator runs with sim time), so a detector can look the pose up exactly. Without
+a pose the camera renders nothing, unless ``initial_pose`` is set (then it renders from
+that pose, stamped with the node clock, until the first pose arrives).
 """
 
 from __future__ import annotations
@@ -72,8 +74,9 @@ PARAMS = {
     'wall_margin': (1.0, 'walls this far outside the scenario bounds [m]; < 0 = no walls',
                     _fp(-1.0, 100.0), True),
     'pose_topic': ('sim/pose', 'ground-truth vehicle pose (PoseStamped)', None, True),
-    'initial_pose': ([0.0], "[x, y, z, yaw] used until a pose arrives; [0.0] = none "
-                     "(with a scenario: its start, facing the goal)", None, True),
+    'initial_pose': ([0.0], "[x, y, z, yaw] to render from until a pose arrives on "
+                     "pose_topic, frames stamped with the node clock (a detector then needs "
+                     "the same pose); [0.0] = render nothing until a pose arrives", None, True),
     'imperfections': (False, 'enable the sensor imperfections below', None, False),
     'min_range': (_RS.min_range, 'depth nearer than this reads 0 [m]', _fp(0.0, 100.0), False),
     'max_range': (_RS.max_range, 'depth farther than this reads 0 [m]', _fp(0.1, 100.0), False),
@@ -136,8 +139,6 @@ class CameraNode(Node):
         if g['scenario']:
             sc = load_scenario(g['scenario'])
             self._set_world(sc.obstacles, sc.bounds)
-            yaw = math.atan2(sc.goal[1] - sc.start[1], sc.goal[0] - sc.start[0])
-            self._pose = (None, sc.start, quat_from_yaw(yaw))
             self.get_logger().info(f"camera: scenario {sc.name}, {len(sc.obstacles)} obstacles")
         ip = list(g['initial_pose'])
         if len(ip) == 4:

@@ -122,8 +122,10 @@ def test_camera_to_detector_matches_scenario(processes, rclpy_context, encoding)
 
 
 def test_detector_without_pose_publishes_nothing_and_warns(processes, rclpy_context):
-    """Images but no pose: no obstacles invented, a warning in the log."""
-    cam, det = _start(processes, 's1')
+    """Images (camera at a fixed pose) but no vehicle pose for the detector: no
+    obstacles invented, a warning in the log."""
+    cam, det = _start(processes, 's1',
+                      extra_cam=['-p', 'initial_pose:=[0.0, 3.0, 0.5, -1.5708]'])
     peer = _Peer(rclpy_context, pose_topics=('unused/pose',))
     try:
         assert wait_for(lambda: 'no vehicle pose' in processes.log(det)
