@@ -12,7 +12,7 @@
     takeoff_altitude: 0.0
     cruise_speed: 1.0
     lookahead: 1.0
-    max_accel: 1.0
+    max_accel: 0.7
     goal_tolerance: 0.5            # SITL's estimate drifts ~0.4 m in z: judge with >= 0.5 m
     velocity_feedforward: true
     yaw_mode: path

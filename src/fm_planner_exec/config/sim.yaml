@@ -13,7 +13,7 @@
     takeoff_altitude: 0.0          # 0 = the path's first z (0.5 m in the paper scenarios)
     cruise_speed: 1.0              # [m/s]
     lookahead: 1.0                 # [m] most the setpoint leads the vehicle along the path
-    max_accel: 1.0                 # [m/s^2]
+    max_accel: 0.7                 # [m/s^2]
     goal_tolerance: 0.3            # [m]
     velocity_feedforward: true
     yaw_mode: path

@@ -66,7 +66,7 @@ PARAMS = {
     'cruise_speed': (1.0, 'speed along the path [m/s]', (0.05, 5.0), False),
     'lookahead': (1.0, 'most the setpoint leads the vehicle along the path [m]', (0.1, 5.0),
                   False),
-    'max_accel': (1.0, 'path follower acceleration / braking [m/s^2]', (0.1, 5.0), False),
+    'max_accel': (0.7, 'path follower acceleration / braking [m/s^2]', (0.1, 5.0), False),
     'goal_tolerance': (0.3, 'goal reached within this distance [m]', (0.05, 2.0), False),
     'velocity_feedforward': (True, 'send the path velocity as feed-forward with positions',
                              None, False),

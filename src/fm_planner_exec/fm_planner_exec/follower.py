@@ -38,6 +38,12 @@ class FollowerConfig:
         goal_tolerance: the goal counts as reached within this distance [m].
         max_accel: carrot acceleration/braking along the path [m/s^2].
         min_corner_speed: lowest speed through a sharp corner [m/s].
+        corner_tolerance: how far the vehicle may swing wide of a corner [m]; with the
+            vehicle's velocity response time it sets the corner speed.
+        response_time: velocity response time of the vehicle's controller [s] (PX4 with
+            MPC_XY_VEL_P_ACC 1.8: ~0.55 s).
+        settle_speed: the goal counts as reached only below this speed [m/s] (when the
+            caller passes the measured velocity), so NAV_LAND starts from a near-hover.
         max_speed: hard cap on the velocity feed-forward [m/s].
         velocity_feedforward: send the carrot's velocity with its position (PX4 uses it as
             feed-forward, removing the lag of a pure position setpoint).
@@ -48,14 +54,18 @@ class FollowerConfig:
     cruise_speed: float = 1.0
     lookahead: float = 1.0
     goal_tolerance: float = 0.3
-    max_accel: float = 1.0
+    max_accel: float = 0.7
     min_corner_speed: float = 0.2
+    corner_tolerance: float = 0.1
+    response_time: float = 0.55
+    settle_speed: float = 0.25
     max_speed: float = 2.0
     velocity_feedforward: bool = True
     yaw_mode: str = 'path'
 
     def __post_init__(self):
-        for name in ('cruise_speed', 'lookahead', 'goal_tolerance', 'max_accel', 'max_speed'):
+        for name in ('cruise_speed', 'lookahead', 'goal_tolerance', 'max_accel', 'max_speed',
+                     'corner_tolerance', 'response_time', 'settle_speed'):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0.0):
                 raise ValueError(f'{name} must be finite and > 0, got {v}')
@@ -139,7 +149,16 @@ class PathFollower:
         self._vertex_speed[-1] = 0.0
         for i in range(1, n - 1):
             cos_t = float(np.clip(np.dot(self._seg_dir[i - 1], self._seg_dir[i]), -1.0, 1.0))
-            self._vertex_speed[i] = max(c.min_corner_speed, c.cruise_speed * (1.0 + cos_t) / 2.0)
+            # A velocity step through angle t makes the vehicle swing wide by about
+            # v * response_time * sin(t): pick v so that stays within corner_tolerance.
+            sin_t = math.sqrt(max(0.0, 1.0 - cos_t * cos_t))
+            if cos_t < 0.0:
+                v = c.min_corner_speed           # turning back on itself
+            elif sin_t < 1e-9:
+                v = c.cruise_speed
+            else:
+                v = c.corner_tolerance / (c.response_time * sin_t)
+            self._vertex_speed[i] = min(c.cruise_speed, max(c.min_corner_speed, v))
 
     @property
     def goal(self) -> tuple[float, float, float]:
@@ -221,8 +240,12 @@ class PathFollower:
         self.config = config
         self._set_path(path)
 
-    def update(self, position: Sequence[float], now: float) -> FollowerOutput:
-        """Setpoint for the measured ``position`` [m] at time ``now`` [s]."""
+    def update(self, position: Sequence[float], now: float,
+               velocity: Sequence[float] | None = None) -> FollowerOutput:
+        """Setpoint for the measured ``position`` [m] at time ``now`` [s].
+
+        ``velocity`` [m/s], when known, gates goal arrival on ``settle_speed``.
+        """
         c = self.config
         p = np.asarray(position, dtype=float)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
@@ -257,7 +280,8 @@ class PathFollower:
             self._yaw = self._fixed_yaw
 
         goal = self.points[-1]
-        reached = (self._carrot_s >= self.length - 1e-9
+        slow = velocity is None or float(np.linalg.norm(velocity)) <= c.settle_speed
+        reached = (self._carrot_s >= self.length - 1e-9 and slow
                    and float(np.linalg.norm(p - goal)) <= c.goal_tolerance)
         idx = int(np.searchsorted(self.s, self._progress, side='right'))
         idx = min(idx, len(self.points) - 1)

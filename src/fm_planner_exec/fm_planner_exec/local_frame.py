@@ -46,10 +46,11 @@ class LocalFrame:
         """The controller's map-frame view of a link snapshot."""
         pos = None if s.position_ned is None else self.to_map(s.position_ned)
         yaw = None if s.attitude is None else yaw_ned_to_enu(s.attitude[2])
+        vel = None if s.velocity_ned is None else ned_to_enu(s.velocity_ned)
         return VehicleSnapshot(heartbeat_time=s.heartbeat_time, custom_mode=s.custom_mode,
                                armed=s.armed, landed_state=s.landed_state, position=pos,
                                position_time=s.position_time, yaw=yaw, acks=s.acks,
-                               statustexts=s.statustexts)
+                               statustexts=s.statustexts, velocity=vel)
 
     @staticmethod
     def attitude_enu(rpy_ned: Optional[Sequence[float]]) -> tuple[float, float, float, float]:

@@ -75,6 +75,7 @@ class VehicleSnapshot:
         position: latest position estimate, map ENU [m] (None: no valid estimate yet).
         position_time: receive time of ``position`` [s].
         yaw: heading, ENU [rad] (None: unknown).
+        velocity: velocity estimate with ``position``, map ENU [m/s] (None: unknown).
         acks: the latest ACK per command id.
         statustexts: recent STATUSTEXTs, oldest first.
     """
@@ -88,6 +89,7 @@ class VehicleSnapshot:
     yaw: Optional[float] = None
     acks: Mapping[int, Ack] = field(default_factory=dict)
     statustexts: Sequence[StatusText] = ()
+    velocity: Optional[tuple[float, float, float]] = None
 
 
 @dataclass(frozen=True)
@@ -224,6 +226,7 @@ class OffboardController:
         self._yaw = 0.0
         self._now = 0.0
         self._last_position: Optional[tuple[float, float, float]] = None
+        self._last_velocity: Optional[tuple[float, float, float]] = None
 
     # -- inputs -------------------------------------------------------------------------
 
@@ -376,6 +379,9 @@ class OffboardController:
                      and all(math.isfinite(x) for x in v.position))
         if fresh_pos:
             self._last_position = tuple(float(x) for x in v.position)
+            vel = v.velocity
+            self._last_velocity = (tuple(float(x) for x in vel) if vel is not None
+                                   and all(math.isfinite(x) for x in vel) else None)
         if v.yaw is not None and math.isfinite(v.yaw) and self.state not in _FLYING:
             self._yaw = v.yaw
         link_ok = v.heartbeat_time is not None and now - v.heartbeat_time <= c.link_timeout
@@ -584,7 +590,7 @@ class OffboardController:
         return self._follow(now)
 
     def _follow(self, now):
-        out = self.follower.update(self._last_position, now)
+        out = self.follower.update(self._last_position, now, self._last_velocity)
         self._last_out = out
         vel = out.velocity if self.config.follower.velocity_feedforward else None
         sp = Setpoint(self.config.geofence.clamp(out.position), out.yaw, vel)

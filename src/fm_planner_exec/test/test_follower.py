@@ -169,3 +169,25 @@ def test_velocity_feedforward_can_be_disabled():
     f = PathFollower(S1_PATH, FollowerConfig(velocity_feedforward=False), S1_PATH[0], 0.0)
     out = f.update(S1_PATH[0], 0.5)
     assert out.velocity == (0.0, 0.0, 0.0)
+
+
+def test_goal_needs_low_speed_when_velocity_is_known():
+    f = PathFollower([(0, 0, 1), (1, 0, 1)], FollowerConfig(settle_speed=0.25), (0, 0, 1), 0.0)
+    for k in range(1, 200):
+        f.update((0.9, 0.0, 1.0), 0.05 * k)       # carrot reaches the goal meanwhile
+    assert not f.update((0.95, 0.0, 1.0), 11.0, velocity=(0.6, 0.0, 0.0)).reached
+    assert f.update((0.95, 0.0, 1.0), 11.1, velocity=(0.1, 0.0, 0.0)).reached
+
+
+def test_corner_speed_follows_turn_angle():
+    cfg = FollowerConfig(cruise_speed=1.0, corner_tolerance=0.1, response_time=0.5,
+                         min_corner_speed=0.2)
+    # Straight through (collinear interpolation points): no slowdown.
+    f = PathFollower([(0, 0, 1), (0, 1, 1), (0, 2, 1), (0, 9, 1)], cfg, (0, 0, 1), 0.0)
+    assert f._vertex_speed[1] == pytest.approx(1.0) and f._vertex_speed[2] == pytest.approx(1.0)
+    # 90 degrees: 0.1 / 0.5 = 0.2 m/s; 20 degrees: 0.1 / (0.5 sin 20) = 0.58 m/s.
+    f = PathFollower([(0, 0, 1), (0, 3, 1), (3, 3, 1), (3 + 3 * math.cos(math.radians(20)),
+                      3 + 3 * math.sin(math.radians(20)), 1)], cfg, (0, 0, 1), 0.0)
+    assert f._vertex_speed[1] == pytest.approx(0.2)
+    assert f._vertex_speed[2] == pytest.approx(0.1 / (0.5 * math.sin(math.radians(20))))
+    assert f.speed_limit(2.9) < 0.5          # braking for the corner ahead

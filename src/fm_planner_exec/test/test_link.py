@@ -138,8 +138,6 @@ def test_junk_and_foreign_systems_are_dropped(pair):
     link, veh = pair
     veh.raw(b'\xfd\x09garbage that is not mavlink \x00\xff' * 3)
     veh.raw(os.urandom(200))
-    other = mavlink.MAVLink(None, srcSystem=42, srcComponent=1)
-    veh.send(mavlink.MAVLink_heartbeat_message(2, 12, 129, 123, 3, 3), mav=other)
 
     def beat():
         # A vehicle keeps talking; the parser must resynchronise after the junk.
@@ -150,7 +148,13 @@ def test_junk_and_foreign_systems_are_dropped(pair):
     s = link.snapshot()
     assert s.custom_mode == px4.custom_mode(px4.MAIN_AUTO, px4.SUB_AUTO_LOITER)
     assert not s.armed
-    assert link.rx_foreign >= 1
+    # Another system's heartbeat (armed, odd mode) must not change what we see.
+    other = mavlink.MAVLink(None, srcSystem=42, srcComponent=1)
+    for _ in range(3):
+        veh.send(mavlink.MAVLink_heartbeat_message(2, 12, 129, 123, 3, 3), mav=other)
+    assert wait_for(lambda: link.rx_foreign >= 1, 3.0)
+    assert link.snapshot().custom_mode == px4.custom_mode(px4.MAIN_AUTO, px4.SUB_AUTO_LOITER)
+    assert not link.snapshot().armed
     # Still alive after the junk.
     veh.heartbeat(px4.custom_mode(px4.MAIN_OFFBOARD))
     assert wait_for(lambda: px4.is_offboard(link.snapshot().custom_mode), 3.0)
