@@ -76,13 +76,14 @@ def user_prompt(problem: PlanningProblem) -> str:
              for i, o in enumerate(problem.obstacles)]
     b = problem.bounds
     clearance = _num(problem.clearance)
-    if problem.mode == 'center':
-        clearance += ' (measured from obstacle centres)'
+    reference = 'every obstacle centre' if problem.mode == 'center' else \
+        'every obstacle surface'
     return load_template('user').format(
         start=format_point(problem.start), goal=format_point(problem.goal),
         xmin=_num(b.xmin), xmax=_num(b.xmax), ymin=_num(b.ymin), ymax=_num(b.ymax),
         zmin=_num(b.zmin), zmax=_num(b.zmax),
-        obstacles='\n'.join(lines) if lines else '(none)', clearance=clearance)
+        obstacles='\n'.join(lines) if lines else '(none)', clearance=clearance,
+        reference=reference)
 
 
 def answer_json(waypoints: Iterable[Sequence[float]], digits: int = DIGITS) -> str:
