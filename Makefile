@@ -16,6 +16,7 @@ all: build
 
 setup:
 	@scripts/setup_env.sh
+	@scripts/build_llama_cpp.sh
 
 build: setup
 	@scripts/build.sh

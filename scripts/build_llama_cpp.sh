@@ -14,7 +14,7 @@
 #
 # Usage: scripts/build_llama_cpp.sh [--build-only]
 #   LLAMA_CPP_VERSION   version to build (default below)
-#   LLAMA_CPP_JOBS      parallel compile jobs (default 1: leave a core to others)
+#   LLAMA_CPP_JOBS      parallel compile jobs (default: all cores)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -63,7 +63,7 @@ if [[ -z "$wheel" ]]; then
     # GGML_NATIVE=OFF: a portable binary (the cached wheel may run on another CPU);
     # CPU only, no tests/examples: the tests run a tiny model.
     CMAKE_ARGS="${CMAKE_ARGS:--DGGML_NATIVE=OFF -DLLAMA_BUILD_TESTS=OFF -DLLAMA_BUILD_EXAMPLES=OFF}" \
-    CMAKE_BUILD_PARALLEL_LEVEL="${LLAMA_CPP_JOBS:-1}" \
+    CMAKE_BUILD_PARALLEL_LEVEL="${LLAMA_CPP_JOBS:-$(nproc)}" \
         "$PY" -m pip wheel --no-deps "$WHEELS/$SDIST" -w "$WHEELS"
     end=$(date +%s)
     echo "llama-cpp-python $VERSION built in $((end - start)) s" | tee "$WHEELS/build_time.txt"

@@ -48,3 +48,12 @@
       device: cpu                   # cpu | cuda | auto
       seed: 0
       threads: 0                    # torch CPU threads (0 = torch default)
+    llm_openai:                     # any OpenAI-compatible server (config/endpoints.yaml)
+      endpoint: llamacpp-fmp-small  # preset name; e.g. nim-llama-3.1-8b (NVIDIA_API_KEY)
+      samples: 1
+      record_path: ""               # JSONL record of every call ("" = off)
+      replay_path: ""               # answer offline from such a record
+    vlm_openai:                     # bird's-eye map image + prompt (paper's VLM planner)
+      endpoint: openai-gpt-4o
+      few_shot: 3
+      step: 0.1                     # [m] paper: 0.1 m interpolation for VLM paths

@@ -75,3 +75,29 @@ BACKEND_PARAMS: dict[str, dict[str, tuple[Any, ParameterDescriptor]]] = {
         'threads': param(0, 'torch CPU threads (0 = torch default)', 0, 256),
     },
 }
+
+# OpenAI-compatible servers (NIM, Hugging Face, vLLM, llama.cpp, Ollama): presets live in
+# config/endpoints.yaml; '' / 0 / -1 mean "keep the preset's value".
+_OPENAI = {
+    'endpoint': param('llamacpp-fmp-small', 'preset name in endpoints_file'),
+    'endpoints_file': param('', "YAML presets; '' = config/endpoints.yaml or "
+                            '$FMP_ENDPOINTS_FILE'),
+    'base_url': param('', "override the preset's base_url ('' = keep)"),
+    'model': param('', "override the preset's model ('' = keep)"),
+    'temperature': param(-1.0, 'override; -1 = preset', -1.0, 2.0),
+    'max_tokens': param(0, 'override; 0 = preset', 0, 131072),
+    'timeout': param(0.0, 'one HTTP attempt [s]; 0 = preset (the deadline caps all)',
+                     0.0, 600.0),
+    'samples': param(1, 'answers per query; the shortest valid wins', 1, 64),
+    'few_shot': param(0, 'solved examples in the paper prompt', 0, 8),
+    'record_path': param('', "JSONL record of every call ('' = off)"),
+    'replay_path': param('', "answer from a JSONL record ('' = off)"),
+}
+BACKEND_PARAMS['llm_openai'] = _OPENAI
+BACKEND_PARAMS['vlm_openai'] = {
+    **_OPENAI,
+    'endpoint': param('openai-gpt-4o', 'preset name (needs vision: true)'),
+    'few_shot': param(3, 'solved example maps (paper: 3)', 0, 8),
+    'image_height': param(768, 'map height [px]', 100, 4096),
+    'step': param(0.1, 'interpolation step [m] (paper: 0.1)', 0.01, 1.0),
+}
