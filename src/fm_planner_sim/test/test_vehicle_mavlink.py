@@ -157,7 +157,9 @@ def test_offboard_flight_failsafe_landing_and_rearm(vehicle, processes):
                   3.0, since=t_disarm) is not None
     t_re = time.monotonic()
     assert c.command(400, 1).result == 1
-    assert 'Arming denied: Resolve system health failures first' in c.statustexts(t_re)
+    # The STATUSTEXT may trail the ACK by a packet: wait for it instead of racing.
+    assert wait_for(lambda: 'Arming denied: Resolve system health failures first'
+                    in c.statustexts(t_re), 2.0), c.statustexts(t_re)
     assert processes.stop(p) == 0
 
 
