@@ -30,6 +30,7 @@ import numpy as np
 
 from fm_planner_core.geometry import CollisionChecker, interpolate, path_length
 from fm_planner_core.planning import ErrorCode, PlanningError, PlanningProblem
+from fm_planner_core.planners.planar import segment_rect_distance
 
 #: Extra distance beyond the clearance for pushed points and detour vertices [m].
 MARGIN = 1e-3
@@ -184,7 +185,7 @@ class _Planar:
         self.checker = checker
 
     def dists(self, p, q) -> list[float]:
-        return [_seg_rect(p[0], p[1], q[0], q[1], *r) for r in self.rects]
+        return [segment_rect_distance(p[0], p[1], q[0], q[1], *r) for r in self.rects]
 
     def in_bounds(self, p) -> bool:
         b = self.checker.bounds
@@ -218,41 +219,6 @@ class _Planar:
             if d and min(d) < self.c:
                 return i, int(np.argmin(d))
         return None
-
-
-def _seg_rect(ax: float, ay: float, bx: float, by: float, lx: float, ly: float, hx: float,
-              hy: float) -> float:
-    """Planar distance between segment a-b and rectangle [lx, hx] x [ly, hy] [m]."""
-    dx, dy = bx - ax, by - ay
-    t0, t1 = 0.0, 1.0
-    hit = True
-    for p0, d, lo, hi in ((ax, dx, lx, hx), (ay, dy, ly, hy)):
-        if d == 0.0:
-            if p0 < lo or p0 > hi:
-                hit = False
-                break
-        else:
-            ta, tb = (lo - p0) / d, (hi - p0) / d
-            if ta > tb:
-                ta, tb = tb, ta
-            t0, t1 = max(t0, ta), min(t1, tb)
-            if t0 > t1:
-                hit = False
-                break
-    if hit:
-        return 0.0
-
-    def pt(x, y):
-        ex = lx - x if x < lx else (x - hx if x > hx else 0.0)
-        ey = ly - y if y < ly else (y - hy if y > hy else 0.0)
-        return math.hypot(ex, ey)
-
-    best = min(pt(ax, ay), pt(bx, by))
-    dd = dx * dx + dy * dy
-    for qx, qy in ((lx, ly), (hx, ly), (hx, hy), (lx, hy)):
-        t = 0.0 if dd == 0.0 else min(1.0, max(0.0, ((qx - ax) * dx + (qy - ay) * dy) / dd))
-        best = min(best, math.hypot(ax + t * dx - qx, ay + t * dy - qy))
-    return best
 
 
 def _dense(problem: PlanningProblem, pts: list) -> list[tuple[float, float, float]]:

@@ -78,7 +78,7 @@ def points_rects_distance(p: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.n
     return np.sqrt(np.sum(d * d, axis=-1))
 
 
-def _segment_rect_distance(ax: float, ay: float, bx: float, by: float, lx: float,
+def segment_rect_distance(ax: float, ay: float, bx: float, by: float, lx: float,
                            ly: float, hx: float, hy: float) -> float:
     """Scalar 2D distance between segment a-b and rectangle [lx, hx] x [ly, hy]."""
     dx, dy = bx - ax, by - ay
@@ -195,7 +195,7 @@ class PlanarWorld:
             if (min(ax, bx) - hx > r or lx - max(ax, bx) > r
                     or min(ay, by) - hy > r or ly - max(ay, by) > r):
                 continue
-            d = _segment_rect_distance(ax, ay, bx, by, lx, ly, hx, hy)
+            d = segment_rect_distance(ax, ay, bx, by, lx, ly, hx, hy)
             if d < r or d <= 0.0:
                 return False
         return True
