@@ -19,6 +19,9 @@
     replan_min_interval: 1.0        # [s] at most one replan per interval
     goal_tolerance: 0.3             # [m] goal reached: stop replanning
     plan_at_goal_altitude: true     # goal_pose: plan at the goal altitude (paper: fixed altitude)
+    replan_tolerance: 0.1           # [m] replan only when the path passes closer than clearance - this
+    min_replan_clearance: 0.35      # [m] a vehicle already inside a late obstacle's margin replans with what it has
+    preload_backends: true          # load default + fallback backends (models) at start-up
 
     # Per-backend parameters <planner_id>.<name> (table: fm_planner_llm/backend_params.py).
     astar:

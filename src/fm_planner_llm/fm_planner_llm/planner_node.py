@@ -23,6 +23,7 @@ check, fallback); this file only adapts messages and parameters.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 import time
@@ -71,6 +72,8 @@ class Config:
     replan_min_interval: float
     goal_tolerance: float
     plan_at_goal_altitude: bool = True
+    replan_tolerance: float = 0.1
+    min_replan_clearance: float = 0.35
 
     @classmethod
     def from_values(cls, v: dict[str, Any]) -> 'Config':
@@ -111,7 +114,8 @@ class Config:
                    str(v['clearance_mode']), float(v['interpolation_step']),
                    float(v['timeout']), Bounds(*ranges), str(v['frame_id']),
                    bool(v['replan_on_obstacles']), float(v['replan_min_interval']),
-                   float(v['goal_tolerance']), bool(v['plan_at_goal_altitude']))
+                   float(v['goal_tolerance']), bool(v['plan_at_goal_altitude']),
+                   float(v['replan_tolerance']), float(v['min_replan_clearance']))
 
     def problem(self, start, goal, obstacles) -> PlanningProblem:
         return PlanningProblem(start, goal, tuple(obstacles), self.bounds, self.clearance,
@@ -156,6 +160,17 @@ NODE_PARAMS: dict[str, tuple[Any, ParameterDescriptor]] = {
     'goal_tolerance': (0.3, ParameterDescriptor(
         description='distance to the goal [m] below which the goal counts as reached '
                     '(stops replanning)', floating_point_range=_range(0.0, 10.0))),
+    'replan_tolerance': (0.1, ParameterDescriptor(
+        description='new obstacles invalidate the current path only when it passes closer '
+                    'than clearance - replan_tolerance [m] (detection jitter of a few cm '
+                    'must not trigger endless replans)', floating_point_range=_range(0.0, 2.0))),
+    'min_replan_clearance': (0.35, ParameterDescriptor(
+        description='a replan whose start (the vehicle) is already inside the clearance zone '
+                    'of a newly seen obstacle plans with the clearance it still has, down to '
+                    'this [m]; below it the replan fails', floating_point_range=_range(0.0, 5.0))),
+    'preload_backends': (True, ParameterDescriptor(
+        description='create the default and fallback backends at start-up (model loading '
+                    'takes seconds: not on the first query)', read_only=True)),
     'plan_at_goal_altitude': (True, ParameterDescriptor(
         description='goal_pose/replans: plan from the vehicle x, y at the goal altitude '
                     '(the paper flies at a fixed altitude; the executor climbs there first)')),
@@ -207,6 +222,12 @@ class PlannerNode(Node):
         self._retry_timer = self.create_timer(0.1, self._on_retry_timer,
                                               callback_group=self._replan_group)
         c = self.config
+        if self.get_parameter('preload_backends').value:
+            for pid in dict.fromkeys(filter(None, (c.default_planner, c.fallback_planner))):
+                try:
+                    self._backend(pid, c)
+                except PlanningError as exc:  # reported again on every query that needs it
+                    self.get_logger().error(f'backend {pid!r} unavailable: {exc.message}')
         self.get_logger().info(
             f'planner ready: default {c.default_planner!r}, enabled {list(c.planners)}, '
             f'fallback {c.fallback_planner or "none"}, clearance {c.clearance:.2f} m '
@@ -402,6 +423,18 @@ class PlannerNode(Node):
             # z = 0 and "takes off" along the way, skimming the floor into obstacles.
             start = (start[0], start[1], goal[2])
         res = self._plan(start, goal, obstacles, '', config, why)
+        if res.error == ErrorCode.START_IN_COLLISION and why == 'replan':
+            # The vehicle is already inside the margin of an obstacle seen late: plan
+            # with the clearance it still has (never below min_replan_clearance) rather
+            # than leave it on a path that is known to be worse.
+            have = CollisionChecker(obstacles, config.bounds, 0.0,
+                                    config.clearance_mode).point_clearance(start) - 0.02
+            if have >= config.min_replan_clearance:
+                reduced = dataclasses.replace(config, clearance=min(config.clearance, have))
+                self.get_logger().warning(
+                    f'replan: vehicle is {have + 0.02:.2f} m from the nearest obstacle; '
+                    f'replanning with clearance {reduced.clearance:.2f} m')
+                res = self._plan(start, goal, obstacles, '', reduced, 'replan (reduced)')
         with self._lock:
             self._last_replan = time.monotonic()
             if res.ok:
@@ -437,7 +470,8 @@ class PlannerNode(Node):
     @staticmethod
     def _remaining_violation(path, vehicle, boxes, config: Config):
         """First violation of the path from the vehicle's position onwards (or None)."""
-        checker = CollisionChecker(boxes, config.bounds, config.clearance,
+        checker = CollisionChecker(boxes, config.bounds,
+                                   max(0.0, config.clearance - config.replan_tolerance),
                                    config.clearance_mode)
         k = _closest_segment(path, vehicle)
         return checker.first_violation([tuple(vehicle)] + list(path[k + 1:]))
