@@ -291,3 +291,69 @@ def test_replanning_on_goal_and_new_obstacles(processes, rclpy_context):
         assert proc.poll() is None
     finally:
         cl.close()
+
+
+def test_replanning_with_late_obstacles(processes, rclpy_context):
+    """Detection jitter does not trigger replans; a vehicle already inside the margin of a
+    late-seen obstacle gets a path with the clearance it still has, never below the
+    floor; below it, no path is published."""
+    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'replan_min_interval:=0.0',
+                            '-p', 'default_planner:=visibility'], 'planner')
+    cl = Client(rclpy_context)
+    try:
+        paths = []
+        cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
+        obs_pub = cl.node.create_publisher(ObstacleArray, 'obstacles', RELIABLE)
+        pose_pub = cl.node.create_publisher(PoseStamped, 'vehicle/pose', RELIABLE)
+        goal_pub = cl.node.create_publisher(PoseStamped, 'goal_pose', RELIABLE)
+        assert cl.spin_until(lambda: goal_pub.get_subscription_count() > 0
+                             and obs_pub.get_subscription_count() > 0
+                             and pose_pub.get_subscription_count() > 0, 30.0), \
+            processes.log(proc)
+        start, goal = (0.0, 6.0, 0.5), (0.0, -7.0, 0.5)
+        first = [Box((0.0, 0.0, 0.5), id='o1')]
+        obs_pub.publish(obstacles_to_msg(first))
+        vehicle = [start]
+        cl.node.create_timer(0.1, lambda: pose_pub.publish(point_to_pose(vehicle[0], 'map')))
+        cl.spin(0.8)
+        goal_pub.publish(point_to_pose(goal, 'map'))
+        assert cl.spin_until(lambda: len(paths) >= 1, 15.0), processes.log(proc)
+        p1 = path_from_msg(paths[-1])
+
+        # The same box seen 5 cm larger: the path now passes ~0.65 m from it, inside the
+        # 0.1 m replan tolerance -> no replan.
+        jitter = [Box((0.0, 0.0, 0.5), (1.1, 1.1, 1.0), id='o1')]
+        obs_pub.publish(obstacles_to_msg(jitter))
+        cl.spin(1.0)
+        assert len(paths) == 1, 'replanned on detection jitter'
+
+        # A box seen late, straight ahead: its face 0.5 m in front of the vehicle
+        # (inside the 0.7 m clearance), blocking the path.
+        vehicle[0] = (p1[2][0], p1[2][1], 0.5)
+        cl.spin(0.5)
+        d = np.subtract(p1[4][:2], p1[2][:2])
+        d = d / np.linalg.norm(d)
+        ahead = (vehicle[0][0] + 1.0 * d[0], vehicle[0][1] + 1.0 * d[1], 0.5)
+        late = jitter + [Box(ahead, (1.0, 1.0, 1.0), id='late')]
+        assert 0.4 < CollisionChecker(late[1:], None, 0.7).point_clearance(vehicle[0]) < 0.7
+        obs_pub.publish(obstacles_to_msg(late))
+        assert cl.spin_until(lambda: len(paths) >= 2, 10.0), processes.log(proc)
+        p2 = path_from_msg(paths[-1])
+        assert p2[0] == pytest.approx(vehicle[0])
+        assert CollisionChecker(late, None, 0.35).path_free(p2)
+        assert wait_for(lambda: 'replanning with clearance' in processes.log(proc), 5.0)
+
+        # Closer than min_replan_clearance (0.35 m): the replan fails, nothing is published.
+        n = len(paths)
+        vehicle[0] = (p2[1][0], p2[1][1], 0.5)
+        cl.spin(0.5)
+        close = late + [Box((vehicle[0][0] + 0.7 * d[0], vehicle[0][1] + 0.7 * d[1], 0.5),
+                            id='close')]
+        obs_pub.publish(obstacles_to_msg(close))
+        assert wait_for(lambda: 'START_IN_COLLISION' in processes.log(proc), 10.0)
+        cl.spin(0.5)
+        assert len(paths) == n
+        assert proc.poll() is None
+    finally:
+        cl.close()
