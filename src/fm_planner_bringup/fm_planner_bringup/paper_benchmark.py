@@ -261,6 +261,10 @@ def main(argv=None) -> int:
         with open(res_path, 'a', encoding='utf-8') as f:
             for cell in tqdm(cells, desc='missions', unit='flight', file=sys.stderr):
                 r = fly(cell, args, out)
+                if r['outcome'] == 'INTERRUPTED':  # Ctrl-C / SIGTERM: stop, don't record
+                    print('interrupted; flown trials are kept, rerun to resume',
+                          file=sys.stderr)
+                    break
                 results[cell.key] = r
                 f.write(json.dumps(r) + '\n')
                 f.flush()
