@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import statistics
 import sys
 from dataclasses import dataclass
@@ -250,6 +251,9 @@ def main(argv=None) -> int:
     ap.add_argument('--out', default='docs/benchmarks/paper')
     ap.add_argument('--report-only', action='store_true')
     args = ap.parse_args(argv)
+    # A DDS domain of its own (unless the user chose one): flights must not hear any other
+    # ROS graph on this host, e.g. a demo or a second benchmark.
+    os.environ.setdefault('ROS_DOMAIN_ID', str(100 + os.getpid() % 100))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     res_path = out / 'results.jsonl'
