@@ -179,7 +179,8 @@ def report(results: dict[str, dict], out: Path) -> str:
     fails = [r for r in results.values() if r['outcome'] != 'SUCCESS']
     if fails:
         md += ['## Failed trials', '', '| trial | outcome | reason |', '|---|---|---|']
-        md += [f'| {r["key"]} | {r["outcome"]} | {r["reason"].splitlines()[0][:120]} |'
+        md += [f'| {r["key"].replace("|", " / ")} | {r["outcome"]} | '
+               f'{r["reason"].splitlines()[0][:120].replace("|", "/")} |'
                for r in sorted(fails, key=lambda r: r['key'])]
         md.append('')
     return '\n'.join(md)

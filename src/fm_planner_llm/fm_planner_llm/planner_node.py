@@ -201,6 +201,16 @@ class PlannerNode(Node):
         self._last_replan = -math.inf
         self._replan_pending = ''                # reason of a deferred replan
 
+        # Load models before any subscription exists: a goal that arrives while torch
+        # is still importing would otherwise wait unseen in a queue.
+        c = self.config
+        if self.get_parameter('preload_backends').value:
+            for pid in dict.fromkeys(filter(None, (c.default_planner, c.fallback_planner))):
+                try:
+                    self._backend(pid, c)
+                except PlanningError as exc:  # reported again on every query that needs it
+                    self.get_logger().error(f'backend {pid!r} unavailable: {exc.message}')
+
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              history=HistoryPolicy.KEEP_LAST)
@@ -222,12 +232,6 @@ class PlannerNode(Node):
         self._retry_timer = self.create_timer(0.1, self._on_retry_timer,
                                               callback_group=self._replan_group)
         c = self.config
-        if self.get_parameter('preload_backends').value:
-            for pid in dict.fromkeys(filter(None, (c.default_planner, c.fallback_planner))):
-                try:
-                    self._backend(pid, c)
-                except PlanningError as exc:  # reported again on every query that needs it
-                    self.get_logger().error(f'backend {pid!r} unavailable: {exc.message}')
         self.get_logger().info(
             f'planner ready: default {c.default_planner!r}, enabled {list(c.planners)}, '
             f'fallback {c.fallback_planner or "none"}, clearance {c.clearance:.2f} m '
