@@ -200,6 +200,7 @@ class PlannerNode(Node):
         self._current_path: list[tuple[float, float, float]] = []
         self._last_replan = -math.inf
         self._replan_pending = ''                # reason of a deferred replan
+        self._goal_waiting: PoseStamped | None = None   # goal received before any pose
 
         # Load models before any subscription exists: a goal that arrives while torch
         # is still importing would otherwise wait unseen in a queue.
@@ -409,7 +410,12 @@ class PlannerNode(Node):
             self.get_logger().error(f'goal_pose ignored: {exc}')
             return
         if vehicle is None:
-            self.get_logger().error('goal_pose ignored: no vehicle/pose received yet')
+            # Nodes start together: keep the goal and plan on the first vehicle pose
+            # (the replan timer picks it up) instead of dropping it.
+            self.get_logger().warning('goal_pose: no vehicle/pose received yet; planning '
+                                      'as soon as one arrives')
+            with self._lock:
+                self._goal_waiting = msg
             return
         if obstacles is None:
             self.get_logger().warning('goal_pose: no obstacles received yet; planning in '
@@ -499,6 +505,13 @@ class PlannerNode(Node):
         self._guarded('replan timer', self._handle_retry)
 
     def _handle_retry(self):
+        with self._lock:
+            waiting = self._goal_waiting if self._vehicle is not None else None
+            if waiting is not None:
+                self._goal_waiting = None
+        if waiting is not None:
+            self._handle_goal(waiting)
+            return
         with self._lock:
             pending = self._replan_pending
             due = (self._last_replan + self.config.replan_min_interval <= time.monotonic())

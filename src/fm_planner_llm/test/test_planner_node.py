@@ -357,3 +357,30 @@ def test_replanning_with_late_obstacles(processes, rclpy_context):
         assert proc.poll() is None
     finally:
         cl.close()
+
+
+def test_goal_before_first_vehicle_pose_is_kept(processes, rclpy_context):
+    """Nodes start together: a goal that arrives before any vehicle pose is planned as
+    soon as the first pose arrives, not dropped."""
+    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'default_planner:=visibility'],
+                           'planner')
+    cl = Client(rclpy_context)
+    try:
+        paths = []
+        cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
+        pose_pub = cl.node.create_publisher(PoseStamped, 'vehicle/pose', RELIABLE)
+        goal_pub = cl.node.create_publisher(PoseStamped, 'goal_pose', RELIABLE)
+        assert cl.spin_until(lambda: goal_pub.get_subscription_count() > 0
+                             and pose_pub.get_subscription_count() > 0, 30.0), \
+            processes.log(proc)
+        goal_pub.publish(point_to_pose((0.0, -7.0, 0.5), 'map'))
+        assert wait_for(lambda: 'no vehicle/pose received yet' in processes.log(proc), 10.0)
+        cl.spin(0.5)
+        assert not paths
+        pose_pub.publish(point_to_pose((0.0, 6.0, 0.5), 'map'))
+        assert cl.spin_until(lambda: len(paths) >= 1, 10.0), processes.log(proc)
+        p = path_from_msg(paths[-1])
+        assert p[0] == pytest.approx((0.0, 6.0, 0.5)) and p[-1] == pytest.approx((0.0, -7.0, 0.5))
+    finally:
+        cl.close()
