@@ -224,21 +224,30 @@ def test_fallback_and_timeout(processes, rclpy_context):
 
 
 @pytest.mark.node
+def _start_replanner(processes, context, *params):
+    """Planner process + a client with planned_path/obstacles/vehicle/pose/goal_pose I/O,
+    once all of them are matched."""
+    args = [executable('fm_planner_llm', 'planner'), '--ros-args', '--params-file', CONFIG]
+    for p in params:
+        args += ['-p', p]
+    proc = processes.start(args, 'planner')
+    cl = Client(context)
+    paths = []
+    cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
+    obs_pub = cl.node.create_publisher(ObstacleArray, 'obstacles', RELIABLE)
+    pose_pub = cl.node.create_publisher(PoseStamped, 'vehicle/pose', RELIABLE)
+    goal_pub = cl.node.create_publisher(PoseStamped, 'goal_pose', RELIABLE)
+    assert cl.spin_until(lambda: goal_pub.get_subscription_count() > 0
+                         and obs_pub.get_subscription_count() > 0
+                         and pose_pub.get_subscription_count() > 0, 30.0), \
+        processes.log(proc)
+    return proc, cl, paths, obs_pub, pose_pub, goal_pub
+
+
 def test_replanning_on_goal_and_new_obstacles(processes, rclpy_context):
-    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
-                            '--params-file', CONFIG, '-p', 'replan_min_interval:=1.5',
-                            '-p', 'default_planner:=visibility'], 'planner')
-    cl = Client(rclpy_context)
+    proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
+        processes, rclpy_context, 'replan_min_interval:=1.5', 'default_planner:=visibility')
     try:
-        paths = []
-        cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
-        obs_pub = cl.node.create_publisher(ObstacleArray, 'obstacles', RELIABLE)
-        pose_pub = cl.node.create_publisher(PoseStamped, 'vehicle/pose', RELIABLE)
-        goal_pub = cl.node.create_publisher(PoseStamped, 'goal_pose', RELIABLE)
-        assert cl.spin_until(lambda: goal_pub.get_subscription_count() > 0
-                             and obs_pub.get_subscription_count() > 0
-                             and pose_pub.get_subscription_count() > 0, 30.0), \
-            processes.log(proc)
         start, goal = (0.0, 6.0, 0.5), (0.0, -7.0, 0.5)
         first = [Box((0.0, -1.5, 0.5), id='o1')]
         obs_pub.publish(obstacles_to_msg(first))
@@ -297,20 +306,9 @@ def test_replanning_with_late_obstacles(processes, rclpy_context):
     """Detection jitter does not trigger replans; a vehicle already inside the margin of a
     late-seen obstacle gets a path with the clearance it still has, never below the
     floor; below it, no path is published."""
-    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
-                            '--params-file', CONFIG, '-p', 'replan_min_interval:=0.0',
-                            '-p', 'default_planner:=visibility'], 'planner')
-    cl = Client(rclpy_context)
+    proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
+        processes, rclpy_context, 'replan_min_interval:=0.0', 'default_planner:=visibility')
     try:
-        paths = []
-        cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
-        obs_pub = cl.node.create_publisher(ObstacleArray, 'obstacles', RELIABLE)
-        pose_pub = cl.node.create_publisher(PoseStamped, 'vehicle/pose', RELIABLE)
-        goal_pub = cl.node.create_publisher(PoseStamped, 'goal_pose', RELIABLE)
-        assert cl.spin_until(lambda: goal_pub.get_subscription_count() > 0
-                             and obs_pub.get_subscription_count() > 0
-                             and pose_pub.get_subscription_count() > 0, 30.0), \
-            processes.log(proc)
         start, goal = (0.0, 6.0, 0.5), (0.0, -7.0, 0.5)
         first = [Box((0.0, 0.0, 0.5), id='o1')]
         obs_pub.publish(obstacles_to_msg(first))
