@@ -51,6 +51,7 @@
       device: cpu                   # cpu | cuda | auto
       seed: 0
       threads: 0                    # torch CPU threads (0 = torch default)
+      decoding: visible             # visible = only collision-free corners | grammar
     llm_openai:                     # any OpenAI-compatible server (config/endpoints.yaml)
       endpoint: llamacpp-fmp-small  # preset name; e.g. nim-llama-3.1-8b (NVIDIA_API_KEY)
       samples: 1

@@ -73,6 +73,8 @@ BACKEND_PARAMS: dict[str, dict[str, tuple[Any, ParameterDescriptor]]] = {
         'seed': param(0, 'torch seed, re-applied per query (reproducible plans)', 0,
                       2 ** 31 - 1),
         'threads': param(0, 'torch CPU threads (0 = torch default)', 0, 256),
+        'decoding': param('visible', "dialect models: 'visible' = grammar + collision-aware "
+                          "mask (fm_planner_llm.constrained), 'grammar' = grammar only"),
     },
 }
 

@@ -112,8 +112,10 @@ def markdown(rows: list[dict], planners: list[str], groups: list[str]) -> str:
 
 def run(args) -> str:
     from tqdm import tqdm
-    llm = create_planner('llm_local', model_path=args.model, samples=args.samples,
-                         temperature=args.temperature, threads=args.threads, seed=0)
+    llms = {dec: create_planner('llm_local', model_path=args.model, samples=args.samples,
+                                temperature=args.temperature, threads=args.threads, seed=0,
+                                decoding=dec)
+            for dec in args.decodings}
     vis = create_planner('visibility')
     problems: list[tuple[str, str, PlanningProblem, float, int]] = []
     for name in args.paper:
@@ -125,17 +127,23 @@ def run(args) -> str:
     problems += [('held-out random', name, p, ref, 0) for name, p, ref in held]
 
     rows: list[dict] = []
-    llm_label = 'llm_local (shipped)' if not args.model else f'llm_local ({Path(args.model).name})'
-    for group, name, problem, ref, k in tqdm(problems, desc='llm_local', unit='query'):
-        llm.seed = k
-        res = run_planner(llm, problem, args.timeout)
-        rows.append({'planner': llm_label, 'group': group, 'scenario': name, 'repeat': k,
-                     'ok': res.ok, 'error': res.error.name, 'length': res.length,
-                     'ref_length': ref, 'latency': res.planning_time,
-                     'raw_valid': bool(res.info.get('raw_valid', False)),
-                     'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
-                     'valid_samples': res.info.get('valid_samples', 0),
-                     'raw_output': res.raw_output})
+    model_name = 'shipped' if not args.model else Path(args.model).name
+    llm_labels = []
+    for dec, llm in llms.items():
+        label = f'llm_local ({model_name}, {dec} decoding)'
+        llm_labels.append(label)
+        for group, name, problem, ref, k in tqdm(problems, desc=f'llm_local {dec}',
+                                                 unit='query'):
+            llm.seed = k
+            res = run_planner(llm, problem, args.timeout)
+            rows.append({'planner': label, 'decoding': dec, 'group': group, 'scenario': name,
+                         'repeat': k, 'ok': res.ok, 'error': res.error.name,
+                         'length': res.length, 'ref_length': ref,
+                         'latency': res.planning_time,
+                         'raw_valid': bool(res.info.get('raw_valid', False)),
+                         'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
+                         'valid_samples': res.info.get('valid_samples', 0),
+                         'raw_output': res.raw_output})
     for base in args.baselines:
         n_random = 0
         for group, name, problem, ref, k in tqdm(problems, desc=base, unit='query'):
@@ -151,9 +159,9 @@ def run(args) -> str:
                          'ref_length': ref, 'latency': res.planning_time,
                          'raw_valid': None, 'greedy_raw_valid': None})
     groups = [f'paper {n}' for n in args.paper] + (['held-out random'] if held else [])
-    planners = [llm_label] + list(args.baselines)
+    planners = llm_labels + list(args.baselines)
     table = markdown(rows, planners, groups)
-    meta = getattr(llm, 'model_path', '')
+    meta = getattr(next(iter(llms.values()), None), 'model_path', '')
     report = (
         f'# Small planner model benchmark\n\n'
         f'Command: `evaluate_llm {" ".join(sys.argv[1:])}`\n\n'
@@ -168,7 +176,11 @@ def run(args) -> str:
         f'(baselines: the first {min(args.baseline_random, len(held))}).\n\n'
         + table + '\n'
         'raw valid: the model\'s own waypoints (before refinement) pass the shared '
-        'collision checker; best of n = the sample the backend chose. system SR: a checked '
+        'collision checker; best of n = the sample the backend chose. Decoding: '
+        '`grammar` = the model\'s unconstrained choice among well-formed words; '
+        '`visible` = the collision-aware mask of `fm_planner_llm.constrained` (only '
+        'corners reachable by a free segment, from which the goal stays reachable). '
+        'system SR: a checked '
         'path after refinement, before any fallback. PL / visibility: path length over the '
         'exact shortest path (visibility planner) on the same problem, successes only.\n')
     if args.out:
@@ -185,6 +197,9 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--model', default='', help="model directory ('' = shipped)")
     ap.add_argument('--samples', type=int, default=4)
+    ap.add_argument('--decodings', nargs='+', default=['visible', 'grammar'],
+                    choices=('visible', 'grammar'),
+                    help='llm_local decoding modes to measure (one table row each)')
     ap.add_argument('--temperature', type=float, default=0.7)
     ap.add_argument('--threads', type=int, default=1)
     ap.add_argument('--clearance', type=float, default=0.7)

@@ -154,8 +154,8 @@ def tiny_random_gguf(cache_dir: str | os.PathLike | None = None, seed: int = 0) 
     from .gguf_export import export_gguf
     cache = Path(cache_dir) if cache_dir else Path(tempfile.gettempdir()) / 'fm_planner_test_cache'
     cache.mkdir(parents=True, exist_ok=True)
-    out = cache / f'tiny-llama-bytefb-s{seed}.gguf'
-    hf = cache / f'tiny-llama-bytefb-s{seed}'
+    out = cache / f'tiny-llama-bytefb2-s{seed}.gguf'
+    hf = cache / f'tiny-llama-bytefb2-s{seed}'
     if out.exists() and (hf / 'config.json').exists():
         return out
     with tempfile.TemporaryDirectory(dir=cache) as tmp:
@@ -187,34 +187,15 @@ def build_tiny_random_llama(out_dir: str | os.PathLike, seed: int = 0) -> Path:
     a character outside the vocabulary.
     """
     import json
-    import random
-    import tempfile
 
-    import sentencepiece as spm
     import torch
     from transformers import LlamaConfig, LlamaForCausalLM
 
-    from .tokenizer import SPECIAL, _BASE_CHARS, load_tokenizer, task_words
+    from .tokenizer import SPECIAL, load_tokenizer, task_words, train_sentencepiece
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    rng = random.Random(seed)
-    words = task_words()
-    lines = [' '.join(_BASE_CHARS)]
-    for _ in range(20):
-        w = words[:]
-        rng.shuffle(w)
-        lines.append(' '.join(w))
-    with tempfile.TemporaryDirectory() as tmp:
-        corpus = Path(tmp) / 'corpus.txt'
-        corpus.write_text('\n'.join(lines) + '\n', encoding='utf-8')
-        spm.SentencePieceTrainer.train(
-            input=str(corpus), model_prefix=str(Path(tmp) / 'spm'), model_type='bpe',
-            vocab_size=1000, hard_vocab_limit=False, character_coverage=1.0,
-            unk_id=0, bos_id=1, eos_id=2, pad_id=3,
-            unk_piece=SPECIAL['unk_token'], bos_piece=SPECIAL['bos_token'],
-            eos_piece=SPECIAL['eos_token'], pad_piece=SPECIAL['pad_token'],
-            byte_fallback=True, add_dummy_prefix=True, num_threads=1, minloglevel=2)
-        (out / 'tokenizer.model').write_bytes((Path(tmp) / 'spm.model').read_bytes())
+    train_sentencepiece(out / 'tokenizer.model', task_words(), repeats=20, vocab_size=1000,
+                        byte_fallback=True, seed=seed)
     (out / 'tokenizer_config.json').write_text(json.dumps({
         'tokenizer_class': 'LlamaTokenizer', **SPECIAL, 'add_bos_token': True,
         'add_eos_token': False, 'legacy': False, 'model_max_length': 512}))

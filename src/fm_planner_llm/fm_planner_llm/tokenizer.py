@@ -58,20 +58,23 @@ def task_words() -> list[str]:
             + [f'v{j}' for j in range(MAX_VERTICES)] + coord_words())
 
 
-def build_tokenizer(out_dir: str | os.PathLike, seed: int = 0) -> Path:
-    """Train the SentencePiece model and write the HF tokenizer files into ``out_dir``.
+def train_sentencepiece(model_file: str | os.PathLike, words: list[str], *,
+                        repeats: int = 40, vocab_size: int = 2000,
+                        byte_fallback: bool = True, seed: int = 0) -> Path:
+    """Train a SentencePiece BPE model in which every word of ``words`` is one piece.
 
-    Returns the directory. Raises RuntimeError when a task word is not one token.
+    The corpus is the base alphabet plus ``repeats`` shuffled copies of ``words``, so
+    BPE merges every word completely. ``byte_fallback`` adds the 256 ``<0x..>`` byte
+    pieces: any text then tokenizes. Without them llama.cpp aborts the whole server
+    process (``std::out_of_range`` in its SPM tokenizer) on a character outside the
+    vocabulary, e.g. a newline in a client's prompt. Writes ``model_file``.
     """
     import sentencepiece as spm
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    words = task_words()
     rng = random.Random(seed)
     lines = [' '.join(_BASE_CHARS)]
-    for _ in range(40):  # every word often enough that BPE merges it completely
-        w = words[:]
+    for _ in range(repeats):
+        w = list(words)
         rng.shuffle(w)
         lines.append(' '.join(w))
     with tempfile.TemporaryDirectory() as tmp:
@@ -79,14 +82,29 @@ def build_tokenizer(out_dir: str | os.PathLike, seed: int = 0) -> Path:
         corpus.write_text('\n'.join(lines) + '\n', encoding='utf-8')
         spm.SentencePieceTrainer.train(
             input=str(corpus), model_prefix=str(Path(tmp) / 'spm'), model_type='bpe',
-            vocab_size=2000, hard_vocab_limit=False, character_coverage=1.0,
+            vocab_size=vocab_size, hard_vocab_limit=False, character_coverage=1.0,
             unk_id=0, bos_id=1, eos_id=2, pad_id=3,
             unk_piece=SPECIAL['unk_token'], bos_piece=SPECIAL['bos_token'],
             eos_piece=SPECIAL['eos_token'], pad_piece=SPECIAL['pad_token'],
             add_dummy_prefix=True, remove_extra_whitespaces=True, split_digits=False,
-            split_by_number=False, byte_fallback=False, max_sentence_length=1 << 20,
-            num_threads=1, minloglevel=2)
-        (out / 'tokenizer.model').write_bytes((Path(tmp) / 'spm.model').read_bytes())
+            split_by_number=False, byte_fallback=byte_fallback,
+            max_sentence_length=1 << 20, num_threads=1, minloglevel=2)
+        out = Path(model_file)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_bytes((Path(tmp) / 'spm.model').read_bytes())
+    return out
+
+
+def build_tokenizer(out_dir: str | os.PathLike, seed: int = 0,
+                    byte_fallback: bool = True) -> Path:
+    """Train the SentencePiece model and write the HF tokenizer files into ``out_dir``.
+
+    Returns the directory. Raises RuntimeError when a task word is not one token.
+    """
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    train_sentencepiece(out / 'tokenizer.model', task_words(), seed=seed,
+                        byte_fallback=byte_fallback)
     config = {
         'tokenizer_class': 'LlamaTokenizer', **SPECIAL,
         'add_bos_token': True, 'add_eos_token': False, 'legacy': False,

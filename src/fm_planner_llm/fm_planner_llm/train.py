@@ -233,10 +233,13 @@ def train(args) -> dict:
         if tok_dir != out:
             tok.save_pretrained(out)
             (out / 'tokenizer.model').write_bytes((tok_dir / 'tokenizer.model').read_bytes())
-        from transformers import LlamaForCausalLM
-        cfg = small_config(len(tok), tok, args.hidden, args.layers, args.heads,
-                           args.intermediate, args.max_positions)
-        model = LlamaForCausalLM(cfg)
+        if args.init_model:
+            model = warm_start(args.init_model, tok)
+        else:
+            from transformers import LlamaForCausalLM
+            cfg = small_config(len(tok), tok, args.hidden, args.layers, args.heads,
+                               args.intermediate, args.max_positions)
+            model = LlamaForCausalLM(cfg)
         mode = 'scratch'
     else:
         if not args.model:
@@ -349,6 +352,42 @@ def train(args) -> dict:
     return log
 
 
+def warm_start(model_dir: str | os.PathLike, tok):
+    """Load a small model and carry its weights over to the tokenizer ``tok``.
+
+    Token embeddings are matched by piece string, so a model trained with an older
+    task tokenizer (e.g. without byte fallback) continues training with the new one
+    unchanged on every shared piece. Pieces the old vocabulary lacks start at zero:
+    with tied embeddings their logit is 0, far below the trained tokens' logits.
+    """
+    import torch
+    from transformers import AutoModelForCausalLM, AutoTokenizer
+
+    model = AutoModelForCausalLM.from_pretrained(str(model_dir), local_files_only=True,
+                                                 dtype=torch.float32)
+    old = AutoTokenizer.from_pretrained(str(model_dir), local_files_only=True).get_vocab()
+    new = tok.get_vocab()
+    if old == new:
+        return model
+    emb_old = model.get_input_embeddings().weight.detach().clone()
+    emb = torch.zeros(len(tok), emb_old.shape[1])
+    shared = [(i_new, old[p]) for p, i_new in new.items() if p in old]
+    emb[[a for a, _ in shared]] = emb_old[[b for _, b in shared]]
+    model.resize_token_embeddings(len(tok), mean_resizing=False)
+    model.get_input_embeddings().weight.data.copy_(emb)
+    if not model.config.tie_word_embeddings:
+        head_old = model.get_output_embeddings().weight.detach()
+        head = torch.zeros_like(emb)
+        head[[a for a, _ in shared]] = head_old[[b for _, b in shared]]
+        model.get_output_embeddings().weight.data.copy_(head)
+    model.config.vocab_size = len(tok)
+    for k in ('bos_token_id', 'eos_token_id', 'pad_token_id'):
+        setattr(model.config, k, getattr(tok, k))
+    print(f'warm start from {model_dir}: {len(shared)} of {len(tok)} token embeddings '
+          f'carried over', flush=True)
+    return model
+
+
 def _start_stream(args):
     """Generator processes that feed fresh dialect records (``--stream``)."""
     import multiprocessing as mp
@@ -411,6 +450,9 @@ def build_argparser() -> argparse.ArgumentParser:
     ap.add_argument('--from-scratch', action='store_true',
                     help='train the small planner model (Llama architecture) from scratch')
     ap.add_argument('--tokenizer', help='(scratch) tokenizer dir; default: build one')
+    ap.add_argument('--init-model',
+                    help='(scratch) continue from this small model directory (weights '
+                         'carried over to the new tokenizer by piece)')
     ap.add_argument('--epochs', type=float, default=60)
     ap.add_argument('--max-steps', type=int, default=0)
     ap.add_argument('--max-minutes', type=float, default=0.0, help='wall-time budget')

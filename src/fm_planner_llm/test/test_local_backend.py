@@ -96,6 +96,11 @@ def test_impossible_problem_is_a_typed_failure_with_raw_text(planner):
                  for i, x in enumerate((-2.5, -1.5, -0.5, 0.5, 1.5, 2.5)))
     problem = PlanningProblem((0.0, 6.0, 0.5), (0.0, -6.0, 0.5), wall)
     res = run_planner(planner, problem, timeout=30.0)
+    # the collision-aware decoder sees the wall before generating anything
+    assert res.error == ErrorCode.NO_VALID_PATH and not res.path
+    assert 'walled off' in res.message and res.raw_output == 'W'
+    free = create_planner('llm_local', samples=4, threads=1, decoding='grammar')
+    res = run_planner(free, problem, timeout=30.0)
     assert res.error == ErrorCode.NO_VALID_PATH and not res.path
     assert res.raw_output.count('W') == 4  # every sample's text
 
@@ -109,7 +114,7 @@ def test_too_many_obstacles_is_a_typed_failure(planner):
 
 
 @pytest.mark.parametrize('kw', [{'samples': 0}, {'temperature': -1.0}, {'max_new_tokens': -1},
-                                {'model_path': '/nonexistent/model'}])
+                                {'model_path': '/nonexistent/model'}, {'decoding': 'beam'}])
 def test_bad_parameters_are_backend_unavailable(kw):
     pytest.importorskip('torch')
     from fm_planner_core.planning import PlanningError
@@ -122,3 +127,23 @@ def test_nan_request_is_rejected_before_the_model(planner):
     problem = load_scenario('s1').problem().with_(start=(math.nan, 6.0, 0.5))
     res = run_planner(planner, problem, timeout=30.0)
     assert res.error == ErrorCode.INVALID_REQUEST
+
+
+@pytest.mark.parametrize('name', PAPER_SCENARIOS)
+def test_visible_decoding_answers_are_raw_valid_on_the_paper_scenarios(planner, name):
+    """The collision-aware mask: every sample reaches G and is collision-free unrepaired."""
+    problem = load_scenario(name).problem()
+    res = run_planner(planner, problem, timeout=30.0)
+    assert res.ok and res.info['decoding'] == 'visible'
+    assert res.info['raw_valid_samples'] == res.info['samples'] == 4
+    assert not res.info['repaired'] and problem.checker().path_free(res.waypoints)
+
+
+def test_shipped_tokenizer_has_byte_fallback():
+    """Any text tokenizes (llama.cpp aborts on a character outside an SPM vocabulary)."""
+    pytest.importorskip('transformers')
+    from fm_planner_llm.tokenizer import load_tokenizer
+    tok = load_tokenizer(DEFAULT_MODEL_DIR)
+    ids = tok.encode('S 0.0\nG é', add_special_tokens=False)
+    assert tok.unk_token_id not in ids
+    assert tok.decode(ids) == 'S 0.0\nG é'

@@ -112,3 +112,43 @@ def test_bad_arguments_are_refused(tmp_path):
     with pytest.raises(ValueError, match='not JSON'):
         train.main(['--model', str(tmp_path), '--data', str(tmp_path / 'bad.jsonl'),
                     '--out', str(tmp_path / 'o')])
+
+
+def test_warm_start_carries_weights_over_to_a_new_tokenizer(tmp_path):
+    """A model trained with one tokenizer continues with another, unchanged on shared pieces."""
+    from transformers import AutoModelForCausalLM
+    old_dir = tmp_path / 'old'
+    build_tokenizer(old_dir, byte_fallback=False)
+    old_tok = load_tokenizer(old_dir)
+    from transformers import LlamaConfig, LlamaForCausalLM
+    cfg = LlamaConfig(vocab_size=len(old_tok), hidden_size=32, intermediate_size=64,
+                      num_hidden_layers=1, num_attention_heads=2, num_key_value_heads=2,
+                      max_position_embeddings=128, bos_token_id=old_tok.bos_token_id,
+                      eos_token_id=old_tok.eos_token_id, pad_token_id=old_tok.pad_token_id,
+                      tie_word_embeddings=True)
+    torch.manual_seed(0)
+    LlamaForCausalLM(cfg).save_pretrained(old_dir)
+    new_dir = tmp_path / 'new'
+    build_tokenizer(new_dir, byte_fallback=True)
+    new_tok = load_tokenizer(new_dir)
+    assert len(new_tok) > len(old_tok)  # the 256 byte pieces
+    model = train.warm_start(old_dir, new_tok).eval()
+    old = AutoModelForCausalLM.from_pretrained(str(old_dir)).eval()
+    text = 'S 0.0 6.0 G 0.0 -7.0 C 0.7 o0 0.0 -1.5 0.0 > W'
+    a = torch.tensor([[new_tok.bos_token_id] + new_tok.encode(text, add_special_tokens=False)])
+    b = torch.tensor([[old_tok.bos_token_id] + old_tok.encode(text, add_special_tokens=False)])
+    with torch.no_grad():
+        la, lb = model(a).logits[0, -1], old(b).logits[0, -1]
+    va, vb = new_tok.get_vocab(), old_tok.get_vocab()
+    shared = sorted(vb)
+    assert torch.allclose(la[[va[p] for p in shared]], lb[[vb[p] for p in shared]], atol=1e-5)
+    assert model.config.vocab_size == len(new_tok)
+    # and train.main continues from it
+    data = tmp_path / 'data'
+    assert dataset.main(['--out', str(data), '--n', '32', '--heldout', '0', '--format',
+                         'dialect', '--clearance', '0.7']) == 0
+    out = tmp_path / 'cont'
+    assert train.main(['--from-scratch', '--init-model', str(old_dir), '--data',
+                       str(data / 'train.jsonl'), '--out', str(out), '--max-steps', '2',
+                       '--batch-size', '8', '--device', 'cpu']) == 0
+    assert json.loads((out / 'config.json').read_text())['vocab_size'] == len(new_tok)

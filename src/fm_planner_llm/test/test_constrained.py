@@ -1,0 +1,123 @@
+"""Collision-aware constrained decoding: any policy under the mask flies a checked path."""
+
+import random
+
+import pytest
+
+from fm_planner_core.geometry import Box
+from fm_planner_core.planning import PlanningProblem, create_planner, run_planner
+from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_scenario
+from fm_planner_llm.constrained import CornerGraph, DecodeState, DialectConstraint
+from fm_planner_llm.parser import parse_dialect
+from fm_planner_llm.prompt import dialect_answer, dialect_frame
+
+MAX_CORNERS = 16
+
+
+def random_policy_answer(problem: PlanningProblem, rng: random.Random,
+                         goal_bias: float = 0.3) -> str | None:
+    """Decode with the mask, choosing uniformly among the allowed words (a worst-case model)."""
+    frame = dialect_frame(problem)
+    c = DialectConstraint(CornerGraph.build(frame.problem))
+    state = DecodeState()
+    corners = []
+    while True:
+        slots = MAX_CORNERS - len(corners)
+        obstacles = c.obstacles(state, slots)
+        goal = c.goal_allowed(state)
+        if goal and (not obstacles or rng.random() < goal_bias):
+            return dialect_answer(corners)
+        if not obstacles:
+            return None  # dead end: must never happen on a solvable problem
+        i = rng.choice(obstacles)
+        vertices = c.vertices(state, i, slots)
+        assert vertices, 'an allowed obstacle must have an allowed corner'
+        j = rng.choice(vertices)
+        state.step_corner(i, j)
+        corners.append((i, j))
+
+
+def test_random_policy_under_the_mask_is_always_collision_free():
+    """Property: on 150 random scenarios x 5 random walks, every answer is checked-valid."""
+    rng = random.Random(0)
+    vis = create_planner('visibility', max_arc_segments=1)
+    n_checked = 0
+    for seed in range(150):
+        try:
+            sc = random_scenario(50_000 + seed, n_obstacles=(2, 8), clearance=0.7)
+        except RuntimeError:
+            continue
+        problem = sc.problem(clearance=0.7)
+        solvable = run_planner(vis, problem, 10.0).ok
+        for _ in range(5):
+            text = random_policy_answer(problem, rng)
+            if not solvable:
+                continue
+            assert text is not None, f'dead end on solvable scenario {seed}'
+            parsed = parse_dialect(text, problem)
+            assert parsed.ok, parsed.message
+            assert problem.checker().path_free(parsed.waypoints), (seed, text)
+            n_checked += 1
+    assert n_checked > 500
+
+
+@pytest.mark.parametrize('name', PAPER_SCENARIOS)
+def test_paper_scenarios_are_solvable_and_allowed_words_are_free(name):
+    problem = load_scenario(name).problem()
+    frame = dialect_frame(problem)
+    c = DialectConstraint(CornerGraph.build(frame.problem))
+    assert c.solvable(MAX_CORNERS)
+    start = DecodeState()
+    checker = frame.problem.checker()
+    for i in c.obstacles(start):
+        for j in c.vertices(start, i):
+            text = dialect_answer([(i, j)])
+            xy = parse_dialect(text, frame.problem).waypoints[1]
+            assert checker.segment_free(frame.problem.start, xy)
+
+
+def test_no_dead_end_where_the_unconstrained_walk_got_stuck():
+    """A corner whose only way on is back the way it came is never offered.
+
+    Obstacle o1 touches the east wall: its east corners lie outside the bounds, so an
+    answer that walks down its west side (v6, v7) cannot get past it. The lookahead
+    forbids v7 after v6 (nothing leads on from v7 without revisiting).
+    """
+    o0 = Box((-0.21, 4.79, 0.5), (1.0, 1.0, 1.0), id='o0')
+    o1 = Box((2.23, -4.44, 0.5), (1.0, 1.0, 1.0), id='o1')
+    problem = PlanningProblem((-2.7, 4.49, 0.5), (2.2, -3.04, 0.5), (o0, o1), clearance=0.7)
+    frame = dialect_frame(problem)
+    c = DialectConstraint(CornerGraph.build(frame.problem))
+    s = DecodeState()
+    assert c.goal_allowed(s)
+    i1 = [k for k, b in enumerate(frame.problem.obstacles) if b.id == 'o1'][0]
+    assert 6 in c.vertices(s, i1)
+    s.step_corner(i1, 6)
+    assert 7 not in c.vertices(s, i1)
+    for i in c.obstacles(s):
+        for j in c.vertices(s, i):
+            nxt = DecodeState(s.at, set(s.visited))
+            nxt.step_corner(i, j)
+            assert c.goal_allowed(nxt) or c.obstacles(nxt), (i, j)
+
+
+def test_walled_off_goal_is_not_solvable():
+    wall = tuple(Box((x, 0.0, 0.5), (1.0, 1.0, 1.0), id=f'w{i}')
+                 for i, x in enumerate((-2.5, -1.5, -0.5, 0.5, 1.5, 2.5)))
+    problem = PlanningProblem((0.0, 6.0, 0.5), (0.0, -6.0, 0.5), wall)
+    c = DialectConstraint(CornerGraph.build(dialect_frame(problem).problem))
+    assert not c.solvable()
+    assert not c.goal_allowed(DecodeState()) and c.obstacles(DecodeState()) == []
+
+
+def test_slot_limit_is_respected():
+    """With one corner left, only corners that see the goal directly are offered."""
+    problem = load_scenario('s1').problem()
+    frame = dialect_frame(problem)
+    c = DialectConstraint(CornerGraph.build(frame.problem))
+    s = DecodeState()
+    g = c.graph
+    for i in c.obstacles(s, slots=1):
+        for j in c.vertices(s, i, slots=1):
+            assert g.visible[CornerGraph.node(i, j), g.goal]
+    assert c.obstacles(s, slots=0) == []
