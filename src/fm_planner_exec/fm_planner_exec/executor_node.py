@@ -7,7 +7,8 @@ Thin adapter around the pure modules: :class:`~fm_planner_exec.mavlink_link.Mavl
 Topics (relative names):
     sub ``planned_path`` (nav_msgs/Path, transient-local reliable): a new path replaces
         the current one; a path with NaN, out-of-geofence points or a wrong frame is
-        rejected and the vehicle holds.
+        rejected and the vehicle holds; an empty path is the planner's "no safe path"
+        and also makes it hold.
     sub ``mocap/pose`` (geometry_msgs/PoseStamped, map ENU): forwarded to PX4 as
         VISION_POSITION_ESTIMATE at ``mocap_forward_rate_hz``.
     pub ``vehicle/pose`` (PoseStamped, map ENU, sensor QoS), ``executor/state``
@@ -334,7 +335,11 @@ class ExecutorNode(Node):
                 self.controller.set_path(pts, frame)
                 self.get_logger().info(f'path accepted: {len(pts)} poses in {frame!r}')
             except PathRejected as e:
-                self.get_logger().error(f'path REJECTED ({len(pts)} poses): {e}; holding')
+                if not pts:  # the planner's way of saying "no safe path: stop"
+                    self.get_logger().warning('empty path received (the planner has no '
+                                              'safe path): holding')
+                else:
+                    self.get_logger().error(f'path REJECTED ({len(pts)} poses): {e}; holding')
             self._state_dirty = True
 
     def _on_mocap(self, msg: PoseStamped) -> None:

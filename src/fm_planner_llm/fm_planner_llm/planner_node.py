@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import rclpy
+from fm_planner_core.escape import escape_point
 from fm_planner_core.geometry import Bounds, Box, CollisionChecker
 from fm_planner_core.planning import (PLANNER_REGISTRY, ErrorCode, Planner, PlanningError,
                                       PlanningProblem, PlanResult, create_planner,
@@ -74,6 +75,7 @@ class Config:
     plan_at_goal_altitude: bool = True
     replan_tolerance: float = 0.1
     min_replan_clearance: float = 0.35
+    escape_distance: float = 2.0
 
     @classmethod
     def from_values(cls, v: dict[str, Any]) -> 'Config':
@@ -115,7 +117,8 @@ class Config:
                    float(v['timeout']), Bounds(*ranges), str(v['frame_id']),
                    bool(v['replan_on_obstacles']), float(v['replan_min_interval']),
                    float(v['goal_tolerance']), bool(v['plan_at_goal_altitude']),
-                   float(v['replan_tolerance']), float(v['min_replan_clearance']))
+                   float(v['replan_tolerance']), float(v['min_replan_clearance']),
+                   float(v['escape_distance']))
 
     def problem(self, start, goal, obstacles) -> PlanningProblem:
         return PlanningProblem(start, goal, tuple(obstacles), self.bounds, self.clearance,
@@ -168,6 +171,11 @@ NODE_PARAMS: dict[str, tuple[Any, ParameterDescriptor]] = {
         description='a replan whose start (the vehicle) is already inside the clearance zone '
                     'of a newly seen obstacle plans with the clearance it still has, down to '
                     'this [m]; below it the replan fails', floating_point_range=_range(0.0, 5.0))),
+    'escape_distance': (2.0, ParameterDescriptor(
+        description='a vehicle inside the clearance zone of a newly seen obstacle first backs '
+                    'out along the shortest heading that restores the clearance without '
+                    'getting closer, at most this far [m] (0 = never), then replans from '
+                    'there', floating_point_range=_range(0.0, 10.0))),
     'preload_backends': (True, ParameterDescriptor(
         description='create the default and fallback backends at start-up (model loading '
                     'takes seconds: not on the first query)', read_only=True)),
@@ -200,6 +208,7 @@ class PlannerNode(Node):
         self._current_path: list[tuple[float, float, float]] = []
         self._last_replan = -math.inf
         self._replan_pending = ''                # reason of a deferred replan
+        self._holding = False                    # an empty path was published (hold)
         self._goal_waiting: PoseStamped | None = None   # goal received before any pose
 
         # Load models before any subscription exists: a goal that arrives while torch
@@ -433,24 +442,61 @@ class PlannerNode(Node):
             # z = 0 and "takes off" along the way, skimming the floor into obstacles.
             start = (start[0], start[1], goal[2])
         res = self._plan(start, goal, obstacles, '', config, why)
-        if res.error == ErrorCode.START_IN_COLLISION and why == 'replan':
-            # The vehicle is already inside the margin of an obstacle seen late: plan
-            # with the clearance it still has (never below min_replan_clearance) rather
-            # than leave it on a path that is known to be worse.
+        if res.error == ErrorCode.START_IN_COLLISION:
+            # The vehicle is already inside the margin of an obstacle seen late: back out
+            # to full clearance first; failing that, plan with the clearance it still
+            # has (never below min_replan_clearance) rather than leave it on a path that
+            # is known to be worse.
+            res = self._plan_escape(start, goal, obstacles, config, res)
+        if res.error == ErrorCode.START_IN_COLLISION:
             have = CollisionChecker(obstacles, config.bounds, 0.0,
                                     config.clearance_mode).point_clearance(start) - 0.02
             if have >= config.min_replan_clearance:
                 reduced = dataclasses.replace(config, clearance=min(config.clearance, have))
                 self.get_logger().warning(
-                    f'replan: vehicle is {have + 0.02:.2f} m from the nearest obstacle; '
+                    f'{why}: vehicle is {have + 0.02:.2f} m from the nearest obstacle; '
                     f'replanning with clearance {reduced.clearance:.2f} m')
                 res = self._plan(start, goal, obstacles, '', reduced, 'replan (reduced)')
+        hold = False
         with self._lock:
             self._last_replan = time.monotonic()
             if res.ok:
                 self._current_path = list(res.path)
+                self._holding = False
+            elif why == 'replan':
+                # Keep trying (the retry timer, every replan_min_interval): the obstacle
+                # estimate may improve, or the operator may move the goal.
+                self._current_path = []
+                self._replan_pending = f'retry after a failed replan ({res.error.name})'
+                hold, self._holding = not self._holding, True
         if res.ok:
             self._publish(res, config)
+        elif hold:
+            # The path being flown is known to be unsafe and there is no new one: an
+            # empty path makes the executor hold where it is (never fly on blindly).
+            self.get_logger().error(f'replan failed ({res.error.name}: {res.message}); '
+                                    'publishing an empty path: the vehicle holds')
+            self.path_pub.publish(path_to_msg([], config.frame_id,
+                                              self.get_clock().now().to_msg()))
+
+    def _plan_escape(self, start, goal, obstacles, config: Config,
+                     failed: PlanResult) -> PlanResult:
+        """Back out of the margin along the shortest free heading, then plan from there."""
+        if config.escape_distance <= 0.0:
+            return failed
+        esc = escape_point(start, obstacles, config.clearance, config.bounds,
+                           config.clearance_mode, goal, max_distance=config.escape_distance)
+        if esc is None or tuple(esc) == tuple(start):
+            return failed
+        self.get_logger().warning(
+            f'vehicle inside the clearance margin: escaping {math.dist(start, esc):.2f} m '
+            f'to ({esc[0]:.2f}, {esc[1]:.2f}, {esc[2]:.2f}) before the new path')
+        res = self._plan(esc, goal, obstacles, '', config, 'replan (escape)')
+        if not res.ok:
+            return failed
+        return dataclasses.replace(res, path=[tuple(start)] + list(res.path),
+                                   waypoints=[tuple(start)] + list(res.waypoints),
+                                   info={**res.info, 'escape': tuple(esc)})
 
     def _on_obstacles(self, msg: ObstacleArray):
         self._guarded('obstacles', self._handle_obstacles, msg)
@@ -480,11 +526,21 @@ class PlannerNode(Node):
     @staticmethod
     def _remaining_violation(path, vehicle, boxes, config: Config):
         """First violation of the path from the vehicle's position onwards (or None)."""
-        checker = CollisionChecker(boxes, config.bounds,
-                                   max(0.0, config.clearance - config.replan_tolerance),
-                                   config.clearance_mode)
+        clearance = max(0.0, config.clearance - config.replan_tolerance)
+        checker = CollisionChecker(boxes, config.bounds, clearance, config.clearance_mode)
         k = _closest_segment(path, vehicle)
-        return checker.first_violation([tuple(vehicle)] + list(path[k + 1:]))
+        rest = list(path[k + 1:])
+        have = CollisionChecker(boxes, config.bounds, 0.0,
+                                config.clearance_mode).point_clearance(vehicle)
+        if have < clearance and rest:
+            # Inside the margin (escaping, or an obstacle seen late): the leg from here
+            # is fine as long as it never gets closer than the vehicle is now; the rest
+            # of the path must have the full clearance.
+            leg = CollisionChecker(boxes, config.bounds, max(0.0, have - 0.01),
+                                   config.clearance_mode)
+            bad = leg.first_violation([tuple(vehicle), rest[0]])
+            return bad if bad is not None else checker.first_violation(rest)
+        return checker.first_violation([tuple(vehicle)] + rest)
 
     def _request_replan(self, reason: str) -> None:
         with self._lock:

@@ -304,8 +304,9 @@ def test_replanning_on_goal_and_new_obstacles(processes, rclpy_context):
 
 def test_replanning_with_late_obstacles(processes, rclpy_context):
     """Detection jitter does not trigger replans; a vehicle already inside the margin of a
-    late-seen obstacle gets a path with the clearance it still has, never below the
-    floor; below it, no path is published."""
+    late-seen obstacle backs out to full clearance first (escape), or, with escapes off,
+    gets a path with the clearance it still has, never below the floor; below it, the
+    planner publishes an empty path (the executor holds)."""
     proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
         processes, rclpy_context, 'replan_min_interval:=0.0', 'default_planner:=visibility')
     try:
@@ -327,31 +328,55 @@ def test_replanning_with_late_obstacles(processes, rclpy_context):
         assert len(paths) == 1, 'replanned on detection jitter'
 
         # A box seen late, straight ahead: its face 0.5 m in front of the vehicle
-        # (inside the 0.7 m clearance), blocking the path.
+        # (inside the 0.7 m clearance), blocking the path -> escape, then a new path.
         vehicle[0] = (p1[2][0], p1[2][1], 0.5)
         cl.spin(0.5)
         d = np.subtract(p1[4][:2], p1[2][:2])
         d = d / np.linalg.norm(d)
         ahead = (vehicle[0][0] + 1.0 * d[0], vehicle[0][1] + 1.0 * d[1], 0.5)
         late = jitter + [Box(ahead, (1.0, 1.0, 1.0), id='late')]
-        assert 0.4 < CollisionChecker(late[1:], None, 0.7).point_clearance(vehicle[0]) < 0.7
+        have = CollisionChecker(late, None, 0.0).point_clearance(vehicle[0])
+        assert 0.4 < have < 0.7
         obs_pub.publish(obstacles_to_msg(late))
         assert cl.spin_until(lambda: len(paths) >= 2, 10.0), processes.log(proc)
         p2 = path_from_msg(paths[-1])
         assert p2[0] == pytest.approx(vehicle[0])
-        assert CollisionChecker(late, None, 0.35).path_free(p2)
+        bare = CollisionChecker(late, None, 0.0)
+        assert bare.segment_clearance(p2[0], p2[1]) >= have - 0.011  # never closer
+        assert CollisionChecker(late, None, 0.7).path_free(p2[1:])   # then full clearance
+        assert p2[-1] == pytest.approx(goal)
+        assert wait_for(lambda: 'escaping' in processes.log(proc), 5.0)
+        # Flying the escape leg does not re-trigger replans (the leg moves away).
+        n = len(paths)
+        vehicle[0] = tuple(np.add(p2[0], 0.5 * np.subtract(p2[1], p2[0])))
+        obs_pub.publish(obstacles_to_msg(late))
+        cl.spin(1.0)
+        assert len(paths) == n, 'replanned while escaping'
+
+        # Escapes off: plan with the clearance the vehicle still has.
+        assert cl.set_param('escape_distance', 0.0).successful
+        vehicle[0] = p2[0]
+        cl.spin(0.5)
+        n = len(paths)
+        goal_pub.publish(point_to_pose(goal, 'map'))  # the escape path is fine: ask again
+        assert cl.spin_until(lambda: len(paths) > n, 10.0), processes.log(proc)
+        p3 = path_from_msg(paths[-1])
+        assert p3[0] == pytest.approx(vehicle[0])
+        assert CollisionChecker(late, None, 0.35).path_free(p3)
         assert wait_for(lambda: 'replanning with clearance' in processes.log(proc), 5.0)
 
-        # Closer than min_replan_clearance (0.35 m): the replan fails, nothing is published.
+        # Closer than min_replan_clearance (0.35 m): the replan fails and the planner
+        # publishes an empty path, so the executor holds instead of flying on.
         n = len(paths)
-        vehicle[0] = (p2[1][0], p2[1][1], 0.5)
+        vehicle[0] = (p3[1][0], p3[1][1], 0.5)
         cl.spin(0.5)
         close = late + [Box((vehicle[0][0] + 0.7 * d[0], vehicle[0][1] + 0.7 * d[1], 0.5),
                             id='close')]
         obs_pub.publish(obstacles_to_msg(close))
         assert wait_for(lambda: 'START_IN_COLLISION' in processes.log(proc), 10.0)
-        cl.spin(0.5)
-        assert len(paths) == n
+        assert cl.spin_until(lambda: len(paths) > n, 10.0), processes.log(proc)
+        assert len(paths[-1].poses) == 0
+        assert 'the vehicle holds' in processes.log(proc)
         assert proc.poll() is None
     finally:
         cl.close()
