@@ -32,7 +32,7 @@ from typing import Any
 
 import rclpy
 from fm_planner_core.escape import escape_point
-from fm_planner_core.geometry import Bounds, Box, CollisionChecker
+from fm_planner_core.geometry import Bounds, Box, CollisionChecker, path_length
 from fm_planner_core.planning import (PLANNER_REGISTRY, ErrorCode, Planner, PlanningError,
                                       PlanningProblem, PlanResult, create_planner,
                                       run_planner)
@@ -54,6 +54,12 @@ from .conversions import (ConversionError, check_frame, obstacles_from_msg, path
 
 CLASSICAL = ['astar', 'rrt', 'greedy', 'visibility']
 MODES = ('surface', 'center')
+
+
+#: A path blocked within this distance [m] ahead of the vehicle is replanned without
+#: waiting for replan_min_interval, but at most every URGENT_REPLAN_INTERVAL [s].
+URGENT_REPLAN_DISTANCE = 2.5
+URGENT_REPLAN_INTERVAL = 0.2
 
 
 @dataclass(frozen=True)
@@ -521,7 +527,11 @@ class PlannerNode(Node):
         if violation is None:
             return
         reason = f'new obstacles invalidate the current path ({violation})'
-        self._request_replan(reason)
+        # Close ahead, waiting out replan_min_interval means flying on towards the
+        # obstacle: replan at once.
+        k = _closest_segment(path, vehicle)
+        ahead = path_length([tuple(vehicle)] + list(path[k + 1:k + 1 + violation.segment]))
+        self._request_replan(reason, urgent=ahead <= URGENT_REPLAN_DISTANCE)
 
     @staticmethod
     def _remaining_violation(path, vehicle, boxes, config: Config):
@@ -539,12 +549,18 @@ class PlannerNode(Node):
             leg = CollisionChecker(boxes, config.bounds, max(0.0, have - 0.01),
                                    config.clearance_mode)
             bad = leg.first_violation([tuple(vehicle), rest[0]])
-            return bad if bad is not None else checker.first_violation(rest)
+            if bad is not None:
+                return bad
+            bad = checker.first_violation(rest)
+            return None if bad is None else dataclasses.replace(bad, segment=bad.segment + 1)
         return checker.first_violation([tuple(vehicle)] + rest)
 
-    def _request_replan(self, reason: str) -> None:
+    def _request_replan(self, reason: str, urgent: bool = False) -> None:
         with self._lock:
-            wait = self._last_replan + self.config.replan_min_interval - time.monotonic()
+            interval = self.config.replan_min_interval
+            if urgent:  # still bounded, so detection jitter cannot replan at camera rate
+                interval = min(interval, URGENT_REPLAN_INTERVAL)
+            wait = self._last_replan + interval - time.monotonic()
             if wait > 0.0:
                 if not self._replan_pending:
                     self.get_logger().info(f'replan deferred {wait:.2f} s '

@@ -294,6 +294,20 @@ def test_replanning_on_goal_and_new_obstacles(processes, rclpy_context):
         assert CollisionChecker(later, None, 0.7).path_free(path_from_msg(paths[-1]))
         assert 'replan deferred' in processes.log(proc)
 
+        # ... but a blocker on the leg being flown right now is not made to wait.
+        p3 = path_from_msg(paths[-1])
+        vehicle[0] = p3[0]
+        cl.spin(0.3)
+        n = len(paths)
+        leg = np.subtract(p3[1], p3[0])
+        ahead = np.add(p3[0], 2.0 * leg / np.linalg.norm(leg))
+        urgent = later + [Box((ahead[0], ahead[1], 0.5), (0.4, 0.4, 1.0), id='urgent')]
+        obs_pub.publish(obstacles_to_msg(urgent))
+        t0 = time.monotonic()
+        assert cl.spin_until(lambda: len(paths) > n, 10.0), processes.log(proc)
+        assert time.monotonic() - t0 < 1.2  # well inside replan_min_interval (1.5 s)
+        assert CollisionChecker(urgent, None, 0.7).path_free(path_from_msg(paths[-1]))
+
         # The service still answers while the replanner is active.
         r = cl.call(cl.plan, _request('s1')[0])
         assert r.error_code == 0
