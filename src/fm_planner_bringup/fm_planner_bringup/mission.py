@@ -163,6 +163,10 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     return specs, info
 
 
+#: Node name of the planner in the mission graph (the goal is sent once it subscribes).
+PLANNER_NODE = 'planner'
+
+
 class MissionMonitor:
     """The runner's own ROS node: sends the goal, watches the flight, collects results."""
 
@@ -233,6 +237,8 @@ class MissionMonitor:
         with self.lock:
             self.planned.append(pts)
             self.plan_times.append(time.monotonic())
+            # From the goal the planner answered: the latest one sent before this path
+            # (a resent goal replaces one the planner never saw).
             if self.goal_sent_at is not None and self.first_path_latency is None:
                 self.first_path_latency = time.monotonic() - self.goal_sent_at
 
@@ -259,11 +265,15 @@ class MissionMonitor:
         msg.pose.orientation.w = 1.0
         self.goal_pub.publish(msg)
         with self.lock:
-            if self.goal_sent_at is None:
+            if self.first_path_latency is None:
                 self.goal_sent_at = time.monotonic()
 
     def goal_subscribed(self) -> bool:
-        return self.goal_pub.get_subscription_count() > 0
+        """Whether the planner itself subscribes to goal_pose (the recorder does too,
+        earlier, while the planner is still loading its model)."""
+        return any(info.node_name == PLANNER_NODE
+                   for info in self.node.get_subscriptions_info_by_topic(
+                       self.node.resolve_topic_name('goal_pose')))
 
     def close(self):
         self._running = False
