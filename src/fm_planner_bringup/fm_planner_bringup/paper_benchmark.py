@@ -35,6 +35,7 @@ from .mission import MissionOptions, run_mission
 
 PLANNERS = ('llm_local', 'astar', 'rrt', 'greedy', 'visibility')
 RATES = (20, 30, 40, 50, 60, 100, 200)
+TABLE2_PLANNERS = ('llm_local', 'astar')
 #: The paper's numbers (Llama-3.1-8B-Instruct unless named) for the tables' side columns.
 PAPER = {
     'table1': {('llama', 's1'): (1.0, 80, 14.3, 1.25), ('llama', 's2'): (1.0, 90, 16.1, 1.111),
@@ -68,8 +69,10 @@ def plan_cells(tables, trials: int, n_random: int, planners, out: Path) -> list[
         if 'table1' in tables:
             cells += [Cell('table1', p, s, 20, t) for s in ('s1', 's2') for p in planners]
         if 'table2' in tables:
-            cells += [Cell('table2', p, s, 20, t) for s in ('s1', 's2', 'obs4', 'obs5')
-                      for p in ('llm_local', 'astar') if p in planners]
+            # S1 and S2 with the same planner and rate are Table 1's trials: not flown twice.
+            scen = ('obs4', 'obs5') if 'table1' in tables else ('s1', 's2', 'obs4', 'obs5')
+            cells += [Cell('table2', p, s, 20, t) for s in scen
+                      for p in TABLE2_PLANNERS if p in planners]
         if 'table3' in tables:
             cells += [Cell('table3', 'llm_local', 's1', r, t) for r in RATES]
         if 'physical' in tables:
@@ -140,10 +143,14 @@ def report(results: dict[str, dict], out: Path) -> str:
                       f'{_fmt(sm.pl)} | {_fmt(sm.ess, 3)} | {_fmt(rt, 2)} | {refs} |')
         md.append('')
     if 'table2' in by:
+        # S1 and S2 come from Table 1's trials when they were flown there.
+        rows2 = by['table2'] + [r for r in by.get('table1', [])
+                                if r['planner'] in TABLE2_PLANNERS]
         md += ['## Table 2: number of obstacles', '',
+               'S1 and S2 rows are Table 1\'s trials (same planner, fallback and rate).', '',
                '| planner | scenario | n | SR | ACT [s] | PL [m] | ESS | paper (Llama) SR / ACT / PL |',
                '|---|---|---|---|---|---|---|---|']
-        for (p, s), rows in sorted(_group(by['table2'], 'planner', 'scenario').items()):
+        for (p, s), rows in sorted(_group(rows2, 'planner', 'scenario').items()):
             sm, _ = _summ(rows)
             ref = PAPER['table2'].get(s)
             md.append(f'| {p} | {s} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | '
