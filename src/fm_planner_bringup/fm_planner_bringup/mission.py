@@ -18,7 +18,6 @@ import json
 import math
 import os
 import signal
-import socket
 import sys
 import threading
 import time
@@ -31,6 +30,7 @@ import yaml
 from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
+from fm_planner_core.runtime import executable, free_udp_port
 from fm_planner_core.scenarios import load_scenario
 
 from .launcher import ProcessFailure, ProcessSpec, Supervisor
@@ -59,17 +59,6 @@ FINAL_STATES = {'LANDED', 'HOLDING', 'ABORTED', 'LINK_LOST', 'ERROR'}
 def share_file(pkg: str, rel: str) -> Path:
     from ament_index_python.packages import get_package_share_directory
     return Path(get_package_share_directory(pkg)) / rel
-
-
-def executable(pkg: str, exe: str) -> Path:
-    from ament_index_python.packages import get_package_prefix
-    return Path(get_package_prefix(pkg)) / 'lib' / pkg / exe
-
-
-def free_udp_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
 
 
 @dataclass

@@ -98,7 +98,7 @@ def node_commands(kind: str) -> List[List[str]]:
     """Command lines of the process(es) a fixture kind is replayed into."""
     if kind != 'executor':
         return [node_command(kind)]
-    from fm_planner_core.testing import free_udp_port
+    from fm_planner_core.runtime import free_udp_port
     from fm_planner_exec.harness import executor_command, sim_command
     send, listen = free_udp_port(), free_udp_port()
     return [sim_command(send, listen, 's1', 1.0), executor_command(send, 20.0)]
@@ -106,7 +106,7 @@ def node_commands(kind: str) -> List[List[str]]:
 
 def node_command(kind: str) -> List[str]:
     """Command line of the node a fixture kind is replayed into (installed executable)."""
-    from fm_planner_core.testing import executable
+    from fm_planner_core.runtime import executable
     if kind == 'executor':
         return [str(executable('fm_planner_exec', 'executor')), '--ros-args']
     if kind == 'camera':
@@ -119,7 +119,7 @@ def node_command(kind: str) -> List[str]:
 
 
 def replayer_command(bag: Path, wait_topics: List[str], rate: float = 1.0) -> List[str]:
-    from fm_planner_core.testing import executable
+    from fm_planner_core.runtime import executable
     return [str(executable('fm_planner_bringup', 'replayer')), '--ros-args',
             '-p', f'bag:={bag}', '-p', f'rate:={rate}', '-p', 'linger:=1.0',
             '-p', 'wait_timeout:=30.0',

@@ -1,32 +1,19 @@
 """Test helpers shared by every package's tests: installed executables, processes.
 
 Not used at run time; lives here so tests in any package can import it.
+``executable`` and ``free_udp_port`` come from :mod:`fm_planner_core.runtime`.
 """
 
 from __future__ import annotations
 
 import os
 import signal
-import socket
 import subprocess
 import time
 from pathlib import Path
 
+from .runtime import executable, free_udp_port  # noqa: F401 (re-exported)
 
-
-def executable(pkg: str, exe: str) -> Path:
-    """Path of a node executable as `ros2 run <pkg> <exe>` would find it."""
-    from ament_index_python.packages import get_package_prefix
-    path = Path(get_package_prefix(pkg)) / 'lib' / pkg / exe
-    if not path.exists():
-        raise FileNotFoundError(f'{path} is not installed; run `make build`')
-    return path
-
-
-def free_udp_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
 
 
 class Processes:
