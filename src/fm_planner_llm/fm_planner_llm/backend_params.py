@@ -92,6 +92,8 @@ _OPENAI = {
                      0.0, 600.0),
     'samples': param(1, 'answers per query; the shortest valid wins', 1, 64),
     'few_shot': param(0, 'solved examples in the paper prompt', 0, 8),
+    'decoding': param('visible', "small-model dialect with llama.cpp grammar: 'visible' = "
+                      "only corners reachable by free segments, 'grammar' = syntax only"),
     'record_path': param('', "JSONL record of every call ('' = off)"),
     'replay_path': param('', "answer from a JSONL record ('' = off)"),
 }

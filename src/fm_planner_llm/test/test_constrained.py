@@ -121,3 +121,57 @@ def test_slot_limit_is_respected():
         for j in c.vertices(s, i, slots=1):
             assert g.visible[CornerGraph.node(i, j), g.goal]
     assert c.obstacles(s, slots=0) == []
+
+
+def _grammar_rules(grammar: str) -> dict:
+    """node -> (goal allowed, {(i, j): next node}) of a visible_grammar."""
+    import re
+    lines = grammar.strip().splitlines()
+    assert lines[0] == 'root ::= " W" n0'
+    rules = {}
+    for line in lines[1:]:
+        name, body = line.split(' ::= ')
+        alts = {}
+        for o, group in re.findall(r'" o(\d+)" \(([^)]*)\)', body):
+            for v, nxt in re.findall(r'" v(\d+)" n(\d+)', group):
+                alts[(int(o), int(v))] = int(nxt)
+        rules[int(name[1:])] = (body.split(' | ')[0] == '" G"', alts)
+    for _, alts in rules.values():
+        assert all(nxt in rules for nxt in alts.values()), 'undefined rule'
+    return rules
+
+
+def _accepts(rules, corners) -> bool:
+    node = 0
+    for ij in corners:
+        if ij not in rules[node][1]:
+            return False
+        node = rules[node][1][ij]
+    return rules[node][0]
+
+
+@pytest.mark.parametrize('name', ['s1', 's2', 'obs4', 'obs5'])
+def test_visible_grammar_walks_are_collision_free_and_terminate(name):
+    from fm_planner_llm.constrained import visible_grammar
+    problem = load_scenario(name).problem()
+    frame = dialect_frame(problem)
+    graph = CornerGraph.build(frame.problem)
+    rules = _grammar_rules(visible_grammar(graph))
+    rng = random.Random(1)
+    for _ in range(200):  # random sentences: each ends in G (no dead end, no loop)
+        node, corners = 0, []
+        while True:
+            goal, alts = rules[node]
+            if goal and (not alts or rng.random() < 0.3):
+                break
+            assert alts, f'dead end at node {node}'
+            ij = rng.choice(sorted(alts))
+            corners.append(ij)
+            node = alts[ij]
+            assert len(corners) <= len(rules), 'a loop'
+        parsed = parse_dialect(dialect_answer(corners), problem)
+        assert parsed.ok and problem.checker().path_free(parsed.waypoints), corners
+    # the exact shortest path (visibility planner, octagons) is a sentence
+    best = run_planner(create_planner('visibility', max_arc_segments=1), problem, 10.0)
+    inv = {o: k for k, o in enumerate(frame.order)}
+    assert _accepts(rules, [(inv[i], j) for i, j in best.info['vertex_ids']])

@@ -88,16 +88,23 @@ def test_small_model_dialect_over_completions(tiny_server):
     inside it (``W (o<i> v<j>)* G``); without the grammar the answer is garbage."""
     import re
     problem = load_scenario('s2').problem()
-    planner = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
-                             base_url=tiny_server.base_url, model='tiny', samples=2)
-    api, body, _ = planner.build_request(problem)
-    assert api == 'completions' and body['prompt'].startswith('S 0.0 6.0 G -2.5 -7.0')
-    assert 'obs ::= "o0" | "o1" | "o2"' in body['grammar']
-    res = run_planner(planner, problem, 30.0)
-    answers = res.raw_output.split('\n---\n') if not res.ok else [res.raw_output]
-    for text in answers:
-        assert re.fullmatch(r' ?W( o[0-2] v[0-7])* G', text), text
-    assert_safe(problem, res)
+    for decoding in ('grammar', 'visible'):
+        planner = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
+                                 base_url=tiny_server.base_url, model='tiny', samples=2,
+                                 decoding=decoding)
+        api, body, _ = planner.build_request(problem)
+        assert api == 'completions' and body['prompt'].startswith('S 0.0 6.0 G -2.5 -7.0')
+        if decoding == 'grammar':
+            assert 'obs ::= "o0" | "o1" | "o2"' in body['grammar']
+        else:
+            assert body['grammar'].startswith('root ::= " W" n0\n')
+        res = run_planner(planner, problem, 30.0)
+        answers = res.raw_output.split('\n---\n') if not res.ok else [res.raw_output]
+        for text in answers:
+            assert re.fullmatch(r' ?W( o[0-2] v[0-7])* G', text), text
+        assert_safe(problem, res)
+        if decoding == 'visible':  # even a random model's own answer is collision-free
+            assert res.ok and problem.checker().path_free(res.waypoints), res.raw_output
     free = create_planner('llm_openai', endpoint='llamacpp-fmp-small', grammar=False,
                           base_url=tiny_server.base_url, model='tiny', samples=2)
     with pytest.raises(PlanningError) as err:
@@ -223,12 +230,35 @@ def test_shipped_gguf_tokenizer_matches_hugging_face(shipped_server):
 def test_served_gguf_answers_exactly_as_transformers(shipped_server):
     """Greedy answers of the served GGUF (llm_openai) equal those of the same model
     run by transformers (llm_local), scenario by scenario."""
-    local = create_planner('llm_local', samples=1)
+    local = create_planner('llm_local', samples=1, decoding='grammar')
     served = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
-                            base_url=shipped_server.base_url)
+                            base_url=shipped_server.base_url, decoding='grammar')
     problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
     problems += [random_scenario(i).problem() for i in range(8)]
     for p in problems:
         a, b = run_planner(local, p, 30.0), run_planner(served, p, 30.0)
         assert a.raw_output.strip() == b.raw_output.strip()
         assert_safe(p, b)
+
+
+def test_served_visible_grammar_gives_raw_valid_answers(shipped_server):
+    """The collision-aware GBNF grammar: the served model's own answers are collision-free
+    (before any repair) on the paper scenarios and random ones."""
+    served = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
+                            base_url=shipped_server.base_url)
+    problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
+    problems += [random_scenario(i).problem() for i in range(8)]
+    for p in problems:
+        res = run_planner(served, p, 30.0)
+        assert res.ok, (res.message, res.raw_output)
+        assert p.checker().path_free(res.waypoints), res.raw_output  # the raw answer
+        assert_safe(p, res)
+
+
+def test_server_survives_text_outside_the_dialect(shipped_server):
+    """Byte fallback: a newline or a non-ASCII character no longer aborts llama.cpp."""
+    r = httpx.post(shipped_server.origin + '/extras/tokenize',
+                   json={'input': 'S 0.0\nG é'}, trust_env=False, timeout=10)
+    assert r.status_code == 200 and r.json()['tokens']
+    r = httpx.get(shipped_server.origin + '/v1/models', trust_env=False, timeout=10)
+    assert r.status_code == 200

@@ -470,6 +470,9 @@ class OpenAIPlanner(Planner):
         few_shot: number of solved examples in the paper prompt (default 0).
         grammar: send a GBNF grammar of the small-model dialect (llama.cpp; default
             True; dropped automatically by servers that reject it).
+        decoding: with the grammar, 'visible' (default) also restricts the answer to
+            corners reachable by free segments (:func:`~fm_planner_llm.constrained.
+            visible_grammar`); 'grammar' = the dialect's syntax only.
         sample_temperature: temperature of samples 2..n (default -1: 0.7 when the
             endpoint is greedy, else the endpoint's temperature).
         plus any endpoint field as an override: base_url, model, temperature, ...
@@ -496,6 +499,13 @@ class OpenAIPlanner(Planner):
         # llama.cpp's GBNF grammar restricts the small model to its dialect, as
         # llm_local's decoding mask does; servers without grammar support drop it.
         self.grammar = bool(params.get('grammar', True))
+        # 'visible': the grammar also encodes which corners are reachable by a free
+        # segment (fm_planner_llm.constrained), as llm_local's decoding mask does.
+        self.decoding = str(params.get('decoding', 'visible'))
+        if self.decoding not in ('visible', 'grammar'):
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
+                                f"decoding must be 'visible' or 'grammar', got "
+                                f'{self.decoding!r}')
         st = params.get('sample_temperature', -1.0)
         st = float(-1.0 if st is None else st)
         if st < 0:
@@ -542,7 +552,16 @@ class OpenAIPlanner(Planner):
                 body['messages'] = [{'role': 'user', 'content': text}]
             else:
                 body['prompt'] = text
-            if self.grammar:
+            if self.grammar and self.decoding == 'visible':
+                from ..constrained import CornerGraph, DialectConstraint, visible_grammar
+                graph = CornerGraph.build(frame.problem)
+                if not DialectConstraint(graph).solvable():
+                    raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                        'no collision-free route through the corners of '
+                                        'the clearance zones: the goal is walled off at '
+                                        'this clearance')
+                body['grammar'] = visible_grammar(graph)
+            elif self.grammar:
                 body['grammar'] = dialect_grammar(len(frame.problem.obstacles))
             return cfg.api, body, frame
         messages = prompt.build_messages(problem, self._examples(problem))
