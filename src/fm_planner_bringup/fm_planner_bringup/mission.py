@@ -348,7 +348,11 @@ def run_mission(opt: MissionOptions) -> dict:
                 break
             if not opt.quiet and now - last_status > 0.5:
                 last_status = now
-                d = state.distance_to_goal if state is not None else float('nan')
+                # From the simulator's true pose: the executor reports a distance only
+                # while it follows a path.
+                with monitor.lock:
+                    here = monitor.flown[-1] if monitor.flown else None
+                d = math.dist(here, scenario.goal) if here is not None else float('nan')
                 line = (f'  [{now - t_start:6.1f} s] {phase:<22} executor '
                         f'{_state_name(state):<10} mode {getattr(state, "flight_mode", "-"):<11}'
                         f' to goal {d:5.1f} m  obstacles {n_obs}')
