@@ -96,6 +96,11 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
     bounds = scenario.bounds
     return {
         'camera': {'scenario': ''},
+        # The arena: with the walls (1 m outside it) cropped away the detector also
+        # reports near obstacles cut by the image's side borders.
+        'obstacle_detector': {'roi': [bounds.xmin - ROI_MARGIN, bounds.xmax + ROI_MARGIN,
+                                      bounds.ymin - ROI_MARGIN, bounds.ymax + ROI_MARGIN,
+                                      bounds.zmin, bounds.zmax]},
         'planner': {'default_planner': opt.planner, 'fallback_planner': opt.fallback,
                     'bounds.x': [bounds.xmin, bounds.xmax],
                     'bounds.y': [bounds.ymin, bounds.ymax],
@@ -151,6 +156,10 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             'use_sim_time': use_sim_time}
     return specs, info
 
+
+#: Margin [m] of the detector's crop box around the scenario bounds: half way to the
+#: simulated walls (a crop closer to them cuts far-wall depth noise into fragments).
+ROI_MARGIN = 0.5
 
 #: Node name of the planner in the mission graph (the goal is sent once it subscribes).
 PLANNER_NODE = 'planner'

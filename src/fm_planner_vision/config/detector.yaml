@@ -20,7 +20,8 @@ obstacle_detector:
     max_obstacle_height: 2.5    # [m]
     downsample: 2
     median_ksize: 5
-    reject_side_regions: true   # drop regions touching the left/right image border
+    reject_side_regions: true   # drop regions touching the left/right image border (with an roi: only far ones)
+    side_cut_max_range: 3.0     # [m] with an roi, nearer side-cut regions are reported as partial boxes
     noise_coeff: 0.005          # expected depth sigma = 0.002 + coeff * z^2 (D435i-like)
     sync_slop: 0.02             # [s]
     sync_queue_size: 10

@@ -44,10 +44,16 @@ class DepthConfig:
         median_ksize: median filter on depth before anything else (0, 3 or 5): takes the
             range-squared stereo noise down without blurring depth edges.
         min_valid_fraction: a frame with fewer valid depth pixels is rejected.
-        reject_side_regions: drop regions that touch the left or right image border.
-            Walls seen beside a near obstacle are cut by the border into patches that
-            look like box faces; an obstacle cut by the border cannot be measured
-            anyway, and is seen whole once the vehicle turns towards it.
+        reject_side_regions: drop regions that touch the left or right image border,
+            unless an ``roi`` is set. Walls seen beside a near obstacle are cut by the
+            border into patches that look like box faces. With an ``roi`` (the flight
+            arena) the walls are cropped away, so a region cut by the border is an
+            obstacle partly in view: it is reported (``BoxEstimate.side_cut``, a
+            partial box) because an obstacle passed close beside the vehicle may never
+            be seen whole, if its near side is within ``side_cut_max_range``.
+        side_cut_max_range: [m] farther regions cut by a side border are dropped even
+            with an ``roi``: far walls leave noisy fragments inside the crop box, and a
+            far obstacle is seen whole before it matters.
         noise_base, noise_coeff: expected depth noise sigma = base + coeff * z**2 [m]
             (D435i-like by default); depth edges must also exceed 3 sigma of the
             filtered depth, so range noise does not shatter far walls into fragments.
@@ -66,6 +72,7 @@ class DepthConfig:
     median_ksize: int = 5
     min_valid_fraction: float = 0.01
     reject_side_regions: bool = True
+    side_cut_max_range: float = 3.0
     noise_base: float = 0.002
     noise_coeff: float = 0.005
 
@@ -250,6 +257,12 @@ class DepthDetector:
     def __init__(self, config: DepthConfig | None = None):
         self.config = config or DepthConfig()
 
+    def _near(self, geom: FrameGeometry, mask: np.ndarray) -> bool:
+        """Whether the region's nearest points are within ``side_cut_max_range``."""
+        pts = geom.points[mask]
+        d = np.linalg.norm(pts[:, :2] - geom.origin[:2], axis=1)
+        return bool(d.size) and float(np.quantile(d, 0.05)) <= self.config.side_cut_max_range
+
     def detect(self, geom: FrameGeometry, color: np.ndarray | None = None) -> list[Detection]:
         """2D detections (with masks at working resolution) for one frame."""
         cfg = self.config
@@ -260,13 +273,16 @@ class DepthDetector:
             x0, y0, w, h, area = (int(v) for v in stats[i])
             if area < min_px:
                 continue
-            if cfg.reject_side_regions and (x0 == 0 or x0 + w >= geom.depth.shape[1]):
+            side = x0 == 0 or x0 + w >= geom.depth.shape[1]
+            if cfg.reject_side_regions and side and cfg.roi is None:
                 continue
             mask = labels == i
             inr = mask & geom.in_range
             n_in = int(np.count_nonzero(inr))
             if n_in < min_px or n_in < 0.8 * area:
                 continue  # beyond range, or runs on past the range or height limit
+            if cfg.reject_side_regions and side and not self._near(geom, inr):
+                continue  # far and cut: wait until it is seen whole (noisy fragments)
             if _is_structure(geom.points[inr], cfg):
                 continue
             if _is_background(geom, mask, y0, y0 + h, x0, x0 + w):
@@ -321,16 +337,26 @@ def lift(det: Detection, geom: FrameGeometry, quantile: float = 0.01,
     d = np.linalg.norm(pts[:, :2] - geom.origin[:2], axis=1)
     rows = np.flatnonzero(mask.any(axis=1))
     cols = np.flatnonzero(mask.any(axis=0))
-    truncated = bool(rows[0] == 0 or cols[0] == 0 or rows[-1] == hh - 1 or cols[-1] == ww - 1)
-    return BoxEstimate(box, int(len(pts)), float(np.quantile(d, 0.05)), truncated)
+    side_cut = bool(cols[0] == 0 or cols[-1] == ww - 1)
+    truncated = bool(side_cut or rows[0] == 0 or rows[-1] == hh - 1)
+    return BoxEstimate(box, int(len(pts)), float(np.quantile(d, 0.05)), truncated, side_cut)
 
 
 def detect_boxes(detector, geom: FrameGeometry, color: np.ndarray | None = None,
                  **lift_kw) -> list[BoxEstimate]:
-    """Run a backend on one frame and lift every detection to a 3D box."""
+    """Run a backend on one frame and lift every detection to a 3D box.
+
+    With an ``roi``, a box whose centre lies outside it is dropped: it is made of the
+    crop box's edge (depth noise of a wall just beyond it), not of an obstacle inside.
+    """
+    roi = geom.config.roi
     out = []
     for det in detector.detect(geom, color):
         est = lift(det, geom, **lift_kw)
-        if est is not None:
-            out.append(est)
+        if est is None:
+            continue
+        if roi is not None and not (roi.xmin <= est.box.center[0] <= roi.xmax
+                                    and roi.ymin <= est.box.center[1] <= roi.ymax):
+            continue
+        out.append(est)
     return out

@@ -77,7 +77,10 @@ PARAMS = {
     'downsample': (2, 'process every n-th pixel (1, 2 or 4)', _int(1, 4), False),
     'median_ksize': (5, 'depth median filter size (0, 3 or 5)', _int(0, 5), False),
     'reject_side_regions': (True, 'drop regions touching the left/right image border (wall '
-                            'patches beside near obstacles; cut obstacles)', None, False),
+                            'patches beside near obstacles); with an roi only those '
+                            'farther than side_cut_max_range', None, False),
+    'side_cut_max_range': (3.0, 'with an roi, regions cut by a side border are reported as '
+                           'partial boxes up to this range [m]', _fp(0.0, 20.0), False),
     'noise_coeff': (0.005, 'expected depth noise sigma = 0.002 + coeff * z^2 [1/m]',
                     _fp(0.0, 1.0), False),
     'sync_slop': (0.02, 'largest stamp difference of colour, depth and info [s]',
@@ -207,7 +210,8 @@ class ObstacleDetectorNode(Node):
             max_obstacle_size=p['max_obstacle_size'],
             max_obstacle_height=p['max_obstacle_height'], downsample=p['downsample'],
             median_ksize=p['median_ksize'], noise_coeff=p['noise_coeff'],
-            reject_side_regions=p['reject_side_regions'])
+            reject_side_regions=p['reject_side_regions'],
+            side_cut_max_range=p['side_cut_max_range'])
         trk = TrackerConfig(p['tracker_confirm_frames'], p['tracker_max_misses'],
                             p['tracker_gate'], p['tracker_smoothing'])
         return depth, trk

@@ -74,8 +74,11 @@ class Pipeline:
                              f'{depth_m.shape[1]}x{depth_m.shape[0]} (not aligned?)')
         est = [e for e in detect_boxes(self.backend, geom, color)
                if e.box.confidence >= self.min_confidence]
+        # Only a cut by the left/right border hides part of the footprint the planner
+        # uses; a box cut at the top or bottom still shows its whole width.
         boxes = self.tracker.update([e.box for e in est], stamp,
-                                    expected=lambda t: self.expected(t, geom))
+                                    expected=lambda t: self.expected(t, geom),
+                                    partial=[e.side_cut for e in est])
         return FrameResult(est, boxes)
 
     @staticmethod

@@ -237,6 +237,7 @@ class BoxEstimate:
     n_points: int
     range: float  # horizontal distance camera -> nearest point [m]
     truncated: bool  # the detection touches the image border
+    side_cut: bool = False  # ... its left or right border (the footprint is partial)
 
 
 def _face_peak(values: np.ndarray, lo: float, hi: float, low_side: bool) -> float:

@@ -9,6 +9,11 @@ occluded): in a static world an obstacle behind the camera has not gone away. Po
 and sizes are averaged (running mean for the first frames, then an exponential moving
 average); ids are stable ('v1', 'v2', ... never reused).
 
+A *partial* detection (cut by the image border: the box seen is smaller than the
+obstacle) never shrinks a track: until a track has been seen whole, partial views are
+united (the box grows to cover every part seen); once it has, they only keep it alive.
+The first whole view replaces the partial geometry.
+
 Pure Python/numpy; nothing here imports rclpy.
 """
 
@@ -16,13 +21,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
 from fm_planner_core.geometry import Box
 
 GENERIC_LABELS = frozenset({'', 'obstacle', 'unknown'})
+#: Largest gap [m] between a partial track's footprint and a whole one's for both to be
+#: one obstacle.
+TOUCH_TOLERANCE = 0.1
 
 
 @dataclass(frozen=True)
@@ -64,10 +72,18 @@ class Track:
     misses: int = 0
     confirmed: bool = False
     last_seen: float = 0.0
+    whole: bool = True          # seen whole at least once (else: partial views only)
+    geometry_hits: int = 1      # whole views averaged into centre and size
 
     def box(self) -> Box:
         return Box(tuple(self.center), tuple(self.size), id=self.id, label=self.label,
                    confidence=float(min(1.0, max(0.0, self.confidence))))
+
+
+def _footprints_touch(a: Track, b: Track, tol: float = TOUCH_TOLERANCE) -> bool:
+    """Whether the horizontal footprints of two tracks overlap or lie within ``tol`` [m]."""
+    gap = np.abs(a.center[:2] - b.center[:2]) - 0.5 * (a.size[:2] + b.size[:2])
+    return bool(np.all(gap <= tol))
 
 
 def _labels_compatible(a: str, b: str) -> bool:
@@ -91,7 +107,8 @@ class Tracker:
                 if t.confirmed]
 
     def update(self, detections: Iterable[Box], stamp: float = 0.0,
-               expected: Callable[[Track], bool] | None = None) -> list[Box]:
+               expected: Callable[[Track], bool] | None = None,
+               partial: Sequence[bool] | None = None) -> list[Box]:
         """Fold one frame's detections in; returns the confirmed boxes afterwards.
 
         Args:
@@ -99,9 +116,14 @@ class Tracker:
             stamp: frame time [s] (kept as ``last_seen``).
             expected: whether an unmatched track should have been visible in this
                 frame (counts as a miss); None = every unmatched track misses.
+            partial: per detection, whether it is cut by the image border (see the
+                module docstring); None = all whole.
         """
         cfg = self.config
         dets = [d for d in detections]
+        part = [bool(x) for x in partial] if partial is not None else [False] * len(dets)
+        if len(part) != len(dets):
+            raise ValueError(f'{len(part)} partial flags for {len(dets)} detections')
         pairs = []
         for ti, t in enumerate(self.tracks):
             for di, d in enumerate(dets):
@@ -117,7 +139,7 @@ class Tracker:
                 continue
             used_t.add(ti)
             used_d.add(di)
-            self._fold(self.tracks[ti], dets[di], stamp)
+            self._fold(self.tracks[ti], dets[di], stamp, part[di])
         keep = []
         for ti, t in enumerate(self.tracks):
             if ti not in used_t and (expected is None or expected(t)):
@@ -131,19 +153,33 @@ class Tracker:
                 self.tracks.append(Track(f'v{self._next_id}', np.array(d.center, float),
                                          np.array(d.size, float), d.label or 'obstacle',
                                          float(d.confidence), last_seen=stamp,
-                                         confirmed=cfg.confirm_frames <= 1))
+                                         confirmed=cfg.confirm_frames <= 1,
+                                         whole=not part[di]))
                 self._next_id += 1
         self._merge_overlapping()
         return self.confirmed()
 
-    def _fold(self, t: Track, d: Box, stamp: float) -> None:
+    def _fold(self, t: Track, d: Box, stamp: float, partial: bool = False) -> None:
         cfg = self.config
         t.hits += 1
         t.misses = 0
         t.last_seen = stamp
+        if partial:
+            if not t.whole:  # grow to cover every part seen so far
+                lo = np.minimum(t.center - 0.5 * t.size, np.asarray(d.lo, float))
+                hi = np.maximum(t.center + 0.5 * t.size, np.asarray(d.hi, float))
+                t.center, t.size = 0.5 * (lo + hi), hi - lo
+        elif not t.whole:  # the first whole view replaces the partial geometry
+            t.whole = True
+            t.geometry_hits = 1
+            t.center = np.asarray(d.center, float).copy()
+            t.size = np.asarray(d.size, float).copy()
+        else:
+            t.geometry_hits += 1
+            a = max(cfg.smoothing, 1.0 / t.geometry_hits)
+            t.center = (1.0 - a) * t.center + a * np.asarray(d.center, float)
+            t.size = (1.0 - a) * t.size + a * np.asarray(d.size, float)
         a = max(cfg.smoothing, 1.0 / t.hits)
-        t.center = (1.0 - a) * t.center + a * np.asarray(d.center, float)
-        t.size = (1.0 - a) * t.size + a * np.asarray(d.size, float)
         t.confidence = (1.0 - a) * t.confidence + a * float(d.confidence)
         if t.label in GENERIC_LABELS and d.label not in GENERIC_LABELS:
             t.label = d.label
@@ -151,12 +187,16 @@ class Tracker:
             t.confirmed = True
 
     def _merge_overlapping(self) -> None:
-        """Two tracks whose centres came within half the gate describe one obstacle."""
+        """Two tracks whose centres came within half the gate describe one obstacle; so
+        do a partial-only track and a whole one whose footprints touch (a sliver of an
+        obstacle's edge, seen cut by the image border, is that obstacle)."""
         half = 0.5 * self.config.gate
         out: list[Track] = []
-        for t in sorted(self.tracks, key=lambda t: -t.hits):
-            if any(math.hypot(t.center[0] - o.center[0], t.center[1] - o.center[1]) < half
-                   and _labels_compatible(t.label, o.label) for o in out):
+        for t in sorted(self.tracks, key=lambda t: (not t.whole, -t.hits)):
+            if any(_labels_compatible(t.label, o.label)
+                   and (math.hypot(t.center[0] - o.center[0], t.center[1] - o.center[1]) < half
+                        or (not t.whole and o.whole and _footprints_touch(t, o)))
+                   for o in out):
                 continue
             out.append(t)
         self.tracks = out

@@ -87,3 +87,40 @@ def test_mount_transform_agrees_between_camera_and_detector(rpy):
     est = detect_boxes(DepthDetector(), FrameGeometry(f.depth, MODEL, o, r, DepthConfig()))
     assert len(est) == 1
     assert math.dist(est[0].box.center[:2], box.center[:2]) < 0.06
+
+
+def test_box_cut_by_the_side_border_is_reported_when_an_roi_crops_the_walls():
+    """T3's obstacle o4 seen close beside the vehicle fills the right part of the image,
+    cut by the border (the flight that grazed it never saw it whole). Without an ROI
+    such regions are dropped (wall patches look alike); with the arena as ROI it is
+    reported as a partial box that covers the part seen."""
+    from fm_planner_core.scenarios import load_scenario
+    from fm_planner_sim.camera import room_from_bounds
+    sc = load_scenario('t3')
+    o4 = next(o for o in sc.obstacles if o.id == 'o4')
+    cam = RGBDCamera(sc.obstacles, room_from_bounds(sc.bounds),
+                     imperfections=Imperfections.realsense(), seed=2)
+    det = DepthDetector()
+    pos, q = (-1.15, 4.43, 0.6), quat_from_yaw(math.radians(45))
+    f = cam.render(pos, q)
+    o, r = camera_in_map(pos, q, Mount())
+    b = sc.bounds
+    roi = Bounds(b.xmin - 0.5, b.xmax + 0.5, b.ymin - 0.5, b.ymax + 0.5, b.zmin, b.zmax)
+    no_roi = detect_boxes(det, FrameGeometry(f.depth, MODEL, o, r, DepthConfig()))
+    assert not any(abs(e.box.center[0] - o4.center[0]) < 0.5
+                   and abs(e.box.center[1] - o4.center[1]) < 0.5 for e in no_roi)
+    cfg = DepthConfig(roi=roi)
+    est = detect_boxes(DepthDetector(cfg), FrameGeometry(f.depth, MODEL, o, r, cfg))
+    near = [e for e in est if abs(e.box.center[0] - o4.center[0]) < 0.5
+            and abs(e.box.center[1] - o4.center[1]) < 0.5]
+    assert len(near) == 1 and near[0].side_cut and near[0].truncated
+    # the partial box lies within the true one (+ a few cm of noise) and covers the
+    # face towards the vehicle
+    lo, hi = np.asarray(near[0].box.lo), np.asarray(near[0].box.hi)
+    assert np.all(lo[:2] >= np.asarray(o4.lo[:2]) - 0.06)
+    assert np.all(hi[:2] <= np.asarray(o4.hi[:2]) + 0.06)
+    assert lo[0] == pytest.approx(o4.lo[0], abs=0.06)  # the west face, seen
+    # and nothing else appears (the walls are cropped)
+    assert len(est) == len([e for e in est if any(
+        abs(e.box.center[0] - ob.center[0]) < 0.6 and abs(e.box.center[1] - ob.center[1]) < 0.6
+        for ob in sc.obstacles)])

@@ -91,3 +91,36 @@ def test_tracker_unconfirmed_noise_dies_and_labels_must_agree():
     assert sorted(b.label for b in out) == ['chair', 'person']
     with pytest.raises(ValueError):
         TrackerConfig(smoothing=0.0)
+
+
+def test_partial_views_grow_a_track_and_never_shrink_a_whole_one():
+    trk = Tracker(TrackerConfig(confirm_frames=2))
+    # two partial views of a 0.5 m box at x = 0: its left half, then its right half
+    left = Box((-0.125, 5.0, 0.6), (0.25, 0.5, 1.2))
+    right = Box((0.125, 5.0, 0.6), (0.25, 0.5, 1.2))
+    trk.update([left], partial=[True])
+    (b,) = trk.update([right], partial=[True])
+    assert b.center[0] == pytest.approx(0.0) and b.size[0] == pytest.approx(0.5)
+    # a whole view replaces the united geometry...
+    whole = Box((0.02, 5.0, 0.6), (0.48, 0.5, 1.2))
+    (b,) = trk.update([whole], partial=[False])
+    assert b.center[0] == pytest.approx(0.02) and b.size[0] == pytest.approx(0.48)
+    # ... and later partial views only keep the track alive
+    for _ in range(3):
+        (b,) = trk.update([left], partial=[True])
+    assert b.size[0] == pytest.approx(0.48) and b.id == 'v1'
+    with pytest.raises(ValueError):
+        trk.update([left, right], partial=[True])
+
+
+def test_a_partial_sliver_touching_a_whole_track_is_absorbed():
+    trk = Tracker(TrackerConfig(confirm_frames=1))
+    whole = Box((-2.5, -3.5, 0.5), (1.0, 1.0, 1.0))
+    trk.update([whole])
+    sliver = Box((-1.97, -4.0, 0.5), (0.12, 0.12, 1.0))   # its edge, cut by the border
+    boxes = trk.update([whole, sliver], partial=[False, True])
+    assert len(boxes) == 1 and boxes[0].center == pytest.approx(whole.center)
+    # a partial track far from any whole one stays (it is another obstacle)
+    far = Box((1.0, 2.0, 0.5), (0.2, 0.5, 1.0))
+    boxes = trk.update([whole, far], partial=[False, True])
+    assert len(boxes) == 2
