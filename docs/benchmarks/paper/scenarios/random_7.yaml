@@ -1,0 +1,55 @@
+name: random_10007
+description: seeded random scenario, 3 obstacles
+start:
+- -2.58
+- 5.52
+- 0.5
+goal:
+- 2.43
+- -5.42
+- 0.5
+bounds:
+  x:
+  - -3.0
+  - 3.0
+  y:
+  - -8.0
+  - 8.0
+  z:
+  - 0.0
+  - 3.0
+obstacles:
+- id: o1
+  label: box
+  confidence: 1.0
+  center:
+  - -2.24
+  - -1.25
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+- id: o2
+  label: box
+  confidence: 1.0
+  center:
+  - 1.47
+  - -0.78
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+- id: o3
+  label: box
+  confidence: 1.0
+  center:
+  - 1.28
+  - -3.05
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+seed: 10007
