@@ -26,7 +26,7 @@ for ``llm_openai``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -100,15 +100,13 @@ class CornerGraph:
 
 @dataclass
 class DecodeState:
-    """Where one answer stands: the node it reached and the corners it named."""
+    """Where one answer stands: the node it reached. (No memory of the corners it named
+    is needed: progress towards the goal already rules out naming one twice.)"""
 
     at: int = START
-    visited: set[int] = field(default_factory=set)
 
     def step_corner(self, i: int, j: int) -> None:
-        node = CornerGraph.node(i, j)
-        self.visited.add(node)
-        self.at = node
+        self.at = CornerGraph.node(i, j)
 
 
 class DialectConstraint:
@@ -161,21 +159,13 @@ class DialectConstraint:
                 hops[u] = 1.0 + float(np.min(hops[nxt]))
         return cost, hops
 
-    def hops_to_goal(self, state: DecodeState) -> np.ndarray:
-        """(N,) fewest further segments from each node to the goal (inf: none)."""
-        return self.hops
-
     def _allowed_corners(self, state: DecodeState, slots: int) -> np.ndarray:
         """(n_obstacles, 8) corners allowed next; ``slots`` = corners the answer may still name."""
         if slots < 1 or self.graph.n_obstacles == 0:
             return np.zeros(self._corners.shape, dtype=bool)
         c = self._corners
-        ok = (self._adj[state.at, c] & (self.cost_to_go[c] < self.cost_to_go[state.at]
-                                        - PROGRESS_EPS) & (self.hops[c] <= slots))
-        for node in state.visited:
-            i, j = divmod(node - 1, MAX_VERTICES)
-            ok[i, j] = False
-        return ok
+        return (self._adj[state.at, c] & (self.cost_to_go[c] < self.cost_to_go[state.at]
+                                          - PROGRESS_EPS) & (self.hops[c] <= slots))
 
     def vertices(self, state: DecodeState, i: int, slots: int = UNBOUNDED) -> list[int]:
         """Allowed ``v<j>`` after ``o<i>`` from ``state``."""
@@ -195,7 +185,7 @@ class DialectConstraint:
         return self.goal_allowed(start) or bool(self.obstacles(start, slots))
 
 
-def visible_grammar(graph: CornerGraph) -> str:
+def visible_grammar(c: DialectConstraint) -> str:
     """GBNF grammar (llama.cpp ``grammar``) of the collision-aware dialect answers.
 
     The same rule as :class:`DialectConstraint`, as a grammar: one rule per corner an
@@ -206,7 +196,7 @@ def visible_grammar(graph: CornerGraph) -> str:
     :meth:`DialectConstraint.solvable` first: the rule of a start that cannot reach the
     goal is just ``G`` (an answer the checker then rejects).
     """
-    c = DialectConstraint(graph)
+    graph = c.graph
     state = DecodeState()
     rules: dict[int, str] = {}
     todo = [START]

@@ -523,23 +523,23 @@ class PlannerNode(Node):
             with self._lock:
                 self._goal = None                  # arrived: stop watching this goal
             return
-        violation = self._remaining_violation(path, vehicle, boxes, config)
+        k = _closest_segment(path, vehicle)
+        violation = self._remaining_violation(path[k + 1:], vehicle, boxes, config)
         if violation is None:
             return
         reason = f'new obstacles invalidate the current path ({violation})'
         # Close ahead, waiting out replan_min_interval means flying on towards the
         # obstacle: replan at once.
-        k = _closest_segment(path, vehicle)
         ahead = path_length([tuple(vehicle)] + list(path[k + 1:k + 1 + violation.segment]))
         self._request_replan(reason, urgent=ahead <= URGENT_REPLAN_DISTANCE)
 
     @staticmethod
-    def _remaining_violation(path, vehicle, boxes, config: Config):
-        """First violation of the path from the vehicle's position onwards (or None)."""
+    def _remaining_violation(rest, vehicle, boxes, config: Config):
+        """First violation of the polyline vehicle -> ``rest`` (the path still ahead; None
+        when it is clear)."""
         clearance = max(0.0, config.clearance - config.replan_tolerance)
         checker = CollisionChecker(boxes, config.bounds, clearance, config.clearance_mode)
-        k = _closest_segment(path, vehicle)
-        rest = list(path[k + 1:])
+        rest = list(rest)
         have = CollisionChecker(boxes, config.bounds, 0.0,
                                 config.clearance_mode).point_clearance(vehicle)
         if have < clearance and rest:

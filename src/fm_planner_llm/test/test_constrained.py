@@ -96,7 +96,7 @@ def test_no_dead_end_where_the_unconstrained_walk_got_stuck():
     assert 7 not in c.vertices(s, i1)
     for i in c.obstacles(s):
         for j in c.vertices(s, i):
-            nxt = DecodeState(s.at, set(s.visited))
+            nxt = DecodeState(s.at)
             nxt.step_corner(i, j)
             assert c.goal_allowed(nxt) or c.obstacles(nxt), (i, j)
 
@@ -156,7 +156,7 @@ def test_visible_grammar_walks_are_collision_free_and_terminate(name):
     problem = load_scenario(name).problem()
     frame = dialect_frame(problem)
     graph = CornerGraph.build(frame.problem)
-    rules = _grammar_rules(visible_grammar(graph))
+    rules = _grammar_rules(visible_grammar(DialectConstraint(graph)))
     rng = random.Random(1)
     for _ in range(200):  # random sentences: each ends in G (no dead end, no loop)
         node, corners = 0, []

@@ -554,13 +554,13 @@ class OpenAIPlanner(Planner):
                 body['prompt'] = text
             if self.grammar and self.decoding == 'visible':
                 from ..constrained import CornerGraph, DialectConstraint, visible_grammar
-                graph = CornerGraph.build(frame.problem)
-                if not DialectConstraint(graph).solvable():
+                constraint = DialectConstraint(CornerGraph.build(frame.problem))
+                if not constraint.solvable():
                     raise PlanningError(ErrorCode.NO_VALID_PATH,
                                         'no collision-free route through the corners of '
                                         'the clearance zones: the goal is walled off at '
                                         'this clearance')
-                body['grammar'] = visible_grammar(graph)
+                body['grammar'] = visible_grammar(constraint)
             elif self.grammar:
                 body['grammar'] = dialect_grammar(len(frame.problem.obstacles))
             return cfg.api, body, frame
