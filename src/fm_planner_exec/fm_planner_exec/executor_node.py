@@ -9,6 +9,15 @@ Topics (relative names):
         the current one; a path with NaN, out-of-geofence points or a wrong frame is
         rejected and the vehicle holds; an empty path is the planner's "no safe path"
         and also makes it hold.
+        Paths stamped before the executor started, older than ``max_path_age`` at
+        receipt, or (once a goal was seen) ending elsewhere than the latest
+        ``goal_pose`` are ignored: the topic is latched and a restarted executor must
+        not fly a leftover. A path that fails the safety monitor's check against the
+        latest obstacles is rejected.
+    sub ``obstacles`` (fm_planner_msgs/ObstacleArray, map, reliable): the latest
+        obstacles; every message runs the safety monitor at once (see
+        :mod:`fm_planner_exec.safety_monitor`), and so does every control period.
+    sub ``goal_pose`` (PoseStamped, map, reliable): the goal paths must end at.
     sub ``mocap/pose`` (geometry_msgs/PoseStamped, map ENU): forwarded to PX4 as
         VISION_POSITION_ESTIMATE at ``mocap_forward_rate_hz``.
     pub ``vehicle/pose`` (PoseStamped, map ENU, sensor QoS), ``executor/state``
@@ -40,7 +49,8 @@ from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescr
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from std_srvs.srv import Trigger
-from fm_planner_msgs.msg import ExecutorState
+from fm_planner_core.geometry import Box
+from fm_planner_msgs.msg import ExecutorState, ObstacleArray
 
 from . import px4
 from .follower import FollowerConfig
@@ -48,7 +58,12 @@ from .local_frame import LocalFrame
 from .mavlink_link import LinkError, MavlinkLink
 from .mocap import BadPose, Downsampler, pose_to_vision
 from .offboard import OffboardConfig, OffboardController, State
-from .safety import Geofence, PathRejected
+from .safety import Geofence, PathRejected, check_path_fresh
+from .safety_monitor import PERCEPTION_MODES, CameraFrustum, MonitorConfig, SafetyMonitor
+
+#: A link timeout at or below PX4's heartbeat period reports LINK_LOST whenever one beat
+#: is late [s].
+HEARTBEAT_PERIOD = px4.HEARTBEAT_PERIOD
 
 #: name -> (default, description, range or None, read_only). Ranges: (lo, hi) floats or ints.
 PARAMS = {
@@ -88,6 +103,45 @@ PARAMS = {
     'mocap_forward_rate_hz': (30.0, 'VISION_POSITION_ESTIMATE rate from mocap/pose [Hz]',
                               (30.0, 50.0), True),
     'state_rate_hz': (10.0, 'executor/state publication rate [Hz]', (1.0, 50.0), True),
+    # -- safety (fm_planner_exec/safety_monitor.py, README "Safety") --------------------
+    'perception': ('camera', "where obstacles come from: 'camera' (the detector: the speed "
+                   "is bounded by what the camera has seen, stale perception stops the "
+                   "vehicle) or 'known_map' (obstacles given, e.g. ground truth)", None, True),
+    'clearance': (0.7, 'obstacle surface to vehicle centre incl. the body radius [m] (the '
+                  "planner's clearance)", (0.0, 5.0), False),
+    'clearance_mode': ('surface', "'surface' or 'center' (the planner's clearance_mode)",
+                       None, False),
+    'replan_tolerance': (0.1, 'a path is invalidated only below clearance - this [m] '
+                         "(detection jitter must not brake; the planner's replan_tolerance)",
+                         (0.0, 2.0), False),
+    'body_radius': (0.2, 'vehicle radius [m]: the geofence is shrunk by it, and no path may '
+                    'come closer to an obstacle', (0.0, 1.0), False),
+    'stop_margin': (0.15, 'a safety stop holds this far before the first violating path '
+                    'point [m]', (0.0, 2.0), False),
+    'known_free_horizon': (5.0, 'camera views older than this no longer count as known free '
+                           'space [s]', (0.1, 60.0), False),
+    'known_margin': (0.3, 'the vehicle can always stop this far before unseen space [m]',
+                     (0.0, 5.0), False),
+    'perception_timeout': (1.5, 'camera perception: no obstacles message for this long = '
+                           'stale, the vehicle slows to a stop [s]', (0.1, 30.0), False),
+    'max_hold_time': (60.0, 'a hold without a safe path longer than this ends the mission: '
+                      'land [s]', (1.0, 3600.0), False),
+    'look_yaw_rate': (0.3, 'yaw rate of the look-around sweep while holding [rad/s]',
+                      (0.05, 2.0), False),
+    'look_yaw_range': (1.57, 'the sweep turns this far either side [rad]', (0.1, 3.14),
+                       False),
+    'max_path_age': (5.0, 'paths older than this at receipt are ignored [s]', (0.1, 600.0),
+                     False),
+    'camera.hfov_deg': (55.0, 'camera horizontal field of view [deg] (the sim camera: '
+                        '640 px, fx 615)', (10.0, 170.0), True),
+    'camera.vfov_deg': (42.6, 'camera vertical field of view [deg]', (10.0, 170.0), True),
+    'camera.min_range': (0.3, "depth camera's shortest range [m] (detector min_range)",
+                         (0.0, 5.0), True),
+    'camera.max_range': (8.0, "depth used for obstacles up to [m] (detector max_range)",
+                         (0.5, 50.0), True),
+    'camera.mount_xyz': ([0.1, 0.0, 0.0], 'camera optical centre in base_link (FLU) [m]',
+                         None, True),
+    'camera.mount_pitch': (0.0, 'camera pitch, > 0 looks down [rad]', (-1.6, 1.6), True),
 }
 
 
@@ -116,8 +170,14 @@ class ExecutorNode(Node):
             raise ValueError(problem)
         self._p = p
         self.frame = LocalFrame(p['local_origin_enu'])
-        self.controller = OffboardController(self._make_config(p))
+        self.monitor = SafetyMonitor(self._monitor_config(p))
+        self.controller = OffboardController(self._make_config(p), self.monitor)
+        # One lock for the controller, the monitor and the state publication: callbacks
+        # run in several groups of a MultiThreadedExecutor.
         self._lock = threading.Lock()
+        self._started_at = self._now()
+        self._goal: tuple | None = None
+        self._warn_link_timeout(p['link_timeout'])
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.link = MavlinkLink(p['connection'], p['baud'], p['target_system'],
@@ -137,7 +197,16 @@ class ExecutorNode(Node):
         self._sp_group = MutuallyExclusiveCallbackGroup()
         self._io_group = MutuallyExclusiveCallbackGroup()
         self._mocap_group = MutuallyExclusiveCallbackGroup()
+        self._obstacle_group = MutuallyExclusiveCallbackGroup()
         self.create_subscription(Path, 'planned_path', self._on_path, latched,
+                                 callback_group=self._io_group)
+        # Same QoS as the planner's subscriptions (reliable, volatile, depth 5).
+        reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                              durability=DurabilityPolicy.VOLATILE,
+                              history=HistoryPolicy.KEEP_LAST)
+        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, reliable,
+                                 callback_group=self._obstacle_group)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, reliable,
                                  callback_group=self._io_group)
         self._mocap = Downsampler(p['mocap_forward_rate_hz'])
         self.mocap_forwarded = 0
@@ -162,7 +231,8 @@ class ExecutorNode(Node):
             f"executor up: {p['connection']} at {p['setpoint_rate_hz']:.0f} Hz, cruise "
             f"{p['cruise_speed']} m/s, lookahead {p['lookahead']} m, "
             f"{'land' if p['land_at_goal'] else 'hold'} at goal, geofence x{p['geofence.x']} "
-            f"y{p['geofence.y']} z{p['geofence.z']}")
+            f"y{p['geofence.y']} z{p['geofence.z']} (shrunk by body_radius "
+            f"{p['body_radius']} m), perception {p['perception']}")
 
     # -- parameters -----------------------------------------------------------------------
 
@@ -200,6 +270,13 @@ class ExecutorNode(Node):
                            goal_tolerance=p['goal_tolerance'], max_accel=p['max_accel'],
                            max_speed=p['max_speed'], yaw_mode=p['yaw_mode'],
                            min_corner_speed=min(0.2, p['cruise_speed']))
+            if p['perception'] not in PERCEPTION_MODES:
+                return f"perception must be one of {PERCEPTION_MODES}, got {p['perception']!r}"
+            if len(p['camera.mount_xyz']) != 3:
+                return 'camera.mount_xyz must be [x, y, z]'
+            ExecutorNode._monitor_config(p)
+            Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']),
+                     tuple(p['geofence.z'])).shrunk(p['body_radius'])
         except (ValueError, TypeError) as e:
             return str(e)
         if not p['connection']:
@@ -213,13 +290,37 @@ class ExecutorNode(Node):
                              velocity_feedforward=p['velocity_feedforward'],
                              yaw_mode=p['yaw_mode'],
                              min_corner_speed=min(0.2, p['cruise_speed']))
-        fence = Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']), tuple(p['geofence.z']))
+        # The whole body stays inside: paths and setpoints are held to the shrunk fence.
+        fence = Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']),
+                         tuple(p['geofence.z'])).shrunk(p['body_radius'])
         return OffboardConfig(follower=fol, geofence=fence, frame_id=p['frame_id'],
                               takeoff_altitude=p['takeoff_altitude'],
                               land_at_goal=p['land_at_goal'], auto_start=p['auto_start'],
                               link_timeout=p['link_timeout'],
                               pre_stream_time=p['pre_stream_time'],
-                              setpoint_period=1.0 / p['setpoint_rate_hz'])
+                              setpoint_period=1.0 / p['setpoint_rate_hz'],
+                              max_hold_time=p['max_hold_time'],
+                              look_yaw_rate=p['look_yaw_rate'],
+                              look_yaw_range=p['look_yaw_range'])
+
+    @staticmethod
+    def _monitor_config(p: dict) -> MonitorConfig:
+        cam = CameraFrustum(hfov=math.radians(p['camera.hfov_deg']),
+                            vfov=math.radians(p['camera.vfov_deg']),
+                            min_range=p['camera.min_range'], max_range=p['camera.max_range'],
+                            mount_xyz=tuple(p['camera.mount_xyz']),
+                            mount_pitch=p['camera.mount_pitch'])
+        fol = FollowerConfig()
+        return MonitorConfig(
+            clearance=p['clearance'], clearance_mode=p['clearance_mode'],
+            tolerance=min(p['replan_tolerance'], p['clearance']),
+            body_radius=p['body_radius'], max_accel=p['max_accel'],
+            response_time=fol.response_time, stop_margin=p['stop_margin'],
+            perception=p['perception'], known_free_horizon=p['known_free_horizon'],
+            known_margin=p['known_margin'], perception_timeout=p['perception_timeout'],
+            # What the camera cannot see from the body: mount + min range + body.
+            blind_radius=(abs(cam.mount_xyz[0]) + cam.min_range + p['body_radius']),
+            max_speed=p['max_speed'], camera=cam)
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         new = dict(self._p)
@@ -233,10 +334,13 @@ class ExecutorNode(Node):
         problem = self._validate(new)
         if problem:
             return SetParametersResult(successful=False, reason=problem)
+        if new['link_timeout'] != self._p['link_timeout']:
+            self._warn_link_timeout(new['link_timeout'])
         with self._lock:
             self._p = new
             cfg = self._make_config(new)
             self.controller.config = cfg
+            self.monitor.set_config(self._monitor_config(new))
             if self.controller.follower is not None:
                 self.controller.follower.set_config(cfg.follower)
         return SetParametersResult(successful=True)
@@ -245,6 +349,13 @@ class ExecutorNode(Node):
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
+
+    def _warn_link_timeout(self, link_timeout: float) -> None:
+        if link_timeout <= HEARTBEAT_PERIOD:
+            self.get_logger().warning(
+                f'link_timeout {link_timeout:.2f} s <= the heartbeat period '
+                f'{HEARTBEAT_PERIOD:.1f} s: one late heartbeat reports LINK_LOST (use at '
+                f'least {2.5 * HEARTBEAT_PERIOD:.1f} s)')
 
     def _link_log(self, level: str, text: str) -> None:
         # One call site per severity: rclpy refuses to change a call site's severity.
@@ -272,9 +383,10 @@ class ExecutorNode(Node):
                 self._sent_times.append(now)
         for level, text in out.logs:
             self._link_log(level, text)
-        if out.changed:
-            self._state_dirty = True
-        self._last_out = out
+        with self._lock:
+            if out.changed:
+                self._state_dirty = True
+            self._last_out = out
         if out.changed and out.state in (State.LANDED, State.ABORTED, State.ERROR,
                                          State.LINK_LOST):
             self.log_setpoint_stats()
@@ -289,10 +401,16 @@ class ExecutorNode(Node):
             self.log_setpoint_stats(level='debug')
 
     def _publish_state(self) -> None:
-        out = self._last_out
-        if out is None:
-            return
-        self._state_dirty = False
+        # Called from the setpoint group and the io group: the lock keeps the dirty flag,
+        # the output and the message one consistent snapshot, and the messages in order.
+        with self._lock:
+            out = self._last_out
+            if out is None:
+                return
+            self._state_dirty = False
+            self.state_pub.publish(self._state_msg(out))
+
+    def _state_msg(self, out) -> ExecutorState:
         snap = self.link.snapshot()
         msg = ExecutorState()
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -305,7 +423,10 @@ class ExecutorNode(Node):
         msg.waypoint_index = int(out.waypoint_index)
         msg.distance_to_goal = float(out.distance_to_goal)
         msg.link_ok = snap.link_ok(self._now(), self._p['link_timeout'])
-        self.state_pub.publish(msg)
+        msg.speed_bound = float(out.speed_bound)
+        msg.hold_reason = out.hold_reason
+        msg.gave_up = bool(out.gave_up)
+        return msg
 
     def _on_pose_timer(self) -> None:
         snap = self.link.snapshot()
@@ -330,7 +451,16 @@ class ExecutorNode(Node):
             if ps.header.frame_id and ps.header.frame_id != frame:
                 frame = f'{frame} (pose {i}: {ps.header.frame_id})'
                 break
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         with self._lock:
+            try:
+                check_path_fresh(stamp, self._now(), self._started_at, self._p['max_path_age'],
+                                 pts[-1] if pts else None, self._goal if pts else None,
+                                 max(self._p['goal_tolerance'], 0.05))
+            except PathRejected as e:
+                # Not for us (now): ignored, the flight goes on as it was.
+                self.get_logger().warning(f'path ignored ({len(pts)} poses): {e}')
+                return
             try:
                 self.controller.set_path(pts, frame)
                 self.get_logger().info(f'path accepted: {len(pts)} poses in {frame!r}')
@@ -341,6 +471,39 @@ class ExecutorNode(Node):
                 else:
                     self.get_logger().error(f'path REJECTED ({len(pts)} poses): {e}; holding')
             self._state_dirty = True
+
+    def _on_obstacles(self, msg: ObstacleArray) -> None:
+        if msg.header.frame_id and msg.header.frame_id != self._p['frame_id']:
+            self.get_logger().warning(f'obstacles in frame {msg.header.frame_id!r} ignored '
+                                      f"(expected {self._p['frame_id']!r})",
+                                      throttle_duration_sec=5.0)
+            return
+        boxes = []
+        for i, o in enumerate(msg.obstacles):
+            try:
+                boxes.append(Box((o.center.x, o.center.y, o.center.z),
+                                 (o.size.x, o.size.y, o.size.z), id=o.id or str(i),
+                                 label=o.label or 'unknown', confidence=float(o.confidence)))
+            except ValueError as e:
+                self.get_logger().warning(f'obstacle dropped: {e}', throttle_duration_sec=5.0)
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        now = self._now()
+        with self._lock:
+            viewed = self.monitor.set_obstacles(now, boxes, stamp if stamp > 0.0 else None)
+            # Stop first, then think: a violation starts braking on the next setpoint.
+            self.controller.safety_check(now)
+        if not viewed and self._p['perception'] == 'camera' and self.monitor.messages > 1:
+            self.get_logger().warning(
+                'obstacles stamped where no vehicle pose is known: the camera view cannot be '
+                'placed, its space does not count as seen (clocks differ?)',
+                throttle_duration_sec=5.0)
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        if msg.header.frame_id and msg.header.frame_id != self._p['frame_id']:
+            return
+        p = msg.pose.position
+        with self._lock:
+            self._goal = (p.x, p.y, p.z)
 
     def _on_mocap(self, msg: PoseStamped) -> None:
         if msg.header.frame_id and msg.header.frame_id != self._p['frame_id']:

@@ -122,6 +122,7 @@ class PathFollower:
         self.hold_time = max(0.0, float(hold_time))
         self._fixed_yaw = float(yaw)
         self._yaw = float(yaw)
+        self._stop = math.inf
         self._set_path(path)
         self._start(position, now, speed=0.0)
 
@@ -216,6 +217,43 @@ class PathFollower:
             v = min(v, math.sqrt(self._vertex_speed[k] ** 2 + 2.0 * a * d))
         return min(v, c.max_speed)
 
+    # -- stop limit (the safety monitor's) ------------------------------------------------
+
+    @property
+    def progress(self) -> float:
+        """Arc length of the vehicle's latest projection onto the path [m]."""
+        return self._progress
+
+    @property
+    def carrot(self) -> float:
+        """Arc length of the carrot [m]."""
+        return self._carrot_s
+
+    @property
+    def stop(self) -> float:
+        """Arc length the carrot never passes [m] (inf: none)."""
+        return self._stop
+
+    def set_stop(self, s: float) -> None:
+        """Never lead the vehicle past arc length ``s`` [m] (inf: no limit).
+
+        The carrot brakes with ``max_accel`` so that it stops at ``s``; when it is
+        already past ``s`` (or too close to brake) it is pulled back onto ``s`` and
+        stopped there, which makes the vehicle brake as hard as its controller allows.
+        """
+        self._stop = float(s) if not math.isnan(s) else 0.0
+
+    def remaining(self) -> np.ndarray:
+        """The path from the vehicle's projection to the goal, (n, 3) [m]."""
+        s0 = self._progress
+        i = int(np.searchsorted(self.s, s0, side='right'))
+        return np.vstack([self.point_at(s0)[None], self.points[i:]])
+
+    def _stop_speed(self, s: float) -> float:
+        if math.isinf(self._stop):
+            return math.inf
+        return math.sqrt(2.0 * self.config.max_accel * max(0.0, self._stop - s))
+
     # -- following ----------------------------------------------------------------------
 
     def _start(self, position: Sequence[float], now: float, speed: float) -> None:
@@ -256,7 +294,7 @@ class PathFollower:
         self._progress = self.project(p, self._progress - self.SEARCH_BACK,
                                       self._progress + max(self.SEARCH_AHEAD, 3 * c.lookahead))
         # Carrot: a point mass along the path, integrated over elapsed time (not ticks).
-        v_lim = self.speed_limit(self._carrot_s)
+        v_lim = min(self.speed_limit(self._carrot_s), self._stop_speed(self._carrot_s))
         v = min(self._carrot_v + c.max_accel * dt, v_lim)
         s_new = self._carrot_s + 0.5 * (self._carrot_v + v) * dt
         cap = min(self._progress + c.lookahead, self.length)
@@ -265,10 +303,15 @@ class PathFollower:
         if s_new > cap:
             s_new = cap
         self._carrot_s = max(s_new, min(self._progress, cap))
-        self._carrot_v = min(v, self.speed_limit(self._carrot_s))
+        if self._carrot_s >= self._stop:
+            # Never past the stop point, even behind the vehicle: it must come back.
+            self._carrot_s, v = max(0.0, min(self._stop, self.length)), 0.0
+            cap = min(cap, self._carrot_s)
+        self._carrot_v = min(v, self.speed_limit(self._carrot_s),
+                             self._stop_speed(self._carrot_s))
 
         # Aim at the middle of the hold interval: the setpoint stays for hold_time.
-        s_aim = min(self._carrot_s + self._carrot_v * 0.5 * self.hold_time, cap)
+        s_aim = min(self._carrot_s + self._carrot_v * 0.5 * self.hold_time, cap, self._stop)
         target = limit_step(p, self.point_at(s_aim), c.lookahead)
         tangent = self.tangent_at(s_aim)
         vel = (0.0, 0.0, 0.0)

@@ -22,12 +22,13 @@ from __future__ import annotations
 
 import enum
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace as dc_replace
 from typing import Mapping, Optional, Sequence
 
 from . import px4
 from .follower import FollowerConfig, PathFollower
-from .safety import Geofence, PathRejected, validate_path
+from .safety import Geofence, PathRejected, RejectReason, validate_path
+from .safety_monitor import Decision, SafetyMonitor, stopping_distance
 
 
 class State(enum.IntEnum):
@@ -149,11 +150,18 @@ class OffboardConfig:
     takeoff_timeout: float = 30.0
     position_timeout: float = 1.0
     setpoint_period: float = 0.05
+    #: A hold with no safe path longer than this ends the mission: land [s].
+    max_hold_time: float = 60.0
+    #: Holding without a safe path, the vehicle yaws at this rate [rad/s] ...
+    look_yaw_rate: float = 0.3
+    #: ... this far either side of its heading [rad] (the camera looks for a gap).
+    look_yaw_range: float = math.pi / 2.0
 
     def __post_init__(self):
         for name in ('link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
-                     'takeoff_timeout', 'position_timeout', 'setpoint_period'):
+                     'takeoff_timeout', 'position_timeout', 'setpoint_period',
+                     'max_hold_time', 'look_yaw_rate', 'look_yaw_range'):
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0.0):
                 raise ValueError(f'{name} must be finite and > 0, got {v}')
@@ -172,6 +180,11 @@ class Output:
         commands: COMMAND_LONGs to send now.
         logs: (level, text) lines for the node's logger; level is 'info'|'warn'|'error'.
         changed: the state changed during this step.
+        speed_bound: the safety monitor's speed bound while following [m/s] (NaN: not
+            following or no monitor; capped at the follower's max_speed).
+        hold_reason: why the vehicle holds without a safe path ('' otherwise); kept
+            through the landing that a too-long hold ends in.
+        gave_up: the hold lasted longer than ``max_hold_time``: the vehicle lands.
     """
 
     state: State
@@ -182,6 +195,9 @@ class Output:
     changed: bool = False
     waypoint_index: int = -1
     distance_to_goal: float = math.nan
+    speed_bound: float = math.nan
+    hold_reason: str = ''
+    gave_up: bool = False
 
 
 class _Pending:
@@ -203,8 +219,12 @@ _FLYING = (State.TAKEOFF, State.FOLLOWING, State.HOLDING)
 class OffboardController:
     """The executor's decision logic; see the module docstring."""
 
-    def __init__(self, config: OffboardConfig | None = None):
+    def __init__(self, config: OffboardConfig | None = None,
+                 monitor: SafetyMonitor | None = None):
+        """``monitor``: the safety monitor that checks new paths and the path ahead
+        (None: none, as in the pure state-machine tests)."""
         self.config = config or OffboardConfig()
+        self.monitor = monitor
         self.state = State.CONNECTING
         self.detail = 'waiting for the vehicle heartbeat'
         self.path: Optional[list[tuple[float, float, float]]] = None
@@ -227,6 +247,18 @@ class OffboardController:
         self._now = 0.0
         self._last_position: Optional[tuple[float, float, float]] = None
         self._last_velocity: Optional[tuple[float, float, float]] = None
+        # Safety (see safety_monitor): threshold of the accepted path, fixed stop of a
+        # braking hold, why we hold, since when, the look-around sweep.
+        self._threshold: Optional[float] = None
+        self._hold_stop: Optional[float] = None
+        self._brake_stop: Optional[float] = None
+        self.hold_reason = ''
+        self._hold_since = 0.0
+        self.gave_up = False
+        self.speed_bound = math.nan
+        self.decision = Decision()
+        self._look_t0: Optional[float] = None
+        self._look_yaw = 0.0
 
     # -- inputs -------------------------------------------------------------------------
 
@@ -238,16 +270,28 @@ class OffboardController:
         """
         try:
             path = validate_path(points, self.config.geofence, frame_id, self.config.frame_id)
+            threshold = None
+            if self.monitor is not None:
+                threshold, why = self.monitor.check_new_path(path, self._last_position)
+                if why:
+                    raise PathRejected(RejectReason.UNSAFE, 'unsafe against the latest '
+                                       'obstacles: ' + why)
         except PathRejected as e:
             # The planner's latest word is unusable: drop the old path too and hold.
             self._log('error', f'path rejected, holding: {e}')
             self.path = None
             self._path_new = False
             if self.state == State.FOLLOWING:
-                self._enter_hold_here('path rejected: ' + str(e))
+                why = ('no safe path (the planner sent an empty path)'
+                       if e.reason == RejectReason.EMPTY else 'path rejected: ' + str(e))
+                self._enter_hold_here(why)
+            elif self.state == State.HOLDING and e.reason == RejectReason.EMPTY \
+                    and not self.hold_reason:
+                self._start_hold_reason('no safe path (the planner sent an empty path)')
             raise
         self.path = path
         self._path_new = True
+        self._threshold = threshold
 
     def request_start(self) -> None:
         """Arm and take off with the current path (what ``auto_start`` does by itself)."""
@@ -286,16 +330,103 @@ class OffboardController:
         return Setpoint(p, self._yaw if yaw is None else yaw)
 
     def _enter_hold_here(self, detail: str) -> None:
-        # Following: hold at the last setpoint (the carrot, just ahead of the vehicle), so
-        # the vehicle brakes onto it instead of overshooting and coming back.
         pos = self._last_position
-        if self.state != State.FOLLOWING or self._hold is None:
+        if self.state == State.FOLLOWING and self.follower is not None:
+            # Brake along the path being flown (its carrot cannot pass the stop point)
+            # rather than jump to a point: no overshoot, no turn towards anything.
+            fol = self.follower
+            v = self._speed()
+            stop = min(max(fol.carrot, fol.progress),
+                       fol.progress + stopping_distance(v, fol.config.max_accel,
+                                                        fol.config.response_time))
+            self._hold_stop = stop if self._hold_stop is None else min(stop, self._hold_stop)
+            fol.set_stop(self._hold_stop)
+        else:
             if pos is not None:
                 self._hold = self._hold_at(pos)
-        else:
-            self._hold = Setpoint(self._hold.position, self._hold.yaw)
-        self.follower = None
+            self.follower = None
         self._set(State.HOLDING, detail)
+        self._start_hold_reason(detail)
+
+    # -- safety -------------------------------------------------------------------------
+
+    def _speed(self) -> float:
+        v = self._last_velocity
+        return math.sqrt(sum(x * x for x in v)) if v is not None else 0.0
+
+    def _start_hold_reason(self, reason: str) -> None:
+        if not self.hold_reason:
+            self._hold_since = self._now
+            self._look_t0 = None
+        self.hold_reason = reason
+
+    def _clear_hold(self) -> None:
+        self.hold_reason = ''
+        self._hold_stop = None
+        self._brake_stop = None
+        self._look_t0 = None
+
+    def _safety(self, now: float) -> Optional[Decision]:
+        """Run the monitor on the path ahead and set the follower's stop point."""
+        fol = self.follower
+        if self.monitor is None or fol is None:
+            self.speed_bound = math.nan
+            return None
+        d = self.monitor.assess(now, fol.remaining(), self._last_velocity, self._threshold)
+        stop = fol.progress + d.stop
+        if d.brake_now:
+            # Braking from the stopping distance: fix that point on the path, or it would
+            # move on with the vehicle and never be reached.
+            if self._brake_stop is not None:
+                stop = min(stop, self._brake_stop)
+            self._brake_stop = stop
+        else:
+            self._brake_stop = None
+        if self._hold_stop is not None:
+            # A hold point never moves on towards what made us stop.
+            stop = min(stop, self._hold_stop)
+        fol.set_stop(stop)
+        self.decision = d
+        self.speed_bound = min(self.monitor.speed_for(stop - fol.progress),
+                               fol.config.max_speed)
+        return d
+
+    def _safety_stop(self, d: Decision) -> None:
+        fol = self.follower
+        self._hold_stop = fol.stop
+        how = 'braking at the limit' if d.brake_now else 'braking'
+        self._set(State.HOLDING, f'safety stop: {d.violation}; {how} to a hold '
+                                 f'{fol.stop - fol.progress:.2f} m ahead', level='warn')
+        self._start_hold_reason('safety stop: ' + d.violation)
+
+    def safety_check(self, now: float) -> None:
+        """Re-assess the path ahead now (call on every obstacle message): a violation
+        puts the controller into a braking HOLD before the next setpoint goes out."""
+        if self.follower is None or self.state not in (State.FOLLOWING, State.HOLDING):
+            return
+        d = self._safety(now)
+        if d is not None and d.violation and self.state == State.FOLLOWING:
+            self._safety_stop(d)
+
+    def _look(self, now: float, yaw: float) -> float:
+        """Yaw of the look-around sweep: a triangle of +-look_yaw_range about ``yaw``."""
+        c = self.config
+        if self._look_t0 is None:
+            self._look_t0, self._look_yaw = now, yaw
+        r, rate = c.look_yaw_range, c.look_yaw_rate
+        u = ((now - self._look_t0) * rate) % (4.0 * r)
+        off = u if u < r else (2.0 * r - u if u < 3.0 * r else u - 4.0 * r)
+        return math.atan2(math.sin(self._look_yaw + off), math.cos(self._look_yaw + off))
+
+    def _hold_too_long(self, now: float, commands: list) -> Optional[Setpoint]:
+        if not self.hold_reason or now - self._hold_since <= self.config.max_hold_time:
+            return None
+        self.gave_up = True
+        self.hold_reason = (f'no safe path for {now - self._hold_since:.0f} s '
+                            f'(max_hold_time {self.config.max_hold_time:.0f} s): '
+                            f'{self.hold_reason}; landing')
+        self._log('error', self.hold_reason)
+        return self._begin_landing(now, commands)
 
     def _send(self, cmd: Command, now: float, commands: list) -> None:
         self._pending = _Pending(cmd, now)
@@ -369,8 +500,6 @@ class OffboardController:
     def step(self, now: float, v: VehicleSnapshot) -> Output:
         """Decide the setpoint and commands for time ``now`` [s]."""
         self._now = now
-        self._logs = []
-        self._changed = False
         commands: list[Command] = []
         c = self.config
 
@@ -382,6 +511,8 @@ class OffboardController:
             vel = v.velocity
             self._last_velocity = (tuple(float(x) for x in vel) if vel is not None
                                    and all(math.isfinite(x) for x in vel) else None)
+            if self.monitor is not None and v.yaw is not None:
+                self.monitor.add_pose(v.position_time, self._last_position, v.yaw)
         if v.yaw is not None and math.isfinite(v.yaw) and self.state not in _FLYING:
             self._yaw = v.yaw
         link_ok = v.heartbeat_time is not None and now - v.heartbeat_time <= c.link_timeout
@@ -414,8 +545,15 @@ class OffboardController:
         if self.follower is not None and self._last_out is not None:
             idx = self._last_out.waypoint_index
             dist = self._last_out.distance_to_goal
-        return Output(self.state, self.detail, sp, tuple(commands), tuple(self._logs),
-                      self._changed, idx, dist)
+        out = Output(self.state, self.detail, sp, tuple(commands), tuple(self._logs),
+                     self._changed, idx, dist,
+                     self.speed_bound if self.state == State.FOLLOWING else math.nan,
+                     self.hold_reason, self.gave_up)
+        # Logs and changes made between steps (set_path, safety_check) go out with the
+        # next step's output.
+        self._logs = []
+        self._changed = False
+        return out
 
     def _recover_link(self, v: VehicleSnapshot, offboard: bool) -> None:
         prev = self._before_loss or State.IDLE
@@ -487,6 +625,8 @@ class OffboardController:
         self._start_requested = False
         self._path_new = False
         self._land_requested = False
+        self._clear_hold()
+        self.gave_up = False
         self._takeoff_alt = self._takeoff_altitude()
         # Hold exactly where the vehicle is (not clamped into the fence): a ground
         # estimate a little below the fence floor must not make it lift off on arming.
@@ -574,6 +714,7 @@ class OffboardController:
             if self.path:
                 return self._start_following(now, v)
             self._set(State.HOLDING, 'at takeoff altitude; no path, holding', now)
+            self._start_hold_reason('no safe path (none received)')
             return self._hold
         if now - self._state_since > c.takeoff_timeout:
             self._log('error', f'takeoff did not reach {self._takeoff_alt:.2f} m within '
@@ -583,14 +724,18 @@ class OffboardController:
 
     def _start_following(self, now, v):
         self._path_new = False
+        self._clear_hold()
         self.follower = PathFollower(self.path, self.config.follower, self._last_position, now,
                                      yaw=self._yaw, hold_time=self.config.setpoint_period)
         self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
                                    f'{self.follower.length:.1f} m', now)
+        self._safety(now)
         return self._follow(now)
 
-    def _follow(self, now):
+    def _follow(self, now, yaw: Optional[float] = None):
         out = self.follower.update(self._last_position, now, self._last_velocity)
+        if yaw is not None:
+            out = dc_replace(out, yaw=yaw, velocity=(0.0, 0.0, 0.0))
         self._last_out = out
         vel = out.velocity if self.config.follower.velocity_feedforward else None
         sp = Setpoint(self.config.geofence.clamp(out.position), out.yaw, vel)
@@ -604,16 +749,14 @@ class OffboardController:
         if self._land_requested:
             return self._begin_landing(now, commands)
         if self._path_new and self.path:
-            self._path_new = False
-            n0 = self.follower.length
-            self.follower.replace(self.path, self._last_position, now)
-            self._log('info', f'path replaced ({n0:.1f} m -> {self.follower.length:.1f} m), '
-                              'continuing from the current position')
-            self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
-                                       f'{self.follower.length:.1f} m')
+            self._replace_path(now)
         if not fresh_pos:
             # No new measurement: keep the last setpoint rather than extrapolate.
             return self._hold
+        d = self._safety(now)
+        if d is not None and d.violation:
+            self._safety_stop(d)
+            return self._follow(now)
         sp = self._follow(now)
         if self._last_out.reached:
             goal = self.follower.goal
@@ -625,13 +768,47 @@ class OffboardController:
             return self._hold
         return sp
 
+    def _replace_path(self, now):
+        self._path_new = False
+        self._clear_hold()
+        n0 = self.follower.length
+        self.follower.replace(self.path, self._last_position, now)
+        self.follower.set_stop(math.inf)
+        self._log('info', f'path replaced ({n0:.1f} m -> {self.follower.length:.1f} m), '
+                          'continuing from the current position')
+        self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
+                                   f'{self.follower.length:.1f} m')
+
     def _on_holding(self, now, v, fresh_pos, offboard, commands):
         if not self._check_control(v, offboard):
             return None
         if self._land_requested:
             return self._begin_landing(now, commands)
         if self._path_new and self.path and fresh_pos:
+            if self.follower is not None:
+                # Braking on the old path: hand over without a stop (the carrot keeps
+                # its speed; the new path passed the safety check).
+                self._replace_path(now)
+                return self._on_following(now, v, fresh_pos, offboard, commands)
             return self._start_following(now, v)
+        sp = self._hold_too_long(now, commands)
+        if sp is not None:
+            return sp
+        if self.follower is not None and fresh_pos:
+            # Braking hold: the carrot stops at the hold point; the monitor keeps
+            # checking (the stop may only move nearer).
+            self._safety(now)
+            fol = self.follower
+            stopped = (fol.carrot >= fol.stop - 1e-6 or fol.carrot >= fol.length - 1e-6) \
+                and self._speed() <= fol.config.settle_speed
+            yaw = self._look(now, self._yaw) if stopped and self.hold_reason else None
+            return self._follow(now, yaw)
+        if self.hold_reason and self._hold is not None and fresh_pos \
+                and self._speed() <= self.config.follower.settle_speed:
+            # The sweep is centred on the heading the hold began with.
+            self._hold = Setpoint(self._hold.position, self._look(now, self._hold.yaw))
+            self._yaw = self._hold.yaw
+            return self._hold
         return self._hold
 
     def _begin_landing(self, now, commands):

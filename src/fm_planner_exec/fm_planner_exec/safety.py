@@ -25,6 +25,9 @@ class RejectReason(enum.IntEnum):
     OUT_OF_GEOFENCE = 3
     WRONG_FRAME = 4
     TOO_LONG = 5
+    UNSAFE = 6          # fails the safety monitor's check against the latest obstacles
+    STALE = 7           # planned before the executor started, or older than max_path_age
+    WRONG_GOAL = 8      # ends elsewhere than the latest goal_pose
 
 
 class PathRejected(ValueError):
@@ -67,6 +70,17 @@ class Geofence:
         q = np.asarray(p, dtype=float)
         return bool(np.all(q >= self.lo - tol) and np.all(q <= self.hi + tol))
 
+    def shrunk(self, margin: float) -> 'Geofence':
+        """The fence moved inwards by ``margin`` [m] on every side (the body radius: the
+        whole vehicle, not only its centre, must stay inside)."""
+        m = float(margin)
+        if not (math.isfinite(m) and m >= 0.0):
+            raise ValueError(f'geofence margin must be finite and >= 0, got {m}')
+        lo, hi = self.lo + m, self.hi - m
+        if np.any(lo >= hi):
+            raise ValueError(f'geofence is too small for a body radius of {m} m')
+        return Geofence((lo[0], hi[0]), (lo[1], hi[1]), (lo[2], hi[2]))
+
     def clamp(self, p: Sequence[float]) -> tuple[float, float, float]:
         """Nearest point inside the fence [m]."""
         q = np.clip(np.asarray(p, dtype=float), self.lo, self.hi)
@@ -107,6 +121,37 @@ def validate_path(points: Sequence[Sequence[float]], geofence: Geofence, frame_i
             continue
         out.append(q)
     return out
+
+
+def check_path_fresh(stamp: float, now: float, started_at: float, max_age: float,
+                     end: Sequence[float] | None = None, goal: Sequence[float] | None = None,
+                     goal_tolerance: float = 0.3) -> None:
+    """Refuse a path that is not for this executor's current task.
+
+    ``planned_path`` is latched: a restarted executor receives the last path at once.
+    Args:
+        stamp: the path's header stamp [s] (0: unknown age, refused).
+        now: receipt time, same clock [s].
+        started_at: when the executor started [s]; older paths are refused.
+        max_age: the most a path may be old at receipt [s].
+        end: the path's last point [m]; goal: the latest goal_pose [m] (None: none seen).
+
+    Raises:
+        PathRejected: STALE or WRONG_GOAL.
+    """
+    if not (math.isfinite(stamp) and stamp > 0.0):
+        raise PathRejected(RejectReason.STALE, 'path has no stamp (its age is unknown)')
+    if stamp < started_at:
+        raise PathRejected(RejectReason.STALE, f'path was planned {started_at - stamp:.1f} s '
+                           'before the executor started (a latched leftover)')
+    if now - stamp > max_age:
+        raise PathRejected(RejectReason.STALE, f'path is {now - stamp:.1f} s old at receipt '
+                           f'(max_path_age {max_age:.1f} s)')
+    if end is not None and goal is not None and math.dist(end, goal) > goal_tolerance:
+        raise PathRejected(RejectReason.WRONG_GOAL,
+                           f'path ends at ({end[0]:.2f}, {end[1]:.2f}, {end[2]:.2f}), '
+                           f'{math.dist(end, goal):.2f} m from the latest goal '
+                           f'({goal[0]:.2f}, {goal[1]:.2f}, {goal[2]:.2f})')
 
 
 def limit_speed(v: Sequence[float], max_speed: float) -> tuple[float, float, float]:

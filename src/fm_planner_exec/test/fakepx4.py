@@ -87,6 +87,13 @@ class FakePX4:
             else:
                 self._ack(c.command, px4.RESULT_UNSUPPORTED)
 
+    def move_offboard(self, dt):
+        """Track the setpoint for ``dt`` [s] (a first-order lag; subclasses: dynamics)."""
+        d = np.array(self.sp.position) - self.pos
+        if self.pos[2] <= 0.0 and d[2] <= 0.0:
+            d[:] = 0.0
+        self.pos += d * min(1.0, 2.0 * dt)
+
     def advance(self, dt):
         self.t += dt
         if self.mode == OFFBOARD and self.armed and not self.stream_alive() \
@@ -95,11 +102,7 @@ class FakePX4:
             self.mode = RTL
         if self.armed:
             if self.mode == OFFBOARD and self.sp is not None:
-                d = np.array(self.sp.position) - self.pos
-                if self.pos[2] <= 0.0 and d[2] <= 0.0:
-                    d[:] = 0.0
-                step = d * min(1.0, 2.0 * dt)
-                self.pos += step
+                self.move_offboard(dt)
             elif self.mode == LAND or self.mode == RTL:
                 self.pos[2] = max(0.0, self.pos[2] - 0.7 * dt)
             self.in_air = self.pos[2] > 0.05

@@ -6,7 +6,7 @@ uint8 STATE_PRE_STREAM = 2    # streaming hold setpoints before OFFBOARD
 uint8 STATE_ARMING = 3        # switching to OFFBOARD and arming
 uint8 STATE_TAKEOFF = 4       # climbing to the takeoff altitude
 uint8 STATE_FOLLOWING = 5     # following the planned path
-uint8 STATE_HOLDING = 6       # holding position (goal reached with land disabled, or path rejected)
+uint8 STATE_HOLDING = 6       # holding position (goal reached with land disabled, safety stop, no safe path; see hold_reason)
 uint8 STATE_LANDING = 7       # NAV_LAND sent, waiting for landed + disarmed
 uint8 STATE_LANDED = 8        # mission finished on the ground
 uint8 STATE_ABORTED = 9       # pilot or failsafe took over; executor stopped commanding
@@ -26,3 +26,14 @@ int32 waypoint_index
 # Remaining distance along the path to the goal [m] (NaN without a path).
 float32 distance_to_goal
 bool link_ok
+# Safety monitor (fm_planner_exec/safety_monitor.py): while FOLLOWING, the highest speed
+# from which the vehicle can still stop where it must (before an obstacle that
+# invalidates the path, before space the camera has not seen, or now when perception is
+# stale) [m/s]; capped at max_speed; NaN when not following.
+float32 speed_bound
+# Why the vehicle holds without a safe path ("safety stop: ...", "no safe path ...");
+# empty otherwise. Kept through the landing that a too-long hold ends in.
+string hold_reason
+# The hold lasted longer than max_hold_time: the vehicle lands and the mission is over
+# (hold_reason says why).
+bool gave_up
