@@ -347,7 +347,17 @@ def run_mission(opt: MissionOptions) -> dict:
             if report is not None and report.result == report.RESULT_COLLISION:
                 outcome, reason = 'COLLISION', report.detail
                 break
-            if state is not None and _state_name(state) in FINAL_STATES and phase == 'flying':
+            if state is not None and getattr(state, 'gave_up', False) and phase == 'flying' \
+                    and _state_name(state) in ('LANDED', 'ABORTED', 'ERROR'):
+                # The executor held without a safe path for max_hold_time and landed.
+                outcome, reason = 'NO_SAFE_PATH', state.hold_reason or state.detail
+                break
+            # HOLDING with a hold_reason waits for a safe path (a safety stop, an empty
+            # path): not the end of the mission; HOLDING at the goal (no landing) is.
+            holding_for_path = (_state_name(state) == 'HOLDING'
+                                and bool(getattr(state, 'hold_reason', '')))
+            if state is not None and _state_name(state) in FINAL_STATES and phase == 'flying' \
+                    and not holding_for_path:
                 name = _state_name(state)
                 arrived = report is not None and report.result == report.RESULT_ARRIVED
                 if name in ('LANDED', 'HOLDING') and arrived:

@@ -25,10 +25,14 @@ def sim_command(send_port: int, listen_port: int, scenario: str = 's1',
 
 def executor_command(send_port: int, rate_hz: float = 20.0, params: dict | None = None
                      ) -> list[str]:
+    """The executor's command line. These flights have no camera: ``perception`` is
+    ``known_map`` (obstacles, if any, come from :meth:`Observer.publish_obstacles`)
+    unless ``params`` say otherwise."""
     args = [str(executable('fm_planner_exec', 'executor')), '--ros-args',
             '-p', f'connection:=udpin:127.0.0.1:{send_port}',
             '-p', f'setpoint_rate_hz:={float(rate_hz)}']
-    for k, v in (params or {}).items():
+    params = {'perception': 'known_map', **(params or {})}
+    for k, v in params.items():
         if isinstance(v, bool):
             v = 'true' if v else 'false'
         args += ['-p', f'{k}:={v}']
@@ -45,13 +49,18 @@ class Observer:
                                qos_profile_sensor_data)
         from geometry_msgs.msg import PoseStamped
         from nav_msgs.msg import Path
-        from fm_planner_msgs.msg import ExecutorState, MissionReport
+        from fm_planner_msgs.msg import ExecutorState, MissionReport, Obstacle, ObstacleArray
 
         self._Path, self._PoseStamped = Path, PoseStamped
+        self._Obstacle, self._ObstacleArray = Obstacle, ObstacleArray
         self.node = rclpy.create_node(name, context=context)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                              durability=DurabilityPolicy.VOLATILE)
         self.path_pub = self.node.create_publisher(Path, 'planned_path', latched)
+        self.obstacle_pub = self.node.create_publisher(ObstacleArray, 'obstacles', reliable)
+        self.goal_pub = self.node.create_publisher(PoseStamped, 'goal_pose', reliable)
         self.lock = threading.Lock()
         self.states: list[tuple[float, object]] = []
         self.reports: list[object] = []
@@ -95,10 +104,34 @@ class Observer:
         with self.lock:
             self.vehicle_poses.append((time.monotonic(), self._xyz(m), m.header.frame_id))
 
-    def publish_path(self, points: Iterable[Sequence[float]], frame_id: str = 'map') -> None:
-        msg = self._Path()
+    def publish_obstacles(self, boxes, frame_id: str = 'map') -> None:
+        """Publish ``obstacles`` (fm_planner_core Boxes), stamped now."""
+        msg = self._ObstacleArray()
         msg.header.frame_id = frame_id
         msg.header.stamp = self.node.get_clock().now().to_msg()
+        for b in boxes:
+            o = self._Obstacle()
+            o.id, o.label, o.confidence = str(b.id), str(b.label), float(b.confidence)
+            o.center.x, o.center.y, o.center.z = (float(v) for v in b.center)
+            o.size.x, o.size.y, o.size.z = (float(v) for v in b.size)
+            msg.obstacles.append(o)
+        self.obstacle_pub.publish(msg)
+
+    def publish_goal(self, xyz: Sequence[float], frame_id: str = 'map') -> None:
+        msg = self._PoseStamped()
+        msg.header.frame_id = frame_id
+        msg.header.stamp = self.node.get_clock().now().to_msg()
+        msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = (float(v) for v in xyz)
+        msg.pose.orientation.w = 1.0
+        self.goal_pub.publish(msg)
+
+    def publish_path(self, points: Iterable[Sequence[float]], frame_id: str = 'map',
+                     stamp=None) -> None:
+        """Publish a latched ``planned_path``, stamped now (or ``stamp``, a
+        builtin_interfaces/Time)."""
+        msg = self._Path()
+        msg.header.frame_id = frame_id
+        msg.header.stamp = stamp if stamp is not None else self.node.get_clock().now().to_msg()
         for x, y, z in points:
             ps = self._PoseStamped()
             ps.header = msg.header

@@ -107,13 +107,17 @@ def test_every_setpoint_rate_reaches_the_goal(flight, processes, rate):
 
 
 def test_simulator_killed_mid_flight_reports_link_lost(flight, processes):
-    obs, sim, ex, _ = flight(rate=20.0, params={'link_timeout': 1.0})
+    # Two heartbeat periods: one beat late under load (it happened with 1.0 s, equal to
+    # the 1 Hz period) must not read as a lost link; a dead simulator still must.
+    timeout = 2.0
+    obs, sim, ex, _ = flight(rate=20.0, params={'link_timeout': timeout})
     _fly_s1(obs)
     assert obs.wait_state('FOLLOWING', 30.0), obs.state_names()
-    time.sleep(1.0)
+    assert wait_for(lambda: len(obs.sim_track()) > 10, 5.0)   # flying, link alive
+    assert 'LINK_LOST' not in obs.state_names(), obs.state_names()
     os.killpg(sim.pid, signal.SIGKILL)
     sim.wait(5)
-    assert obs.wait_state('LINK_LOST', 5.0), obs.state_names()
+    assert obs.wait_state('LINK_LOST', timeout + 5.0), obs.state_names()
     assert not obs.last_state.link_ok
     assert 'no heartbeat' in obs.last_state.detail
     n = len(obs.states)

@@ -53,6 +53,15 @@ def test_invalid_parameters_are_refused_with_a_reason(overrides, needle):
 
 
 @pytest.mark.node
+def test_link_timeout_at_the_heartbeat_period_warns(processes):
+    p = processes.start(executor_command(free_udp_port(), 20.0, {'link_timeout': 1.0}),
+                        'executor')
+    assert wait_for(lambda: 'link_timeout 1.00 s <= the heartbeat period'
+                    in processes.log(p), 20.0), processes.log(p)
+    assert processes.stop(p) == 0
+
+
+@pytest.mark.node
 def test_node_refuses_to_start_with_bad_parameters(processes):
     p = processes.start(executor_command(free_udp_port(), 20.0,
                                          {'cruise_speed': 4.0, 'max_speed': 1.0}), 'executor')
