@@ -1,6 +1,7 @@
 """Executor node: parameter validation, shipped configs, mocap forwarding over real links."""
 
 import re
+import sys
 import time
 from pathlib import Path
 
@@ -56,8 +57,8 @@ def test_invalid_parameters_are_refused_with_a_reason(overrides, needle):
 def test_link_timeout_at_the_heartbeat_period_warns(processes):
     p = processes.start(executor_command(free_udp_port(), 20.0, {'link_timeout': 1.0}),
                         'executor')
-    assert wait_for(lambda: 'link_timeout 1.00 s <= the heartbeat period'
-                    in processes.log(p), 20.0), processes.log(p)
+    assert wait_for(lambda: 'executor up' in processes.log(p), 30.0), processes.log(p)
+    assert 'link_timeout 1.00 s <= the heartbeat period' in processes.log(p)
     assert processes.stop(p) == 0
 
 
@@ -138,4 +139,65 @@ def test_runtime_parameter_changes_are_validated(processes, rclpy_context):
         assert ex.poll() is None
     finally:
         spinner.shutdown()
+        node.destroy_node()
+
+
+@pytest.mark.node
+def test_state_publication_is_consistent_under_concurrent_callbacks(rclpy_context):
+    """executor/state is published from the setpoint group and the io group (and the
+    obstacle group runs the controller): many threads at once must raise nothing, and
+    every message must be one consistent snapshot, published in stamp order."""
+    import threading
+    import rclpy
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from fm_planner_msgs.msg import ExecutorState, ObstacleArray, Obstacle
+    from fm_planner_exec.offboard import State
+
+    node = ExecutorNode(context=rclpy_context, parameter_overrides=[
+        Parameter('connection', value=f'udpin:127.0.0.1:{free_udp_port()}')])
+    got = []
+    sub_node = rclpy.create_node('state_listener', context=rclpy_context)
+    sub_node.create_subscription(ExecutorState, 'executor/state', got.append, 1000)
+    ex = SingleThreadedExecutor(context=rclpy_context)
+    ex.add_node(sub_node)
+    spin = threading.Thread(target=ex.spin, daemon=True)
+    spin.start()
+    errors = []
+    try:
+        assert wait_for(lambda: node.state_pub.get_subscription_count() > 0, 10.0)
+        arr = ObstacleArray()
+        arr.header.frame_id = 'map'
+        o = Obstacle()
+        o.center.x, o.center.y, o.center.z = 0.0, 0.0, 0.5
+        o.size.x = o.size.y = o.size.z = 1.0
+        arr.obstacles.append(o)
+
+        def hammer(fn, *args):
+            try:
+                for _ in range(300):
+                    fn(*args)
+            except Exception as e:  # noqa: BLE001 - the test is that nothing raises
+                errors.append(e)
+        jobs = ([(node._on_setpoint_timer,)] * 3 + [(node._on_state_timer,)] * 3
+                + [(node._publish_state,)] * 3 + [(node._on_obstacles, arr)] * 3)
+        ths = [threading.Thread(target=hammer, args=j) for j in jobs]
+        old_interval = sys.getswitchinterval()
+        sys.setswitchinterval(1e-5)        # switch threads often: races show up
+        try:
+            for th in ths:
+                th.start()
+            for th in ths:
+                th.join()
+        finally:
+            sys.setswitchinterval(old_interval)
+        assert not errors, errors[:3]
+        assert wait_for(lambda: len(got) >= 600, 20.0), len(got)
+        stamps = [m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 for m in got]
+        assert stamps == sorted(stamps)
+        for m in got:
+            assert m.state_name == State(m.state).name and m.header.frame_id == 'map'
+    finally:
+        ex.shutdown(timeout_sec=1.0)
+        sub_node.destroy_node()
         node.destroy_node()

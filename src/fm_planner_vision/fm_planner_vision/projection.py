@@ -12,6 +12,7 @@ from __future__ import annotations
 import bisect
 import enum
 import math
+import threading
 from dataclasses import dataclass
 from typing import Sequence
 
@@ -143,6 +144,9 @@ class PoseBuffer:
         tolerance: how far past the newest pose (or before the oldest) a lookup may
             reach, answered with that end pose [s]. Cameras and pose sources run on
             separate clocks and rates; a camera frame usually lands between two poses.
+
+    Thread-safe: the detector node adds poses and looks them up from two callback
+    groups of a MultiThreadedExecutor.
     """
 
     def __init__(self, length: float = 2.0, tolerance: float = 0.05):
@@ -153,12 +157,16 @@ class PoseBuffer:
         self._t: list[float] = []
         self._p: list[np.ndarray] = []
         self._q: list[np.ndarray] = []
+        # The three lists change together: one lock, re-entrant (add() may clear()).
+        self._lock = threading.RLock()
 
     def __len__(self) -> int:
-        return len(self._t)
+        with self._lock:
+            return len(self._t)
 
     def clear(self) -> None:
-        self._t.clear(); self._p.clear(); self._q.clear()  # noqa: E702
+        with self._lock:
+            self._t.clear(); self._p.clear(); self._q.clear()  # noqa: E702
 
     def add(self, t: float, position: Sequence[float], orientation: Sequence[float]) -> None:
         """Add a pose at time ``t`` [s]; non-finite or zero quaternions raise ValueError."""
@@ -169,15 +177,16 @@ class PoseBuffer:
                 or not math.isfinite(n) or n < 1e-6):
             raise ValueError(f'invalid pose at t={t}: {position}, {orientation}')
         q = q / n
-        if self._t and t < self._t[-1] - self.length:
-            self.clear()  # clock jumped back (bag loop, sim reset): start over
-        i = bisect.bisect_right(self._t, t)
-        if i > 0 and self._t[i - 1] == t:
-            self._p[i - 1], self._q[i - 1] = p, q
-        else:
-            self._t.insert(i, t); self._p.insert(i, p); self._q.insert(i, q)  # noqa: E702
-        while self._t and self._t[0] < self._t[-1] - self.length:
-            del self._t[0], self._p[0], self._q[0]
+        with self._lock:
+            if self._t and t < self._t[-1] - self.length:
+                self.clear()  # clock jumped back (bag loop, sim reset): start over
+            i = bisect.bisect_right(self._t, t)
+            if i > 0 and self._t[i - 1] == t:
+                self._p[i - 1], self._q[i - 1] = p, q
+            else:
+                self._t.insert(i, t); self._p.insert(i, p); self._q.insert(i, q)  # noqa: E702
+            while self._t and self._t[0] < self._t[-1] - self.length:
+                del self._t[0], self._p[0], self._q[0]
 
     def lookup(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """Position [m] and quaternion (w, x, y, z) at time ``t`` [s].
@@ -185,6 +194,10 @@ class PoseBuffer:
         Raises:
             PoseLookupError: buffer empty, or ``t`` outside it by more than the tolerance.
         """
+        with self._lock:
+            return self._lookup(t)
+
+    def _lookup(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         if not self._t:
             raise PoseLookupError(PoseLookupError.Code.EMPTY, f'at t={t:.3f}')
         if t <= self._t[0]:

@@ -85,3 +85,52 @@ def test_box_from_front_face_assumes_square_footprint():
     box = box_from_points(pts, np.array([0.0, 0.0, 0.5]), quantile=0.0)
     assert np.allclose(box.center, [0.0, 3.5, 0.5], atol=1e-6)
     assert np.allclose(box.size, [1.0, 1.0, 1.0], atol=1e-6)
+
+
+def test_pose_buffer_is_thread_safe_under_concurrent_add_and_lookup():
+    """The detector node adds poses (pose group) while frames look them up (image
+    group). Unlocked, the three parallel lists are seen half-updated: IndexError, or a
+    position paired with another pose's orientation. Every pose here has x = t and a
+    yaw of 0.1 t, so any lookup, interpolated or clamped, must return yaw = 0.1 x."""
+    import itertools
+    import threading
+    b = PoseBuffer(length=0.05, tolerance=10.0)
+    errors = []
+    stop = threading.Event()
+    latest = [0.0]
+    ticks = itertools.count(1)        # one clock for all writers (next() is atomic)
+
+    def writer():
+        try:
+            while not stop.is_set():
+                t = next(ticks) * 1e-4
+                y = 0.1 * t
+                b.add(t, (t, 0.0, 0.0), (math.cos(y / 2), 0.0, 0.0, math.sin(y / 2)))
+                latest[0] = t
+        except Exception as e:  # noqa: BLE001 - the test is that nothing raises
+            errors.append(e)
+
+    def reader():
+        try:
+            for i in range(20000):
+                try:
+                    p, q = b.lookup(latest[0] - 0.002 * (i % 5))
+                except PoseLookupError:
+                    continue
+                yaw = 2.0 * math.atan2(q[3], q[0])
+                assert abs(yaw - 0.1 * p[0]) < 1e-6, (p, yaw)
+        except Exception as e:  # noqa: BLE001
+            errors.append(e)
+
+    ws = [threading.Thread(target=writer) for _ in range(4)]
+    rs = [threading.Thread(target=reader) for _ in range(4)]
+    for th in ws + rs:
+        th.start()
+    for th in rs:
+        th.join()
+    stop.set()
+    for th in ws:
+        th.join()
+    assert not errors, errors[:3]
+    assert len(b._t) == len(b._p) == len(b._q)     # consistent after the storm
+    assert b._t == sorted(b._t)
