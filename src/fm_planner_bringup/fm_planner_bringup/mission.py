@@ -195,6 +195,9 @@ class MissionMonitor:
         self.obstacles_changed_at = time.monotonic()
         self.goal_sent_at: float | None = None
         self.first_path_latency: float | None = None
+        # (monotonic time, executor speed bound [m/s] (NaN: not following), hold reason)
+        self.safety: list[tuple[float, float, str]] = []
+        self.holds = 0
         n = self.node
         n.create_subscription(ExecutorState, 'executor/state', self._on_state, 10)
         n.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
@@ -218,6 +221,11 @@ class MissionMonitor:
 
     def _on_state(self, msg):
         with self.lock:
+            reason = getattr(msg, 'hold_reason', '')
+            if reason and (not self.safety or not self.safety[-1][2]):
+                self.holds += 1
+            if hasattr(msg, 'speed_bound'):
+                self.safety.append((time.monotonic(), float(msg.speed_bound), reason))
             self.state = msg
 
     def _on_report(self, msg):
@@ -414,6 +422,10 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
                                 monitor.flown, scenario.start, scenario.goal,
                                 DEFAULT_CLEARANCE,
                                 title=f'{scenario.name}: {outcome} ({opt.planner})')
+            if monitor.safety:
+                from .mission_plot import plot_speed_bound
+                plot_speed_bound(run_dir / 'speed_bound.png', monitor.safety,
+                                 title=f'{scenario.name}: executor speed bound')
     mcap = run_dir / 'mission.mcap'
     return {
         'scenario': scenario.name, 'planner': opt.planner, 'fallback': opt.fallback,
@@ -422,6 +434,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
         'ESS': summary.ess,
         'reasoning_time': monitor.first_path_latency if monitor else None,
         'plans_received': len(monitor.planned) if monitor else 0,
+        'holds': monitor.holds if monitor else 0,
         'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,
         'flown': [tuple(round(v, 3) for v in p) for p in monitor.flown[::5]] if monitor else [],

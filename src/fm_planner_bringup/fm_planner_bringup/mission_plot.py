@@ -65,3 +65,40 @@ def plot_mission(path: str | Path, bounds: Bounds, true_obstacles: Sequence[Box]
     fig.savefig(out, dpi=110)
     plt.close(fig)
     return out
+
+
+def plot_speed_bound(path: str | Path, samples: Sequence[tuple[float, float, str]],
+                     title: str = '') -> Path:
+    """Plot the executor's safety speed bound over time and shade its holds.
+
+    Args:
+        samples: (time [s], ``ExecutorState.speed_bound`` [m/s] (NaN: not following),
+            ``hold_reason`` ('' when not holding for want of a safe path)).
+    """
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+
+    t0 = samples[0][0]
+    t = [s[0] - t0 for s in samples]
+    fig, ax = plt.subplots(figsize=(8.0, 3.0))
+    ax.plot(t, [s[1] for s in samples], lw=1.2, color='tab:blue', label='speed bound')
+    start = None
+    for ti, s in zip(t, samples):
+        if s[2] and start is None:
+            start = ti
+        elif not s[2] and start is not None:
+            ax.axvspan(start, ti, color='tab:red', alpha=0.15)
+            start = None
+    if start is not None:
+        ax.axvspan(start, t[-1], color='tab:red', alpha=0.15, label='hold (no safe path)')
+    ax.set_xlabel('time [s]')
+    ax.set_ylabel('speed bound [m/s]')
+    ax.set_ylim(bottom=0.0)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    out = Path(path)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out

@@ -27,3 +27,5 @@
     local_origin_enu: [0.0, 0.0, 0.0]   # map origin = PX4 home (where SITL boots)
     mocap_forward_rate_hz: 30.0
     state_rate_hz: 10.0
+    perception: camera             # README "Safety": the D435i bounds the speed by what it saw
+    body_radius: 0.2               # [m] QAV250; the geofence is shrunk by it

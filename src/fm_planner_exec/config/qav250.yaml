@@ -30,3 +30,5 @@
     local_origin_enu: [0.0, 0.0, 0.0]   # PX4's vision frame origin is the mocap origin
     mocap_forward_rate_hz: 50.0    # OptiTrack 120 Hz, downsampled
     state_rate_hz: 10.0
+    perception: camera             # README "Safety": the D435i bounds the speed by what it saw
+    body_radius: 0.2               # [m] QAV250; the geofence is shrunk by it

@@ -28,3 +28,15 @@
     local_origin_enu: [0.0, 0.0, 0.0]   # the sim's local NED origin is the map origin
     mocap_forward_rate_hz: 30.0
     state_rate_hz: 10.0
+    # Safety (README "Safety"): values must match the planner's clearance settings.
+    perception: camera             # obstacles from the detector; known_map: given obstacles
+    clearance: 0.7                 # [m] surface to centre, incl. the body radius
+    clearance_mode: surface
+    replan_tolerance: 0.1          # [m] hysteresis: jitter of a few cm does not brake
+    body_radius: 0.2               # [m] QAV250; the geofence is shrunk by it
+    stop_margin: 0.15              # [m] a safety stop holds this far before the violation
+    known_free_horizon: 5.0        # [s] camera views older than this are forgotten
+    known_margin: 0.3              # [m] can always stop this far before unseen space
+    perception_timeout: 1.5        # [s] no obstacles for this long: slow to a stop
+    max_hold_time: 60.0            # [s] no safe path for this long: land (mission over)
+    max_path_age: 5.0              # [s] older paths (e.g. a latched leftover) are ignored

@@ -252,6 +252,7 @@ class OffboardController:
         self._threshold: Optional[float] = None
         self._hold_stop: Optional[float] = None
         self._brake_stop: Optional[float] = None
+        self._stalled_since: Optional[float] = None
         self.hold_reason = ''
         self._hold_since = 0.0
         self.gave_up = False
@@ -361,6 +362,7 @@ class OffboardController:
         self.hold_reason = reason
 
     def _clear_hold(self) -> None:
+        self._stalled_since = None
         self.hold_reason = ''
         self._hold_stop = None
         self._brake_stop = None
@@ -417,6 +419,23 @@ class OffboardController:
         u = ((now - self._look_t0) * rate) % (4.0 * r)
         off = u if u < r else (2.0 * r - u if u < 3.0 * r else u - 4.0 * r)
         return math.atan2(math.sin(self._look_yaw + off), math.cos(self._look_yaw + off))
+
+    def _stalled(self, now: float, d: Optional[Decision], commands: list
+                 ) -> Optional[Setpoint]:
+        """Following but kept at a standstill (stale perception, nothing seen ahead)
+        for longer than max_hold_time: a hold that never ends; land."""
+        if d is None or self.speed_bound > 0.05 or self._speed() > 0.1:
+            self._stalled_since = None
+            return None
+        if self._stalled_since is None:
+            self._stalled_since = now
+        if now - self._stalled_since <= self.config.max_hold_time:
+            return None
+        self.gave_up = True
+        self.hold_reason = (f'stalled for {now - self._stalled_since:.0f} s (max_hold_time '
+                            f'{self.config.max_hold_time:.0f} s): {d.reason}; landing')
+        self._log('error', self.hold_reason)
+        return self._begin_landing(now, commands)
 
     def _hold_too_long(self, now: float, commands: list) -> Optional[Setpoint]:
         if not self.hold_reason or now - self._hold_since <= self.config.max_hold_time:
@@ -757,6 +776,9 @@ class OffboardController:
         if d is not None and d.violation:
             self._safety_stop(d)
             return self._follow(now)
+        sp = self._stalled(now, d, commands)
+        if sp is not None:
+            return sp
         sp = self._follow(now)
         if self._last_out.reached:
             goal = self.follower.goal

@@ -230,6 +230,14 @@ def test_stale_perception_slows_to_a_stop():
     assert outs[-1][1].speed_bound < 0.1
 
 
+def test_a_standstill_that_never_ends_lands_with_the_reason():
+    fake, mon, ctrl = _rig(perception='camera', max_hold_time=10.0)
+    ctrl.set_path(LINE)
+    _fly_with_camera(fake, mon, ctrl, 60.0, frames_until=12.0)
+    assert ctrl.state == State.LANDED and ctrl.gave_up
+    assert 'stalled for' in ctrl.hold_reason and 'perception stale' in ctrl.hold_reason
+
+
 # -- hold and look, give up -------------------------------------------------------------
 
 def test_no_safe_path_holds_looks_around_then_lands_with_the_reason():
