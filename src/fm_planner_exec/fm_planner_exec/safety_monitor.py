@@ -356,7 +356,12 @@ class SafetyMonitor:
             d = self._checker.point_distances(pts[0])
             j = int(d.argmin())
             return (0.0, float(d[j]), self.obstacles[j].id) if d[j] < threshold else None
-        for i in range(len(pts) - 1):
+        # Cheap lower bound first (midpoint distance less half the length, vectorised):
+        # only segments that may come closer than the threshold get the exact distance.
+        mid = 0.5 * (pts[:-1] + pts[1:])
+        half = 0.5 * np.diff(s)
+        near = np.nonzero(self.clearances(mid) - half < threshold)[0]
+        for i in near:
             d = self._checker.segment_distances(pts[i], pts[i + 1])
             if d.min() >= threshold:
                 continue
