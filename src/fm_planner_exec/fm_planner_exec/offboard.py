@@ -816,7 +816,7 @@ class OffboardController:
         sp = self._hold_too_long(now, commands)
         if sp is not None:
             return sp
-        if self.follower is not None and fresh_pos:
+        if self.follower is not None and self._hold_stop is not None and fresh_pos:
             # Braking hold: the carrot stops at the hold point; the monitor keeps
             # checking (the stop may only move nearer).
             self._safety(now)
