@@ -293,6 +293,34 @@ def _state_name(state) -> str:
     return state.state_name if state is not None else 'STARTING'
 
 
+def judge_flight(state, report, flying: bool) -> tuple[str, str] | None:
+    """The mission's outcome from the latest ``executor/state`` and ``sim/report``, or
+    None while it goes on.
+
+    COLLISION as soon as the simulator reports one; NO_SAFE_PATH when the executor held
+    without a safe path for its ``max_hold_time`` and landed (``gave_up``, the reason in
+    ``hold_reason``); once flying, a final executor state ends it: SUCCESS when the
+    simulator reports ARRIVED, FAILED otherwise. HOLDING with a ``hold_reason`` (a
+    safety stop, an empty path: waiting for a safe path) is not final; HOLDING at the
+    goal with landing disabled is.
+    """
+    if report is not None and report.result == report.RESULT_COLLISION:
+        return 'COLLISION', report.detail
+    if state is None or not flying:
+        return None
+    name = _state_name(state)
+    if getattr(state, 'gave_up', False) and name in ('LANDED', 'ABORTED', 'ERROR'):
+        return 'NO_SAFE_PATH', state.hold_reason or state.detail
+    if name == 'HOLDING' and getattr(state, 'hold_reason', ''):
+        return None
+    if name not in FINAL_STATES:
+        return None
+    arrived = report is not None and report.result == report.RESULT_ARRIVED
+    if name in ('LANDED', 'HOLDING') and arrived:
+        return 'SUCCESS', f'executor {name}, simulator reports ARRIVED'
+    return 'FAILED', f'executor {name}: {state.detail}'
+
+
 def run_mission(opt: MissionOptions) -> dict:
     """Run one mission; returns the result dict (also written to result.json)."""
     configure_dds()
@@ -352,26 +380,9 @@ def run_mission(opt: MissionOptions) -> dict:
             if phase == 'planning' and now - last_goal > 5.0:
                 last_goal = now
                 monitor.send_goal()  # a goal lost before the planner's subscription matched
-            if report is not None and report.result == report.RESULT_COLLISION:
-                outcome, reason = 'COLLISION', report.detail
-                break
-            if state is not None and getattr(state, 'gave_up', False) and phase == 'flying' \
-                    and _state_name(state) in ('LANDED', 'ABORTED', 'ERROR'):
-                # The executor held without a safe path for max_hold_time and landed.
-                outcome, reason = 'NO_SAFE_PATH', state.hold_reason or state.detail
-                break
-            # HOLDING with a hold_reason waits for a safe path (a safety stop, an empty
-            # path): not the end of the mission; HOLDING at the goal (no landing) is.
-            holding_for_path = (_state_name(state) == 'HOLDING'
-                                and bool(getattr(state, 'hold_reason', '')))
-            if state is not None and _state_name(state) in FINAL_STATES and phase == 'flying' \
-                    and not holding_for_path:
-                name = _state_name(state)
-                arrived = report is not None and report.result == report.RESULT_ARRIVED
-                if name in ('LANDED', 'HOLDING') and arrived:
-                    outcome, reason = 'SUCCESS', f'executor {name}, simulator reports ARRIVED'
-                else:
-                    outcome, reason = 'FAILED', f'executor {name}: {state.detail}'
+            verdict = judge_flight(state, report, flying=phase == 'flying')
+            if verdict is not None:
+                outcome, reason = verdict
                 break
             if not opt.quiet and now - last_status > 0.5:
                 last_status = now
