@@ -37,6 +37,6 @@
     stop_margin: 0.15              # [m] a safety stop holds this far before the violation
     known_free_horizon: 5.0        # [s] camera views older than this are forgotten
     known_margin: 0.3              # [m] can always stop this far before unseen space
-    perception_timeout: 1.5        # [s] no obstacles for this long: slow to a stop
+    perception_timeout: 2.0        # [s] no obstacles for this long: slow to a stop
     max_hold_time: 60.0            # [s] no safe path for this long: land (mission over)
     max_path_age: 5.0              # [s] older paths (e.g. a latched leftover) are ignored

@@ -122,7 +122,7 @@ PARAMS = {
                            'space [s]', (0.1, 60.0), False),
     'known_margin': (0.3, 'the vehicle can always stop this far before unseen space [m]',
                      (0.0, 5.0), False),
-    'perception_timeout': (1.5, 'camera perception: no obstacles message for this long = '
+    'perception_timeout': (2.0, 'camera perception: no obstacles message for this long = '
                            'stale, the vehicle slows to a stop [s]', (0.1, 30.0), False),
     'max_hold_time': (60.0, 'a hold without a safe path longer than this ends the mission: '
                       'land [s]', (1.0, 3600.0), False),

@@ -121,7 +121,7 @@ class MonitorConfig:
     perception: str = 'camera'
     known_free_horizon: float = 5.0
     known_margin: float = 0.3
-    perception_timeout: float = 1.5
+    perception_timeout: float = 2.0
     blind_radius: float = 0.6
     max_speed: float = 2.0
     sample_step: float = 0.1

@@ -6,6 +6,8 @@ simulator's ground truth (``sim/pose``, ``sim/report``) judges.
 """
 
 import math
+import os
+import sys
 import threading
 import time
 
@@ -58,13 +60,19 @@ def _slow_planner(start, goal, obstacles):
     return [tuple(p) for p in res.path]
 
 
-def test_late_obstacle_with_a_slow_planner_brakes_and_never_touches_it(flight, processes):
+@pytest.mark.parametrize('hog', [False, pytest.param(True, marks=pytest.mark.slow)])
+def test_late_obstacle_with_a_slow_planner_brakes_and_never_touches_it(flight, processes,
+                                                                      hog):
     """S2 as in the field report: the path was planned through unseen space and runs
     into o3; o3 is seen late; the planner takes 3 s to answer. The executor must stop
     first (within a control period of the message), hold short of o3, then fly the
-    replacement; the simulator's ground truth says how close the body ever came."""
+    replacement; the simulator's ground truth says how close the body ever came. With
+    ``hog``, two busy loops saturate both cores of the dev machine throughout."""
     sc = load_scenario('s2')
     o1, o2, o3 = sc.obstacles
+    if hog:
+        for k in range(os.cpu_count() or 2):
+            processes.start([sys.executable, '-c', 'while True: pass'], f'hog{k}')
     obs, sim, ex = flight('s2')
     assert obs.wait_state('IDLE', 15.0), obs.state_names()
     obs.publish_obstacles([o1, o2])
@@ -81,7 +89,7 @@ def test_late_obstacle_with_a_slow_planner_brakes_and_never_touches_it(flight, p
     latency = time.monotonic() - t_seen
     st = obs.last_state
     assert st.hold_reason.startswith('safety stop:') and 'o3' in st.hold_reason, st
-    print(f'obstacle message -> HOLDING seen: {latency * 1e3:.0f} ms')
+    print(f'obstacle message -> HOLDING seen: {latency * 1e3:.0f} ms (hog: {hog})')
     # The slow planner answers 3 s later, from where the vehicle is then.
     time.sleep(3.0)
     here = obs.sim_pose()
@@ -94,6 +102,7 @@ def test_late_obstacle_with_a_slow_planner_brakes_and_never_touches_it(flight, p
     assert not obs.collided(), obs.report().detail
     track = obs.sim_track()
     closest = min(_surface(o3, p) for p in track)
+    print(f'closest approach to o3 (ground truth, surface to centre): {closest:.2f} m')
     assert closest > BODY, closest
     # The safety stop kept the clearance zone (less the tolerance) with margin to spare.
     assert closest >= 0.5, closest
