@@ -321,7 +321,15 @@ class SafetyMonitor:
         if pose is None:
             return False
         t_view = now if stamp is None else stamp
-        self._views.append(self.view_from(pose[0], pose[1], t_view))
+        # Spread max_views over the horizon (at 30 fps, 40 views would cover only 1.3 s):
+        # the newest view always counts; older ones are kept about `spacing` apart.
+        view = self.view_from(pose[0], pose[1], t_view)
+        spacing = self.config.known_free_horizon / self.config.max_views
+        v = self._views
+        if len(v) >= 2 and 0.0 <= v[-1].time - v[-2].time < spacing:
+            v[-1] = view
+        else:
+            v.append(view)
         return True
 
     # -- geometry -----------------------------------------------------------------------

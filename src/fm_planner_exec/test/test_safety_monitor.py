@@ -181,6 +181,18 @@ def test_known_space_is_the_frustum_minus_occlusion_within_the_horizon():
                            -math.pi / 2) == math.inf
 
 
+def test_views_are_spread_over_the_horizon_at_any_frame_rate():
+    cfg = MonitorConfig(perception='camera', known_free_horizon=5.0, max_views=40)
+    mon = SafetyMonitor(cfg)
+    for k in range(301):                      # 10 s at 30 fps
+        t = k / 30.0
+        mon.add_pose(t, (0.0, 0.0, 1.0), 0.0)
+        assert mon.set_obstacles(t, [], t)
+    times = [v.time for v in mon._views]
+    assert times[-1] == pytest.approx(10.0)   # the newest frame always counts
+    assert times[-1] - times[0] >= cfg.known_free_horizon - 0.2
+
+
 def _fly_with_camera(fake, mon, ctrl, until, frames_until=math.inf, period=0.1,
                      rate=20.0):
     """Step the controller; a detector frame (no obstacles) every ``period`` s until
