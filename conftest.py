@@ -14,7 +14,7 @@ os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
 os.environ.setdefault('PYTHONUNBUFFERED', '1')
 
-from fm_planner_core.testing import Processes  # noqa: E402
+from fm_planner_ros.testing import Processes  # noqa: E402
 
 
 @pytest.fixture

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from fm_planner_core.testing import executable
+from fm_planner_ros.testing import executable
 
 ROOT = Path(__file__).resolve().parents[1]
 DOCKERFILES = [ROOT / 'docker' / 'Dockerfile', ROOT / 'docker' / 'Dockerfile.jetson']

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from fm_planner_core.testing import executable
+from fm_planner_ros.testing import executable
 
 ROOT = Path(__file__).resolve().parents[1]
 LAUNCH_DIR = ROOT / 'src' / 'fm_planner_bringup' / 'launch'

@@ -17,7 +17,7 @@ import pytest
 
 from fm_planner_core.geometry import CollisionChecker
 from fm_planner_core.scenarios import load_scenario
-from fm_planner_core.testing import executable, wait_for
+from fm_planner_ros.testing import executable, wait_for
 
 pytestmark = [pytest.mark.e2e]
 

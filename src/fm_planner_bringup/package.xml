@@ -20,6 +20,8 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>fm_planner_llm</exec_depend>
+  <exec_depend>fm_planner_server</exec_depend>
+  <exec_depend>fm_planner_ros</exec_depend>
   <exec_depend>fm_planner_exec</exec_depend>
   <exec_depend>fm_planner_vision</exec_depend>
   <exec_depend>fm_planner_sim</exec_depend>

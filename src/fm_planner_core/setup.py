@@ -24,5 +24,12 @@ setup(
         'console_scripts': [
             'benchmark_planners = fm_planner_core.benchmark:main',
         ],
+        # Planner backends (plugins by id); see fm_planner_core.planning.
+        'fm_planner.planners': [
+            'astar = fm_planner_core.planners.grid:AStarPlanner',
+            'greedy = fm_planner_core.planners.grid:GreedyPlanner',
+            'rrt = fm_planner_core.planners.rrt:RRTPlanner',
+            'visibility = fm_planner_core.planners.visibility:VisibilityPlanner',
+        ],
     },
 )

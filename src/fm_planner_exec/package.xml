@@ -14,6 +14,7 @@
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>fm_planner_msgs</exec_depend>
   <exec_depend>fm_planner_core</exec_depend>
+  <exec_depend>fm_planner_ros</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-pymavlink</exec_depend>

@@ -22,7 +22,6 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'planner = fm_planner_llm.planner_node:main',
             'dataset = fm_planner_llm.dataset:main',
             'train = fm_planner_llm.train:main',
             'evaluate_llm = fm_planner_llm.evaluate:main',
@@ -30,6 +29,12 @@ setup(
             'gguf_export = fm_planner_llm.gguf_export:main',
             'fault_proxy = fm_planner_llm.fault_proxy:main',
             'bench_endpoints = fm_planner_llm.bench_endpoints:main',
+        ],
+        # Planner backends (plugins by id) served by fm_planner_server.
+        'fm_planner.planners': [
+            'llm_local = fm_planner_llm.backends.local:LocalLLMPlanner',
+            'llm_openai = fm_planner_llm.backends.openai_backend:OpenAIPlanner',
+            'vlm_openai = fm_planner_llm.backends.openai_backend:VLMPlanner',
         ],
     },
 )

@@ -163,7 +163,7 @@ def run_publisher(duration: float, camera_rate: float) -> int:
 # --------------------------------------------------------------------------- driver side
 
 def _recorder_exe() -> str:
-    from fm_planner_core.testing import executable
+    from fm_planner_ros.testing import executable
     return str(executable('fm_planner_bringup', 'recorder'))
 
 

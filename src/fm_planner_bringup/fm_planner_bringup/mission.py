@@ -30,7 +30,7 @@ import yaml
 from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
-from fm_planner_core.runtime import executable, free_udp_port
+from fm_planner_ros.runtime import executable, free_udp_port
 from fm_planner_core.scenarios import load_scenario
 
 from .launcher import ProcessFailure, ProcessSpec, Supervisor
@@ -40,7 +40,7 @@ NODES = {
     'vehicle': ('fm_planner_sim', 'vehicle'),
     'camera': ('fm_planner_sim', 'camera'),
     'obstacle_detector': ('fm_planner_vision', 'obstacle_detector'),
-    'planner': ('fm_planner_llm', 'planner'),
+    'planner': ('fm_planner_server', 'planner'),
     'executor': ('fm_planner_exec', 'executor'),
     'recorder': ('fm_planner_bringup', 'recorder'),
 }
@@ -48,7 +48,7 @@ NODES = {
 NODE_CONFIGS = {
     'camera': None,
     'obstacle_detector': ('fm_planner_vision', 'config/detector.yaml'),
-    'planner': ('fm_planner_llm', 'config/planner.yaml'),
+    'planner': ('fm_planner_server', 'config/planner.yaml'),
     'executor': ('fm_planner_exec', 'config/sim.yaml'),
     'recorder': ('fm_planner_bringup', 'config/recorder.yaml'),
 }

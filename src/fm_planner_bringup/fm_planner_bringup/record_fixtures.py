@@ -161,7 +161,7 @@ class Source:
 
 def record(fixture: rg.Fixture, out: Path, context, log_dir: Path) -> dict:
     """Record one fixture to ``out``; returns the recorder's message counts per topic."""
-    from fm_planner_core.testing import executable, wait_for
+    from fm_planner_ros.testing import executable, wait_for
     env = rg.child_env()
     procs = []
     source = Source(context, fixture)

@@ -13,7 +13,7 @@ Fixtures (``test/fixtures/<name>.mcap``, golden ``test/fixtures/<name>.golden.js
   tolerance), no detection that is neither golden nor one of the scenario's boxes.
 * ``s1_planner``, ``s2_planner`` - ``/obstacles`` (the scenario's boxes, as a detector would
   publish them), ``/vehicle/pose`` at the start, one ``/goal_pose``; replayed into
-  ``fm_planner_llm/planner``; compared: ``/planned_path`` starts/ends at start/goal, is
+  ``fm_planner_server/planner``; compared: ``/planned_path`` starts/ends at start/goal, is
   collision-free with the scenario's boxes and its length is within a tolerance of the
   golden one.
 * ``s1_executor`` - the latched ``/planned_path`` the planner produced for S1 (its golden
@@ -98,7 +98,7 @@ def node_commands(kind: str) -> List[List[str]]:
     """Command lines of the process(es) a fixture kind is replayed into."""
     if kind != 'executor':
         return [node_command(kind)]
-    from fm_planner_core.runtime import free_udp_port
+    from fm_planner_ros.runtime import free_udp_port
     from fm_planner_exec.harness import executor_command, sim_command
     send, listen = free_udp_port(), free_udp_port()
     return [sim_command(send, listen, 's1', 1.0), executor_command(send, 20.0)]
@@ -106,20 +106,20 @@ def node_commands(kind: str) -> List[List[str]]:
 
 def node_command(kind: str) -> List[str]:
     """Command line of the node a fixture kind is replayed into (installed executable)."""
-    from fm_planner_core.runtime import executable
+    from fm_planner_ros.runtime import executable
     if kind == 'executor':
         return [str(executable('fm_planner_exec', 'executor')), '--ros-args']
     if kind == 'camera':
         return [str(executable('fm_planner_vision', 'obstacle_detector')), '--ros-args',
                 '-p', 'tracker_confirm_frames:=2']
     if kind == 'planner':
-        return [str(executable('fm_planner_llm', 'planner')), '--ros-args',
+        return [str(executable('fm_planner_server', 'planner')), '--ros-args',
                 '-p', 'default_planner:=astar']
     raise ValueError(kind)
 
 
 def replayer_command(bag: Path, wait_topics: List[str], rate: float = 1.0) -> List[str]:
-    from fm_planner_core.runtime import executable
+    from fm_planner_ros.runtime import executable
     return [str(executable('fm_planner_bringup', 'replayer')), '--ros-args',
             '-p', f'bag:={bag}', '-p', f'rate:={rate}', '-p', 'linger:=1.0',
             '-p', 'wait_timeout:=30.0',

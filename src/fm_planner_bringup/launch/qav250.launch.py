@@ -27,8 +27,8 @@ def generate_launch_description():
         Node(package='fm_planner_vision', executable='obstacle_detector',
              name='obstacle_detector',
              parameters=[_cfg('fm_planner_vision', 'detector.yaml'), room], output='screen'),
-        Node(package='fm_planner_llm', executable='planner', name='planner',
-             parameters=[_cfg('fm_planner_llm', 'planner.yaml'), room], output='screen'),
+        Node(package='fm_planner_server', executable='planner', name='planner',
+             parameters=[_cfg('fm_planner_server', 'planner.yaml'), room], output='screen'),
         Node(package='fm_planner_bringup', executable='recorder', name='recorder',
              parameters=[_cfg('fm_planner_bringup', 'recorder.yaml')], output='screen'),
     ])

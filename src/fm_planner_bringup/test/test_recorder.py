@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
-from fm_planner_core.testing import executable, wait_for
+from fm_planner_ros.testing import executable, wait_for
 
 from fm_planner_bringup.mcap_io import RecoveringReader, parse_offered_qos, recover
 
@@ -54,7 +54,7 @@ def done_counts(processes, pub, timeout=45):
 @pytest.fixture(scope='module')
 def recording(tmp_path_factory):
     """One recording shared by the read-back tests (the expensive part, ~10 s)."""
-    from fm_planner_core.testing import Processes
+    from fm_planner_ros.testing import Processes
     tmp = tmp_path_factory.mktemp('rec')
     procs = Processes(tmp)
     try:

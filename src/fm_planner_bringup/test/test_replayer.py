@@ -7,7 +7,7 @@ import time
 from pathlib import Path
 
 import pytest
-from fm_planner_core.testing import executable, wait_for
+from fm_planner_ros.testing import executable, wait_for
 
 from fm_planner_bringup.mcap_io import BagWriter, QosSpec, TopicInfo
 

@@ -1,27 +1,39 @@
 """The one planner interface: problem in, checked result (or typed failure) out.
 
 Every backend (classical grid/sampling planners, the exact visibility planner, LLM
-and VLM backends) implements :class:`Planner`. Backends are selected by a string id
-through :func:`create_planner`, like nav2's planner plugins; the registry maps ids to
-``module:Class`` strings so that heavy dependencies (torch, transformers, HTTP
-clients) are imported only when that backend is chosen.
+and VLM backends) implements :class:`Planner`. Backends are plugins chosen by a string
+id, like nav2's planner plugins: each is a Python entry point in the group
+:data:`ENTRY_POINT_GROUP` (``id = module:Class`` in its package's ``setup.py``), so core
+names no backend of another package, a third-party package can add one without
+editing this repository, and heavy dependencies (torch, HTTP clients) load only when
+that backend is created. Each backend class declares its parameters next to its code
+(:attr:`Planner.param_schema`, :class:`~fm_planner_core.params.ParamSpec`).
 
 :func:`run_planner` is the only way callers should plan: it validates the request,
-enforces the deadline, catches backend exceptions and re-checks every returned path
-with the shared :class:`~fm_planner_core.geometry.CollisionChecker`.
+runs the backend under a hard deadline (an overrunning backend is abandoned), catches
+backend exceptions and re-checks every returned path with the shared
+:class:`~fm_planner_core.geometry.CollisionChecker`.
 """
 
 from __future__ import annotations
 
 import enum
-import importlib
+import functools
 import math
+import threading
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable, Mapping, Sequence
+from importlib import metadata
+from typing import Any, Callable, Sequence
 
 from .geometry import (Bounds, Box, CollisionChecker, DEFAULT_CLEARANCE, interpolate,
                        is_finite_point, path_length)
+from .params import ParamSpec
+
+#: Entry-point group of planner backends (``id = module:Class``).
+ENTRY_POINT_GROUP = 'fm_planner.planners'
+#: An abandoned backend's answer arrives at most this late [s] (thread hand-over only).
+DEADLINE_SLACK = 0.05
 
 Waypoint = tuple[float, float, float]
 
@@ -153,6 +165,9 @@ class Planner:
 
     #: String id used in YAML and in PlanPath.planner_id.
     id: str = ''
+    #: The constructor's keyword parameters (declared by the planner server as
+    #: ``<id>.<name>``); every constructor keyword a deployment may set is listed here.
+    param_schema: tuple[ParamSpec, ...] = ()
 
     def __init__(self, **params):
         self.params = dict(params)
@@ -161,43 +176,84 @@ class Planner:
         raise NotImplementedError
 
 
-#: id -> "module:Class". Backends of other packages are added here by name so that
-#: their modules (and heavy dependencies) load only on first use.
-PLANNER_REGISTRY: dict[str, str] = {
-    'astar': 'fm_planner_core.planners.grid:AStarPlanner',
-    'rrt': 'fm_planner_core.planners.rrt:RRTPlanner',
-    'greedy': 'fm_planner_core.planners.grid:GreedyPlanner',
-    'visibility': 'fm_planner_core.planners.visibility:VisibilityPlanner',
-    'llm_local': 'fm_planner_llm.backends.local:LocalLLMPlanner',
-    'llm_openai': 'fm_planner_llm.backends.openai_backend:OpenAIPlanner',
-    'vlm_openai': 'fm_planner_llm.backends.openai_backend:VLMPlanner',
-}
+#: Parameters the planner server adds to every backend (``<id>.<name>``); handled by
+#: :func:`create_planner`, not passed to the backend's constructor.
+COMMON_BACKEND_PARAMS: tuple[ParamSpec, ...] = (
+    ParamSpec('delay', 0.0, 'latency injected before every answer [s] (benchmarks and '
+              'tests of slow planners: 0 = none); counts against the deadline', 0.0, 600.0),
+)
+
+
+@functools.lru_cache(maxsize=1)
+def _entry_points() -> dict[str, metadata.EntryPoint]:
+    return {ep.name: ep for ep in metadata.entry_points(group=ENTRY_POINT_GROUP)}
+
+
+def planner_registry(refresh: bool = False) -> dict[str, str]:
+    """id -> ``module:Class`` of every installed backend (from the entry points)."""
+    if refresh:
+        _entry_points.cache_clear()
+    return {name: ep.value for name, ep in _entry_points().items()}
 
 
 def available_planners() -> list[str]:
-    return sorted(PLANNER_REGISTRY)
+    return sorted(_entry_points())
 
 
-def create_planner(planner_id: str, **params) -> Planner:
-    """Instantiate a backend by id; typed errors for unknown ids and missing deps."""
-    spec = PLANNER_REGISTRY.get(planner_id)
-    if spec is None:
+def planner_class(planner_id: str) -> type[Planner]:
+    """The backend class registered as ``planner_id``; typed errors as :func:`create_planner`."""
+    ep = _entry_points().get(planner_id)
+    if ep is None:
         raise PlanningError(ErrorCode.UNKNOWN_PLANNER,
                             f'unknown planner {planner_id!r}; known: '
                             f'{", ".join(available_planners())}')
-    module_name, _, cls_name = spec.partition(':')
     try:
-        cls = getattr(importlib.import_module(module_name), cls_name)
+        cls = ep.load()
     except (ImportError, AttributeError) as exc:
         raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
                             f'planner {planner_id!r} is unavailable: {exc}') from exc
+    if not (isinstance(cls, type) and issubclass(cls, Planner)):
+        raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
+                            f'entry point {planner_id!r} = {ep.value} is not a Planner')
+    return cls
+
+
+def param_schema(planner_id: str) -> tuple[ParamSpec, ...]:
+    """Every parameter of backend ``planner_id``: its own schema plus the common ones."""
+    return tuple(planner_class(planner_id).param_schema) + COMMON_BACKEND_PARAMS
+
+
+def create_planner(planner_id: str, **params) -> Planner:
+    """Instantiate a backend by id; typed errors for unknown ids and missing deps.
+
+    ``params`` may include the common parameters (:data:`COMMON_BACKEND_PARAMS`):
+    ``delay > 0`` wraps the backend in a :class:`DelayedPlanner`.
+    """
+    cls = planner_class(planner_id)
+    delay = float(params.pop('delay', 0.0) or 0.0)
     try:
-        return cls(**params)
+        planner = cls(**params)
     except PlanningError:
         raise
     except Exception as exc:  # a backend that cannot start (missing model, bad params)
         raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
                             f'planner {planner_id!r} failed to initialise: {exc}') from exc
+    return DelayedPlanner(planner, delay) if delay > 0.0 else planner
+
+
+class DelayedPlanner(Planner):
+    """A backend that answers ``delay`` [s] late (latency injection: a 3 s or 10 s
+    "thinking" planner for safety benchmarks, with the real backend's answers)."""
+
+    def __init__(self, inner: Planner, delay: float):
+        super().__init__(delay=delay)
+        self.inner = inner
+        self.id = inner.id
+        self.delay = float(delay)
+
+    def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
+        time.sleep(self.delay)
+        return self.inner.plan(problem, deadline)
 
 
 def validate_problem(problem: PlanningProblem) -> None:
@@ -291,13 +347,61 @@ def run_planner(planner: Planner, problem: PlanningProblem, timeout: float,
     return result
 
 
+_BUSY_GUARD = threading.Lock()
+
+
+def _busy_lock(planner: Planner) -> threading.Lock:
+    """The lock a backend holds while it plans (also while an abandoned query runs on)."""
+    with _BUSY_GUARD:
+        lock = planner.__dict__.get('_fmp_busy')
+        if lock is None:
+            lock = planner.__dict__['_fmp_busy'] = threading.Lock()
+        return lock
+
+
+def _plan_with_deadline(planner: Planner, problem: PlanningProblem,
+                        deadline: Deadline) -> PlanResult:
+    """``planner.plan`` on its own thread, abandoned when it overruns the deadline.
+
+    Backends poll the deadline where they can, but a model call, an HTTP read or a
+    parser can block; the caller must still get ``TIMEOUT`` on time. An abandoned
+    query keeps the backend busy until it returns, so the next query on the same
+    backend waits for it (within its own deadline) instead of running concurrently.
+    """
+    lock = _busy_lock(planner)
+    if not lock.acquire(timeout=max(0.0, deadline.remaining())):
+        raise PlanningError(ErrorCode.TIMEOUT,
+                            f'{planner.id} is still busy with an abandoned query; no '
+                            f'answer within the {deadline.seconds:.3f} s deadline')
+    box: dict[str, Any] = {}
+    done = threading.Event()
+
+    def work():
+        try:
+            box['result'] = planner.plan(problem, deadline)
+        except BaseException as exc:  # noqa: BLE001 - re-raised in the caller
+            box['error'] = exc
+        finally:
+            lock.release()
+            done.set()
+
+    threading.Thread(target=work, name=f'plan-{planner.id}', daemon=True).start()
+    if not done.wait(max(0.0, deadline.remaining()) + DEADLINE_SLACK):
+        raise PlanningError(ErrorCode.TIMEOUT,
+                            f'{planner.id} did not answer within its {deadline.seconds:.3f} s '
+                            'deadline (abandoned)')
+    if 'error' in box:
+        raise box['error']
+    return box['result']
+
+
 def _run_one(planner: Planner, problem: PlanningProblem, timeout: float) -> PlanResult:
     deadline = Deadline(timeout)
     checker = problem.checker()
     raw = ''
     waypoints: list = []
     try:
-        res = planner.plan(problem, deadline)
+        res = _plan_with_deadline(planner, problem, deadline)
         raw = res.raw_output
         waypoints = list(res.waypoints or res.path)
         if deadline.expired():
@@ -319,16 +423,3 @@ def _run_one(planner: Planner, problem: PlanningProblem, timeout: float) -> Plan
         return PlanResult(error=ErrorCode.NO_VALID_PATH, planner_id=planner.id,
                           message=f'{planner.id} raised {type(exc).__name__}: {exc}',
                           raw_output=raw, planning_time=deadline.elapsed())
-
-
-def problem_from_dict(d: Mapping[str, Any], **overrides) -> PlanningProblem:
-    """Build a problem from a scenario-style mapping (start, goal, obstacles, bounds)."""
-    from .geometry import boxes_from_iterable
-    kw = dict(start=tuple(d['start']), goal=tuple(d['goal']),
-              obstacles=tuple(boxes_from_iterable(d.get('obstacles', ()))),
-              bounds=Bounds.from_dict(d['bounds']) if 'bounds' in d else Bounds())
-    for key in ('clearance', 'mode', 'step'):
-        if key in d:
-            kw[key] = d[key]
-    kw.update(overrides)
-    return PlanningProblem(**kw)

@@ -67,7 +67,7 @@ def _stop(p: subprocess.Popen) -> None:
 
 def fly_once(obs_factory, scenario: str, path, rate: float, speed_factor: float,
              params: dict, timeout: float, log_dir: Path, tag: str) -> dict:
-    from fm_planner_core.testing import free_udp_port, wait_for
+    from fm_planner_ros.testing import free_udp_port, wait_for
     from .harness import executor_command, sim_command
     sp, lp = free_udp_port(), free_udp_port()
     sim_log = open(log_dir / f'{tag}_sim.log', 'w')

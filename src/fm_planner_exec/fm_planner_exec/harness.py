@@ -13,7 +13,7 @@ import threading
 import time
 from typing import Iterable, Optional, Sequence
 
-from fm_planner_core.testing import executable
+from fm_planner_ros.testing import executable
 
 
 def sim_command(send_port: int, listen_port: int, scenario: str = 's1',

@@ -10,7 +10,7 @@ import pytest
 os.environ.setdefault('MAVLINK20', '1')
 from pymavlink.dialects.v20 import common as mavlink  # noqa: E402
 
-from fm_planner_core.testing import free_udp_port, wait_for  # noqa: E402
+from fm_planner_ros.testing import free_udp_port, wait_for  # noqa: E402
 from fm_planner_exec import px4  # noqa: E402
 from fm_planner_exec.mavlink_link import AckTimeout, LinkError, MavlinkLink  # noqa: E402
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from fm_planner_core.testing import executable, free_udp_port, wait_for
+from fm_planner_ros.testing import executable, free_udp_port, wait_for
 from fm_planner_exec.executor_node import PARAMS, ExecutorNode
 from fm_planner_exec.harness import Observer, executor_command, sim_command
 

@@ -16,7 +16,7 @@ from fm_planner_llm.backends.openai_backend import EndpointClient, parse_retry_a
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import FaultProxyControl
 from fm_planner_llm.llama_server import free_tcp_port
-from fm_planner_core.testing import wait_for
+from fm_planner_ros.testing import wait_for
 
 BODY = {'model': 'm', 'messages': [{'role': 'user', 'content': 'hi'}], 'max_tokens': 4}
 

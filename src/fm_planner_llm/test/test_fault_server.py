@@ -17,7 +17,7 @@ import pytest
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create_planner,
                                       run_planner)
 from fm_planner_core.scenarios import load_scenario
-from fm_planner_core.testing import wait_for
+from fm_planner_ros.testing import wait_for
 from fm_planner_llm.backends.openai_backend import EndpointClient
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import DEFAULT_GARBAGE_CONTENT, FaultProxyControl
@@ -170,8 +170,8 @@ rclpy = pytest.importorskip('rclpy')
 def test_planner_node_stays_up_across_faults(processes, tmp_path, rclpy_context, server):
     """The installed planner node (llm_openai via the proxy, fallback A*) answers every
     request during and after each fault, and never publishes an invalid path."""
-    from fm_planner_core.testing import executable
-    from fm_planner_llm.conversions import obstacles_to_msg, path_from_msg, point_to_pose
+    from fm_planner_ros.testing import executable
+    from fm_planner_ros.conversions import obstacles_to_msg, path_from_msg, point_to_pose
     from fm_planner_msgs.srv import PlanPath
     from rclpy.executors import SingleThreadedExecutor
 
@@ -185,7 +185,7 @@ def test_planner_node_stays_up_across_faults(processes, tmp_path, rclpy_context,
                       '    planners: [astar, llm_openai]\n'
                       '    fallback_planner: astar\n'
                       '    timeout: 2.5\n')
-    node = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+    node = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
                             '--params-file', params], 'planner',
                            env={'FMP_ENDPOINTS_FILE': str(eps)})
     test_node = rclpy.create_node('fault_test_client', context=rclpy_context)

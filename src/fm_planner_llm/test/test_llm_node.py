@@ -10,11 +10,11 @@ pytest.importorskip('torch')
 
 from fm_planner_core.geometry import Box, CollisionChecker  # noqa: E402
 from fm_planner_core.scenarios import load_scenario  # noqa: E402
-from fm_planner_core.testing import executable  # noqa: E402
+from fm_planner_ros.testing import executable  # noqa: E402
 from fm_planner_msgs.srv import PlanPath  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
-from fm_planner_llm.conversions import obstacles_to_msg, path_from_msg, point_to_pose  # noqa: E402
+from fm_planner_ros.conversions import obstacles_to_msg, path_from_msg, point_to_pose  # noqa: E402
 
 CONFIG = FsPath(__file__).resolve().parents[1] / 'config' / 'planner.yaml'
 
@@ -38,7 +38,7 @@ def _call(node, executor, client, req, timeout=60.0):
 
 @pytest.mark.node
 def test_plan_path_with_llm_local(processes, rclpy_context):
-    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
                             '--params-file', CONFIG,
                             '-p', 'planners:=[astar, visibility, llm_local]',
                             '-p', 'llm_local.threads:=1'], 'planner')

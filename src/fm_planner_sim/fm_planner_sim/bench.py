@@ -21,7 +21,7 @@ import time
 
 from tqdm import tqdm
 
-from fm_planner_core.runtime import executable, free_udp_port
+from fm_planner_ros.runtime import executable, free_udp_port
 from .testing import MavClient
 
 SITL = {'ack_ms': '~7', 'double_ack_ms': 'a few', 'armed_bit_s': '~1',

@@ -2,7 +2,7 @@
 
 import pytest
 
-from fm_planner_core.testing import free_udp_port
+from fm_planner_ros.testing import free_udp_port
 from fm_planner_sim.vehicle import (ConfigError, Simulator, apply_flags, build_parser,
                                     default_config_path, load_config, split_ros_args)
 

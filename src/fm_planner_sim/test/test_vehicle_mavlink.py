@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from fm_planner_core.testing import executable, free_udp_port, wait_for
+from fm_planner_ros.testing import executable, free_udp_port, wait_for
 from fm_planner_sim.testing import POS_ONLY_MASK, MavClient
 
 pytestmark = pytest.mark.node

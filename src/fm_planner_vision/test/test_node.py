@@ -10,7 +10,7 @@ import pytest
 
 from fm_planner_core.frames import quat_from_yaw
 from fm_planner_core.scenarios import load_scenario
-from fm_planner_core.testing import executable, wait_for
+from fm_planner_ros.testing import executable, wait_for
 
 pytestmark = pytest.mark.node
 
@@ -141,7 +141,7 @@ def test_with_the_vehicle_simulator_process(processes, rclpy_context):
         vehicle_exe = executable('fm_planner_sim', 'vehicle')
     except FileNotFoundError:
         pytest.skip('fm_planner_sim vehicle not installed')
-    from fm_planner_core.testing import free_udp_port
+    from fm_planner_ros.testing import free_udp_port
     sc = load_scenario('t1')
     # On the ground 2 m in front of o1's face, heading north (+y) as the vehicle boots.
     veh = processes.start([vehicle_exe, '--scenario', 't1', '--start', '0.5', '0.0', '0.0',

@@ -29,6 +29,7 @@ import math
 
 import numpy as np
 
+from ..params import ParamSpec
 from ..planning import (Deadline, ErrorCode, Planner, PlanningError, PlanningProblem,
                         PlanResult)
 from .planar import PlanarWorld, compress_collinear
@@ -144,6 +145,12 @@ class AStarPlanner(Planner):
     """
 
     id = 'astar'
+    param_schema = (
+        ParamSpec('cells', 50, 'grid cells per axis over the bounds (paper: 50)', 2, 2000),
+        ParamSpec('cell_size', 0.0, 'square cell edge [m]; 0 = use cells', 0.0, 5.0),
+        ParamSpec('connectivity', 4, '4 (paper, Manhattan heuristic) or 8 (octile)',
+                  choices=(4, 8)),
+    )
 
     def __init__(self, cells: int = 50, cell_size: float | None = None,
                  connectivity: int = 4, **params):
@@ -247,6 +254,12 @@ class GreedyPlanner(Planner):
     """
 
     id = 'greedy'
+    param_schema = (
+        ParamSpec('cells', 50, 'grid cells per axis (paper: 50)', 2, 2000),
+        ParamSpec('cell_size', 0.0, 'square cell edge [m]; 0 = use cells', 0.0, 5.0),
+        ParamSpec('max_steps', 500, 'step budget K_max (paper: 500)', 1, 1_000_000),
+        ParamSpec('seed', 0, 'seed of the random moves at local minima', 0, 2 ** 31 - 1),
+    )
 
     def __init__(self, cells: int = 50, cell_size: float | None = None,
                  max_steps: int = 500, seed: int = 0, remove_loops: bool = True, **params):

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..params import ParamSpec
 from ..planning import (Deadline, ErrorCode, Planner, PlanningError, PlanningProblem,
                         PlanResult)
 from .planar import PlanarWorld, compress_collinear
@@ -35,6 +36,14 @@ class RRTPlanner(Planner):
     """
 
     id = 'rrt'
+    param_schema = (
+        ParamSpec('step', 0.12, 'steering step delta [m] (paper: one 0.12 m cell)', 0.001, 10.0),
+        ParamSpec('goal_tolerance', 0.24, 'goal radius epsilon [m] (paper: two cells)',
+                  0.001, 10.0),
+        ParamSpec('max_iterations', 20000, 'samples before giving up', 1, 10_000_000),
+        ParamSpec('seed', 0, 'sampling seed', 0, 2 ** 31 - 1),
+        ParamSpec('goal_bias', 0.0, 'probability of sampling the goal (paper: 0)', 0.0, 0.99),
+    )
 
     def __init__(self, step: float = PAPER_CELL, goal_tolerance: float = 2 * PAPER_CELL,
                  max_iterations: int = 20000, seed: int = 0, goal_bias: float = 0.0,

@@ -42,6 +42,7 @@ from typing import Sequence
 
 import numpy as np
 
+from ..params import ParamSpec
 from ..geometry import Box
 from ..planning import (Deadline, ErrorCode, Planner, PlanningError, PlanningProblem,
                         PlanResult)
@@ -119,6 +120,12 @@ class VisibilityPlanner(Planner):
     """
 
     id = 'visibility'
+    param_schema = (
+        ParamSpec('arc_segments', 1, 'polygon edges per 90 deg of a rounded corner '
+                  '(1 = octagon)', 1, 32),
+        ParamSpec('max_arc_segments', 8, 'refine the polygons (x2) up to this when no path '
+                  'is found (narrow gaps)', 1, 64),
+    )
 
     def __init__(self, arc_segments: int = 1, max_arc_segments: int = 8, **params):
         super().__init__(arc_segments=arc_segments, max_arc_segments=max_arc_segments,

@@ -22,6 +22,7 @@ import math
 import time
 from pathlib import Path
 
+from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import (Deadline, ErrorCode, Planner, PlanningError,
                                       PlanningProblem, PlanResult)
 
@@ -60,6 +61,23 @@ class LocalLLMPlanner(Planner):
     """
 
     id = 'llm_local'
+    param_schema = (
+        ParamSpec('model_path', '', "local transformers model directory; '' = the shipped "
+                  'small planner model (fm_planner_llm/models/fmp-planner-small)'),
+        ParamSpec('adapter_path', '', "PEFT LoRA adapter directory ('' = none)"),
+        ParamSpec('samples', 4, 'answers drawn per query in one batch (self-consistency: the '
+                  'shortest valid one wins; the first is greedy)', 1, 64),
+        ParamSpec('temperature', 0.7, 'sampling temperature of answers 2..samples', 0.0, 5.0),
+        ParamSpec('max_new_tokens', 0, 'generation limit; 0 = 36 (small-model dialect) / 512 '
+                  '(chat models)', 0, 8192),
+        ParamSpec('device', 'cpu', "'cpu', 'cuda' or 'auto'", choices=('cpu', 'cuda', 'auto')),
+        ParamSpec('seed', 0, 'torch seed, re-applied per query (reproducible plans)', 0,
+                  2 ** 31 - 1),
+        ParamSpec('threads', 0, 'torch CPU threads (0 = torch default)', 0, 256),
+        ParamSpec('decoding', 'visible', "dialect models: 'visible' = grammar + collision-aware "
+                  "mask (fm_planner_llm.constrained), 'grammar' = grammar only",
+                  choices=DECODINGS),
+    )
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',

@@ -39,6 +39,7 @@ import httpx
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanResult, Planner, PlanningError,
                                       PlanningProblem)
 
+from .openai_params import OPENAI_SCHEMA, VLM_SCHEMA
 from ..endpoints import EndpointConfig, EndpointConfigError, resolve_endpoint
 from ..recorder_replay import Recorder, Replayer, ReplayMiss, request_key
 
@@ -480,6 +481,7 @@ class OpenAIPlanner(Planner):
     """
 
     id = 'llm_openai'
+    param_schema = OPENAI_SCHEMA
     default_endpoint = 'llamacpp-fmp-small'
 
     def __init__(self, **params):
@@ -667,6 +669,7 @@ class VLMPlanner(OpenAIPlanner):
     """
 
     id = 'vlm_openai'
+    param_schema = VLM_SCHEMA
     default_endpoint = 'openai-gpt-4o'
 
     def __init__(self, **params):

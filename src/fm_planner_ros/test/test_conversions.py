@@ -10,7 +10,7 @@ from fm_planner_core.frames import yaw_from_quat  # noqa: E402
 from fm_planner_core.geometry import Box  # noqa: E402
 from fm_planner_msgs.msg import ObstacleArray  # noqa: E402
 
-from fm_planner_llm.conversions import (ConversionError, check_frame,  # noqa: E402
+from fm_planner_ros.conversions import (ConversionError, check_frame,  # noqa: E402
                                         obstacle_from_msg, obstacle_to_msg,
                                         obstacles_from_msg, obstacles_to_msg,
                                         path_from_msg, path_to_msg, point_to_pose,

@@ -12,7 +12,7 @@ rclpy = pytest.importorskip('rclpy')
 
 from fm_planner_core.geometry import Box, CollisionChecker  # noqa: E402
 from fm_planner_core.scenarios import load_scenario  # noqa: E402
-from fm_planner_core.testing import executable, wait_for  # noqa: E402
+from fm_planner_ros.testing import executable, wait_for  # noqa: E402
 from fm_planner_msgs.msg import ObstacleArray  # noqa: E402
 from fm_planner_msgs.srv import PlanPath  # noqa: E402
 from geometry_msgs.msg import PoseStamped  # noqa: E402
@@ -22,7 +22,7 @@ from rcl_interfaces.srv import SetParameters  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy  # noqa: E402
 
-from fm_planner_llm.conversions import (obstacles_to_msg, path_from_msg,  # noqa: E402
+from fm_planner_ros.conversions import (obstacles_to_msg, path_from_msg,  # noqa: E402
                                         point_to_pose)
 
 CONFIG = FsPath(__file__).resolve().parents[1] / 'config' / 'planner.yaml'
@@ -96,7 +96,7 @@ def _request(scenario, planner_id='', **over):
 
 
 def _start_node(processes):
-    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
                             '--params-file', CONFIG], 'planner')
     return proc
 
@@ -200,7 +200,7 @@ def test_plan_path_service(processes, rclpy_context):
 
 @pytest.mark.node
 def test_fallback_and_timeout(processes, rclpy_context):
-    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
                             '--params-file', CONFIG, '-p', 'fallback_planner:=visibility',
                             '-p', 'greedy.max_steps:=5'], 'planner')
     cl = Client(rclpy_context)
@@ -227,7 +227,7 @@ def test_fallback_and_timeout(processes, rclpy_context):
 def _start_replanner(processes, context, *params):
     """Planner process + a client with planned_path/obstacles/vehicle/pose/goal_pose I/O,
     once all of them are matched."""
-    args = [executable('fm_planner_llm', 'planner'), '--ros-args', '--params-file', CONFIG]
+    args = [executable('fm_planner_server', 'planner'), '--ros-args', '--params-file', CONFIG]
     for p in params:
         args += ['-p', p]
     proc = processes.start(args, 'planner')
@@ -399,7 +399,7 @@ def test_replanning_with_late_obstacles(processes, rclpy_context):
 def test_goal_before_first_vehicle_pose_is_kept(processes, rclpy_context):
     """Nodes start together: a goal that arrives before any vehicle pose is planned as
     soon as the first pose arrives, not dropped."""
-    proc = processes.start([executable('fm_planner_llm', 'planner'), '--ros-args',
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
                             '--params-file', CONFIG, '-p', 'default_planner:=visibility'],
                            'planner')
     cl = Client(rclpy_context)

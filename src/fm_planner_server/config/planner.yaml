@@ -1,6 +1,7 @@
-# Defaults of the planner node (fm_planner_llm/planner); the same values are the
-# defaults in planner_node.py and backend_params.py.
-#   ros2 run fm_planner_llm planner --ros-args --params-file config/planner.yaml
+# Defaults of the planner server (fm_planner_server/planner). The values are the
+# schemas' defaults (fm_planner_core.server.SERVER_PARAMS and each backend's
+# param_schema); test_planner_yaml.py fails when they disagree.
+#   ros2 run fm_planner_server planner --ros-args --params-file config/planner.yaml
 /**:
   ros__parameters:
     default_planner: astar          # used when PlanPath.planner_id is empty, and for goal_pose
@@ -24,7 +25,8 @@
     escape_distance: 2.0            # [m] ... but first backs out (at most this far) to full clearance
     preload_backends: true          # load default + fallback backends (models) at start-up
 
-    # Per-backend parameters <planner_id>.<name> (table: fm_planner_llm/backend_params.py).
+    # Per-backend parameters <planner_id>.<name> (each backend's param_schema; every
+    # backend also takes <planner_id>.delay [s], injected latency, default 0).
     astar:
       cells: 50                     # paper: 50 x 50 grid (0.12 m x 0.32 m cells)
       cell_size: 0.0                # [m] square cells instead; 0 = use cells

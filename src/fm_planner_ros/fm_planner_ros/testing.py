@@ -1,7 +1,7 @@
 """Test helpers shared by every package's tests: installed executables, processes.
 
 Not used at run time; lives here so tests in any package can import it.
-``executable`` and ``free_udp_port`` come from :mod:`fm_planner_core.runtime`.
+``executable`` and ``free_udp_port`` come from :mod:`fm_planner_ros.runtime`.
 """
 
 from __future__ import annotations

@@ -1,0 +1,181 @@
+"""The planner server node (``ros2 run fm_planner_server planner``), nav2-style.
+
+A thin adapter: it declares parameters (its own table and every installed backend's
+schema as ``<planner_id>.<name>``), converts messages and hands everything to
+:class:`fm_planner_core.server.PlannerCore`, which plans on one worker thread with
+latest-wins inputs and decides replans with
+:class:`fm_planner_core.replanning.ReplanPolicy`. Backends are plugins (entry-point
+group ``fm_planner.planners``).
+
+Topics (relative names):
+    sub ``obstacles`` (fm_planner_msgs/ObstacleArray, reliable): the latest set, used
+        by ``use_latest_obstacles`` and for replanning.
+    sub ``goal_pose`` (PoseStamped, reliable; RViz "2D Goal Pose"): plan from the
+        latest ``vehicle/pose`` and publish ``planned_path``; replan it when newer
+        obstacles invalidate the rest of the path.
+    sub ``vehicle/pose`` (PoseStamped, sensor-data QoS).
+    sub ``executor/state`` (fm_planner_msgs/ExecutorState): a flight that ended
+        (LANDED, ABORTED, LINK_LOST, ERROR) ends replanning for its goal.
+    pub ``planned_path`` (nav_msgs/Path, transient-local, reliable, depth 1): every
+        successful plan (service and replanner); an empty path means "no safe path:
+        hold".
+Service ``plan_path`` (fm_planner_msgs/srv/PlanPath): answered by the worker (first
+come, first served), in its own callback group so it never blocks the subscriptions.
+"""
+
+from __future__ import annotations
+
+from fm_planner_core.planning import ErrorCode, PlanResult, available_planners
+from fm_planner_core.server import (SERVER_PARAMS, BackendCache, PlannerCore, ServerConfig,
+                                    backend_schemas)
+from fm_planner_msgs.msg import ExecutorState, ObstacleArray
+from fm_planner_msgs.srv import PlanPath
+from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_from_msg,
+                                        path_to_msg, pose_to_point)
+from fm_planner_ros.node import run_node
+from fm_planner_ros.params import NodeParameters
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import Path
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.node import Node
+from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
+                       qos_profile_sensor_data)
+
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                     history=HistoryPolicy.KEEP_LAST)
+RELIABLE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST)
+
+
+class PlannerServer(Node):
+    """See the module docstring."""
+
+    def __init__(self, **kwargs):
+        super().__init__('planner', **kwargs)
+        schemas = backend_schemas(available_planners())
+        self.params = NodeParameters(self, SERVER_PARAMS, prefixed=schemas,
+                                     validator=ServerConfig.from_values,
+                                     on_change=self._on_config)
+        config: ServerConfig = self.params.config
+        self.backends = BackendCache(self.params.prefixed)
+        self.core = PlannerCore(config, self.backends, self._publish, self._log)
+        # Load models before any subscription exists: a goal that arrives while torch
+        # is still importing would otherwise wait unseen.
+        if config.preload_backends:
+            for pid in dict.fromkeys(filter(None, (config.default_planner,
+                                                   config.fallback_planner))):
+                try:
+                    self.backends.get(pid)
+                except Exception as exc:  # noqa: BLE001 - reported again on every query
+                    self.get_logger().error(f'backend {pid!r} unavailable: {exc}')
+        self.path_pub = self.create_publisher(Path, 'planned_path', LATCHED)
+        self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
+                                       callback_group=MutuallyExclusiveCallbackGroup())
+        inputs = MutuallyExclusiveCallbackGroup()
+        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, RELIABLE,
+                                 callback_group=inputs)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE,
+                                 callback_group=inputs)
+        self.create_subscription(PoseStamped, 'vehicle/pose', self._on_pose,
+                                 qos_profile_sensor_data, callback_group=inputs)
+        self.create_subscription(ExecutorState, 'executor/state', self._on_executor_state,
+                                 RELIABLE, callback_group=inputs)
+        self.core.start()
+        c = config
+        self.get_logger().info(
+            f'planner ready: default {c.default_planner!r}, enabled {list(c.planners)}, '
+            f'fallback {c.fallback_planner or "none"}, clearance {c.clearance:.2f} m '
+            f'({c.clearance_mode}), step {c.interpolation_step:.2f} m, timeout '
+            f'{c.timeout:.1f} s, frame {c.frame_id!r}')
+
+    def _on_config(self, config: ServerConfig, changed: set[str]) -> None:
+        self.core.set_config(config)
+        for pid in {n.split('.', 1)[0] for n in changed if '.' in n}:
+            self.backends.invalidate(pid)   # rebuilt lazily with the new parameters
+
+    def _log(self, level: str, text: str) -> None:
+        # rclpy fixes a call site's severity: one call site per level.
+        if level == 'error':
+            self.get_logger().error(text)
+        elif level == 'warning':
+            self.get_logger().warning(text)
+        else:
+            self.get_logger().info(text)
+
+    def _publish(self, res: PlanResult | None, why: str) -> Path:
+        msg = path_to_msg(res.path if res is not None else [], self.core.config.frame_id,
+                          self.get_clock().now().to_msg())
+        self.path_pub.publish(msg)
+        return msg
+
+    # -- inputs: convert and hand over (never plan here) ----------------------------------
+    def _on_obstacles(self, msg: ObstacleArray) -> None:
+        try:
+            self.core.on_obstacles(obstacles_from_msg(msg, self.core.config.frame_id))
+        except ConversionError as exc:
+            self.get_logger().error(f'obstacles ignored: {exc}')
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        try:
+            check_frame(msg.header.frame_id, self.core.config.frame_id, 'goal_pose')
+        except ConversionError as exc:
+            self.get_logger().error(f'goal_pose ignored: {exc}')
+            return
+        self.core.on_goal(pose_to_point(msg))
+
+    def _on_pose(self, msg: PoseStamped) -> None:
+        if msg.header.frame_id in ('', self.core.config.frame_id):
+            self.core.on_pose(pose_to_point(msg))
+
+    def _on_executor_state(self, msg: ExecutorState) -> None:
+        self.core.on_executor_state(msg.state_name)
+
+    # -- service ----------------------------------------------------------------------------
+    def _on_plan_path(self, request: PlanPath.Request, response: PlanPath.Response):
+        config = self.core.config
+        stamp = self.get_clock().now().to_msg()
+        try:
+            check_frame(request.start.header.frame_id, config.frame_id, 'start')
+            check_frame(request.goal.header.frame_id, config.frame_id, 'goal')
+            if request.use_latest_obstacles:
+                obstacles = self.core.latest_obstacles()
+                if obstacles is None:
+                    raise ConversionError('use_latest_obstacles is set but nothing has been '
+                                          'received on obstacles yet')
+            else:
+                obstacles = obstacles_from_msg(request.obstacles, config.frame_id)
+        except ConversionError as exc:
+            res = PlanResult(error=ErrorCode.INVALID_REQUEST, message=str(exc),
+                             planner_id=request.planner_id or config.default_planner)
+            self.get_logger().warning(f'plan_path: planner={res.planner_id} '
+                                      f'code=INVALID_REQUEST ({exc})')
+        else:
+            res = self.core.request(pose_to_point(request.start), pose_to_point(request.goal),
+                                    obstacles, request.planner_id).result()
+        response.error_code = int(res.error)
+        response.error_msg = res.message
+        response.planner_used = res.planner_id
+        response.fallback_used = bool(res.fallback_used)
+        response.planning_time = float(res.planning_time)
+        response.raw_output = res.raw_output
+        response.waypoints = path_to_msg(res.waypoints, config.frame_id, stamp)
+        if res.ok:
+            response.path = self._publish(res, 'plan_path')
+            response.path_length = float(res.length)
+        else:
+            response.path = path_to_msg([], config.frame_id, stamp)
+            response.path_length = 0.0
+        return response
+
+    def destroy_node(self):
+        self.core.stop()
+        super().destroy_node()
+
+
+def main(args=None) -> int:
+    return run_node(PlannerServer, 'planner', args=args, threads=3)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
