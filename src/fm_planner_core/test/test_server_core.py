@@ -1,0 +1,232 @@
+"""PlannerCore (the planner server without ROS): worker, latest-wins, deadlines, races."""
+
+import threading
+import time
+
+import pytest
+
+from fm_planner_core.geometry import Box
+from fm_planner_core.planning import (ErrorCode, Planner, PlanResult, PlanningProblem,
+                                      create_planner, run_planner)
+from fm_planner_core.params import defaults
+from fm_planner_core.server import (SERVER_PARAMS, BackendCache, PlannerCore, ServerConfig,
+                                    backend_schemas)
+
+
+def config(**kw):
+    v = defaults(SERVER_PARAMS)
+    v.update(default_planner='visibility', replan_min_interval=0.0)
+    v.update(kw)
+    return ServerConfig.from_values(v)
+
+
+class Published:
+    def __init__(self):
+        self.items = []
+        self.cond = threading.Condition()
+
+    def __call__(self, res, why):
+        with self.cond:
+            self.items.append((res, why))
+            self.cond.notify_all()
+
+    def wait(self, n, timeout=20.0):
+        with self.cond:
+            return self.cond.wait_for(lambda: len(self.items) >= n, timeout)
+
+
+def core_with(cfg, delays=None):
+    delays = delays or {}
+    cache = BackendCache(lambda pid: {'delay': delays.get(pid, 0.0)})
+    pub = Published()
+    logs = []
+    core = PlannerCore(cfg, cache, pub, lambda lvl, text: logs.append((lvl, text)))
+    core.start()
+    return core, pub, logs
+
+
+def test_config_rejects_unknown_planner_and_bad_bounds():
+    with pytest.raises(ValueError, match='unknown'):
+        config(planners=['astar', 'nope'])
+    with pytest.raises(ValueError, match='bounds.x'):
+        config(**{'bounds.x': [3.0, -3.0]})
+    with pytest.raises(ValueError, match='default_planner'):
+        config(default_planner='rrt', planners=['astar'])
+
+
+def test_every_constructor_keyword_is_in_the_schema():
+    """A backend cannot take a parameter its schema does not declare (and vice versa)."""
+    import inspect
+    from fm_planner_core.planning import available_planners, planner_class
+    for pid, schema in backend_schemas(available_planners()).items():
+        names = {p.name for p in schema} - {'delay'}
+        sig = inspect.signature(planner_class(pid).__init__)
+        kwargs = {n for n, p in sig.parameters.items()
+                  if n != 'self' and p.kind == p.POSITIONAL_OR_KEYWORD}
+        if not kwargs:      # a **params constructor checks them against its schema itself
+            continue
+        assert names <= kwargs, (pid, names - kwargs)
+        assert kwargs - {'remove_loops'} <= names, (pid, kwargs - names)
+
+
+def test_goal_plans_and_obstacles_do_not_wait_behind_a_slow_plan():
+    core, pub, _ = core_with(config(), delays={'visibility': 1.0})
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_goal((0.0, 6.0, 0.5))
+        time.sleep(0.1)
+        t0 = time.monotonic()
+        for k in range(200):   # obstacle callbacks return at once while the worker plans
+            core.on_obstacles([Box((2.5, 0.0, 0.5), (0.2, 0.2, 1.0), id=f'o{k}')])
+        assert time.monotonic() - t0 < 0.5
+        assert pub.wait(1)
+        res, why = pub.items[0]
+        assert res is not None and res.ok and why == 'goal_pose'
+    finally:
+        core.stop()
+
+
+def test_newer_goal_replaces_a_pending_one():
+    core, pub, logs = core_with(config(), delays={'visibility': 0.5})
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_goal((0.0, 6.0, 0.5))
+        time.sleep(0.1)                     # the worker is planning goal 1
+        core.on_goal((1.0, 6.0, 0.5))       # pending ...
+        core.on_goal((2.0, 6.0, 0.5))       # ... replaced: never planned
+        assert pub.wait(1)
+        time.sleep(0.8)
+        # Goal 1 was superseded while it was planned (not published), the pending goal
+        # was replaced, and only the newest one was planned and published.
+        goals = [res.path[-1] for res, _ in pub.items if res is not None]
+        assert goals == [(2.0, 6.0, 0.5)]
+        planned = [t for _, t in logs if t.startswith('goal_pose: planner=')]
+        assert len(planned) == 2
+    finally:
+        core.stop()
+
+
+def test_obstacles_seen_while_planning_block_publication():
+    core, pub, logs = core_with(config(), delays={'visibility': 0.6})
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([])
+        core.on_goal((0.0, 6.0, 0.5))
+        time.sleep(0.2)
+        # Seen while the (straight) path is being planned: it must never be published.
+        wall = [Box((0.0, 0.0, 0.5), (2.0, 1.0, 1.0), id='late')]
+        core.on_obstacles(wall)
+        assert pub.wait(1)
+        res, _ = pub.items[0]
+        assert res is not None and res.ok
+        from fm_planner_core.geometry import CollisionChecker
+        assert CollisionChecker(wall, None, 0.7).path_free(res.path)
+        assert any('seen while it was planned' in t for _, t in logs)
+    finally:
+        core.stop()
+
+
+def test_failed_replan_publishes_hold_and_flight_end_stops_replanning():
+    core, pub, logs = core_with(config(escape_distance=0.0, min_replan_clearance=5.0))
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([])
+        core.on_goal((0.0, 6.0, 0.5))
+        assert pub.wait(1)
+        core.on_executor_state('FOLLOWING')
+        # A box swallowing the vehicle: no escape, no reduced plan -> hold (None).
+        core.on_obstacles([Box((0.0, -6.0, 0.5), (1.0, 1.0, 1.0), id='on_top')])
+        assert pub.wait(2)
+        assert pub.items[1][0] is None
+        core.on_executor_state('LANDED')
+        deadline = time.monotonic() + 5.0
+        while core.policy.goal is not None and time.monotonic() < deadline:
+            time.sleep(0.02)
+        assert core.policy.goal is None
+        n = len(pub.items)
+        core.on_obstacles([])
+        time.sleep(0.3)
+        assert len(pub.items) == n        # nothing replanned for an ended flight
+    finally:
+        core.stop()
+
+
+def test_service_requests_are_answered_in_order():
+    core, _, _ = core_with(config())
+    try:
+        futs = [core.request((0.0, -6.0, 0.5), (0.0, float(y), 0.5), [], '')
+                for y in range(1, 6)]
+        results = [f.result(timeout=20) for f in futs]
+        assert all(r.ok for r in results)
+        assert [r.path[-1][1] for r in results] == [1.0, 2.0, 3.0, 4.0, 5.0]
+        bad = core.request((0.0, -6.0, 0.5), (0.0, 6.0, 0.5), [], 'llm_openai').result(5)
+        assert bad.error == ErrorCode.UNKNOWN_PLANNER and 'not enabled' in bad.message
+    finally:
+        core.stop()
+
+
+class Slow(Planner):
+    id = 'slow'
+
+    def __init__(self, seconds):
+        super().__init__()
+        self.seconds = seconds
+        self.calls = 0
+
+    def plan(self, problem, deadline):
+        self.calls += 1
+        time.sleep(self.seconds)        # ignores the deadline, like a blocked model call
+        return PlanResult(waypoints=[problem.start, problem.goal])
+
+
+def test_hard_deadline_abandons_an_overrunning_backend():
+    problem = PlanningProblem((0.0, -6.0, 0.5), (0.0, 6.0, 0.5))
+    slow = Slow(3.0)
+    t0 = time.monotonic()
+    res = run_planner(slow, problem, timeout=0.3)
+    took = time.monotonic() - t0
+    assert res.error == ErrorCode.TIMEOUT and 'abandoned' in res.message
+    assert took < 0.3 + 0.5
+    # The abandoned query still holds the backend: the next one times out too instead
+    # of running concurrently with it, and the fallback still answers.
+    fb = create_planner('visibility')
+    res2 = run_planner(slow, problem, timeout=0.3, fallback=fb)
+    assert res2.ok and res2.fallback_used and res2.info['primary_error'] == 'TIMEOUT'
+    assert slow.calls == 1
+
+
+def test_delay_injection_counts_against_the_deadline():
+    problem = PlanningProblem((0.0, -6.0, 0.5), (0.0, 6.0, 0.5))
+    p = create_planner('astar', delay=0.5)
+    assert run_planner(p, problem, timeout=5.0).ok
+    assert run_planner(create_planner('astar', delay=0.5), problem,
+                       timeout=0.2).error == ErrorCode.TIMEOUT
+
+
+def test_backend_cache_loads_once_under_many_threads():
+    loads = []
+
+    def params(pid):
+        loads.append(pid)
+        time.sleep(0.05)                # a slow model load widens the race window
+        return {}
+
+    cache = BackendCache(params)
+    got, errors = [], []
+
+    def worker():
+        try:
+            got.append(cache.get('astar'))
+        except Exception as exc:  # noqa: BLE001
+            errors.append(exc)
+
+    threads = [threading.Thread(target=worker) for _ in range(32)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    assert cache.loads == 1 and loads == ['astar']
+    assert all(g is got[0] for g in got)
+    cache.invalidate('astar')
+    assert cache.get('astar') is not got[0] and cache.loads == 2
