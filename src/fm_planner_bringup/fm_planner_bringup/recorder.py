@@ -24,31 +24,39 @@ from datetime import datetime
 from pathlib import Path
 from typing import Dict, List, Optional
 
-import rclpy
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                ParameterType, SetParametersResult)
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from fm_planner_core.params import ParamSpec
+from fm_planner_ros.node import run_node
+from fm_planner_ros.params import NodeParameters
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 
 from fm_planner_bringup.mcap_io import (BagWriter, McapIoError, QosSpec, SchemaError,
                                         TopicInfo)
 
-DEFAULTS = {
-    'output': '',
-    'directory': '.',
-    'topics': [],
-    'topic_regex': '',
-    'exclude_regex': '',
-    'include_hidden': False,
-    'compression': 'zstd',
-    'chunk_size': 1 << 20,
-    'flush_period': 1.0,
-    'discovery_period': 0.5,
-    'queue_depth': 100,
-    'metadata_yaml': True,
-}
+#: The recorder's parameters (all read-only but flush_period).
+PARAMS = (
+    ParamSpec('output', '', 'Output .mcap path; empty: <directory>/run_YYYYMMDD_HHMMSS/'
+              'run_YYYYMMDD_HHMMSS.mcap (a rosbag2 bag directory)', read_only=True),
+    ParamSpec('directory', '.', 'Directory for the automatic output name', read_only=True),
+    ParamSpec('topics', [], 'Topics to record (empty with empty topic_regex: all)',
+              read_only=True),
+    ParamSpec('topic_regex', '', 'Also record topics matching this regex (re.search)',
+              read_only=True),
+    ParamSpec('exclude_regex', '', 'Never record topics matching this regex', read_only=True),
+    ParamSpec('include_hidden', False, 'Record hidden topics (a name part starting _)',
+              read_only=True),
+    ParamSpec('compression', 'zstd', 'Chunk compression', choices=('zstd', 'none'),
+              read_only=True),
+    ParamSpec('chunk_size', 1 << 20, 'Close a chunk when it exceeds this size [bytes]; a '
+              'SIGKILL loses at most the open chunk', 1024, 1 << 30, read_only=True),
+    ParamSpec('flush_period', 1.0, 'Close the open chunk when it is this old [s]', 0.05, 60.0),
+    ParamSpec('discovery_period', 0.5, 'Graph poll period for new topics [s]', 0.05, 60.0,
+              read_only=True),
+    ParamSpec('queue_depth', 100, 'Subscription history depth (keep-last) [messages]',
+              1, 100000, read_only=True),
+    ParamSpec('metadata_yaml', True, 'Write a rosbag2 metadata.yaml beside the file',
+              read_only=True),
+)
 
 
 class RecorderConfigError(ValueError):
@@ -113,8 +121,11 @@ class Recorder(Node):
 
     def __init__(self, **kwargs):
         super().__init__('recorder', **kwargs)
-        self._declare_parameters()
-        p = {k: self._param(k) for k in DEFAULTS}
+        try:
+            self.params = NodeParameters(self, PARAMS, on_change=self._on_params)
+        except ValueError as exc:
+            raise RecorderConfigError(str(exc)) from None
+        p = self.params.values
         self.filter = TopicFilter(p['topics'], p['topic_regex'], p['exclude_regex'],
                                   p['include_hidden'])
         self.queue_depth = p['queue_depth']
@@ -126,7 +137,6 @@ class Recorder(Node):
                                     library='fm_planner_bringup recorder')
         except (ValueError, OSError) as exc:
             raise RecorderConfigError(str(exc)) from None
-        self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self._subs: Dict[str, object] = {}
         self._skipped: Dict[str, str] = {}
@@ -148,62 +158,8 @@ class Recorder(Node):
 
     # -- parameters
 
-    def _declare_parameters(self):
-        d = ParameterDescriptor
-        specs = {
-            'output': d(description='Output .mcap path; empty: <directory>/run_YYYYMMDD_HHMMSS/'
-                        'run_YYYYMMDD_HHMMSS.mcap (a rosbag2 bag directory)', read_only=True),
-            'directory': d(description='Directory for the automatic output name', read_only=True),
-            'topics': d(description='Topics to record (empty with empty topic_regex: all)',
-                        type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True),
-            'topic_regex': d(description='Also record topics matching this regex (re.search)',
-                             read_only=True),
-            'exclude_regex': d(description='Never record topics matching this regex',
-                               read_only=True),
-            'include_hidden': d(description='Record hidden topics (a name part starting _)',
-                                read_only=True),
-            'compression': d(description="Chunk compression: 'zstd' or 'none'", read_only=True),
-            'chunk_size': d(description='Close a chunk when it exceeds this size [bytes]; a '
-                            'SIGKILL loses at most the open chunk', read_only=True,
-                            integer_range=[IntegerRange(from_value=1024, to_value=1 << 30)]),
-            'flush_period': d(description='Close the open chunk when it is this old [s]',
-                              floating_point_range=[FloatingPointRange(from_value=0.05,
-                                                                       to_value=60.0)]),
-            'discovery_period': d(description='Graph poll period for new topics [s]',
-                                  read_only=True,
-                                  floating_point_range=[FloatingPointRange(from_value=0.05,
-                                                                           to_value=60.0)]),
-            'queue_depth': d(description='Subscription history depth (keep-last) [messages]',
-                             read_only=True,
-                             integer_range=[IntegerRange(from_value=1, to_value=100000)]),
-            'metadata_yaml': d(description='Write a rosbag2 metadata.yaml beside the file',
-                               read_only=True),
-        }
-        for name, desc in specs.items():
-            default = DEFAULTS[name]
-            if isinstance(default, list):
-                # an empty list cannot carry its type: declare the type, read with a default
-                self.declare_parameter(name, Parameter.Type.STRING_ARRAY, desc)
-            else:
-                self.declare_parameter(name, default, desc)
-
-    def _param(self, name):
-        try:
-            value = self.get_parameter(name).value
-        except rclpy.exceptions.ParameterUninitializedException:
-            return list(DEFAULTS[name])
-        if name == 'compression' and value not in ('zstd', 'none'):
-            raise RecorderConfigError(f"compression must be 'zstd' or 'none', got {value!r}")
-        return value
-
-    def _on_set_parameters(self, params):
-        for prm in params:
-            if prm.name == 'flush_period':
-                if not isinstance(prm.value, float) or not prm.value > 0:
-                    return SetParametersResult(successful=False,
-                                               reason='flush_period must be a float > 0 [s]')
-                self.writer.flush_period = prm.value
-        return SetParametersResult(successful=True)
+    def _on_params(self, values, changed) -> None:
+        self.writer.flush_period = values['flush_period']
 
     @staticmethod
     def _output_path(output: str, directory: str) -> Path:
@@ -378,28 +334,16 @@ class Recorder(Node):
         return '\n'.join(rows)
 
 
+def _finish(node: 'Recorder') -> None:
+    table = node.finish()
+    print(table, flush=True)
+    print(f'recording: {node.path} ({node.writer.message_count} messages, '
+          f'max writer backlog {node.max_backlog})', flush=True)
+
+
 def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = Recorder()
-    except (RecorderConfigError, McapIoError) as exc:
-        print(f'recorder: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        table = node.finish()
-        print(table, flush=True)
-        print(f'recording: {node.path} ({node.writer.message_count} messages, '
-              f'max writer backlog {node.max_backlog})', flush=True)
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(Recorder, 'recorder', args=args,
+                    fatal=(RecorderConfigError, McapIoError), on_exit=_finish)
 
 
 if __name__ == '__main__':

@@ -20,13 +20,11 @@ import time
 from pathlib import Path
 from typing import Dict, Iterator, List, Optional, Tuple
 
-import rclpy
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                ParameterType)
+from fm_planner_core.params import ParamSpec
+from fm_planner_ros.node import run_node
+from fm_planner_ros.params import NodeParameters
 from rclpy.duration import Duration
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSProfile,
                        ReliabilityPolicy)
 from rosgraph_msgs.msg import Clock
@@ -35,22 +33,34 @@ from fm_planner_bringup.mcap_io import (DURATION_INFINITE_NS, McapIoError, QosFo
                                         QosSpec, RecoveringReader, parse_offered_qos)
 from fm_planner_bringup.recorder import TopicFilter, import_message
 
-DEFAULTS = {
-    'bag': '',
-    'rate': 1.0,
-    'topics': [],
-    'topic_regex': '',
-    'exclude_regex': '',
-    'remap': [],
-    'clock': False,
-    'clock_frequency': 100.0,
-    'wait_for_subscribers': [],
-    'wait_timeout': 10.0,
-    'start_delay': 0.0,
-    'linger': 1.0,
-    'qos_depth': 100,
-    'latched_depth': 1,
-}
+#: The replayer's parameters (all read-only).
+PARAMS = (
+    ParamSpec('bag', '', 'Bag to play: .mcap file or rosbag2 directory', read_only=True),
+    ParamSpec('rate', 1.0, 'Playback speed factor (2.0 = twice as fast)', 0.01, 100.0,
+              read_only=True),
+    ParamSpec('topics', [], 'Topics to play (empty with empty topic_regex: all)',
+              read_only=True),
+    ParamSpec('topic_regex', '', 'Also play topics matching this regex', read_only=True),
+    ParamSpec('exclude_regex', '', 'Never play topics matching this regex', read_only=True),
+    ParamSpec('remap', [], "Topic remaps 'from:=to' (recorded name to played name)",
+              read_only=True),
+    ParamSpec('clock', False, 'Publish /clock from log_time (for use_sim_time nodes)',
+              read_only=True),
+    ParamSpec('clock_frequency', 100.0, '/clock rate between messages [Hz]', 1.0, 1000.0,
+              read_only=True),
+    ParamSpec('wait_for_subscribers', [], 'Played topic names that must have a subscriber '
+              'before starting', read_only=True),
+    ParamSpec('wait_timeout', 10.0, 'Give up waiting for subscribers after [s]', 0.0, 3600.0,
+              read_only=True),
+    ParamSpec('start_delay', 0.0, 'Sleep before the first message (after the wait) [s]',
+              0.0, 3600.0, read_only=True),
+    ParamSpec('linger', 1.0, 'Stay alive after the last message so latched topics reach late '
+              'subscribers [s]; negative: until shut down', -1.0, 86400.0, read_only=True),
+    ParamSpec('qos_depth', 100, 'Keep-last depth of volatile topics [messages]', 1, 100000,
+              read_only=True),
+    ParamSpec('latched_depth', 1, 'Keep-last depth of transient-local topics (how many a '
+              'late subscriber gets) [messages]', 1, 100000, read_only=True),
+)
 
 
 class ReplayError(RuntimeError):
@@ -183,8 +193,10 @@ class Replayer(Node):
 
     def __init__(self, **kwargs):
         super().__init__('replayer', **kwargs)
-        self._declare_parameters()
-        p = {k: self._param(k) for k in DEFAULTS}
+        try:
+            p = NodeParameters(self, PARAMS).values
+        except ValueError as exc:
+            raise ReplayError(str(exc)) from None
         self.p = p
         if not p['bag']:
             raise ReplayError('parameter bag (path of a .mcap file or bag directory) is required')
@@ -238,58 +250,6 @@ class Replayer(Node):
         self._thread.start()
 
     # -- parameters
-
-    def _declare_parameters(self):
-        d = ParameterDescriptor
-        fr = FloatingPointRange
-        specs = {
-            'bag': d(description='Bag to play: .mcap file or rosbag2 directory', read_only=True),
-            'rate': d(description='Playback speed factor (2.0 = twice as fast)', read_only=True,
-                      floating_point_range=[fr(from_value=0.01, to_value=100.0)]),
-            'topics': d(description='Topics to play (empty with empty topic_regex: all)',
-                        type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True),
-            'topic_regex': d(description='Also play topics matching this regex', read_only=True),
-            'exclude_regex': d(description='Never play topics matching this regex',
-                               read_only=True),
-            'remap': d(description="Topic remaps 'from:=to' (recorded name to played name)",
-                       type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True),
-            'clock': d(description='Publish /clock from log_time (for use_sim_time nodes)',
-                       read_only=True),
-            'clock_frequency': d(description='/clock rate between messages [Hz]',
-                                 read_only=True,
-                                 floating_point_range=[fr(from_value=1.0, to_value=1000.0)]),
-            'wait_for_subscribers': d(
-                description='Played topic names that must have a subscriber before starting',
-                type=ParameterType.PARAMETER_STRING_ARRAY, read_only=True),
-            'wait_timeout': d(description='Give up waiting for subscribers after [s]',
-                              read_only=True,
-                              floating_point_range=[fr(from_value=0.0, to_value=3600.0)]),
-            'start_delay': d(description='Sleep before the first message (after the wait) [s]',
-                             read_only=True,
-                             floating_point_range=[fr(from_value=0.0, to_value=3600.0)]),
-            'linger': d(description='Stay alive after the last message so latched topics '
-                        'reach late subscribers [s]; negative: until shut down',
-                        read_only=True,
-                        floating_point_range=[fr(from_value=-1.0, to_value=86400.0)]),
-            'qos_depth': d(description='Keep-last depth of volatile topics [messages]',
-                           read_only=True,
-                           integer_range=[IntegerRange(from_value=1, to_value=100000)]),
-            'latched_depth': d(description='Keep-last depth of transient-local topics '
-                               '(how many a late subscriber gets) [messages]', read_only=True,
-                               integer_range=[IntegerRange(from_value=1, to_value=100000)]),
-        }
-        for name, desc in specs.items():
-            default = DEFAULTS[name]
-            if isinstance(default, list):
-                self.declare_parameter(name, Parameter.Type.STRING_ARRAY, desc)
-            else:
-                self.declare_parameter(name, default, desc)
-
-    def _param(self, name):
-        try:
-            return self.get_parameter(name).value
-        except rclpy.exceptions.ParameterUninitializedException:
-            return list(DEFAULTS[name])
 
     # -- playback
 
@@ -375,31 +335,19 @@ class Replayer(Node):
         return '\n'.join(rows)
 
 
-def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = Replayer()
-    except ReplayError as exc:
-        print(f'replayer: {exc}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return exc.code
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
+def _finish(node: 'Replayer') -> int:
+    node.stop()
     code = 0
-    try:
-        while rclpy.ok() and not node.done.is_set():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.stop()
-        if node.error is not None:
-            print(f'replayer: {node.error}', file=sys.stderr)
-            code = node.error.code
-        print(node.stats_table(), flush=True)
-        node.destroy_node()
-        rclpy.try_shutdown()
+    if node.error is not None:
+        print(f'replayer: {node.error}', file=sys.stderr)
+        code = node.error.code
+    print(node.stats_table(), flush=True)
     return code
+
+
+def main(args=None):
+    return run_node(Replayer, 'replayer', args=args, fatal=(ReplayError,), on_exit=_finish,
+                    until=lambda node: node.done.is_set())
 
 
 if __name__ == '__main__':

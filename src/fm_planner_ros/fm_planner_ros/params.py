@@ -62,9 +62,18 @@ def read_table(node, table: Iterable[ParamSpec], prefix: str = '') -> dict[str, 
     out = {}
     for spec in table:
         name = f'{prefix}.{spec.name}' if prefix else spec.name
-        value = node.get_parameter(name).value
-        out[spec.name] = spec.check([] if value is None else value)
+        out[spec.name] = spec.check(_value(node, name, spec))
     return out
+
+
+def _value(node, name: str, spec: ParamSpec):
+    """The parameter's value; the default for a typed parameter declared without one."""
+    from rclpy.exceptions import ParameterUninitializedException
+    try:
+        value = node.get_parameter(name).value
+    except ParameterUninitializedException:
+        return spec.default
+    return spec.default if value is None else value
 
 
 class NodeParameters:
@@ -96,7 +105,7 @@ class NodeParameters:
         self._validator = validator or (lambda v: v)
         self._on_change = on_change
         self._lock = threading.Lock()
-        self.values = self._checked({n: node.get_parameter(n).value for n in self._specs})
+        self.values = self._checked({n: _value(node, n, s) for n, s in self._specs.items()})
         self.config = self._validator(dict(self.values))   # invalid start-up values: fatal
         node.add_on_set_parameters_callback(self._on_set)
 
