@@ -32,7 +32,6 @@ import math
 import os
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
@@ -62,7 +61,7 @@ class Source:
         from fm_planner_core.scenarios import load_scenario
         from fm_planner_msgs.msg import ObstacleArray
         from geometry_msgs.msg import PoseStamped
-        from rclpy.executors import SingleThreadedExecutor
+        from fm_planner_ros.spinner import BackgroundSpinner
         from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
         self.fx = fixture
         self.sc = load_scenario(fixture.scenario)
@@ -84,18 +83,7 @@ class Source:
             self.node.create_timer(1.0 / 20.0, self._pose_tick)
             self.node.create_timer(0.5, self._obstacle_tick)
             self.node.create_timer(0.05, self._goal_tick)
-        self.executor = SingleThreadedExecutor(context=context)
-        self.executor.add_node(self.node)
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._spin, daemon=True)
-        self._thread.start()
-
-    def _spin(self):
-        while not self._stop.is_set():
-            try:
-                self.executor.spin_once(timeout_sec=0.05)
-            except Exception:  # noqa: BLE001 - context gone
-                return
+        self.spinner = BackgroundSpinner(self.node, context=context)
 
     def _publish_planned_path(self, context):
         from nav_msgs.msg import Path as PathMsg
@@ -154,8 +142,7 @@ class Source:
             self.goal_at = time.monotonic() + 1.0
 
     def close(self):
-        self._stop.set()
-        self._thread.join(2)
+        self.spinner.stop()
         self.node.destroy_node()
 
 
