@@ -13,6 +13,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ObstacleArray.msg"
   "msg/ExecutorState.msg"
   "msg/MissionReport.msg"
+  "msg/PlanReport.msg"
   "srv/PlanPath.srv"
   DEPENDENCIES builtin_interfaces std_msgs geometry_msgs nav_msgs
 )

@@ -120,6 +120,8 @@ class PlanResult:
     planning_time: float = 0.0
     raw_output: str = ''
     info: dict[str, Any] = field(default_factory=dict)
+    #: Who did what (filled by :func:`run_planner`).
+    report: 'PlanReport | None' = None
 
     @property
     def ok(self) -> bool:
@@ -128,6 +130,73 @@ class PlanResult:
     @property
     def length(self) -> float:
         return path_length(self.path)
+
+
+@dataclass
+class PlanReport:
+    """Attribution of one plan: what the backend did, and what the refiner or a fallback did.
+
+    Attributes mirror ``fm_planner_msgs/msg/PlanReport`` (see there). ``raw_valid`` is
+    judged here, identically for every backend: the backend's own waypoints, with the
+    start and goal added where missing, unrepaired, through the shared checker.
+    """
+
+    planner_requested: str = ''
+    planner_used: str = ''
+    fallback_used: bool = False
+    decoding: str = 'none'
+    raw_valid: bool = False
+    repaired: bool = False
+    shortcut_applied: bool = False
+    candidates: int = 0
+    chosen: int = -1
+    model_id: str = ''
+    model_sha256: str = ''
+    planning_time: float = 0.0
+    error: ErrorCode = ErrorCode.NONE
+    message: str = ''
+    raw_length: float = 0.0
+    path_length: float = 0.0
+
+
+def _with_endpoints(problem: 'PlanningProblem', pts) -> list:
+    pts = [tuple(float(v) for v in p) for p in pts]
+    if not pts or math.dist(pts[0], problem.start) > 1e-9:
+        pts.insert(0, tuple(problem.start))
+    if math.dist(pts[-1], problem.goal) > 1e-9:
+        pts.append(tuple(problem.goal))
+    return pts
+
+
+def attribute(result: 'PlanResult', problem: 'PlanningProblem', requested: str,
+              backend: 'Planner | None' = None) -> PlanReport:
+    """The :class:`PlanReport` of a finished result (see :func:`run_planner`)."""
+    info = result.info
+    raw = [w for w in result.waypoints if len(w) == 3]
+    raw_pts = _with_endpoints(problem, raw) if raw else []
+    try:
+        raw_ok = bool(raw_pts) and problem.checker().path_free(raw_pts)
+    except (TypeError, ValueError):
+        raw_ok = False
+    repaired = bool(info.get('repaired', False))
+    shortcut = bool(info.get('shortcut', False))
+    if result.ok and raw_ok and not repaired and not shortcut and 'shortcut' not in info:
+        # A valid answer whose returned corners are fewer than its own: shortcuts.
+        sparse = _with_endpoints(problem, info.get('refined_waypoints', raw))
+        shortcut = len(sparse) < len(raw_pts)
+    return PlanReport(
+        planner_requested=requested, planner_used=result.planner_id,
+        fallback_used=bool(result.fallback_used),
+        decoding=str(info.get('decoding', 'none')), raw_valid=raw_ok,
+        repaired=repaired or (result.ok and not raw_ok),
+        shortcut_applied=shortcut,
+        candidates=int(info.get('samples', 1 if raw else 0)),
+        chosen=int(info.get('chosen', 0 if result.ok else -1)),
+        model_id=str(getattr(backend, 'model_id', '') or ''),
+        model_sha256=str(getattr(backend, 'model_sha256', '') or ''),
+        planning_time=float(result.planning_time), error=result.error,
+        message=result.message, raw_length=path_length(raw_pts) if raw_pts else 0.0,
+        path_length=result.length)
 
 
 class Deadline:
@@ -328,8 +397,10 @@ def run_planner(planner: Planner, problem: PlanningProblem, timeout: float,
     try:
         validate_problem(problem)
     except PlanningError as exc:
-        return PlanResult(error=exc.code, message=exc.message, planner_id=planner.id,
-                          planning_time=time.monotonic() - t0)
+        res = PlanResult(error=exc.code, message=exc.message, planner_id=planner.id,
+                         planning_time=time.monotonic() - t0)
+        res.report = attribute(res, problem, planner.id, planner)
+        return res
     result = _run_one(planner, problem, timeout)
     if not result.ok and fallback is not None:
         log(f'planner {planner.id!r} failed ({result.error.name}: {result.message}); '
@@ -344,6 +415,9 @@ def run_planner(planner: Planner, problem: PlanningProblem, timeout: float,
             fb.message = f'{result.message}; fallback {fallback.id!r}: {fb.message}'
         result = fb
     result.planning_time = time.monotonic() - t0
+    used = fallback if result.fallback_used else planner
+    result.report = attribute(result, problem, planner.id,
+                              getattr(used, 'inner', used))
     return result
 
 

@@ -217,6 +217,8 @@ class PlannerCore:
         backends: the backend cache.
         publish: called on the worker thread with a result to publish as
             ``planned_path`` (``None``: publish an empty path, the vehicle holds).
+        report: called with the :class:`~fm_planner_core.planning.PlanReport` of every
+            published plan (and of the failed plan behind a hold) and its trigger.
         log: ``log(level, text)`` with level ``'info' | 'warning' | 'error'``.
         clock: monotonic time [s] (injectable for tests).
     """
@@ -224,10 +226,12 @@ class PlannerCore:
     def __init__(self, config: ServerConfig, backends: BackendCache,
                  publish: Callable[[PlanResult | None, str], None],
                  log: Callable[[str, str], None] = lambda level, text: None,
+                 report: Callable[[Any, str], None] = lambda report, trigger: None,
                  clock: Callable[[], float] = time.monotonic):
         self.config = config
         self.backends = backends
         self._publish = publish
+        self._report = report
         self._log = log
         self._clock = clock
         self.policy = ReplanPolicy(config.replan_config(), clock)
@@ -495,7 +499,13 @@ class PlannerCore:
             self._due_at = self.policy.last_replan + config.replan_min_interval
         if res.ok:
             self._publish(res, why)
+            self._send_report(res, why)
         elif decision.action == Action.HOLD:
             self._log('error', f'replan failed ({res.error.name}: {res.message}); publishing '
                       'an empty path: the vehicle holds')
             self._publish(None, why)
+            self._send_report(res, why)
+
+    def _send_report(self, res: PlanResult, trigger: str) -> None:
+        if res.report is not None:
+            self._report(res.report, trigger)

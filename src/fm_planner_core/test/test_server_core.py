@@ -230,3 +230,40 @@ def test_backend_cache_loads_once_under_many_threads():
     assert all(g is got[0] for g in got)
     cache.invalidate('astar')
     assert cache.get('astar') is not got[0] and cache.loads == 2
+
+
+class Repairing(Planner):
+    """An LLM-like backend: its own answer collides, its refined path does not."""
+
+    id = 'repairing'
+    model_id = 'fake-model'
+    model_sha256 = 'ab' * 32
+
+    def plan(self, problem, deadline):
+        raw = [problem.start, (0.0, 0.0, 0.5), problem.goal]          # through the box
+        fixed = [problem.start, (2.0, 0.0, 0.5), problem.goal]
+        return PlanResult(path=fixed, waypoints=raw, info={
+            'repaired': True, 'decoding': 'syntax', 'samples': 4, 'chosen': 2})
+
+
+def test_report_says_who_did_what():
+    box = Box((0.0, 0.0, 0.5), (1.0, 1.0, 1.0), id='b')
+    problem = PlanningProblem((0.0, -6.0, 0.5), (0.0, 6.0, 0.5), (box,))
+    res = run_planner(Repairing(), problem, timeout=5.0)
+    r = res.report
+    assert res.ok and r.planner_used == 'repairing' and not r.fallback_used
+    assert not r.raw_valid and r.repaired and r.decoding == 'syntax'
+    assert (r.candidates, r.chosen) == (4, 2)
+    assert r.model_id == 'fake-model' and r.model_sha256 == 'ab' * 32
+    assert r.raw_length == pytest.approx(12.0) and r.path_length > r.raw_length
+    vis = run_planner(create_planner('visibility'), problem, timeout=5.0).report
+    assert vis.raw_valid and not vis.repaired and vis.decoding == 'none' and not vis.model_id
+    # A failing primary: the fallback's answer is the one judged, and it says so.
+    class Broken(Planner):
+        id = 'broken'
+
+        def plan(self, problem, deadline):
+            raise RuntimeError('boom')
+    fb = run_planner(Broken(), problem, timeout=5.0, fallback=create_planner('astar')).report
+    assert fb.fallback_used and fb.planner_requested == 'broken' and fb.planner_used == 'astar'
+    assert fb.raw_valid

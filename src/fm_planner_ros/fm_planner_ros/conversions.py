@@ -13,7 +13,7 @@ from typing import Iterable, Sequence
 from builtin_interfaces.msg import Time
 from fm_planner_core.frames import quat_from_yaw
 from fm_planner_core.geometry import Box
-from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from fm_planner_msgs.msg import Obstacle, ObstacleArray, PlanReport
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 
@@ -110,3 +110,24 @@ def check_frame(msg_frame: str, expected: str, what: str) -> None:
     """ConversionError unless ``msg_frame`` is ``expected`` or empty (= expected)."""
     if msg_frame not in ('', expected):
         raise ConversionError(f'{what} is in frame {msg_frame!r}, expected {expected!r}')
+
+
+def report_to_msg(report, trigger: str, frame_id: str, stamp: Time | None = None) -> PlanReport:
+    """A :class:`fm_planner_core.planning.PlanReport` as ``fm_planner_msgs/PlanReport``."""
+    msg = PlanReport()
+    msg.header.frame_id = frame_id
+    if stamp is not None:
+        msg.header.stamp = stamp
+    msg.trigger = trigger
+    for name in ('planner_requested', 'planner_used', 'decoding', 'model_id', 'model_sha256'):
+        setattr(msg, name, str(getattr(report, name)))
+    for name in ('fallback_used', 'raw_valid', 'repaired', 'shortcut_applied'):
+        setattr(msg, name, bool(getattr(report, name)))
+    msg.candidates = max(0, int(report.candidates))
+    msg.chosen = int(report.chosen)
+    msg.planning_time = float(report.planning_time)
+    msg.error_code = int(report.error)
+    msg.error_msg = str(report.message)
+    msg.raw_length = float(report.raw_length)
+    msg.path_length = float(report.path_length)
+    return msg

@@ -19,6 +19,9 @@ Topics (relative names):
     pub ``planned_path`` (nav_msgs/Path, transient-local, reliable, depth 1): every
         successful plan (service and replanner); an empty path means "no safe path:
         hold".
+    pub ``plan_report`` (fm_planner_msgs/PlanReport, transient-local, reliable, depth
+        10): who did what, with every ``planned_path`` (planner, fallback, decoding, raw
+        validity of the backend's own answer, repairs, model id and weights sha256).
 Service ``plan_path`` (fm_planner_msgs/srv/PlanPath): answered by the worker (first
 come, first served), in its own callback group so it never blocks the subscriptions.
 """
@@ -30,8 +33,9 @@ from fm_planner_core.server import (SERVER_PARAMS, BackendCache, PlannerCore, Se
                                     backend_schemas)
 from fm_planner_msgs.msg import ExecutorState, ObstacleArray
 from fm_planner_msgs.srv import PlanPath
+from fm_planner_msgs.msg import PlanReport
 from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_from_msg,
-                                        path_to_msg, pose_to_point)
+                                        path_to_msg, pose_to_point, report_to_msg)
 from fm_planner_ros.node import run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
@@ -42,6 +46,9 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityP
                        qos_profile_sensor_data)
 
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                     history=HistoryPolicy.KEEP_LAST)
+REPORTS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL,
                      history=HistoryPolicy.KEEP_LAST)
 RELIABLE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
@@ -59,7 +66,8 @@ class PlannerServer(Node):
                                      on_change=self._on_config)
         config: ServerConfig = self.params.config
         self.backends = BackendCache(self.params.prefixed)
-        self.core = PlannerCore(config, self.backends, self._publish, self._log)
+        self.core = PlannerCore(config, self.backends, self._publish, self._log,
+                                self._publish_report)
         # Load models before any subscription exists: a goal that arrives while torch
         # is still importing would otherwise wait unseen.
         if config.preload_backends:
@@ -70,6 +78,7 @@ class PlannerServer(Node):
                 except Exception as exc:  # noqa: BLE001 - reported again on every query
                     self.get_logger().error(f'backend {pid!r} unavailable: {exc}')
         self.path_pub = self.create_publisher(Path, 'planned_path', LATCHED)
+        self.report_pub = self.create_publisher(PlanReport, 'plan_report', REPORTS)
         self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
                                        callback_group=MutuallyExclusiveCallbackGroup())
         inputs = MutuallyExclusiveCallbackGroup()
@@ -107,6 +116,12 @@ class PlannerServer(Node):
         msg = path_to_msg(res.path if res is not None else [], self.core.config.frame_id,
                           self.get_clock().now().to_msg())
         self.path_pub.publish(msg)
+        return msg
+
+    def _publish_report(self, report, trigger: str) -> PlanReport:
+        msg = report_to_msg(report, trigger, self.core.config.frame_id,
+                            self.get_clock().now().to_msg())
+        self.report_pub.publish(msg)
         return msg
 
     # -- inputs: convert and hand over (never plan here) ----------------------------------
@@ -160,8 +175,11 @@ class PlannerServer(Node):
         response.planning_time = float(res.planning_time)
         response.raw_output = res.raw_output
         response.waypoints = path_to_msg(res.waypoints, config.frame_id, stamp)
+        if res.report is not None:
+            response.report = report_to_msg(res.report, 'plan_path', config.frame_id, stamp)
         if res.ok:
             response.path = self._publish(res, 'plan_path')
+            self.report_pub.publish(response.report)
             response.path_length = float(res.length)
         else:
             response.path = path_to_msg([], config.frame_id, stamp)

@@ -13,7 +13,7 @@ rclpy = pytest.importorskip('rclpy')
 from fm_planner_core.geometry import Box, CollisionChecker  # noqa: E402
 from fm_planner_core.scenarios import load_scenario  # noqa: E402
 from fm_planner_ros.testing import executable, wait_for  # noqa: E402
-from fm_planner_msgs.msg import ObstacleArray  # noqa: E402
+from fm_planner_msgs.msg import ObstacleArray, PlanReport  # noqa: E402
 from fm_planner_msgs.srv import PlanPath  # noqa: E402
 from geometry_msgs.msg import PoseStamped  # noqa: E402
 from nav_msgs.msg import Path  # noqa: E402
@@ -122,6 +122,18 @@ def test_plan_path_service(processes, rclpy_context):
         assert res.path_length == pytest.approx(
             sum(math.dist(a, b) for a, b in zip(pts, pts[1:])), rel=1e-9)
         assert 0.0 < res.planning_time < 30.0 and len(res.waypoints.poses) >= 2
+        # who did what: the classical planner's own answer, no repair, no fallback
+        rep = res.report
+        assert rep.trigger == 'plan_path' and rep.planner_used == 'astar'
+        assert rep.planner_requested == 'astar' and rep.decoding == 'none'
+        assert rep.raw_valid and not rep.repaired and not rep.fallback_used
+        assert rep.path_length == pytest.approx(res.path_length)
+        reports = []
+        cl.node.create_subscription(PlanReport, 'plan_report', reports.append,
+                                    QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                                               durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        assert cl.spin_until(lambda: reports, 10.0), 'no plan_report with the path'
+        assert reports[-1].planner_used == 'astar'
 
         # planned_path is latched: a subscriber that joins late still gets the plan.
         got = []

@@ -39,6 +39,19 @@ MAX_DIALECT_WAYPOINTS = 16
 DECODINGS = ('visible', 'grammar')
 
 
+def weights_sha256(model_dir: Path, adapter_path: str = '') -> str:
+    """sha256 over the weight files of a model directory (and its adapter), in name order."""
+    import hashlib
+    h = hashlib.sha256()
+    dirs = [Path(model_dir)] + ([Path(adapter_path).expanduser()] if adapter_path else [])
+    for d in dirs:
+        for f in sorted(d.glob('*.safetensors')) + sorted(d.glob('*.bin')):
+            with open(f, 'rb') as fh:
+                for chunk in iter(lambda: fh.read(1 << 20), b''):
+                    h.update(chunk)
+    return h.hexdigest()
+
+
 def default_model_path() -> str:
     return str(DEFAULT_MODEL_DIR)
 
@@ -138,6 +151,8 @@ class LocalLLMPlanner(Planner):
         self._cache_kw = ('cache' if 'cache' in inspect.signature(type(base).forward).parameters
                           else 'past_key_values')
         self.load_seconds = time.monotonic() - t0
+        self.model_id = path.name + (f'+{Path(adapter_path).name}' if adapter_path else '')
+        self.model_sha256 = weights_sha256(path, adapter_path)
         if self.format == 'dialect':
             vocab = self.tok.get_vocab()
             self._word = {p[1:]: i for p, i in vocab.items() if p.startswith('▁')}
@@ -169,6 +184,8 @@ class LocalLLMPlanner(Planner):
         best = sel.best
         info['repaired'] = best.refined.repaired
         info['repairs'] = best.refined.actions
+        info['chosen'] = sel.samples.index(best)
+        info['refined_waypoints'] = list(best.refined.waypoints)
         return PlanResult(path=best.refined.waypoints, waypoints=best.parsed.waypoints,
                           planner_id=self.id, raw_output=best.text, info=info)
 
