@@ -16,7 +16,7 @@ from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 
 from fm_planner_ros.conversions import obstacles_to_msg, path_from_msg, point_to_pose  # noqa: E402
 
-CONFIG = FsPath(__file__).resolve().parents[1] / 'config' / 'planner.yaml'
+CONFIG = FsPath(__file__).resolve().parents[2] / 'fm_planner_server' / 'config' / 'planner.yaml'
 
 
 def _request(name, planner_id='llm_local'):
