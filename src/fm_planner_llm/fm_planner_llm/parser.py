@@ -13,10 +13,18 @@ Accepted answers, in order of preference:
 one means the answer was cut off (``TRUNCATED``). Points with 2 coordinates get the
 altitude of the start (or ``default_z``); non-finite values, other arities and
 magnitudes beyond ``max_abs`` [m] are errors, not guesses.
+
+Bounded input: an answer longer than :data:`MAX_ANSWER_BYTES` is rejected
+(``TOO_LONG``) before any parsing, and parsing runs in time linear in the answer's
+length: the regular expressions cannot backtrack quadratically, and the search for a
+JSON value, which tries ``json`` at each opening bracket, stops after a work budget
+proportional to the length (a deeply nested or bracket-strewn answer would otherwise
+cost quadratic time: 0.9 s for a 4,000-deep ``[[[...]]]``, minutes for 200 kB).
 """
 
 from __future__ import annotations
 
+import bisect
 import enum
 import json
 import math
@@ -30,11 +38,27 @@ from .tokenizer import MAX_OBSTACLES, MAX_VERTICES
 
 #: Coordinates beyond this magnitude [m] are rejected as absurd.
 DEFAULT_MAX_ABS = 1000.0
-_NUM = r'[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|NaN|inf|Infinity|infinity)'
+#: The limit on a model answer [bytes, UTF-8]: the parser rejects longer texts, the HTTP
+#: transport (:mod:`fm_planner_llm.backends.openai_transport`) stops reading a response
+#: body there. A path answer is well under 2 kB, a 4,096-token reasoning answer ~16 kB.
+MAX_ANSWER_BYTES = 64 * 1024
+#: JSON search budget: characters that ``json`` may scan, in total over all attempts,
+#: per character of the answer, plus a floor (so short answers are never cut short).
+_JSON_WORK_PER_CHAR = 8
+_JSON_WORK_FLOOR = 1 << 18
+#: First window of a JSON attempt [chars], and how close to a window's end an error may
+#: be caused by the cut (``-Infinity``, ``\\uXXXX`` and number exponents are shorter).
+_WINDOW = 128
+_WINDOW_LOOKAHEAD = 16
+_RECURSION_COST = 8
+# One way to match each number (``\d+\.?\d*`` could split a digit run in n ways: O(n^2)).
+_NUM = r'[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|NaN|inf|Infinity|infinity)'
 _TUPLE = re.compile(r'[\(\[]\s*(' + _NUM + r')\s*,\s*(' + _NUM + r')\s*(?:,\s*(' + _NUM
                     + r')\s*)?(?:,\s*(' + _NUM + r')\s*)?[\)\]]')
-_FENCE = re.compile(r'```[a-zA-Z0-9_-]*\s*\n?(.*?)```', re.S)
-_THINK = re.compile(r'<think>.*?</think>', re.S | re.I)
+# Possessive language tag and blank: an unclosed fence must not be rescanned per tag length.
+_FENCE = re.compile(r'```[a-zA-Z0-9_-]*+\s*+(.*?)```', re.S)
+_THINK_TAG = re.compile(r'<(/?)think>', re.I)
+_CLOSERS = re.compile(r'[\]\}]')
 _DIALECT = re.compile(r'(?:^|\s)W(?:\s+o\d+\s+v\d+)*(?:\s+G(?:\s|$)|\s*$)|(?:^|\s)W\s+o\d+')
 _KEYS = ('waypoints', 'path', 'points', 'waypoint', 'trajectory')
 
@@ -50,6 +74,7 @@ class ParseErrorKind(str, enum.Enum):
     OUT_OF_RANGE = 'OUT_OF_RANGE'    # absurd magnitudes
     BAD_TOKEN = 'BAD_TOKEN'          # dialect: a word out of place
     BAD_INDEX = 'BAD_INDEX'          # dialect: obstacle/vertex index that does not exist
+    TOO_LONG = 'TOO_LONG'            # longer than MAX_ANSWER_BYTES
 
 
 @dataclass
@@ -81,17 +106,67 @@ def parse_response(text: Any, problem: PlanningProblem | None = None,
         return _fail(ParseErrorKind.NO_WAYPOINTS, f'parser error: {type(exc).__name__}: {exc}')
 
 
+def _too_long(text: str) -> ParseResult | None:
+    """TOO_LONG when ``text`` exceeds MAX_ANSWER_BYTES in UTF-8, else None."""
+    if len(text) > MAX_ANSWER_BYTES or (
+            len(text) * 4 > MAX_ANSWER_BYTES
+            and len(text.encode('utf-8', 'surrogatepass')) > MAX_ANSWER_BYTES):
+        return _fail(ParseErrorKind.TOO_LONG, f'the answer has more than {MAX_ANSWER_BYTES} '
+                     f'bytes (MAX_ANSWER_BYTES): not parsed')
+    return None
+
+
+def _drop_reasoning(text: str) -> tuple[str, bool]:
+    """``text`` without its complete ``<think>...</think>`` blocks (each becomes a space);
+    True when an unclosed ``<think>`` was found (the text is cut there).
+
+    One scan over the tags (a lazy ``<think>.*?</think>`` regex rescans the rest of the
+    text for every unclosed ``<think>``: quadratic).
+    """
+    out: list[str] = []
+    pos = 0
+    open_at = None
+    for m in _THINK_TAG.finditer(text):
+        closing = bool(m.group(1))
+        if open_at is None:
+            if not closing:
+                open_at = m.start()
+        elif closing:
+            out += [text[pos:open_at], ' ']
+            pos, open_at = m.end(), None
+    if open_at is not None:
+        out.append(text[pos:open_at])
+        return ''.join(out), True
+    out.append(text[pos:])
+    return ''.join(out), False
+
+
+class _Budget:
+    """Characters the JSON search may still scan (see ``_JSON_WORK_PER_CHAR``)."""
+
+    def __init__(self, n: int):
+        self.left = _JSON_WORK_PER_CHAR * n + _JSON_WORK_FLOOR
+        self.exhausted = False
+
+    def spend(self, n: int) -> bool:
+        """Charge ``n``; False (and ``exhausted``) once nothing is left."""
+        self.left -= max(1, n)
+        if self.left < 0:
+            self.exhausted = True
+        return not self.exhausted
+
+
 def _parse(text, problem, max_abs, default_z) -> ParseResult:
     if not isinstance(text, str):
         return _fail(ParseErrorKind.EMPTY, f'expected text, got {type(text).__name__}')
-    body = _THINK.sub(' ', text)
-    m = re.search(r'<think>', body, re.I)
-    if m:
-        rest = body[:m.start()]
-        if not rest.strip():
+    too_long = _too_long(text)
+    if too_long is not None:
+        return too_long
+    body, unclosed = _drop_reasoning(text)
+    if unclosed:
+        if not body.strip():
             return _fail(ParseErrorKind.TRUNCATED, 'the reasoning block never ends (<think> '
                          'without </think>)')
-        body = rest
     body = body.replace('</think>', ' ')
     if not body.strip():
         return _fail(ParseErrorKind.EMPTY, 'the answer is empty')
@@ -104,15 +179,16 @@ def _parse(text, problem, max_abs, default_z) -> ParseResult:
     fences = _FENCE.findall(body)
     candidates = fences + [body]
     saw_json_start = False
+    budget = _Budget(len(body))
     for cand in candidates:
-        pts, started = _json_points(cand)
+        pts, started = _json_points(cand, budget)
         saw_json_start = saw_json_start or started
         if pts is not None:
             return _validate(pts, 'json', max_abs, default_z)
     # Unterminated fence: ``` without a closing one.
     if body.count('```') % 2 == 1:
         tail = body[body.rfind('```') + 3:]
-        pts, _ = _json_points(tail)
+        pts, _ = _json_points(tail, budget)
         if pts is not None:
             return _validate(pts, 'json', max_abs, default_z)
         return _fail(ParseErrorKind.TRUNCATED, 'code fence is never closed', 'json')
@@ -126,7 +202,9 @@ def _parse(text, problem, max_abs, default_z) -> ParseResult:
     if problem is not None and re.search(r'(?:^|\s)W(?:\s|$)', body):
         return parse_dialect(body, problem)
     if saw_json_start:
-        return _fail(ParseErrorKind.NO_WAYPOINTS, 'JSON found but no point list in it', 'json')
+        return _fail(ParseErrorKind.NO_WAYPOINTS, 'JSON found but no point list in it'
+                     + (' (search stopped: too many brackets)' if budget.exhausted else ''),
+                     'json')
     return _fail(ParseErrorKind.NO_WAYPOINTS, 'no waypoints found in the answer')
 
 
@@ -181,42 +259,91 @@ def _as_points(obj: Any) -> list | None:
     return None
 
 
-def _json_points(text: str) -> tuple[list | None, bool]:
-    """First JSON value in ``text`` that holds points; (points or None, saw '{'/'[' start)."""
+def _json_points(text: str, budget: _Budget) -> tuple[list | None, bool]:
+    """First JSON value in ``text`` that holds points; (points or None, saw '{'/'[' start).
+
+    ``json`` is tried at each opening bracket, then a lenient variant
+    (:func:`_try_relaxed`); what they scan is charged to ``budget`` and the search gives
+    up when it is spent, so a text of nested or unclosed brackets costs linear time.
+    """
     dec = json.JSONDecoder()
     started = False
-    i = 0
     n = len(text)
-    while i < n:
-        j = min((k for k in (text.find('{', i), text.find('[', i)) if k >= 0), default=-1)
-        if j < 0:
-            break
+    ticks = [m.start() for m in re.finditer('`', text)]
+    closers = [m.start() for m in _CLOSERS.finditer(text)]
+    i = 0
+    for m in re.finditer(r'[\[\{]', text):
+        j = m.start()
+        if j < i:
+            continue
         started = True
-        try:
-            obj, end = dec.raw_decode(text, j)
-        except (json.JSONDecodeError, RecursionError):
-            obj = _try_relaxed(text[j:])
+        if budget.exhausted:
+            break
+        obj, end = _decode_at(dec, text, j, budget)
+        if end is None:
+            obj = _try_relaxed(text, j, ticks, closers, budget)
             if obj is None:
-                i = j + 1
                 continue
             end = n
-        pts = _as_points(obj)
+        try:
+            pts = _as_points(obj)
+        except RecursionError:
+            pts = None
         if pts is not None:
             return pts, started
         i = max(end, j + 1)
     return None, started
 
 
-def _try_relaxed(s: str) -> Any:
-    """Single quotes / Python tuples / trailing commas: a second, lenient JSON attempt."""
-    m = re.match(r'[\[\{][^`]*[\]\}]', s, re.S)
-    if not m:
+def _decode_at(dec: json.JSONDecoder, text: str, j: int, budget: _Budget
+               ) -> tuple[Any, int | None]:
+    """``dec.raw_decode(text, j)`` as (value, end), or (None, None) when it fails.
+
+    Decoded in growing windows ``text[j:j + w]``: a failure costs time in proportion to
+    the window, not to ``j`` (a JSONDecodeError counts the lines before its position,
+    which made trying every bracket of a long text quadratic). A window's verdict is
+    final unless the parser may have run into the window's end: an error within
+    ``_WINDOW_LOOKAHEAD`` characters of it, or an unterminated string.
+    """
+    n = len(text)
+    w = _WINDOW
+    while True:
+        stop = min(n, j + w)
+        window = text[j:stop]
+        if not budget.spend(len(window)):
+            return None, None
+        try:
+            obj, e = dec.raw_decode(window)
+            return obj, j + e
+        except json.JSONDecodeError as exc:
+            cut = (exc.pos >= len(window) - _WINDOW_LOOKAHEAD
+                   or exc.msg.startswith('Unterminated string'))
+        except RecursionError:      # nesting within the window: too deep in any window
+            budget.spend(_RECURSION_COST * len(window))   # ~1,000 frames: dearer than a scan
+            return None, None
+        except ValueError:          # an integer too long to convert, maybe cut short
+            cut = True
+        if not cut or stop == n:
+            return None, None
+        w *= 4
+
+
+def _try_relaxed(text: str, j: int, ticks: list[int], closers: list[int],
+                 budget: _Budget) -> Any:
+    """Single quotes / Python tuples / trailing commas: a second, lenient JSON attempt on
+    ``text[j:]`` up to its last closing bracket before a backtick (``ticks`` and
+    ``closers`` are the sorted positions of both in ``text``)."""
+    stop = ticks[bisect.bisect_right(ticks, j)] if ticks and ticks[-1] > j else len(text)
+    k = bisect.bisect_left(closers, stop) - 1
+    if k < 0 or closers[k] <= j:
         return None
-    t = m.group(0).replace("'", '"').replace('(', '[').replace(')', ']')
-    t = re.sub(r',\s*([\]\}])', r'\1', t)
+    if not budget.spend(closers[k] + 1 - j):
+        return None
+    t = text[j:closers[k] + 1].replace("'", '"').replace('(', '[').replace(')', ']')
+    t = re.sub(r',\s*+([\]\}])', r'\1', t)
     try:
         return json.loads(t)
-    except (json.JSONDecodeError, RecursionError):
+    except (ValueError, RecursionError):
         return None
 
 
@@ -250,6 +377,9 @@ def parse_dialect(text: str, problem: PlanningProblem) -> ParseResult:
     from .prompt import dialect_frame
     if not isinstance(text, str):
         return _fail(ParseErrorKind.EMPTY, 'expected text', 'dialect')
+    too_long = _too_long(text)
+    if too_long is not None:
+        return too_long
     words = text.split()
     if 'W' not in words:
         return _fail(ParseErrorKind.NO_WAYPOINTS, 'no W (waypoints) marker', 'dialect')
@@ -273,13 +403,14 @@ def parse_dialect(text: str, problem: PlanningProblem) -> ParseResult:
         if not mv:
             return _fail(ParseErrorKind.BAD_TOKEN,
                          f'expected v<j> after {w}, got {words[k + 1]!r}', 'dialect')
-        i, j = int(m.group(1)), int(mv.group(1))
+        # (a digit run longer than any index is not converted: int() of it is costly)
+        i, j = (int(g) if len(g) < 7 else 10 ** 7 for g in (m.group(1), mv.group(1)))
         if i >= min(n_obs, MAX_OBSTACLES):
             return _fail(ParseErrorKind.BAD_INDEX,
-                         f'obstacle o{i} does not exist ({n_obs} obstacles)', 'dialect')
+                         f'obstacle {w[:12]} does not exist ({n_obs} obstacles)', 'dialect')
         if j >= MAX_VERTICES:
             return _fail(ParseErrorKind.BAD_INDEX,
-                         f'vertex v{j} does not exist (v0..v{MAX_VERTICES - 1})', 'dialect')
+                         f'vertex {words[k + 1][:12]} does not exist (v0..v{MAX_VERTICES - 1})', 'dialect')
         ids.append((i, j))
         k += 2
     if not done:

@@ -12,7 +12,7 @@ import time
 import pytest
 
 from fm_planner_core.planning import Deadline, ErrorCode, PlanningError
-from fm_planner_llm.backends.openai_backend import EndpointClient, parse_retry_after
+from fm_planner_llm.backends.openai_transport import EndpointClient, parse_retry_after
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import FaultProxyControl
 from fm_planner_llm.llama_server import free_tcp_port

@@ -18,7 +18,7 @@ from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create
                                       run_planner)
 from fm_planner_core.scenarios import load_scenario
 from fm_planner_ros.testing import wait_for
-from fm_planner_llm.backends.openai_backend import EndpointClient
+from fm_planner_llm.backends.openai_transport import EndpointClient
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import DEFAULT_GARBAGE_CONTENT, FaultProxyControl
 from fm_planner_llm.llama_server import LlamaServer, llama_cpp_available, tiny_random_gguf

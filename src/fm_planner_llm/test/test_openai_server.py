@@ -126,7 +126,7 @@ def test_vlm_request_format_is_accepted_by_the_server(tiny_server):
     (pydantic) and the live server answers them; a malformed part fails both."""
     from pydantic import ValidationError
     from llama_cpp.server.types import CreateChatCompletionRequest
-    from fm_planner_llm.backends.openai_backend import build_vlm_messages
+    from fm_planner_llm.backends.vlm_planner import build_vlm_messages
     problem = load_scenario('s2').problem()
     msgs = build_vlm_messages(problem, [(load_scenario('s1').problem(),
                                          [(0, 6, 0.5), (1.5, 0, 0.5), (0, -7, 0.5)])],

@@ -1,0 +1,271 @@
+"""``llm_openai`` (:class:`OpenAIPlanner`): an LLM behind any OpenAI-compatible endpoint.
+
+The paper's text prompt (or, for the shipped small model, its compact dialect with a
+GBNF grammar) goes to an endpoint from ``config/endpoints.yaml`` (NVIDIA NIM, Hugging
+Face, vLLM, llama.cpp, Ollama) through :class:`~.openai_transport.EndpointClient`; the
+answers are parsed with :mod:`fm_planner_llm.parser` and refined with
+:mod:`fm_planner_llm.refine` (:func:`fm_planner_llm.sampling.select`), like every other
+LLM backend. Latency and token usage end up in ``PlanResult.info``. The VLM planner
+(:mod:`.vlm_planner`) builds on this class.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Mapping
+
+from fm_planner_core.planning import (Deadline, ErrorCode, PlanResult, Planner, PlanningError,
+                                      PlanningProblem)
+
+from ..endpoints import EndpointConfigError, resolve_endpoint
+from .openai_params import OPENAI_SCHEMA
+from .openai_transport import EndpointClient
+
+#: JSON schema of the answer, for servers with structured output.
+WAYPOINT_SCHEMA = {
+    'type': 'object',
+    'properties': {'waypoints': {'type': 'array', 'minItems': 2, 'items': {
+        'type': 'array', 'minItems': 3, 'maxItems': 3, 'items': {'type': 'number'}}}},
+    'required': ['waypoints'],
+    'additionalProperties': False,
+}
+
+_ENDPOINT_OVERRIDES = ('base_url', 'model', 'api_key_env', 'api', 'prompt_format',
+                       'response_format', 'timeout', 'max_tokens', 'temperature', 'top_p',
+                       'seed', 'max_retries', 'max_concurrency', 'vision')
+
+
+def dialect_grammar(n_obstacles: int) -> str:
+    """GBNF grammar of a small-model answer for ``n_obstacles`` obstacles:
+    ``W (o<i> v<j>)* G`` with only existing obstacle indices (llama.cpp ``grammar``)."""
+    from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
+    from .local import MAX_DIALECT_WAYPOINTS
+    n = max(0, min(int(n_obstacles), MAX_OBSTACLES))
+    lines = [f'root ::= " W" pair{{0,{MAX_DIALECT_WAYPOINTS}}} " G"' if n else 'root ::= " W G"']
+    if n:
+        lines.append('pair ::= " " obs " " vtx')
+        lines.append('obs ::= ' + ' | '.join(f'"o{i}"' for i in range(n)))
+        lines.append('vtx ::= ' + ' | '.join(f'"v{j}"' for j in range(MAX_VERTICES)))
+    return '\n'.join(lines) + '\n'
+
+
+def _clean_overrides(params: Mapping[str, Any]) -> dict:
+    """Endpoint overrides from planner parameters; "unset" values are dropped.
+
+    ROS parameters cannot be None, so the node passes '' for unset strings and 0
+    (or -1 for temperature/seed/top_p) for unset numbers; those keep the preset's value.
+    """
+    out = {}
+    for k in _ENDPOINT_OVERRIDES:
+        v = params.get(k)
+        if v is None or (isinstance(v, str) and v == ''):
+            continue
+        if k in ('timeout', 'max_tokens', 'max_concurrency') and v <= 0:
+            continue
+        if k in ('temperature', 'seed', 'top_p', 'max_retries') and v < 0:
+            continue
+        if k == 'top_p' and v == 0:
+            continue
+        out[k] = v
+    return out
+
+
+class OpenAIPlanner(Planner):
+    """``llm_openai``: an LLM behind an OpenAI-compatible endpoint.
+
+    Parameters (keyword arguments, e.g. from the planner node or YAML):
+        endpoint: preset name in the endpoints file, or an inline mapping
+            (default ``llamacpp-fmp-small``).
+        endpoints_file: YAML file of presets (default: the package's
+            config/endpoints.yaml, or ``$FMP_ENDPOINTS_FILE``).
+        record_path / replay_path: JSONL record of every call / answer from one.
+        samples: model calls per plan (self-consistency): the shortest valid
+            refined path wins; stops early at the deadline (default 1).
+        few_shot: number of solved examples in the paper prompt (default 0).
+        grammar: send a GBNF grammar of the small-model dialect (llama.cpp; default
+            True; dropped automatically by servers that reject it).
+        decoding: with the grammar, 'visible' (default) also restricts the answer to
+            corners reachable by free segments (:func:`~fm_planner_llm.constrained.
+            visible_grammar`); 'grammar' = the dialect's syntax only.
+        sample_temperature: temperature of samples 2..n (default -1: 0.7 when the
+            endpoint is greedy, else the endpoint's temperature).
+        plus any endpoint field as an override: base_url, model, temperature, ...
+            ('' / 0 / -1 mean "keep the preset", see :func:`_clean_overrides`).
+    """
+
+    id = 'llm_openai'
+    param_schema = OPENAI_SCHEMA
+    default_endpoint = 'llamacpp-fmp-small'
+
+    def __init__(self, **params):
+        super().__init__(**params)
+        spec = params.get('endpoint') or self.default_endpoint
+        overrides = _clean_overrides(params)
+        try:
+            self.endpoint = resolve_endpoint(spec, params.get('endpoints_file') or None,
+                                             **overrides)
+        except EndpointConfigError as exc:
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE, str(exc)) from exc
+        self.samples = int(params.get('samples', 1))
+        if not 1 <= self.samples <= 64:
+            raise PlanningError(ErrorCode.INVALID_REQUEST,
+                                f'samples must be in [1, 64], got {self.samples}')
+        self.few_shot = int(params.get('few_shot', 0))
+        # llama.cpp's GBNF grammar restricts the small model to its dialect, as
+        # llm_local's decoding mask does; servers without grammar support drop it.
+        self.grammar = bool(params.get('grammar', True))
+        # 'visible': the grammar also encodes which corners are reachable by a free
+        # segment (fm_planner_llm.constrained), as llm_local's decoding mask does.
+        self.decoding = str(params.get('decoding', 'visible'))
+        if self.decoding not in ('visible', 'grammar'):
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
+                                f"decoding must be 'visible' or 'grammar', got "
+                                f'{self.decoding!r}')
+        st = params.get('sample_temperature', -1.0)
+        st = float(-1.0 if st is None else st)
+        if st < 0:
+            st = 0.7 if self.endpoint.temperature == 0.0 else None
+        self.sample_temperature = st
+        self.client = EndpointClient(self.endpoint, params.get('record_path') or None,
+                                     params.get('replay_path') or None,
+                                     float(params.get('deadline_reserve', 0.05)))
+        self._examples_cache: dict = {}
+
+    # -- request -----------------------------------------------------------------------
+    def sampling_fields(self, sample_index: int) -> dict:
+        cfg = self.endpoint
+        body: dict = {'model': cfg.model, 'max_tokens': cfg.max_tokens,
+                      'temperature': cfg.temperature}
+        if cfg.top_p is not None:
+            body['top_p'] = cfg.top_p
+        if sample_index > 0 and self.sample_temperature is not None:
+            # As llm_local: the first answer is the endpoint's (greedy for the small
+            # model), the others are sampled.
+            body['temperature'] = self.sample_temperature
+        if cfg.seed is not None or sample_index > 0:
+            # Distinct seeds per sample: identical bodies would be answered (and
+            # replayed) identically.
+            body['seed'] = int(cfg.seed or 0) + sample_index
+        if cfg.stop:
+            body['stop'] = list(cfg.stop)
+        body.update(cfg.extra_body)
+        return body
+
+    def build_request(self, problem: PlanningProblem, sample_index: int = 0
+                      ) -> tuple[str, dict, Any]:
+        """(api, body, decode context) for one model call."""
+        from .. import prompt
+        cfg = self.endpoint
+        body = self.sampling_fields(sample_index)
+        if cfg.prompt_format == 'fmp':
+            try:
+                frame = prompt.dialect_frame(problem)
+                text = prompt.dialect_prompt(frame)
+            except ValueError as exc:
+                raise PlanningError(ErrorCode.NO_VALID_PATH, str(exc)) from exc
+            if cfg.api == 'chat':
+                body['messages'] = [{'role': 'user', 'content': text}]
+            else:
+                body['prompt'] = text
+            if self.grammar and self.decoding == 'visible':
+                from ..constrained import CornerGraph, DialectConstraint, visible_grammar
+                constraint = DialectConstraint(CornerGraph.build(frame.problem))
+                if not constraint.solvable():
+                    raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                        'no collision-free route through the corners of '
+                                        'the clearance zones: the goal is walled off at '
+                                        'this clearance')
+                body['grammar'] = visible_grammar(constraint)
+            elif self.grammar:
+                body['grammar'] = dialect_grammar(len(frame.problem.obstacles))
+            return cfg.api, body, frame
+        messages = prompt.build_messages(problem, self._examples(problem))
+        if cfg.api == 'chat':
+            body['messages'] = messages
+        else:
+            body['prompt'] = '\n\n'.join(m['content'] for m in messages)
+        self._add_response_format(body)
+        return cfg.api, body, None
+
+    def _add_response_format(self, body: dict) -> None:
+        rf = self.endpoint.response_format
+        if rf == 'json_object':
+            body['response_format'] = {'type': 'json_object'}
+        elif rf == 'json_schema':
+            body['response_format'] = {'type': 'json_schema', 'json_schema': {
+                'name': 'waypoints', 'schema': WAYPOINT_SCHEMA, 'strict': True}}
+
+    def _examples(self, problem: PlanningProblem):
+        if self.few_shot <= 0:
+            return []
+        key = (self.few_shot, problem.clearance, problem.mode)
+        if key not in self._examples_cache:
+            from .. import prompt
+            self._examples_cache[key] = prompt.few_shot_examples(
+                self.few_shot, problem.clearance, mode=problem.mode)
+        return self._examples_cache[key]
+
+    # -- answer ------------------------------------------------------------------------
+    def refine_problem(self, problem: PlanningProblem) -> PlanningProblem:
+        """The problem the answers are refined against (the VLM's is finer-stepped)."""
+        return problem
+
+    # -- plan --------------------------------------------------------------------------
+    def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
+        """Draw up to ``samples`` answers within the deadline, then parse, check and
+        refine them with :func:`fm_planner_llm.sampling.select` (shortest raw-valid
+        answer wins, else the shortest repaired one)."""
+        from .. import parser, sampling
+        texts: list[str] = []
+        errors: list[str] = []
+        info: dict = {'endpoint': self.endpoint.name, 'model': self.endpoint.model,
+                      'base_url': self.endpoint.base_url, 'latency_s': [], 'attempts': 0,
+                      'usage': {'prompt_tokens': 0, 'completion_tokens': 0},
+                      'samples': 0, 'raw_valid': [], 'replayed': False,
+                      'finish_reason': []}
+        last_exc: PlanningError | None = None
+        dialect = False
+        for i in range(self.samples):
+            if i > 0 and deadline.remaining() <= self.client.deadline_reserve:
+                break
+            api, body, ctx = self.build_request(problem, i)
+            dialect = ctx is not None
+            try:
+                call = self.client.call(api, body, deadline)
+            except PlanningError as exc:
+                last_exc = exc
+                errors.append(exc.message)
+                if texts or exc.code == ErrorCode.TIMEOUT:
+                    break
+                continue
+            texts.append(call.text)
+            info['samples'] += 1
+            info['latency_s'].append(call.latency_s)
+            info['attempts'] += len(call.attempts)
+            info['replayed'] = info['replayed'] or call.replayed
+            info['finish_reason'].append(call.finish_reason)
+            for k in ('prompt_tokens', 'completion_tokens'):
+                info['usage'][k] += int(call.usage.get(k) or 0)
+        if not texts:
+            assert last_exc is not None
+            raise PlanningError(last_exc.code, last_exc.message, last_exc.raw_output)
+        info['latency_total_s'] = round(sum(info['latency_s']), 4)
+        parse = (lambda t: parser.parse_dialect(t, problem)) if dialect else None
+        sel = sampling.select(self.refine_problem(problem), texts, parse=parse)
+        info['raw_valid'] = [s.raw_valid for s in sel.samples]
+        info['parse_format'] = [s.parsed.format for s in sel.samples]
+        if errors:
+            info['call_errors'] = errors
+        if sel.best is None:
+            raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                f'{self.id} ({self.endpoint.name}): no valid path in '
+                                f'{len(texts)} answer(s): {sel.failure()}', sel.raw_output())
+        best = sel.best
+        info['repaired'] = best.refined.repaired
+        info['refine_actions'] = list(best.refined.actions)
+        return PlanResult(path=list(best.refined.path),
+                          waypoints=[tuple(map(float, p)) for p in best.parsed.waypoints],
+                          planner_id=self.id, raw_output=best.text, info=info)
+
+    def close(self) -> None:
+        self.client.close()
+
