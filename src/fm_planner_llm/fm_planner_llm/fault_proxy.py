@@ -31,6 +31,10 @@ Modes:
     garbage_json     200 with valid JSON that is not a completion ({"ok": true, ...})
     garbage_content  forward, then replace the completion text with ``content``
                      (default: hostile nonsense that no parser should turn into a path)
+    huge             200 with a well-formed completion (no upstream) whose text is
+                     ``bytes`` (default 200000) characters of nested brackets
+                     ``[[[...]]]``; ``chunked: true`` sends it without a Content-Length
+                     (the client must stop reading by itself)
 
 The process also counts requests (``GET /__fault__``) so tests can assert that a
 retry really happened. It binds to loopback only.
@@ -53,7 +57,7 @@ from pathlib import Path
 import httpx
 
 MODES = ('pass', 'status', 'drop', 'drop_mid', 'slow', 'drip', 'truncate', 'garbage',
-         'garbage_json', 'garbage_content')
+         'garbage_json', 'garbage_content', 'huge')
 CONTROL_PATH = '/__fault__'
 DEFAULT_GARBAGE_CONTENT = ('Sure! Here is a path: [[nan, 1e308, 0.5], [inf, "x"]] '
                            '<think>so the goal is')
@@ -150,6 +154,23 @@ class ProxyHandler(BaseHTTPRequestHandler):
         self._send(resp.status_code, body, headers,
                    resp.headers.get('content-type', 'application/json'))
 
+    def _send_huge(self, n: int, chunked: bool) -> None:
+        body = _huge_completion(self.path, n)
+        if not chunked:
+            self._send(200, body)
+            return
+        self.send_response(200)
+        self.send_header('Content-Type', 'application/json')
+        self.send_header('Transfer-Encoding', 'chunked')
+        self.send_header('Connection', 'close')
+        self.end_headers()
+        for i in range(0, len(body), 16384):
+            part = body[i:i + 16384]
+            self.wfile.write(b'%x\r\n%s\r\n' % (len(part), part))
+        self.wfile.write(b'0\r\n\r\n')
+        self.wfile.flush()
+        self.close_connection = True
+
     # -- control ----------------------------------------------------------------
     def _control(self, method: str) -> None:
         state: FaultState = self.server.state
@@ -225,6 +246,9 @@ class ProxyHandler(BaseHTTPRequestHandler):
         if mode == 'garbage_json':
             self._send(200, json.dumps({'ok': True, 'choices': 'none', 'id': 7}).encode())
             return
+        if mode == 'huge':
+            self._send_huge(int(fault.get('bytes', 200_000)), bool(fault.get('chunked')))
+            return
         if mode == 'slow':
             time.sleep(float(fault.get('delay_s', 5.0)))
         try:
@@ -269,6 +293,17 @@ class ProxyHandler(BaseHTTPRequestHandler):
                 self.wfile.flush()
                 time.sleep(delay)
             self.close_connection = True
+
+
+def _huge_completion(path: str, n: int) -> bytes:
+    """A completion body (chat or completions, by ``path``) whose text is ``n`` characters
+    of nested brackets, the answer that once held a planner for minutes."""
+    text = '[' * (n // 2) + ']' * (n - n // 2)
+    choice = ({'index': 0, 'message': {'role': 'assistant', 'content': text}}
+              if 'chat/' in path else {'index': 0, 'text': text})
+    choice['finish_reason'] = 'length'
+    return json.dumps({'id': 'huge', 'object': 'chat.completion', 'choices': [choice],
+                       'usage': {'prompt_tokens': 1, 'completion_tokens': n}}).encode()
 
 
 def _replace_content(raw: bytes, content: str) -> bytes:

@@ -44,13 +44,15 @@ DEFAULT_MAX_ABS = 1000.0
 MAX_ANSWER_BYTES = 64 * 1024
 #: JSON search budget: characters that ``json`` may scan, in total over all attempts,
 #: per character of the answer, plus a floor (so short answers are never cut short).
-_JSON_WORK_PER_CHAR = 8
+_JSON_WORK_PER_CHAR = 16
 _JSON_WORK_FLOOR = 1 << 18
 #: First window of a JSON attempt [chars], and how close to a window's end an error may
 #: be caused by the cut (``-Infinity``, ``\\uXXXX`` and number exponents are shorter).
 _WINDOW = 128
 _WINDOW_LOOKAHEAD = 16
 _RECURSION_COST = 8
+#: What one attempt costs beyond the characters it scans (an exception, a copy) [chars].
+_ATTEMPT_COST = 64
 # One way to match each number (``\d+\.?\d*`` could split a digit run in n ways: O(n^2)).
 _NUM = r'[-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?|[-+]?(?:nan|NaN|inf|Infinity|infinity)'
 _TUPLE = re.compile(r'[\(\[]\s*(' + _NUM + r')\s*,\s*(' + _NUM + r')\s*(?:,\s*(' + _NUM
@@ -264,13 +266,15 @@ def _json_points(text: str, budget: _Budget) -> tuple[list | None, bool]:
 
     ``json`` is tried at each opening bracket, then a lenient variant
     (:func:`_try_relaxed`); what they scan is charged to ``budget`` and the search gives
-    up when it is spent, so a text of nested or unclosed brackets costs linear time.
+    up when it is spent, so a text of nested or unclosed brackets costs linear time
+    (what an attempt scans is about what it needs, see :func:`_decode_at`).
     """
     dec = json.JSONDecoder()
     started = False
     n = len(text)
     ticks = [m.start() for m in re.finditer('`', text)]
     closers = [m.start() for m in _CLOSERS.finditer(text)]
+    relaxed = None
     i = 0
     for m in re.finditer(r'[\[\{]', text):
         j = m.start()
@@ -281,7 +285,9 @@ def _json_points(text: str, budget: _Budget) -> tuple[list | None, bool]:
             break
         obj, end = _decode_at(dec, text, j, budget)
         if end is None:
-            obj = _try_relaxed(text, j, ticks, closers, budget)
+            if relaxed is None:
+                relaxed = _relaxed(text)
+            obj = _try_relaxed(text, relaxed, j, ticks, closers, budget)
             if obj is None:
                 continue
             end = n
@@ -310,41 +316,47 @@ def _decode_at(dec: json.JSONDecoder, text: str, j: int, budget: _Budget
     while True:
         stop = min(n, j + w)
         window = text[j:stop]
-        if not budget.spend(len(window)):
+        if budget.exhausted:
             return None, None
         try:
             obj, e = dec.raw_decode(window)
+            budget.spend(_ATTEMPT_COST + e)
             return obj, j + e
         except json.JSONDecodeError as exc:
             cut = (exc.pos >= len(window) - _WINDOW_LOOKAHEAD
                    or exc.msg.startswith('Unterminated string'))
+            budget.spend(_ATTEMPT_COST + (len(window) if cut else exc.pos))
         except RecursionError:      # nesting within the window: too deep in any window
             budget.spend(_RECURSION_COST * len(window))   # ~1,000 frames: dearer than a scan
             return None, None
         except ValueError:          # an integer too long to convert, maybe cut short
+            budget.spend(_ATTEMPT_COST + len(window))
             cut = True
         if not cut or stop == n:
             return None, None
         w *= 4
 
 
-def _try_relaxed(text: str, j: int, ticks: list[int], closers: list[int],
+def _relaxed(text: str) -> str:
+    """``text`` made JSON-like where a model wrote Python: single quotes, tuples, trailing
+    commas. Position-preserving (the comma becomes a space), so an offset in ``text`` is
+    the same offset here."""
+    t = text.replace("'", '"').replace('(', '[').replace(')', ']')
+    return re.sub(r',(\s*+[\]\}])', r' \1', t)
+
+
+def _try_relaxed(text: str, relaxed: str, j: int, ticks: list[int], closers: list[int],
                  budget: _Budget) -> Any:
-    """Single quotes / Python tuples / trailing commas: a second, lenient JSON attempt on
-    ``text[j:]`` up to its last closing bracket before a backtick (``ticks`` and
-    ``closers`` are the sorted positions of both in ``text``)."""
+    """The lenient second attempt at ``text[j]``: a value of ``relaxed`` (see
+    :func:`_relaxed`) that starts at ``j`` and ends exactly at the last closing bracket
+    before the next backtick (``ticks`` and ``closers``: sorted positions of both in
+    ``text``), else None."""
     stop = ticks[bisect.bisect_right(ticks, j)] if ticks and ticks[-1] > j else len(text)
     k = bisect.bisect_left(closers, stop) - 1
     if k < 0 or closers[k] <= j:
         return None
-    if not budget.spend(closers[k] + 1 - j):
-        return None
-    t = text[j:closers[k] + 1].replace("'", '"').replace('(', '[').replace(')', ']')
-    t = re.sub(r',\s*+([\]\}])', r'\1', t)
-    try:
-        return json.loads(t)
-    except (ValueError, RecursionError):
-        return None
+    obj, end = _decode_at(json.JSONDecoder(), relaxed, j, budget)
+    return obj if end == closers[k] + 1 else None
 
 
 def _validate(pts: list, fmt: str, max_abs: float, default_z: float | None) -> ParseResult:

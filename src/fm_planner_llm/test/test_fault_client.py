@@ -16,6 +16,7 @@ from fm_planner_llm.backends.openai_transport import EndpointClient, parse_retry
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import FaultProxyControl
 from fm_planner_llm.llama_server import free_tcp_port
+from fm_planner_llm.parser import MAX_ANSWER_BYTES
 from fm_planner_ros.testing import wait_for
 
 BODY = {'model': 'm', 'messages': [{'role': 'user', 'content': 'hi'}], 'max_tokens': 4}
@@ -167,3 +168,41 @@ def test_client_works_inside_a_running_event_loop(proxy):
         return err.value.code
 
     assert asyncio.run(main()) == ErrorCode.BACKEND_UNAVAILABLE
+
+
+@pytest.mark.parametrize('spec', [
+    {'mode': 'huge', 'bytes': 200_000},                     # Content-Length says it all
+    {'mode': 'huge', 'bytes': 200_000, 'chunked': True},    # no length: stop while reading
+    {'mode': 'garbage', 'bytes': MAX_ANSWER_BYTES + 5000},  # 64 kB+ of random bytes
+], ids=['huge', 'huge-chunked', 'garbage-64k+'])
+def test_an_answer_past_the_size_cap_is_refused_at_once(proxy, spec):
+    """A 200 kB nested-bracket answer once held the planner 133 s with an 8 s timeout:
+    now the body is read only up to MAX_ANSWER_BYTES, not retried, and the error says why."""
+    url, ctl = proxy
+    ctl.set(**spec)
+    t0 = time.monotonic()
+    with pytest.raises(PlanningError) as err:
+        client(url).call('chat', BODY, Deadline(8.0))
+    assert time.monotonic() - t0 < 4.0                   # well inside the deadline
+    assert err.value.code == ErrorCode.NO_VALID_PATH
+    assert 'MAX_ANSWER_BYTES' in err.value.message and str(MAX_ANSWER_BYTES) in err.value.message
+    assert ctl.stats()['requests'] == 1                  # a runaway answer is not asked again
+
+
+def test_a_nested_bracket_answer_under_the_cap_is_parsed_well_inside_the_deadline(proxy):
+    """Through the planner: a 60 kB ``[[[...]]]`` answer (under the cap) ends in a typed
+    NO_VALID_PATH (the parser is linear), and the 200 kB one is cut by the transport."""
+    from fm_planner_core.planning import create_planner, run_planner
+    from fm_planner_core.scenarios import load_scenario
+    url, ctl = proxy
+    problem = load_scenario('s1').problem()
+    ep = {'name': 'proxy', 'base_url': url + '/v1', 'model': 'm', 'api': 'chat',
+          'prompt_format': 'paper', 'max_retries': 0}
+    planner = create_planner('llm_openai', endpoint=ep)
+    for n, fragment in ((60_000, 'no valid path'), (200_000, 'MAX_ANSWER_BYTES')):
+        ctl.set('huge', bytes=n)
+        t0 = time.monotonic()
+        res = run_planner(planner, problem, 8.0)
+        assert time.monotonic() - t0 < 4.0, n
+        assert res.error == ErrorCode.NO_VALID_PATH and res.path == [], (n, res.message)
+        assert fragment in res.message, (n, res.message)

@@ -41,6 +41,7 @@ FAULTS = [
     ('garbage', {'mode': 'garbage'}, 3.0),
     ('garbage_json', {'mode': 'garbage_json'}, 3.0),
     ('garbage_content', {'mode': 'garbage_content'}, 3.0),
+    ('huge', {'mode': 'huge', 'bytes': 200_000}, 3.0),
 ]
 
 

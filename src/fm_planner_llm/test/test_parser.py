@@ -1,6 +1,7 @@
 """Parser corpus: realistic and hostile model answers, each with its expected result."""
 
 import math
+import time
 from pathlib import Path
 
 import pytest
@@ -8,7 +9,7 @@ import yaml
 
 from fm_planner_core.planners.visibility import EPSILON, inflated_vertices
 from fm_planner_core.scenarios import load_scenario
-from fm_planner_llm.parser import ParseErrorKind, parse_dialect, parse_response
+from fm_planner_llm.parser import MAX_ANSWER_BYTES, ParseErrorKind, parse_dialect, parse_response
 from fm_planner_llm.prompt import dialect_frame
 
 CORPUS = yaml.safe_load((Path(__file__).parent / 'data' / 'parser_corpus.yaml').read_text())
@@ -77,3 +78,69 @@ def test_random_garbage_never_raises():
         assert res.ok or isinstance(res.error, ParseErrorKind)
         if res.ok:
             assert all(len(p) == 3 and all(math.isfinite(v) for v in p) for p in res.waypoints)
+
+
+# -- bounded input: size cap and linear time ---------------------------------------------
+
+def _nested(n):
+    return '[' * (n // 2) + ']' * (n - n // 2)
+
+
+#: Answers that made the old parser quadratic (or worse), by length n [chars].
+HOSTILE = {
+    'nested': _nested,
+    'unclosed': lambda n: '[' * n,
+    'nested_numbers': lambda n: '[1,' * (n // 3),
+    'curly': lambda n: '{' * n,
+    'keys': lambda n: '{"a":' * (n // 5),
+    'open_strings': lambda n: '["' * (n // 2),
+    'unclosed_think': lambda n: 'x <think>' * (n // 9),
+    'digit_run': lambda n: '(' + '1' * (n - 1),
+    'fence_tag': lambda n: 'ok ```' + 'a' * (n - 6),
+    'prose_brackets': lambda n: '[see note] ' * (n // 11),
+}
+
+
+def _cost(fn, reps=3):
+    """Least wall time of ``reps`` calls [s] (the least is the least disturbed by load)."""
+    best = math.inf
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+@pytest.mark.parametrize('text', [_nested(200_000), 'é' * (MAX_ANSWER_BYTES // 2 + 1),
+                                  bytes(range(256)).decode('latin-1') * 300],
+                         ids=['nested-200kB', 'utf8-past-cap', 'garbage-77kB'])
+def test_answers_past_the_cap_are_rejected_unparsed(text):
+    problem = load_scenario('s1').problem()
+    for res in (parse_response(text, problem), parse_dialect(text, problem)):
+        assert res.error == ParseErrorKind.TOO_LONG and str(MAX_ANSWER_BYTES) in res.message
+
+
+@pytest.mark.parametrize('name', sorted(HOSTILE))
+def test_parse_time_is_linear_in_the_answer_length(name):
+    """8x the length may cost at most ~8x the time (x3 for noise); quadratic would be 64x.
+    And a 60 kB hostile answer costs less than 20,000 small ones (quadratic: millions)."""
+    problem = load_scenario('s1').problem()
+    make = HOSTILE[name]
+    small = '{"waypoints": [[0.0, 6.0, 1.0], [1.5, 0.0, 1.0], [0.0, -7.0, 1.0]]}'
+    parse_response(small, problem)                              # imports, caches
+    base = _cost(lambda: parse_response(small, problem), reps=20)
+    short, long_ = make(7_500), make(60_000)
+    assert len(long_.encode()) < MAX_ANSWER_BYTES
+    t_short = _cost(lambda: parse_response(short, problem))
+    t_long = _cost(lambda: parse_response(long_, problem))
+    assert t_long < 3 * 8 * t_short + 50 * base, (name, t_short, t_long)
+    assert t_long < 20_000 * base, (name, base, t_long)
+    res = parse_response(long_, problem)
+    assert not res.ok and isinstance(res.error, ParseErrorKind)
+
+
+def test_a_valid_answer_after_many_brackets_is_still_found():
+    problem = load_scenario('s1').problem()
+    text = 'see [1] and [note], ' * 500 + '{"waypoints": [[0, 6, 1], [1, 2, 1], [0, -7, 1]]}'
+    res = parse_response(text, problem)
+    assert res.ok and res.format == 'json' and len(res.waypoints) == 3
