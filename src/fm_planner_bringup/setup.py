@@ -24,7 +24,7 @@ setup(
         'console_scripts': [
             'recorder = fm_planner_bringup.recorder:main',
             'replayer = fm_planner_bringup.replayer:main',
-            'recover = fm_planner_bringup.mcap_io:main',
+            'recover = fm_planner_bringup.mcap_recover:main',
             'bench_recorder = fm_planner_bringup.bench_recorder:main',
             'mission = fm_planner_bringup.mission:main',
             'paper_benchmark = fm_planner_bringup.paper_benchmark:main',

@@ -30,8 +30,9 @@ from fm_planner_ros.params import NodeParameters
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 
-from fm_planner_bringup.mcap_io import (BagWriter, McapIoError, QosSpec, SchemaError,
-                                        TopicInfo)
+from fm_planner_bringup.mcap_qos import QosSpec
+from fm_planner_bringup.mcap_schemas import McapIoError, SchemaError
+from fm_planner_bringup.mcap_writer import BagWriter, TopicInfo
 
 #: The recorder's parameters (all read-only but flush_period).
 PARAMS = (

@@ -29,8 +29,10 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, LivelinessPolicy, QoSPro
                        ReliabilityPolicy)
 from rosgraph_msgs.msg import Clock
 
-from fm_planner_bringup.mcap_io import (DURATION_INFINITE_NS, McapIoError, QosFormatError,
-                                        QosSpec, RecoveringReader, parse_offered_qos)
+from fm_planner_bringup.mcap_qos import (DURATION_INFINITE_NS, QosFormatError, QosSpec,
+                                         parse_offered_qos)
+from fm_planner_bringup.mcap_recover import RecoveringReader
+from fm_planner_bringup.mcap_schemas import McapIoError
 from fm_planner_bringup.recorder import TopicFilter, import_message
 
 #: The replayer's parameters (all read-only).

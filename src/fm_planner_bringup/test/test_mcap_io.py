@@ -1,15 +1,18 @@
-"""Pure tests of fm_planner_bringup.mcap_io (no DDS): schemas, QoS YAML, writer, recovery."""
+"""Pure tests of the MCAP modules (no DDS): mcap_schemas, mcap_qos (QoS YAML), mcap_writer,
+mcap_recover."""
 
 import struct
 
 import pytest
 import yaml
 
-from fm_planner_bringup import mcap_io
-from fm_planner_bringup.mcap_io import (BagWriter, QosFormatError, QosSpec, RecoveringReader,
-                                        RecoveryError, SchemaError, TopicInfo,
-                                        dump_offered_qos, message_definition,
-                                        msg_dependencies, parse_offered_qos, recover)
+from fm_planner_bringup import mcap_recover
+from fm_planner_bringup.mcap_qos import (QosFormatError, QosSpec, dump_offered_qos,
+                                         parse_offered_qos)
+from fm_planner_bringup.mcap_recover import RecoveringReader, RecoveryError, recover
+from fm_planner_bringup.mcap_schemas import (McapIoError, SchemaError, message_definition,
+                                             msg_dependencies)
+from fm_planner_bringup.mcap_writer import BagWriter, TopicInfo
 
 SEP = '\n' + '=' * 80 + '\n'
 
@@ -146,7 +149,7 @@ def test_writer_rejects_bad_use(tmp_path):
     with pytest.raises(ValueError):
         BagWriter(tmp_path / 'y.mcap', chunk_size=10)
     w = _int32_bag(tmp_path / 'z.mcap', 3)
-    with pytest.raises(mcap_io.McapIoError):
+    with pytest.raises(McapIoError):
         w.write('/n', b'\0' * 8, 1)
     w.finish()  # idempotent
     w2 = BagWriter(tmp_path / 'w.mcap', metadata_yaml=False, definition=lambda t: 'int32 d\n')
@@ -190,14 +193,14 @@ def test_not_mcap_is_a_clear_error(tmp_path):
     (tmp_path / 'junk.mcap').write_bytes(b'hello world' * 20)
     with pytest.raises(RecoveryError, match='not an MCAP'):
         list(RecoveringReader(tmp_path / 'junk.mcap').records())
-    with pytest.raises(mcap_io.McapIoError):
+    with pytest.raises(McapIoError):
         recover(tmp_path / 'junk.mcap', tmp_path / 'junk.mcap')
 
 
 def test_recover_cli(tmp_path, capsys):
     _int32_bag(tmp_path / 'k.mcap', 50, finish=False, flush_every=25)
-    assert mcap_io.main([str(tmp_path / 'k.mcap'), '--info']) == 0
+    assert mcap_recover.main([str(tmp_path / 'k.mcap'), '--info']) == 0
     assert 'messages: 50' in capsys.readouterr().out
-    assert mcap_io.main([str(tmp_path / 'k.mcap')]) == 0
+    assert mcap_recover.main([str(tmp_path / 'k.mcap')]) == 0
     assert (tmp_path / 'k.recovered.mcap').is_file()
-    assert mcap_io.main([str(tmp_path / 'nope.mcap')]) == 2
+    assert mcap_recover.main([str(tmp_path / 'nope.mcap')]) == 2

@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 from fm_planner_ros.testing import executable, wait_for
 
-from fm_planner_bringup.mcap_io import RecoveringReader, parse_offered_qos, recover
+from fm_planner_bringup.mcap_qos import parse_offered_qos
+from fm_planner_bringup.mcap_recover import RecoveringReader, recover
 
 HERE = Path(__file__).parent
 pytestmark = pytest.mark.node
@@ -197,7 +198,7 @@ def test_sigkill_recovery(processes, tmp_path):
 
 def test_truncated_inside_chunk_is_dropped_cleanly(tmp_path):
     """A file cut in the middle of a chunk keeps every earlier chunk (pure, no DDS)."""
-    from fm_planner_bringup.mcap_io import BagWriter, TopicInfo
+    from fm_planner_bringup.mcap_writer import BagWriter, TopicInfo
     w = BagWriter(tmp_path / 'a.mcap', compression='zstd', chunk_size=2048,
                   metadata_yaml=False, definition=lambda t: 'int32 data\n')
     w.add_topic(TopicInfo('/n', 'std_msgs/msg/Int32'))

@@ -9,7 +9,8 @@ from pathlib import Path
 import pytest
 from fm_planner_ros.testing import executable, wait_for
 
-from fm_planner_bringup.mcap_io import BagWriter, QosSpec, TopicInfo
+from fm_planner_bringup.mcap_qos import QosSpec
+from fm_planner_bringup.mcap_writer import BagWriter, TopicInfo
 
 HERE = Path(__file__).parent
 sys.path.insert(0, str(HERE))
