@@ -15,12 +15,13 @@
   <exec_depend>fm_planner_msgs</exec_depend>
   <exec_depend>fm_planner_core</exec_depend>
   <exec_depend>fm_planner_ros</exec_depend>
+  <!-- run time: bench_rates and harness (also used by bringup.regression) start fm_planner_sim/vehicle -->
+  <exec_depend>fm_planner_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-pymavlink</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
-  <test_depend>fm_planner_sim</test_depend>
 
   <export>
     <build_type>ament_python</build_type>

@@ -15,12 +15,13 @@
   <exec_depend>fm_planner_msgs</exec_depend>
   <exec_depend>fm_planner_core</exec_depend>
   <exec_depend>fm_planner_ros</exec_depend>
+  <!-- run time: bench_detector and eval_accuracy render frames with fm_planner_sim.camera -->
+  <exec_depend>fm_planner_sim</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
 
   <!-- the synthetic camera feeds the tests, the benchmark and the evaluation -->
-  <test_depend>fm_planner_sim</test_depend>
   <test_depend>python3-pytest</test_depend>
   <!-- only to export the test model (torch.onnx) -->
   <test_depend>python3-torch</test_depend>

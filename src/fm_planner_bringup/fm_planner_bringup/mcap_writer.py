@@ -126,7 +126,6 @@ class BagWriter:
         self.infos: Dict[str, TopicInfo] = {}
         self._unflushed_since: Optional[float] = None
         self.finished = False
-        self.flushes = 0
 
     # -- registration
 
@@ -198,7 +197,6 @@ class BagWriter:
     def _flush_locked(self) -> None:
         self._writer.flush()
         self._unflushed_since = None
-        self.flushes += 1
 
     # -- end
 

@@ -26,9 +26,6 @@ Point = Sequence[float]
 #: margin. 1.0 m (or more) makes S1's goal unreachable, since the goal lies 1.0 m from
 #: the face of the 1 m cube at (0, -5.5); 0.9 m closes the gap in S2.
 DEFAULT_CLEARANCE = 0.7
-#: The paper's 1.2 m safety margin, applied to obstacle centres (``mode="center"``).
-PAPER_CENTER_CLEARANCE = 1.2
-
 
 @dataclass(frozen=True)
 class Box:

@@ -19,7 +19,7 @@ All positions are map ENU [m], velocities [m/s], yaw ENU [rad].
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace as dc_replace
+from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
@@ -290,8 +290,3 @@ class PathFollower:
             velocity=vel, yaw=self._yaw, progress=self._progress, carrot=self._carrot_s,
             waypoint_index=int(self._orig_index[idx]),
             distance_to_goal=max(0.0, self.length - self._progress), reached=reached)
-
-
-def with_cruise(config: FollowerConfig, cruise_speed: float) -> FollowerConfig:
-    """A copy of ``config`` with another cruise speed."""
-    return dc_replace(config, cruise_speed=cruise_speed)

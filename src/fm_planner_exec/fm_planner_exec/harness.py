@@ -8,7 +8,6 @@ command lines with matching UDP ports.
 
 from __future__ import annotations
 
-import math
 import threading
 import time
 from typing import Iterable, Optional, Sequence
@@ -171,7 +170,3 @@ class Observer:
         except Exception:
             pass
         self.node.destroy_node()
-
-
-def track_length(points: Sequence[Sequence[float]]) -> float:
-    return sum(math.dist(a, b) for a, b in zip(points, points[1:]))

@@ -422,7 +422,8 @@ def parse_dialect(text: str, problem: PlanningProblem) -> ParseResult:
                          f'obstacle {w[:12]} does not exist ({n_obs} obstacles)', 'dialect')
         if j >= MAX_VERTICES:
             return _fail(ParseErrorKind.BAD_INDEX,
-                         f'vertex {words[k + 1][:12]} does not exist (v0..v{MAX_VERTICES - 1})', 'dialect')
+                         f'vertex {words[k + 1][:12]} does not exist '
+                         f'(v0..v{MAX_VERTICES - 1})', 'dialect')
         ids.append((i, j))
         k += 2
     if not done:

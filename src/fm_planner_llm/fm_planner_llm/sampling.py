@@ -5,16 +5,15 @@ an HTTP server, anything) and the problem. Each sample is parsed
 (:func:`~fm_planner_llm.parser.parse_response`), checked as the model wrote it
 (``raw_valid``), and refined (:func:`~fm_planner_llm.refine.refine`). The winner is
 the shortest raw-valid sample if there is one, else the shortest repaired one.
-:func:`self_consistency` adds the generation loop and the deadline.
+Drawing the samples within the deadline is the backends' job.
 """
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
-from fm_planner_core.planning import Deadline, ErrorCode, PlanningError, PlanningProblem
+from fm_planner_core.planning import PlanningError, PlanningProblem
 
 from .parser import ParseResult, parse_response
 from .refine import RefineResult, raw_valid, refine
@@ -114,34 +113,3 @@ def select(problem: PlanningProblem, texts: Sequence[str], checker=None,
         sel.best = min(pool, key=lambda s: s.refined.length)
     return sel
 
-
-def self_consistency(generate: Callable[[int, Deadline], list[str]], problem: PlanningProblem,
-                     n: int, deadline: Deadline, rounds: int = 1,
-                     parse: Callable[[str], ParseResult] | None = None) -> Selection:
-    """Draw ``n`` samples per round (``generate(n, deadline)``) until one is valid.
-
-    Stops after ``rounds`` rounds or at the deadline; raises TIMEOUT when the deadline
-    passes before any valid sample exists (raw output kept in the error).
-    """
-    if n < 1:
-        raise PlanningError(ErrorCode.INVALID_REQUEST, f'samples must be >= 1, got {n}')
-    checker = problem.checker()
-    sel = Selection()
-    t0 = time.monotonic()
-    for _ in range(max(1, rounds)):
-        if deadline.expired():
-            break
-        texts = generate(n, deadline)
-        more = select(problem, texts, checker, parse)
-        sel.samples += more.samples
-        valid = [s for s in sel.samples if s.valid]
-        if valid:
-            pool = [s for s in valid if s.raw_valid] or valid
-            sel.best = min(pool, key=lambda s: s.refined.length)
-            break
-    if sel.best is None and deadline.expired():
-        raise PlanningError(ErrorCode.TIMEOUT,
-                            f'no valid sample within {deadline.seconds:.3f} s '
-                            f'({len(sel.samples)} drawn in {time.monotonic() - t0:.3f} s)',
-                            sel.raw_output())
-    return sel

@@ -57,17 +57,6 @@ class Intrinsics:
         if not all(math.isfinite(v) for v in vals) or self.fx <= 0 or self.fy <= 0:
             raise ValueError(f'invalid intrinsics {vals}')
 
-    @property
-    def K(self) -> np.ndarray:
-        """3x3 camera matrix."""
-        return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
-
-    def scaled(self, width: int, height: int) -> 'Intrinsics':
-        """The same lens at another resolution (same field of view)."""
-        sx, sy = width / self.width, height / self.height
-        return Intrinsics(width, height, self.fx * sx, self.fy * sy,
-                          (self.cx + 0.5) * sx - 0.5, (self.cy + 0.5) * sy - 0.5)
-
 
 @dataclass(frozen=True)
 class Mount:
@@ -316,7 +305,7 @@ class RGBDCamera:
             tn = tf = None
             axis = None
             for i in range(3):
-                di, ii = d[i][sl], inv[i][sl]
+                ii = inv[i][sl]
                 a = (np.float32(lo[i]) - o[i]) * ii
                 b = (np.float32(hi[i]) - o[i]) * ii
                 near, far = np.minimum(a, b), np.maximum(a, b)

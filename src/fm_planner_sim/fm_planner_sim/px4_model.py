@@ -278,7 +278,6 @@ class Px4Model:
         self.setpoints_ignored = 0
         self.failsafe = False
         self.failsafe_reason = ''
-        self._lost_since: Optional[float] = None
         self._back_since: Optional[float] = None
         self._vision_times: list[float] = []
         self.vision_count = 0
@@ -600,7 +599,6 @@ class Px4Model:
         """Advance timers: arming, land detector, auto-disarm, failsafes, navigator."""
         self.now = now
         self.state = state
-        p = self.p
         if self._arm_at is not None and now >= self._arm_at:
             self._arm_at = None
             self.armed = True
@@ -670,7 +668,6 @@ class Px4Model:
                 self._back_since = None
             return
         if self.mode != OFFBOARD or not self.armed or self.offboard_signal:
-            self._lost_since = None
             return
         lost_at = (self.setpoint.time + p.com_of_loss_t) if self.setpoint else now
         if now - lost_at >= p.failsafe_delay:

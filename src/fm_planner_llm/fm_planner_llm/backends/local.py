@@ -52,10 +52,6 @@ def weights_sha256(model_dir: Path, adapter_path: str = '') -> str:
     return h.hexdigest()
 
 
-def default_model_path() -> str:
-    return str(DEFAULT_MODEL_DIR)
-
-
 class LocalLLMPlanner(Planner):
     """Planner backed by a local Hugging Face causal LM.
 
@@ -135,7 +131,6 @@ class LocalLLMPlanner(Planner):
         if device.startswith('cuda') and not torch.cuda.is_available():
             raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE, 'device cuda: CUDA unavailable')
         self.device = device
-        t0 = time.monotonic()
         self.tok = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
         dtype = torch.float32 if device == 'cpu' else torch.bfloat16
         model = AutoModelForCausalLM.from_pretrained(str(path), local_files_only=True,
@@ -150,7 +145,6 @@ class LocalLLMPlanner(Planner):
         base = getattr(model, 'get_base_model', lambda: model)()
         self._cache_kw = ('cache' if 'cache' in inspect.signature(type(base).forward).parameters
                           else 'past_key_values')
-        self.load_seconds = time.monotonic() - t0
         self.model_id = path.name + (f'+{Path(adapter_path).name}' if adapter_path else '')
         self.model_sha256 = weights_sha256(path, adapter_path)
         if self.format == 'dialect':
