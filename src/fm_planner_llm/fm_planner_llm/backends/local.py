@@ -11,7 +11,9 @@ segment); any other causal LM gets the paper's chat prompt and answers in JSON.
 
 Per query, ``samples`` answers are drawn in one batch (the first greedy, the others
 at ``temperature``), parsed, checked, refined, and the shortest valid one wins
-(:mod:`fm_planner_llm.sampling`). Generation stops when the deadline passes.
+(:mod:`fm_planner_llm.sampling`). Generation stops when the deadline passes or after
+``max_new_tokens``; an answer past :data:`fm_planner_llm.parser.MAX_ANSWER_BYTES` is
+rejected by the parser (``TOO_LONG``), as for every backend.
 torch and transformers are imported here only, when the backend is created.
 """
 
