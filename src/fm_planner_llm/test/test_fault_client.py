@@ -206,3 +206,44 @@ def test_a_nested_bracket_answer_under_the_cap_is_parsed_well_inside_the_deadlin
         assert time.monotonic() - t0 < 4.0, n
         assert res.error == ErrorCode.NO_VALID_PATH and res.path == [], (n, res.message)
         assert fragment in res.message, (n, res.message)
+
+
+def test_calls_to_one_endpoint_reuse_one_http_connection():
+    """One httpx client per endpoint: three calls (each from a new EndpointClient, as
+    planners are rebuilt) travel over one kept-alive TCP connection."""
+    import json
+    import threading
+    from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+    connections = []
+    answer = json.dumps({'choices': [{'message': {'content': 'hi'},
+                                      'finish_reason': 'stop'}]}).encode()
+
+    class Handler(BaseHTTPRequestHandler):
+        protocol_version = 'HTTP/1.1'              # keep-alive
+
+        def setup(self):                           # once per TCP connection
+            super().setup()
+            connections.append(self.client_address)
+
+        def do_POST(self):
+            self.rfile.read(int(self.headers.get('Content-Length') or 0))
+            self.send_response(200)
+            self.send_header('Content-Type', 'application/json')
+            self.send_header('Content-Length', str(len(answer)))
+            self.end_headers()
+            self.wfile.write(answer)
+
+        def log_message(self, *args):
+            pass
+
+    server = ThreadingHTTPServer(('127.0.0.1', 0), Handler)
+    server.daemon_threads = True
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    try:
+        url = f'http://127.0.0.1:{server.server_address[1]}'
+        for _ in range(3):
+            assert client(url).call('chat', BODY, Deadline(5.0)).text == 'hi'
+        assert len(connections) == 1, connections
+    finally:
+        server.shutdown()
+        server.server_close()
