@@ -29,6 +29,7 @@ import email.utils
 import json
 import logging
 import math
+import os
 import random
 import ssl
 import threading
@@ -101,6 +102,17 @@ def _loop() -> asyncio.AbstractEventLoop:
             threading.Thread(target=loop.run_forever, name='fmp-http', daemon=True).start()
             _http_loop = loop
         return _http_loop
+
+
+def _forget_http_state() -> None:
+    """In a forked child: the loop thread was not copied, so start afresh."""
+    global _http_loop, _http_lock
+    _http_lock = threading.Lock()
+    _http_loop = None
+    _http_clients.clear()
+
+
+os.register_at_fork(after_in_child=_forget_http_state)
 
 
 def _http_client(base_url: str) -> httpx.AsyncClient:
