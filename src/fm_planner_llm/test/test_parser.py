@@ -118,6 +118,11 @@ def test_answers_past_the_cap_are_rejected_unparsed(text):
     problem = load_scenario('s1').problem()
     for res in (parse_response(text, problem), parse_dialect(text, problem)):
         assert res.error == ParseErrorKind.TOO_LONG and str(MAX_ANSWER_BYTES) in res.message
+    # rejected before any parsing: about as dear as parsing a small answer
+    small = '{"waypoints": [[0.0, 6.0, 1.0], [0.0, -7.0, 1.0]]}'
+    parse_response(small, problem)
+    base = _cost(lambda: parse_response(small, problem), reps=20)
+    assert _cost(lambda: parse_response(text, problem), reps=5) < 20 * base
 
 
 @pytest.mark.parametrize('name', sorted(HOSTILE))
