@@ -33,8 +33,8 @@ setup(
         # Planner backends (plugins by id) served by fm_planner_server.
         'fm_planner.planners': [
             'llm_local = fm_planner_llm.backends.local:LocalLLMPlanner',
-            'llm_openai = fm_planner_llm.backends.openai_backend:OpenAIPlanner',
-            'vlm_openai = fm_planner_llm.backends.openai_backend:VLMPlanner',
+            'llm_openai = fm_planner_llm.backends.openai_planner:OpenAIPlanner',
+            'vlm_openai = fm_planner_llm.backends.vlm_planner:VLMPlanner',
         ],
     },
 )

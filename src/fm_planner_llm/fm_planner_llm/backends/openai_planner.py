@@ -13,11 +13,11 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanResult, Planner, PlanningError,
                                       PlanningProblem)
 
 from ..endpoints import EndpointConfigError, resolve_endpoint
-from .openai_params import OPENAI_SCHEMA
 from .openai_transport import EndpointClient
 
 #: JSON schema of the answer, for servers with structured output.
@@ -67,6 +67,28 @@ def _clean_overrides(params: Mapping[str, Any]) -> dict:
             continue
         out[k] = v
     return out
+
+
+#: Parameters of ``llm_openai``; presets for NIM, Hugging Face, vLLM, llama.cpp and
+#: Ollama live in ``config/endpoints.yaml`` ('' / 0 / -1 mean "keep the preset's value").
+OPENAI_SCHEMA: tuple[ParamSpec, ...] = (
+    ParamSpec('endpoint', 'llamacpp-fmp-small', 'preset name in endpoints_file'),
+    ParamSpec('endpoints_file', '', "YAML presets; '' = config/endpoints.yaml or "
+              '$FMP_ENDPOINTS_FILE'),
+    ParamSpec('base_url', '', "override the preset's base_url ('' = keep)"),
+    ParamSpec('model', '', "override the preset's model ('' = keep)"),
+    ParamSpec('temperature', -1.0, 'override; -1 = preset', -1.0, 2.0),
+    ParamSpec('max_tokens', 0, 'override; 0 = preset', 0, 131072),
+    ParamSpec('timeout', 0.0, 'one HTTP attempt [s]; 0 = preset (the deadline caps all)',
+              0.0, 600.0),
+    ParamSpec('samples', 1, 'answers per query; the shortest valid wins', 1, 64),
+    ParamSpec('few_shot', 0, 'solved examples in the paper prompt', 0, 8),
+    ParamSpec('decoding', 'visible', "small-model dialect with llama.cpp grammar: 'visible' = "
+              "only corners reachable by free segments, 'grammar' = syntax only",
+              choices=('visible', 'grammar')),
+    ParamSpec('record_path', '', "JSONL record of every call ('' = off)"),
+    ParamSpec('replay_path', '', "answer from a JSONL record ('' = off)"),
+)
 
 
 class OpenAIPlanner(Planner):

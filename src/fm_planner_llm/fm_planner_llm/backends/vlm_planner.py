@@ -12,10 +12,30 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
+from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import ErrorCode, PlanningError, PlanningProblem
 
-from .openai_params import VLM_SCHEMA
-from .openai_planner import OpenAIPlanner
+from .openai_planner import OPENAI_SCHEMA, OpenAIPlanner
+
+
+def _override(schema, **changes) -> tuple[ParamSpec, ...]:
+    """``schema`` with some entries' fields replaced (``name -> {field: value}``)."""
+    from dataclasses import replace
+    out = []
+    for p in schema:
+        out.append(replace(p, **changes[p.name]) if p.name in changes else p)
+    return tuple(out)
+
+
+#: Parameters of ``vlm_openai``: those of ``llm_openai`` with other defaults, plus the map.
+VLM_SCHEMA: tuple[ParamSpec, ...] = _override(
+    OPENAI_SCHEMA,
+    endpoint={'default': 'openai-gpt-4o', 'description': 'preset name (needs vision: true)'},
+    few_shot={'default': 3, 'description': 'solved example maps (paper: 3)'},
+) + (
+    ParamSpec('image_height', 768, 'map height [px]', 100, 4096),
+    ParamSpec('step', 0.1, 'interpolation step [m] (paper: 0.1)', 0.01, 1.0),
+)
 
 
 class VLMPlanner(OpenAIPlanner):
