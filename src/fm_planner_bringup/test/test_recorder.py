@@ -12,9 +12,10 @@ import time
 from pathlib import Path
 
 import pytest
-from fm_planner_core.testing import executable, wait_for
+from fm_planner_ros.testing import executable, wait_for
 
-from fm_planner_bringup.mcap_io import RecoveringReader, parse_offered_qos, recover
+from fm_planner_bringup.mcap_qos import parse_offered_qos
+from fm_planner_bringup.mcap_recover import RecoveringReader, recover
 
 HERE = Path(__file__).parent
 pytestmark = pytest.mark.node
@@ -54,7 +55,7 @@ def done_counts(processes, pub, timeout=45):
 @pytest.fixture(scope='module')
 def recording(tmp_path_factory):
     """One recording shared by the read-back tests (the expensive part, ~10 s)."""
-    from fm_planner_core.testing import Processes
+    from fm_planner_ros.testing import Processes
     tmp = tmp_path_factory.mktemp('rec')
     procs = Processes(tmp)
     try:
@@ -197,7 +198,7 @@ def test_sigkill_recovery(processes, tmp_path):
 
 def test_truncated_inside_chunk_is_dropped_cleanly(tmp_path):
     """A file cut in the middle of a chunk keeps every earlier chunk (pure, no DDS)."""
-    from fm_planner_bringup.mcap_io import BagWriter, TopicInfo
+    from fm_planner_bringup.mcap_writer import BagWriter, TopicInfo
     w = BagWriter(tmp_path / 'a.mcap', compression='zstd', chunk_size=2048,
                   metadata_yaml=False, definition=lambda t: 'int32 data\n')
     w.add_topic(TopicInfo('/n', 'std_msgs/msg/Int32'))

@@ -8,12 +8,11 @@ command lines with matching UDP ports.
 
 from __future__ import annotations
 
-import math
 import threading
 import time
 from typing import Iterable, Optional, Sequence
 
-from fm_planner_core.testing import executable
+from fm_planner_ros.testing import executable
 
 
 def sim_command(send_port: int, listen_port: int, scenario: str = 's1',
@@ -204,7 +203,3 @@ class Observer:
         except Exception:
             pass
         self.node.destroy_node()
-
-
-def track_length(points: Sequence[Sequence[float]]) -> float:
-    return sum(math.dist(a, b) for a, b in zip(points, points[1:]))

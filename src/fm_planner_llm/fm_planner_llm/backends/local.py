@@ -11,7 +11,9 @@ segment); any other causal LM gets the paper's chat prompt and answers in JSON.
 
 Per query, ``samples`` answers are drawn in one batch (the first greedy, the others
 at ``temperature``), parsed, checked, refined, and the shortest valid one wins
-(:mod:`fm_planner_llm.sampling`). Generation stops when the deadline passes.
+(:mod:`fm_planner_llm.sampling`). Generation stops when the deadline passes or after
+``max_new_tokens``; an answer past :data:`fm_planner_llm.parser.MAX_ANSWER_BYTES` is
+rejected by the parser (``TOO_LONG``), as for every backend.
 torch and transformers are imported here only, when the backend is created.
 """
 
@@ -22,6 +24,7 @@ import math
 import time
 from pathlib import Path
 
+from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import (Deadline, ErrorCode, Planner, PlanningError,
                                       PlanningProblem, PlanResult)
 
@@ -38,8 +41,17 @@ MAX_DIALECT_WAYPOINTS = 16
 DECODINGS = ('visible', 'grammar')
 
 
-def default_model_path() -> str:
-    return str(DEFAULT_MODEL_DIR)
+def weights_sha256(model_dir: Path, adapter_path: str = '') -> str:
+    """sha256 over the weight files of a model directory (and its adapter), in name order."""
+    import hashlib
+    h = hashlib.sha256()
+    dirs = [Path(model_dir)] + ([Path(adapter_path).expanduser()] if adapter_path else [])
+    for d in dirs:
+        for f in sorted(d.glob('*.safetensors')) + sorted(d.glob('*.bin')):
+            with open(f, 'rb') as fh:
+                for chunk in iter(lambda: fh.read(1 << 20), b''):
+                    h.update(chunk)
+    return h.hexdigest()
 
 
 class LocalLLMPlanner(Planner):
@@ -60,6 +72,23 @@ class LocalLLMPlanner(Planner):
     """
 
     id = 'llm_local'
+    param_schema = (
+        ParamSpec('model_path', '', "local transformers model directory; '' = the shipped "
+                  'small planner model (fm_planner_llm/models/fmp-planner-small)'),
+        ParamSpec('adapter_path', '', "PEFT LoRA adapter directory ('' = none)"),
+        ParamSpec('samples', 4, 'answers drawn per query in one batch (self-consistency: the '
+                  'shortest valid one wins; the first is greedy)', 1, 64),
+        ParamSpec('temperature', 0.7, 'sampling temperature of answers 2..samples', 0.0, 5.0),
+        ParamSpec('max_new_tokens', 0, 'generation limit; 0 = 36 (small-model dialect) / 512 '
+                  '(chat models)', 0, 8192),
+        ParamSpec('device', 'cpu', "'cpu', 'cuda' or 'auto'", choices=('cpu', 'cuda', 'auto')),
+        ParamSpec('seed', 0, 'torch seed, re-applied per query (reproducible plans)', 0,
+                  2 ** 31 - 1),
+        ParamSpec('threads', 0, 'torch CPU threads (0 = torch default)', 0, 256),
+        ParamSpec('decoding', 'visible', "dialect models: 'visible' = grammar + collision-aware "
+                  "mask (fm_planner_llm.constrained), 'grammar' = grammar only",
+                  choices=DECODINGS),
+    )
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
@@ -104,7 +133,6 @@ class LocalLLMPlanner(Planner):
         if device.startswith('cuda') and not torch.cuda.is_available():
             raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE, 'device cuda: CUDA unavailable')
         self.device = device
-        t0 = time.monotonic()
         self.tok = AutoTokenizer.from_pretrained(str(path), local_files_only=True)
         dtype = torch.float32 if device == 'cpu' else torch.bfloat16
         model = AutoModelForCausalLM.from_pretrained(str(path), local_files_only=True,
@@ -119,7 +147,8 @@ class LocalLLMPlanner(Planner):
         base = getattr(model, 'get_base_model', lambda: model)()
         self._cache_kw = ('cache' if 'cache' in inspect.signature(type(base).forward).parameters
                           else 'past_key_values')
-        self.load_seconds = time.monotonic() - t0
+        self.model_id = path.name + (f'+{Path(adapter_path).name}' if adapter_path else '')
+        self.model_sha256 = weights_sha256(path, adapter_path)
         if self.format == 'dialect':
             vocab = self.tok.get_vocab()
             self._word = {p[1:]: i for p, i in vocab.items() if p.startswith('▁')}
@@ -151,6 +180,8 @@ class LocalLLMPlanner(Planner):
         best = sel.best
         info['repaired'] = best.refined.repaired
         info['repairs'] = best.refined.actions
+        info['chosen'] = sel.samples.index(best)
+        info['refined_waypoints'] = list(best.refined.waypoints)
         return PlanResult(path=best.refined.waypoints, waypoints=best.parsed.waypoints,
                           planner_id=self.id, raw_output=best.text, info=info)
 
