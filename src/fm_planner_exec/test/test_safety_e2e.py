@@ -15,7 +15,7 @@ import pytest
 
 from fm_planner_core.geometry import Box, CollisionChecker
 from fm_planner_core.scenarios import load_scenario
-from fm_planner_core.testing import free_udp_port, wait_for
+from fm_planner_ros.testing import free_udp_port, wait_for
 from fm_planner_exec.harness import Observer, executor_command, sim_command
 
 pytestmark = [pytest.mark.node, pytest.mark.e2e]
