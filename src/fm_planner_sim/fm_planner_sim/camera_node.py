@@ -24,13 +24,12 @@ import math
 import sys
 import threading
 
-import rclpy
+from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from fm_planner_ros.node import run_node
+from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                SetParametersResult)
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
@@ -44,58 +43,51 @@ from .camera import (CameraInfoData, Imperfections, Intrinsics, Mount, RGBDCamer
                      room_from_bounds)
 
 
-def _fp(lo, hi):
-    return [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
-
-
-def _int(lo, hi):
-    return [IntegerRange(from_value=int(lo), to_value=int(hi), step=1)]
-
-
 _RS = Imperfections.realsense()
-# name: (default, description, range, read_only)
-PARAMS = {
-    'scenario': ('', "scenario name or YAML path to load obstacles from ('' = sim/obstacles)",
-                 None, True),
-    'rate': (15.0, 'frames per second [Hz]', _fp(0.1, 120.0), True),
-    'width': (640, 'image width [px]', _int(16, 4096), True),
-    'height': (480, 'image height [px]', _int(16, 4096), True),
-    'fx': (615.0, 'focal length x at width x height [px]', _fp(1.0, 1e5), True),
-    'fy': (615.0, 'focal length y [px]', _fp(1.0, 1e5), True),
-    'cx': (-1.0, 'principal point x [px] (-1 = centre)', _fp(-1.0, 1e5), True),
-    'cy': (-1.0, 'principal point y [px] (-1 = centre)', _fp(-1.0, 1e5), True),
-    'depth_encoding': ('16UC1', "'16UC1' (mm, 0 = no data) or '32FC1' (m, NaN = no data)",
-                       None, True),
-    'camera_mount_xyz': ([0.1, 0.0, 0.0], 'camera in base_link (FLU) [m]', None, True),
-    'camera_mount_rpy': ([0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]', None, True),
-    'frame_id': ('camera_color_optical_frame', 'frame of the images', None, True),
-    'bounds': ([0.0], 'workspace [xmin, xmax, ymin, ymax, zmin, zmax] the walls surround, '
-               'with sim/obstacles; [0.0] = the paper workspace', None, True),
-    'wall_margin': (1.0, 'walls this far outside the scenario bounds [m]; < 0 = no walls',
-                    _fp(-1.0, 100.0), True),
-    'pose_topic': ('sim/pose', 'ground-truth vehicle pose (PoseStamped)', None, True),
-    'initial_pose': ([0.0], "[x, y, z, yaw] to render from until a pose arrives on "
-                     "pose_topic, frames stamped with the node clock (a detector then needs "
-                     "the same pose); [0.0] = render nothing until a pose arrives", None, True),
-    'imperfections': (False, 'enable the sensor imperfections below', None, False),
-    'min_range': (_RS.min_range, 'depth nearer than this reads 0 [m]', _fp(0.0, 100.0), False),
-    'max_range': (_RS.max_range, 'depth farther than this reads 0 [m]', _fp(0.1, 100.0), False),
-    'depth_noise_base': (_RS.depth_noise_base, 'depth sigma constant part [m]',
-                         _fp(0.0, 1.0), False),
-    'depth_noise_coeff': (_RS.depth_noise_coeff, 'depth sigma = base + coeff * z^2 [1/m]',
-                          _fp(0.0, 1.0), False),
-    'edge_hole_px': (_RS.edge_hole_px, 'half-width of hole bands at depth edges [px]',
-                     _int(0, 50), False),
-    'edge_hole_prob': (_RS.edge_hole_prob, 'hole probability in those bands',
-                       _fp(0.0, 1.0), False),
-    'dropout_prob': (_RS.dropout_prob, 'probability of a pixel without depth',
-                     _fp(0.0, 1.0), False),
-    'color_noise_std': (_RS.color_noise_std, 'colour noise sigma [0-255]', _fp(0.0, 255.0), False),
-    'exposure_std': (_RS.exposure_std, 'relative per-frame gain jitter', _fp(0.0, 1.0), False),
-    'seed': (0, 'noise seed', _int(0, 2 ** 31 - 1), True),
-    'ground_truth_min_px': (20, 'pixels a box needs to count as in view', _int(1, 100000),
-                            False),
-}
+#: The camera's parameters.
+PARAMS = (
+    ParamSpec('scenario', '', "scenario name or YAML path to load obstacles from "
+              "('' = sim/obstacles)", read_only=True),
+    ParamSpec('rate', 15.0, 'frames per second [Hz]', 0.1, 120.0, read_only=True),
+    ParamSpec('width', 640, 'image width [px]', 16, 4096, read_only=True),
+    ParamSpec('height', 480, 'image height [px]', 16, 4096, read_only=True),
+    ParamSpec('fx', 615.0, 'focal length x at width x height [px]', 1.0, 1e5, read_only=True),
+    ParamSpec('fy', 615.0, 'focal length y [px]', 1.0, 1e5, read_only=True),
+    ParamSpec('cx', -1.0, 'principal point x [px] (-1 = centre)', -1.0, 1e5, read_only=True),
+    ParamSpec('cy', -1.0, 'principal point y [px] (-1 = centre)', -1.0, 1e5, read_only=True),
+    ParamSpec('depth_encoding', '16UC1', "'16UC1' (mm, 0 = no data) or '32FC1' (m, NaN = "
+              "no data)", choices=('16UC1', '32FC1'), read_only=True),
+    ParamSpec('camera_mount_xyz', [0.1, 0.0, 0.0], 'camera in base_link (FLU) [m]', read_only=True),
+    ParamSpec('camera_mount_rpy', [0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]',
+              read_only=True),
+    ParamSpec('frame_id', 'camera_color_optical_frame', 'frame of the images', read_only=True),
+    ParamSpec('bounds', [0.0], 'workspace [xmin, xmax, ymin, ymax, zmin, zmax] the walls surround, '
+              'with sim/obstacles; [0.0] = the paper workspace', read_only=True),
+    ParamSpec('wall_margin', 1.0, 'walls this far outside the scenario bounds [m]; < 0 = no '
+              'walls', -1.0, 100.0, read_only=True),
+    ParamSpec('pose_topic', 'sim/pose', 'ground-truth vehicle pose (PoseStamped)', read_only=True),
+    ParamSpec('initial_pose', [0.0], "[x, y, z, yaw] to render from until a pose arrives on "
+              "pose_topic, frames stamped with the node clock (a detector then needs "
+              "the same pose); [0.0] = render nothing until a pose arrives", read_only=True),
+    ParamSpec('imperfections', False, 'enable the sensor imperfections below'),
+    ParamSpec('min_range', _RS.min_range, 'depth nearer than this reads 0 [m]', 0.0, 100.0),
+    ParamSpec('max_range', _RS.max_range, 'depth farther than this reads 0 [m]', 0.1, 100.0),
+    ParamSpec('depth_noise_base', _RS.depth_noise_base, 'depth sigma constant part [m]',
+              0.0, 1.0),
+    ParamSpec('depth_noise_coeff', _RS.depth_noise_coeff, 'depth sigma = base + coeff * z^2 '
+              '[1/m]', 0.0, 1.0),
+    ParamSpec('edge_hole_px', _RS.edge_hole_px, 'half-width of hole bands at depth edges [px]',
+              0, 50),
+    ParamSpec('edge_hole_prob', _RS.edge_hole_prob, 'hole probability in those bands',
+              0.0, 1.0),
+    ParamSpec('dropout_prob', _RS.dropout_prob, 'probability of a pixel without depth',
+              0.0, 1.0),
+    ParamSpec('color_noise_std', _RS.color_noise_std, 'colour noise sigma [0-255]',
+              0.0, 255.0),
+    ParamSpec('exposure_std', _RS.exposure_std, 'relative per-frame gain jitter', 0.0, 1.0),
+    ParamSpec('seed', 0, 'noise seed', 0, 2 ** 31 - 1, read_only=True),
+    ParamSpec('ground_truth_min_px', 20, 'pixels a box needs to count as in view', 1, 100000),
+)
 
 
 class CameraNode(Node):
@@ -103,18 +95,11 @@ class CameraNode(Node):
 
     def __init__(self, scenario: str | None = None, **kwargs):
         super().__init__('camera', **kwargs)
-        for name, (default, desc, rng, ro) in PARAMS.items():
-            d = ParameterDescriptor(description=desc, read_only=ro)
-            if rng and isinstance(rng[0], FloatingPointRange):
-                d.floating_point_range = rng
-            elif rng:
-                d.integer_range = rng
-            self.declare_parameter(name, default, d)
-        g = {n: self.get_parameter(n).value for n in PARAMS}
+        self.params = NodeParameters(self, PARAMS, validator=self._imperfections,
+                                     on_change=self._on_params)
+        g = dict(self.params.values)
         if scenario:
             g['scenario'] = scenario
-        if g['depth_encoding'] not in ('16UC1', '32FC1'):
-            raise ValueError("depth_encoding must be '16UC1' or '32FC1'")
         w, h = g['width'], g['height']
         self.intr = Intrinsics(w, h, g['fx'], g['fy'], g['cx'] if g['cx'] >= 0 else w / 2.0,
                                g['cy'] if g['cy'] >= 0 else h / 2.0)
@@ -145,7 +130,6 @@ class CameraNode(Node):
             self._pose = (None, tuple(ip[:3]), quat_from_yaw(ip[3]))
         elif ip != [0.0]:
             raise ValueError(f'initial_pose needs [x, y, z, yaw], got {ip}')
-        self.add_on_set_parameters_callback(self._on_set)
 
         inputs = MutuallyExclusiveCallbackGroup()
         render = MutuallyExclusiveCallbackGroup()
@@ -177,15 +161,8 @@ class CameraNode(Node):
                              color_noise_std=g['color_noise_std'],
                              exposure_std=g['exposure_std'])
 
-    def _on_set(self, params) -> SetParametersResult:
-        g = {n: self.get_parameter(n).value for n in PARAMS}
-        g.update({q.name: q.value for q in params if q.name in PARAMS})
-        try:
-            imp = self._imperfections(g)
-        except ValueError as e:
-            return SetParametersResult(successful=False, reason=str(e))
-        self.cam.imperfections = imp
-        return SetParametersResult(successful=True)
+    def _on_params(self, imperfections: Imperfections, changed) -> None:
+        self.cam.imperfections = imperfections
 
     def _set_world(self, boxes, bounds=None) -> None:
         with self._lock:
@@ -277,20 +254,8 @@ def main(args=None):
             return 2
         scenario = argv[i + 1]
         del argv[i:i + 2]
-    rclpy.init(args=argv)
-    node = None
-    try:
-        node = CameraNode(scenario=scenario)
-        executor = MultiThreadedExecutor(num_threads=2)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    return run_node(lambda: CameraNode(scenario=scenario), 'camera', args=argv, threads=2)
 
 
 if __name__ == '__main__':
-    main()
+    sys.exit(main())
