@@ -359,7 +359,12 @@ def interpolate(path: Sequence[Point], step: float = 0.5) -> list[tuple[float, f
 
 
 def simplify(path: Sequence[Point], checker: CollisionChecker) -> list[tuple[float, ...]]:
-    """Greedy shortcutting: drop waypoints whose neighbours see each other freely."""
+    """Greedy shortcutting: drop waypoints whose neighbours see each other freely.
+
+    ``checker``: anything with ``segment_free(a, b)``: the shared checker, or a faster
+    conservative screen such as :class:`~fm_planner_core.planners.planar.PlanarWorld`
+    (whose result the caller then re-checks).
+    """
     pts = [tuple(float(v) for v in p) for p in path]
     if len(pts) <= 2:
         return pts

@@ -14,11 +14,13 @@ decoder can forbid the others, exactly as a grammar forbids ill-formed words:
 * ``G`` is allowed when the segment from the current corner to the goal is free.
 
 The model still chooses the route (which side of which obstacle, in which order);
-the mask only removes words that would make it collide or turn back. Segment tests
-are those of the exact ``visibility`` planner
-(:class:`~fm_planner_core.planners.planar.PlanarWorld`: the planar clearance zones,
+the mask only removes words that would make it collide or turn back. The graph,
+its segment tests and the cost-to-go are core's :mod:`fm_planner_core.corner_graph`,
+the same as the exact ``visibility`` planner's (the planar clearance zones of
+:class:`~fm_planner_core.planners.planar.PlanarWorld`, with per-altitude radii,
 conservative over the altitude change), computed once per query for every pair of
-corners; the decoded answer is then checked again with the shared 3D collision
+corners; this module adds only the dialect's node numbering and the progress and
+corner-budget rules. The decoded answer is then checked again with the shared 3D collision
 checker like any other answer. :class:`DialectConstraint` is the mask of
 ``llm_local``; :func:`visible_grammar` is the same rule as a llama.cpp GBNF grammar
 for ``llm_openai``.
@@ -30,8 +32,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fm_planner_core import corner_graph
+from fm_planner_core.corner_graph import EPSILON, inflated_vertices
 from fm_planner_core.planners.planar import PlanarWorld
-from fm_planner_core.planners.visibility import EPSILON, inflated_vertices
 from fm_planner_core.planning import Deadline, PlanningProblem
 
 from .tokenizer import MAX_VERTICES
@@ -45,21 +48,20 @@ PROGRESS_EPS = 1e-6
 
 
 @dataclass
-class CornerGraph:
-    """Free corners and their pairwise visibility for one (dialect-framed) problem.
+class CornerGraph(corner_graph.CornerGraph):
+    """The core corner graph in the dialect's numbering, for one dialect-framed problem.
+
+    Nodes: 0 = start, ``1 + 8 i + j`` = corner ``o<i> v<j>`` (every obstacle of the
+    framed problem, its octagon at the problem's clearance: the points the parser
+    decodes those words to), N - 1 = goal. ``free``, ``visible`` and ``lengths`` are
+    those of :class:`fm_planner_core.corner_graph.CornerGraph` (the per-altitude zones
+    of :class:`~fm_planner_core.planners.planar.PlanarWorld`).
 
     Attributes:
         n_obstacles: obstacles of the framed problem (answer indices refer to them).
-        free: (N,) node lies in free space; node 0 = start, 1 + 8 i + j = corner
-            ``o<i> v<j>``, N - 1 = goal.
-        visible: (N, N) symmetric: the straight segment between two nodes is free.
-        lengths: (N, N) planar distances between nodes [m].
     """
 
-    n_obstacles: int
-    free: np.ndarray
-    visible: np.ndarray
-    lengths: np.ndarray
+    n_obstacles: int = 0
 
     @property
     def goal(self) -> int:
@@ -74,28 +76,14 @@ class CornerGraph:
     def build(cls, problem: PlanningProblem, deadline: Deadline | None = None,
               chunk: int = 4096) -> 'CornerGraph':
         """All corners of ``problem`` (already in the dialect frame) and their visibility."""
-        world = PlanarWorld(problem)
-        pts = [np.asarray(problem.start[:2], dtype=float)]
+        pts = [tuple(problem.start[:2])]
         for box in problem.obstacles:
-            verts = inflated_vertices(box, problem.clearance + EPSILON, 1, problem.mode)
-            pts += [np.asarray(v, dtype=float) for v in verts]
-        pts.append(np.asarray(problem.goal[:2], dtype=float))
-        pts = np.asarray(pts)
-        n = len(pts)
-        free = world.points_free(pts)
-        free[0] = free[-1] = True  # start and goal are the request's (validated there)
-        visible = np.zeros((n, n), dtype=bool)
-        iu, ju = np.triu_indices(n, k=1)
-        both = free[iu] & free[ju]
-        iu, ju = iu[both], ju[both]
-        for s in range(0, len(iu), chunk):
-            if deadline is not None:
-                deadline.check('corner visibility')
-            a, b = iu[s:s + chunk], ju[s:s + chunk]
-            visible[a, b] = world.segments_free(pts[a], pts[b])
-        visible |= visible.T
-        lengths = np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=2)
-        return cls(len(problem.obstacles), free, visible, lengths)
+            pts += inflated_vertices(box, problem.clearance + EPSILON, 1, problem.mode)
+        pts.append(tuple(problem.goal[:2]))
+        # Start and goal are the request's (validated there).
+        return super().build(PlanarWorld(problem), pts, always_free=(START, len(pts) - 1),
+                             deadline=deadline, chunk=chunk,
+                             n_obstacles=len(problem.obstacles))
 
 
 @dataclass
@@ -126,29 +114,16 @@ class DialectConstraint:
         self.graph = graph
         n = graph.n_obstacles
         self._corners = 1 + MAX_VERTICES * np.arange(n)[:, None] + np.arange(MAX_VERTICES)
-        self._adj = graph.visible & graph.free[:, None] & graph.free[None, :]
-        self.cost_to_go, self.hops = self._progress_graph()
+        self._adj = graph.visible  # only free nodes see anything
+        # The start is never a waypoint: nothing routes through it.
+        self.cost_to_go = graph.cost_to_go(graph.goal, no_through=(START,))
+        self.hops = self._hops()
 
-    def _progress_graph(self) -> tuple[np.ndarray, np.ndarray]:
-        """(cost-to-go [m], fewest corners to the goal along progressing routes) per node."""
+    def _hops(self) -> np.ndarray:
+        """Fewest corners to the goal along progressing routes, per node (inf = none)."""
         g = self.graph
-        n = len(g.free)
-        pts_d = self.graph.lengths
-        cost = np.full(n, np.inf)
-        cost[g.goal] = 0.0
-        done = np.zeros(n, dtype=bool)
-        usable = g.free.copy()
-        for _ in range(n):
-            cand = np.where(done | ~np.isfinite(cost), np.inf, cost)
-            u = int(np.argmin(cand))
-            if not np.isfinite(cand[u]):
-                break
-            done[u] = True
-            if u == START:
-                continue  # the start is never a waypoint: nothing routes through it
-            nb = self._adj[u] & usable & ~done
-            cost[nb] = np.minimum(cost[nb], cost[u] + pts_d[u, nb])
-        hops = np.full(n, np.inf)
+        cost = self.cost_to_go
+        hops = np.full(len(g.free), np.inf)
         hops[g.goal] = 0.0
         for u in np.argsort(cost):
             if u == g.goal or not np.isfinite(cost[u]):
@@ -157,7 +132,7 @@ class DialectConstraint:
             nxt[START] = False
             if np.any(nxt):
                 hops[u] = 1.0 + float(np.min(hops[nxt]))
-        return cost, hops
+        return hops
 
     def _allowed_corners(self, state: DecodeState, slots: int) -> np.ndarray:
         """(n_obstacles, 8) corners allowed next; ``slots`` = corners the answer may still name."""

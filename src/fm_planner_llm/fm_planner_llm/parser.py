@@ -384,7 +384,7 @@ def _validate(pts: list, fmt: str, max_abs: float, default_z: float | None) -> P
 
 def parse_dialect(text: str, problem: PlanningProblem) -> ParseResult:
     """Decode ``W o<i> v<j> ... G`` against ``problem``; start and goal included."""
-    from fm_planner_core.planners.visibility import EPSILON, inflated_vertices
+    from fm_planner_core.corner_graph import EPSILON, inflated_vertices
 
     from .prompt import dialect_frame
     if not isinstance(text, str):

@@ -21,7 +21,7 @@ the straight start-goal line (positive: left of the direction of travel). Obstac
 mirrored in y when the goal lies north of the start, so that the route always runs
 "down" the list. The answer names the interior waypoints as corners of the
 obstacles' clearance octagons, ``o<i> v<j>`` = vertex j of
-:func:`fm_planner_core.planners.visibility.inflated_vertices` (k = 1, counter-
+:func:`fm_planner_core.corner_graph.inflated_vertices` (k = 1, counter-
 clockwise from the (+x, -y) corner) of the i-th listed obstacle at the problem's
 clearance; the model never does coordinate arithmetic. :func:`dialect_frame`
 defines the frame, :func:`fm_planner_llm.parser.parse_dialect` decodes an answer.

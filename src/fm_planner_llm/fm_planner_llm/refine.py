@@ -12,12 +12,17 @@
 3. detour: a segment that still passes too close to an obstacle gets a detour around
    that obstacle's corner(s): the shortest free chain of up to
    :data:`MAX_DETOUR_VERTICES` consecutive vertices of its clearance octagon
-   (:func:`~fm_planner_core.planners.visibility.inflated_vertices`);
+   (:func:`~fm_planner_core.corner_graph.inflated_vertices`), else the shortest route
+   through the corners of it and the obstacles whose zones touch it
+   (:class:`~fm_planner_core.corner_graph.CornerGraph`);
 4. shortcut: waypoints whose neighbours see each other are dropped;
 5. re-check with the shared checker, then interpolate at ``problem.step`` (paper: 0.5 m).
 
-The repair loop screens with fast, conservative planar footprint distances; every
-result is accepted only when the shared 3D checker passes it.
+The repair loop screens with the planar zones of
+:class:`~fm_planner_core.planners.planar.PlanarWorld` (the classical planners' and the
+corner graph's), with each obstacle's radius for the altitude extent of the path being
+repaired: conservative, so a planar-free path is free in 3D; every result is accepted
+only when the shared 3D checker passes it.
 """
 
 from __future__ import annotations
@@ -28,9 +33,10 @@ from typing import Sequence
 
 import numpy as np
 
-from fm_planner_core.geometry import CollisionChecker, interpolate, path_length
+from fm_planner_core.corner_graph import CornerGraph, inflated_vertices, zone_corners
+from fm_planner_core.geometry import CollisionChecker, interpolate, path_length, simplify
 from fm_planner_core.planning import ErrorCode, PlanningError, PlanningProblem
-from fm_planner_core.planners.planar import segment_rect_distance
+from fm_planner_core.planners.planar import PlanarWorld
 
 #: Extra distance beyond the clearance for pushed points and detour vertices [m].
 MARGIN = 1e-3
@@ -91,11 +97,10 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
             continue
         pts.append(q)
     was_valid = raw_valid(problem, [tuple(p) for p in pts], checker) if pts else False
-    planar = _Planar(checker)
     if was_valid:
         out = with_endpoints(problem, [tuple(p) for p in pts])
         if shortcut:
-            out = _checked_shortcut(out, planar, checker)
+            out = _checked_shortcut(out, _world(problem, checker, out), checker)
         return RefineResult(out, _dense(problem, out), True, False, actions)
 
     start, goal = np.asarray(problem.start, float), np.asarray(problem.goal, float)
@@ -126,15 +131,17 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
             actions.append('pushed a waypoint out of a clearance zone')
         interior.append(q)
     pts = _dedupe([start] + interior + [goal])
+    # Detours and drops keep every z inside this extent, so its radii hold throughout.
+    world = _world(problem, checker, pts)
     # 3. detours around the corner of the blocking obstacle
     for _ in range(MAX_ITERATIONS):
-        hit = planar.first_collision(pts)
+        hit = _first_collision(world, pts)
         if hit is None:
             break
         i, j = hit
-        chain = _detour(pts[i], pts[i + 1], j, checker, planar)
-        if chain is None or not _chain_free(pts[i], chain, pts[i + 1], planar):
-            chain = _cluster_detour(pts[i], pts[i + 1], j, checker, planar) or chain
+        chain = _detour(pts[i], pts[i + 1], j, checker, world)
+        if chain is None or not _chain_free(pts[i], chain, pts[i + 1], checker, world):
+            chain = _cluster_detour(pts[i], pts[i + 1], j, checker, world) or chain
         if chain is None:
             # No corner route: give up the waypoint that makes this segment (the
             # model's, never start or goal) and let the next round re-route.
@@ -154,71 +161,41 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
     if violation is not None:
         raise PlanningError(ErrorCode.NO_VALID_PATH, f'refined path still collides: {violation}')
     if shortcut:
-        out = _checked_shortcut(out, planar, checker)
+        out = _checked_shortcut(out, world, checker)
     # Interpolation only adds points on checked segments (run_planner re-checks anyway).
     return RefineResult(out, _dense(problem, out), False, True, actions)
 
 
-def _checked_shortcut(pts: list, planar: '_Planar', checker: CollisionChecker) -> list:
-    """Planar-screened shortcut, kept only if the shared checker agrees."""
-    short = [tuple(float(c) for c in p) for p in planar.shortcut(list(pts))]
+def _world(problem: PlanningProblem, checker: CollisionChecker, pts) -> PlanarWorld:
+    """Planar zones of ``checker``'s obstacles, radii valid over the z extent of ``pts``."""
+    view = problem.with_(obstacles=tuple(checker.obstacles), clearance=checker.clearance,
+                         mode=checker.mode,
+                         **({} if checker.bounds is None else {'bounds': checker.bounds}))
+    zs = [float(p[2]) for p in pts] or [float(problem.start[2])]
+    return PlanarWorld(view, z_range=(min(zs), max(zs)))
+
+
+def _checked_shortcut(pts: list, world: PlanarWorld, checker: CollisionChecker) -> list:
+    """Planar-screened shortcut (the greedy :func:`simplify`), kept only if the shared
+    checker agrees."""
+    short = simplify(pts, world)
     if len(short) < len(pts) and checker.first_violation(short) is None:
         return short
     return [tuple(float(c) for c in p) for p in pts]
 
 
-class _Planar:
-    """Conservative planar tests (pure Python, fast for one segment) for the repair loop.
+def _first_collision(world: PlanarWorld, pts) -> tuple[int, int] | None:
+    """(segment, obstacle) of the first segment entering a zone (deepest zone), or None."""
+    for i in range(len(pts) - 1):
+        blockers = world.segment_blockers(pts[i], pts[i + 1])
+        if blockers:
+            return i, blockers[0]
+    return None
 
-    The footprint distance in the plane never exceeds the 3D distance, so "free" here
-    implies free for the shared checker; the final verdict is the shared checker's.
-    """
 
-    def __init__(self, checker: CollisionChecker):
-        self.c = float(checker.clearance)
-        if checker.mode == 'center':
-            self.rects = [(o.center[0], o.center[1], o.center[0], o.center[1])
-                          for o in checker.obstacles]
-        else:
-            self.rects = [(float(o.lo[0]), float(o.lo[1]), float(o.hi[0]), float(o.hi[1]))
-                          for o in checker.obstacles]
-        self.checker = checker
-
-    def dists(self, p, q) -> list[float]:
-        return [segment_rect_distance(p[0], p[1], q[0], q[1], *r) for r in self.rects]
-
-    def in_bounds(self, p) -> bool:
-        b = self.checker.bounds
-        return b is None or (b.xmin - 1e-9 <= p[0] <= b.xmax + 1e-9
-                             and b.ymin - 1e-9 <= p[1] <= b.ymax + 1e-9
-                             and b.zmin - 1e-9 <= p[2] <= b.zmax + 1e-9)
-
-    def shortcut(self, pts: list) -> list:
-        """Greedy shortcutting: from each kept point, jump to the farthest visible one."""
-        if len(pts) <= 2:
-            return list(pts)
-        out = [pts[0]]
-        i = 0
-        while i < len(pts) - 1:
-            j = len(pts) - 1
-            while j > i + 1 and not self.seg(pts[i], pts[j])[1]:
-                j -= 1
-            out.append(pts[j])
-            i = j
-        return out
-
-    def seg(self, p, q) -> tuple[list[float], bool]:
-        d = self.dists(p, q)
-        ok = self.in_bounds(p) and self.in_bounds(q) and all(v >= self.c for v in d)
-        return d, ok
-
-    def first_collision(self, pts) -> tuple[int, int] | None:
-        """(segment, obstacle) of the first too-close segment, or None."""
-        for i in range(len(pts) - 1):
-            d = self.dists(pts[i], pts[i + 1])
-            if d and min(d) < self.c:
-                return i, int(np.argmin(d))
-        return None
+def _segment_free(checker: CollisionChecker, world: PlanarWorld, p, q) -> bool:
+    """Planar screen of one segment: both ends in the (3D) bounds, no zone entered."""
+    return checker.in_bounds(p) and checker.in_bounds(q) and not world.segment_blockers(p, q)
 
 
 def _dense(problem: PlanningProblem, pts: list) -> list[tuple[float, float, float]]:
@@ -277,15 +254,15 @@ def _push_out(p: np.ndarray, checker: CollisionChecker, problem: PlanningProblem
 
 
 def _detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
-            planar: _Planar) -> list[np.ndarray] | None:
+            world: PlanarWorld) -> list[np.ndarray] | None:
     """Shortest free chain of consecutive octagon vertices of obstacle ``j`` from a to b.
 
-    A chain that clears obstacle ``j`` but meets another is accepted as progress
-    when no fully free chain exists (the caller's loop then repairs the rest).
+    The octagon is that of ``j``'s planar zone (its radius at this altitude). A chain
+    that clears obstacle ``j`` but meets another is accepted as progress when no fully
+    free chain exists (the caller's loop then repairs the rest).
     """
-    from fm_planner_core.planners.visibility import inflated_vertices
     box = checker.obstacles[j]
-    verts = inflated_vertices(box, checker.clearance + MARGIN, 1, checker.mode)
+    verts = inflated_vertices(box, world.radius_of(j) + MARGIN, 1, checker.mode)
     n = len(verts)
     z = 0.5 * (a[2] + b[2])
     cand = [np.array((x, y, z)) for x, y in verts]
@@ -295,9 +272,9 @@ def _detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
     def seg(key, p, q):
         """(clears obstacle j, free of everything) for segment p-q, cached by key."""
         if key not in cache:
-            d, ok = planar.seg(p, q)
-            inb = planar.in_bounds(p) and planar.in_bounds(q)
-            cache[key] = (inb and d[j] >= planar.c, ok)
+            inb = checker.in_bounds(p) and checker.in_bounds(q)
+            blockers = world.segment_blockers(p, q)
+            cache[key] = (inb and j not in blockers, inb and not blockers)
         return cache[key]
 
     best, best_len = None, math.inf
@@ -332,77 +309,38 @@ def _detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
     return best if best is not None else partial
 
 
-def _chain_free(a, chain, b, planar: '_Planar') -> bool:
+def _chain_free(a, chain, b, checker: CollisionChecker, world: PlanarWorld) -> bool:
     seq = [a] + list(chain) + [b]
-    return all(planar.seg(p, q)[1] for p, q in zip(seq[:-1], seq[1:]))
+    return all(_segment_free(checker, world, p, q) for p, q in zip(seq[:-1], seq[1:]))
 
 
 def _cluster_detour(a: np.ndarray, b: np.ndarray, j: int, checker: CollisionChecker,
-                    planar: '_Planar') -> list[np.ndarray] | None:
+                    world: PlanarWorld) -> list[np.ndarray] | None:
     """Shortest free route from a to b around obstacle ``j`` and the obstacles it touches.
 
-    The cluster is ``j`` plus every obstacle whose clearance zone overlaps a cluster
+    The cluster is ``j`` plus every obstacle whose planar zone overlaps a cluster
     member's (narrow gaps the vehicle cannot pass), up to :data:`MAX_CLUSTER`
-    obstacles; the route bends only at their octagon corners (Dijkstra).
+    obstacles; the route bends only at their octagon corners (the core corner graph).
     """
-    import heapq
-    from fm_planner_core.planners.visibility import inflated_vertices
-    c = planar.c
+    zone = {owner: z for z, owner in enumerate(world.owners)}
     cluster = [j]
     k = 0
     while k < len(cluster) and len(cluster) < MAX_CLUSTER:
-        lx, ly, hx, hy = planar.rects[cluster[k]]
-        for m, (mx0, my0, mx1, my1) in enumerate(planar.rects):
+        zk = zone[cluster[k]]
+        (lx, ly), (hx, hy) = world.lo[zk], world.hi[zk]
+        for m, zm in zone.items():
             if m in cluster:
                 continue
+            (mx0, my0), (mx1, my1) = world.lo[zm], world.hi[zm]
             gap = math.hypot(max(mx0 - hx, lx - mx1, 0.0), max(my0 - hy, ly - my1, 0.0))
-            if gap < 2.0 * c and len(cluster) < MAX_CLUSTER:
+            if gap < world.radius[zk] + world.radius[zm] and len(cluster) < MAX_CLUSTER:
                 cluster.append(m)
         k += 1
-    from fm_planner_core.planners.planar import segments_rects_distance
-    z = 0.5 * (a[2] + b[2])
-    nodes = [a, b]
-    for m in cluster:
-        for x, y in inflated_vertices(checker.obstacles[m], c + MARGIN, 1, checker.mode):
-            v = np.array((x, y, z))
-            if planar.in_bounds(v):
-                nodes.append(v)
-    pts = np.asarray(nodes)
-    n = len(pts)
-    rects = np.asarray(planar.rects, dtype=float).reshape(-1, 4)
-    iu, ju = np.triu_indices(n, k=1)
-    d = segments_rects_distance(pts[iu, :2], pts[ju, :2], rects[:, :2], rects[:, 2:])
-    ok = np.all(d >= c, axis=1)
-    # vertices inside another zone are unusable (zero-length segments)
-    dv = segments_rects_distance(pts[:, :2], pts[:, :2], rects[:, :2], rects[:, 2:])
-    node_ok = np.all(dv >= c, axis=1)
-    node_ok[:2] = True
-    ok &= node_ok[iu] & node_ok[ju]
-    w = np.linalg.norm(pts[iu] - pts[ju], axis=1)
-    adj: list[list[tuple[int, float]]] = [[] for _ in range(n)]
-    for u, v, wv in zip(iu[ok], ju[ok], w[ok]):
-        adj[u].append((int(v), float(wv)))
-        adj[v].append((int(u), float(wv)))
-    dist = [math.inf] * n
-    prev = [-1] * n
-    dist[0] = 0.0
-    heap = [(0.0, 0)]
-    while heap:
-        du, u = heapq.heappop(heap)
-        if du > dist[u]:
-            continue
-        if u == 1:
-            break
-        for v, wv in adj[u]:
-            if du + wv < dist[v]:
-                dist[v] = du + wv
-                prev[v] = u
-                heapq.heappush(heap, (dist[v], v))
-    if not math.isfinite(dist[1]):
+    corners, _ = zone_corners(world, checker.obstacles, 1, checker.mode, margin=MARGIN,
+                              only=cluster)
+    graph = CornerGraph.build(world, [a[:2], b[:2]] + corners, always_free=(0, 1))
+    route = graph.shortest_path(0, 1)
+    if route is None:
         return None
-    route = []
-    u = prev[1]
-    while u > 0:
-        route.append(pts[u])
-        u = prev[u]
-    return route[::-1]
+    z = 0.5 * (a[2] + b[2])
+    return [np.array((graph.points[u][0], graph.points[u][1], z)) for u in route[1:-1]]

@@ -108,3 +108,17 @@ def test_property_never_returns_a_colliding_path():
             assert res.path[-1] == tuple(problem.goal)
             ok += 1
     assert ok >= 0.8 * (ok + failed)  # it repairs most noisy answers, not just rejects them
+
+
+def test_detours_use_the_per_altitude_radius_of_a_box_below_the_flight():
+    """Flying 0.6 m above a cube's top, its planar zone is sqrt(0.7^2 - 0.6^2) = 0.36 m
+    wide, not 0.7 m: the detour hugs that (the old planar layer used 0.7 m for every box
+    at every altitude)."""
+    box = Box((0.0, 0.0, 0.5), (1.0, 1.0, 1.0), id='low')
+    problem = PlanningProblem((0.0, 3.0, 1.6), (0.0, -3.0, 1.6), (box,), clearance=0.7)
+    assert not raw_valid(problem, [problem.start, problem.goal])
+    res = refine(problem, [problem.start, problem.goal])
+    _check(problem, res)
+    assert res.repaired and any('detour' in a for a in res.actions)
+    widest = max(abs(p[0]) for p in res.waypoints)
+    assert 0.5 + math.sqrt(0.7 ** 2 - 0.6 ** 2) <= widest < 0.5 + 0.5

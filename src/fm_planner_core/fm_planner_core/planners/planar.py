@@ -124,10 +124,14 @@ class PlanarWorld:
         z0, z1: start and goal altitude [m].
     """
 
-    def __init__(self, problem: PlanningProblem):
+    def __init__(self, problem: PlanningProblem,
+                 z_range: tuple[float, float] | None = None):
+        """``z_range``: the altitude interval [m] the radii must hold over (default: the
+        start's and goal's altitudes; the refiner passes its path's z extent)."""
         c = float(problem.clearance)
         z0, z1 = float(problem.start[2]), float(problem.goal[2])
-        zlo, zhi = min(z0, z1), max(z0, z1)
+        zlo, zhi = (min(z0, z1), max(z0, z1)) if z_range is None else \
+            (float(min(z_range)), float(max(z_range)))
         lo, hi, radius, owners = [], [], [], []
         for i, box in enumerate(problem.obstacles):
             if problem.mode == 'center':
@@ -199,6 +203,28 @@ class PlanarWorld:
             if d < r or d <= 0.0:
                 return False
         return True
+
+    def segment_blockers(self, a, b) -> list[int]:
+        """Obstacles whose zone the segment a-b enters (indices into the problem's
+        obstacles), deepest first (smallest distance minus radius); [] when clear.
+        Bounds are not tested."""
+        ax, ay, bx, by = float(a[0]), float(a[1]), float(b[0]), float(b[1])
+        hits = []
+        for owner, (lx, ly, hx, hy, r) in zip(self.owners, self._rects):
+            if (min(ax, bx) - hx > r or lx - max(ax, bx) > r
+                    or min(ay, by) - hy > r or ly - max(ay, by) > r):
+                continue
+            d = segment_rect_distance(ax, ay, bx, by, lx, ly, hx, hy)
+            if d < r or d <= 0.0:
+                hits.append((d - r, owner))
+        return [owner for _, owner in sorted(hits)]
+
+    def radius_of(self, obstacle: int) -> float | None:
+        """Planar radius [m] of obstacle ``obstacle`` (problem index); None if dropped."""
+        try:
+            return float(self.radius[self.owners.index(obstacle)])
+        except ValueError:
+            return None
 
     def lift(self, xy: Sequence[Sequence[float]], start, goal) -> list[tuple[float, float, float]]:
         """Planar polyline -> 3D waypoints, z linear in planar arc length, ends pinned."""
