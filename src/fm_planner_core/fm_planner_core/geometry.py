@@ -8,6 +8,8 @@ Geometry conventions (see docs/architecture.md, "Geometry"):
   (``clearance = vehicle_radius + safety_margin``).
 * The paper's own rule ("1.2 m safety margin") is offered as ``mode="center"``:
   the vehicle centre must stay ``clearance`` away from each obstacle *centre*.
+* The workspace envelope is an obstacle too: the vehicle centre must stay
+  ``bounds_clearance`` [m] inside every face of the bounds (floor, ceiling, walls).
 
 Everything here is plain numpy; nothing imports rclpy.
 """
@@ -26,6 +28,15 @@ Point = Sequence[float]
 #: margin. 1.0 m (or more) makes S1's goal unreachable, since the goal lies 1.0 m from
 #: the face of the 1 m cube at (0, -5.5); 0.9 m closes the gap in S2.
 DEFAULT_CLEARANCE = 0.7
+#: Vehicle body radius [m] (QAV250).
+VEHICLE_RADIUS = 0.2
+#: How far [m] the vehicle centre must stay inside every face of the workspace bounds
+#: (floor, ceiling, walls): the body radius only. Walls are known geometry, so the 0.5 m
+#: detection margin of :data:`DEFAULT_CLEARANCE` does not apply; and the full 0.7 m
+#: would make the paper scenarios infeasible (they fly at 0.5 m altitude, S2's goal is
+#: 0.5 m from a wall). The one place this default is defined.
+DEFAULT_BOUNDS_CLEARANCE = VEHICLE_RADIUS
+
 
 @dataclass(frozen=True)
 class Box:
@@ -107,10 +118,17 @@ class Bounds:
     def hi(self) -> np.ndarray:
         return np.array([self.xmax, self.ymax, self.zmax])
 
-    def contains(self, p: Point, tol: float = 1e-9) -> bool:
-        """Whether point ``p`` lies inside the bounds (inclusive, ``tol`` [m])."""
+    def contains(self, p: Point, tol: float = 1e-9, margin: float = 0.0) -> bool:
+        """Whether point ``p`` lies at least ``margin`` [m] inside every face
+        (inclusive, ``tol`` [m])."""
         q = np.asarray(p, dtype=float)
-        return bool(np.all(q >= self.lo - tol) and np.all(q <= self.hi + tol))
+        return bool(np.all(q >= self.lo + (margin - tol))
+                    and np.all(q <= self.hi - (margin - tol)))
+
+    def shrunk(self, margin: float) -> tuple[np.ndarray, np.ndarray]:
+        """(lo, hi) [m] of the box ``margin`` inside every face: where a vehicle centre
+        may be. Empty on an axis (lo > hi) when the bounds are thinner than 2 margin."""
+        return self.lo + margin, self.hi - margin
 
     def to_dict(self) -> dict:
         return {'x': [self.xmin, self.xmax], 'y': [self.ymin, self.ymax],
@@ -209,7 +227,8 @@ class Violation:
             return (f'segment {self.segment} passes {self.distance:.3f} m from obstacle '
                     f'{self.obstacle_id!r}')
         if self.kind == 'out_of_bounds':
-            return f'point/segment {self.segment} leaves the workspace bounds'
+            return (f'point/segment {self.segment} leaves the workspace bounds (or comes '
+                    f'closer than the bounds clearance to a face)')
         return f'point {self.segment} is not a finite 3D point'
 
 
@@ -224,18 +243,25 @@ class CollisionChecker:
             from a box centre (``mode="center"``) to the vehicle centre.
         mode: ``"surface"`` (default, the project's definition) or ``"center"``
             (the paper's literal 1.2 m rule).
+        bounds_clearance: how far [m] the vehicle centre must stay inside every face
+            of ``bounds`` (floor, ceiling, walls); default
+            :data:`DEFAULT_BOUNDS_CLEARANCE`, the body radius.
     """
 
     obstacles: Sequence[Box] = field(default_factory=tuple)
     bounds: Bounds | None = field(default_factory=Bounds)
     clearance: float = DEFAULT_CLEARANCE
     mode: str = 'surface'
+    bounds_clearance: float = DEFAULT_BOUNDS_CLEARANCE
 
     def __post_init__(self):
         if self.mode not in ('surface', 'center'):
             raise ValueError(f"mode must be 'surface' or 'center', got {self.mode!r}")
         if not (math.isfinite(self.clearance) and self.clearance >= 0.0):
             raise ValueError(f'clearance must be finite and >= 0, got {self.clearance}')
+        if not (math.isfinite(self.bounds_clearance) and self.bounds_clearance >= 0.0):
+            raise ValueError(f'bounds_clearance must be finite and >= 0, '
+                             f'got {self.bounds_clearance}')
         self.obstacles = tuple(self.obstacles)
         if self.mode == 'surface':
             self._lo = np.array([o.lo for o in self.obstacles]).reshape(-1, 3)
@@ -280,7 +306,8 @@ class CollisionChecker:
         return d < self.clearance or d <= 0.0
 
     def in_bounds(self, p: Point) -> bool:
-        return self.bounds is None or self.bounds.contains(p)
+        """Whether ``p`` is at least ``bounds_clearance`` inside every face of the bounds."""
+        return self.bounds is None or self.bounds.contains(p, margin=self.bounds_clearance)
 
     def point_free(self, p: Point) -> bool:
         """True when ``p`` is finite, in bounds and at least ``clearance`` from obstacles."""
@@ -299,7 +326,7 @@ class CollisionChecker:
         if not (is_finite_point(a) and is_finite_point(b)):
             return False
         if not (self.in_bounds(a) and self.in_bounds(b)):
-            return False  # bounds are convex: inside at both ends = inside throughout
+            return False  # the shrunk bounds are convex: inside at both ends = throughout
         return not self._too_close(self.segment_clearance(a, b))
 
     def first_violation(self, path: Sequence[Point]) -> Violation | None:

@@ -26,8 +26,8 @@ from dataclasses import dataclass, field, replace
 from importlib import metadata
 from typing import Any, Callable, Sequence
 
-from .geometry import (Bounds, Box, CollisionChecker, DEFAULT_CLEARANCE, interpolate,
-                       is_finite_point, path_length)
+from .geometry import (Bounds, Box, CollisionChecker, DEFAULT_BOUNDS_CLEARANCE,
+                       DEFAULT_CLEARANCE, interpolate, is_finite_point, path_length)
 from .params import ParamSpec
 
 #: Entry-point group of planner backends (``id = module:Class``).
@@ -73,6 +73,8 @@ class PlanningProblem:
         clearance: required surface (or centre, see ``mode``) clearance [m].
         mode: ``"surface"`` or ``"center"`` (see geometry).
         step: interpolation step of the refined path [m] (paper: 0.5).
+        bounds_clearance: how far [m] the vehicle centre must stay inside every face of
+            ``bounds`` (see :class:`~fm_planner_core.geometry.CollisionChecker`).
     """
 
     start: Waypoint
@@ -82,6 +84,7 @@ class PlanningProblem:
     clearance: float = DEFAULT_CLEARANCE
     mode: str = 'surface'
     step: float = 0.5
+    bounds_clearance: float = DEFAULT_BOUNDS_CLEARANCE
 
     def __post_init__(self):
         object.__setattr__(self, 'obstacles', tuple(self.obstacles))
@@ -89,7 +92,8 @@ class PlanningProblem:
         object.__setattr__(self, 'goal', _as_tuple(self.goal))
 
     def checker(self) -> CollisionChecker:
-        return CollisionChecker(self.obstacles, self.bounds, self.clearance, self.mode)
+        return CollisionChecker(self.obstacles, self.bounds, self.clearance, self.mode,
+                                self.bounds_clearance)
 
     def with_(self, **kw) -> 'PlanningProblem':
         return replace(self, **kw)

@@ -10,12 +10,21 @@ import pytest
 
 from fm_planner_core.corner_graph import (EPSILON, CornerGraph, inflated_vertices,
                                           zone_corners)
-from fm_planner_core.geometry import Bounds, Box, path_length
+from fm_planner_core.geometry import Bounds, Box, boxes_from_iterable, path_length
 from fm_planner_core.planners.planar import PlanarWorld
 from fm_planner_core.planners.visibility import VisibilityPlanner
-from fm_planner_core.planning import Deadline, PlanningError, PlanningProblem, problem_from_dict
+from fm_planner_core.planning import Deadline, PlanningError, PlanningProblem
 
 BASELINE = Path(__file__).parent / 'data' / 'visibility_baseline.json.gz'
+
+
+def problem_from_row(d: dict) -> PlanningProblem:
+    """A recorded problem. The recording predates the bounds clearance (the centre could
+    touch the faces), so it is rebuilt with ``bounds_clearance=0``."""
+    return PlanningProblem(tuple(d['start']), tuple(d['goal']),
+                           tuple(boxes_from_iterable(d['obstacles'])),
+                           Bounds.from_dict(d['bounds']), d['clearance'], d['mode'],
+                           d['step'], bounds_clearance=0.0)
 
 
 def _baseline():
@@ -31,7 +40,7 @@ def test_visibility_planner_on_the_corner_graph_matches_the_recorded_optimum():
     assert len(rows) == 500
     planner = VisibilityPlanner()
     for row in rows:
-        problem = problem_from_dict(row['problem'])
+        problem = problem_from_row(row['problem'])
         try:
             res = planner.plan(problem, Deadline(60.0))
         except PlanningError as exc:
@@ -53,7 +62,7 @@ def _graph(problem, k=1):
 
 def test_cost_to_go_is_the_shortest_path_length_from_every_node():
     """Dijkstra's cost-to-go and A*'s path agree node by node, on a real scenario."""
-    problem = problem_from_dict(_baseline()[7]['problem'])
+    problem = problem_from_row(_baseline()[7]['problem'])
     _, g, _ = _graph(problem)
     cost = g.cost_to_go(1)
     assert cost[1] == 0.0 and math.isfinite(cost[0])

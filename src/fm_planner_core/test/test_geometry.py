@@ -76,6 +76,41 @@ def test_bounds():
     assert Bounds.from_dict(b.to_dict()) == b
 
 
+def test_bounds_margin_and_shrunk():
+    b = Bounds()
+    assert b.contains((2.8, 7.8, 0.2), margin=0.2)
+    assert not b.contains((2.81, 0, 1), margin=0.2) and not b.contains((0, 0, 0.19), margin=0.2)
+    lo, hi = b.shrunk(0.2)
+    assert np.allclose(lo, (-2.8, -7.8, 0.2)) and np.allclose(hi, (2.8, 7.8, 2.8))
+
+
+def test_checker_keeps_the_body_clearance_from_every_face():
+    """Floor, ceiling and walls: the centre must stay bounds_clearance inside (default
+    the 0.2 m body radius, defined once in geometry)."""
+    from fm_planner_core.geometry import DEFAULT_BOUNDS_CLEARANCE, VEHICLE_RADIUS
+    from fm_planner_core.planning import PlanningProblem
+    assert DEFAULT_BOUNDS_CLEARANCE == VEHICLE_RADIUS == 0.2
+    ch = CollisionChecker([], Bounds())
+    assert ch.bounds_clearance == DEFAULT_BOUNDS_CLEARANCE
+    assert PlanningProblem((0, 0, 1), (0, 1, 1)).checker().bounds_clearance == 0.2
+    for p in ((0, 0, 0.0), (0, 0, 0.19), (0, 0, 2.81), (2.81, 0, 1), (0, -7.9, 1),
+              (3.0, 8.0, 0.5)):
+        assert not ch.point_free(p), p
+        assert ch.first_violation([(0, 0, 1), p]).kind == 'out_of_bounds'
+    for p in ((0, 0, 0.2), (0, 0, 2.8), (2.8, 7.8, 0.2), (-2.8, -7.8, 2.8)):
+        assert ch.point_free(p), p
+    assert ch.segment_free((2.8, 7.8, 0.2), (-2.8, -7.8, 2.8))
+    assert not ch.segment_free((0, 0, 1), (0, 0, 0.1))
+    bare = CollisionChecker([], Bounds(), bounds_clearance=0.0)  # the old, centre-only rule
+    assert bare.point_free((3.0, 8.0, 0.0))
+    with pytest.raises(ValueError):
+        CollisionChecker([], Bounds(), bounds_clearance=-0.1)
+    with pytest.raises(ValueError):
+        CollisionChecker([], Bounds(), bounds_clearance=math.inf)
+    unbounded = CollisionChecker([], None)
+    assert unbounded.point_free((100.0, 0, -5.0))
+
+
 def test_checker_surface_and_center_modes():
     box = Box((0, 0, 0.5), (1, 1, 1), id='b')
     surf = CollisionChecker([box], Bounds(), 0.7)

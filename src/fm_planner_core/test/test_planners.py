@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from fm_planner_core.geometry import Bounds, Box
+from fm_planner_core.geometry import DEFAULT_BOUNDS_CLEARANCE, Bounds, Box
 from fm_planner_core.planners.grid import AStarPlanner, GreedyPlanner, Grid
 from fm_planner_core.planners.planar import PlanarWorld, compress_collinear
 from fm_planner_core.planners.rrt import RRTPlanner
@@ -17,9 +17,17 @@ from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_sce
 CLASSICAL = ('astar', 'greedy', 'rrt', 'visibility')
 
 
+def face_distance(path, bounds: Bounds) -> float:
+    """Smallest distance [m] from the path's points to a face of ``bounds`` (the
+    bounds are convex, so the points are the worst of the polyline)."""
+    p = np.asarray(path, dtype=float)
+    return float(min(np.min(p - bounds.lo), np.min(bounds.hi - p)))
+
+
 def _ok_and_valid(res, prob):
     assert res.ok, f'{res.planner_id}: {res.error.name} {res.message}'
     assert prob.checker().path_free(res.path)
+    assert face_distance(res.path, prob.bounds) >= prob.bounds_clearance - 1e-9
     assert res.path[0] == tuple(prob.start) and res.path[-1] == tuple(prob.goal)
     assert max(math.dist(a, b) for a, b in zip(res.path, res.path[1:])) <= prob.step + 1e-9
 
@@ -312,3 +320,33 @@ def test_compress_collinear():
     assert compress_collinear(pts) == [(0, 0), (2, 0), (2, 3), (1, 3)]
     # a reversal is a corner, not collinear
     assert compress_collinear([(0, 0), (2, 0), (1, 0)]) == [(0, 0), (2, 0), (1, 0)]
+
+
+def _wall_gap(box_xmax: float, **kw) -> PlanningProblem:
+    """A box from the x = -3 wall to ``box_xmax``: the only way passes the x = 3 wall."""
+    box = Box((0.5 * (box_xmax - 3.0), 0.0, 1.5), (box_xmax + 3.0, 1.0, 3.0), id='wide')
+    return PlanningProblem((1.0, 5.0, 1.0), (1.0, -5.0, 1.0), (box,), clearance=0.3, **kw)
+
+
+@pytest.mark.parametrize('pid', ('astar', 'rrt', 'visibility'))
+def test_walls_keep_the_body_clearance(pid):
+    """The gap between a box's zone and a wall is passable only where the body fits:
+    wide enough, every planner's path keeps the default 0.2 m from the wall; a gap
+    the old centre-only rule let the exact planner take 0.1 m from the wall is closed."""
+    assert DEFAULT_BOUNDS_CLEARANCE == pytest.approx(0.2)
+    wide = _wall_gap(2.0)                      # zone to x = 2.3, wall zone from 2.8
+    res = run_planner(create_planner(pid), wide, timeout=30.0)
+    _ok_and_valid(res, wide)
+    narrow = _wall_gap(2.6)                    # zone to x = 2.9: only 0.1 m to the wall
+    old = run_planner(create_planner('visibility'), narrow.with_(bounds_clearance=0.0), 30.0)
+    assert old.ok and face_distance(old.path, narrow.bounds) < 0.2
+    assert run_planner(create_planner(pid), narrow, timeout=30.0).error == \
+        ErrorCode.NO_VALID_PATH
+
+
+def test_start_or_goal_within_the_bounds_clearance_is_out_of_bounds():
+    prob = PlanningProblem((0.0, 6.0, 0.1), (0.0, -6.0, 0.5))     # 0.1 m above the floor
+    res = run_planner(create_planner('visibility'), prob, timeout=5.0)
+    assert res.error == ErrorCode.OUT_OF_BOUNDS
+    ok = run_planner(create_planner('visibility'), prob.with_(bounds_clearance=0.0), 5.0)
+    assert ok.ok

@@ -6,7 +6,8 @@
 
 1. pin: start and goal become exactly the request's (a nearby first/last point is
    replaced, a distant one kept and the endpoint added); points are clipped into the
-   workspace bounds;
+   workspace bounds shrunk by the checker's ``bounds_clearance`` (floor, ceiling and
+   walls keep the body clearance too);
 2. push out: an interior waypoint inside an obstacle's clearance zone moves to the
    nearest point just outside it (repeated a few times; dropped if it stays inside);
 3. detour: a segment that still passes too close to an obstacle gets a detour around
@@ -17,6 +18,10 @@
    (:class:`~fm_planner_core.corner_graph.CornerGraph`);
 4. shortcut: waypoints whose neighbours see each other are dropped;
 5. re-check with the shared checker, then interpolate at ``problem.step`` (paper: 0.5 m).
+
+A raw-valid answer is only shortcut and given the exact start and goal
+(``repaired=False``); anything else goes through the steps above, is ``repaired=True``,
+and every step that moved, added or dropped a model point is named in ``actions``.
 
 The repair loop screens with the planar zones of
 :class:`~fm_planner_core.planners.planar.PlanarWorld` (the classical planners' and the
@@ -104,18 +109,23 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
         return RefineResult(out, _dense(problem, out), True, False, actions)
 
     start, goal = np.asarray(problem.start, float), np.asarray(problem.goal, float)
-    if problem.bounds is not None:
-        lo, hi = problem.bounds.lo, problem.bounds.hi
-        clipped = [np.clip(p, lo, hi) for p in pts]
+    inner = _inner_bounds(checker)
+    if inner is not None:
+        clipped = [np.clip(p, *inner) for p in pts]
         if any(np.any(a != b) for a, b in zip(clipped, pts)):
-            actions.append('clipped points into the bounds')
+            actions.append(f'clipped points to {checker.bounds_clearance:.2f} m inside '
+                           'the bounds')
         pts = clipped
     # 1. pin the ends
     if pts and np.linalg.norm(pts[0] - start) <= PIN_TOLERANCE:
+        if np.any(pts[0] != start):
+            actions.append('moved the first waypoint onto the start')
         pts[0] = start
     else:
         pts.insert(0, start)
     if len(pts) > 1 and np.linalg.norm(pts[-1] - goal) <= PIN_TOLERANCE:
+        if np.any(pts[-1] != goal):
+            actions.append('moved the last waypoint onto the goal')
         pts[-1] = goal
     else:
         pts.append(goal)
@@ -123,7 +133,7 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
     # 2. push interior points out of clearance zones
     interior = []
     for p in pts[1:-1]:
-        q = _push_out(p, checker, problem)
+        q = _push_out(p, checker)
         if q is None:
             actions.append('dropped a waypoint stuck inside a clearance zone')
             continue
@@ -166,10 +176,17 @@ def refine(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
     return RefineResult(out, _dense(problem, out), False, True, actions)
 
 
+def _inner_bounds(checker: CollisionChecker) -> tuple[np.ndarray, np.ndarray] | None:
+    """(lo, hi) [m] where the checker lets the vehicle centre be; None = unbounded."""
+    if checker.bounds is None:
+        return None
+    return checker.bounds.shrunk(checker.bounds_clearance)
+
+
 def _world(problem: PlanningProblem, checker: CollisionChecker, pts) -> PlanarWorld:
     """Planar zones of ``checker``'s obstacles, radii valid over the z extent of ``pts``."""
     view = problem.with_(obstacles=tuple(checker.obstacles), clearance=checker.clearance,
-                         mode=checker.mode,
+                         mode=checker.mode, bounds_clearance=checker.bounds_clearance,
                          **({} if checker.bounds is None else {'bounds': checker.bounds}))
     zs = [float(p[2]) for p in pts] or [float(problem.start[2])]
     return PlanarWorld(view, z_range=(min(zs), max(zs)))
@@ -215,7 +232,7 @@ def _dedupe(pts: list[np.ndarray]) -> list[np.ndarray]:
     return out
 
 
-def _push_out(p: np.ndarray, checker: CollisionChecker, problem: PlanningProblem,
+def _push_out(p: np.ndarray, checker: CollisionChecker,
               tries: int = 4) -> np.ndarray | None:
     """``p`` moved just outside every clearance zone it is in (planar push), or None."""
     c = checker.clearance + MARGIN
@@ -248,8 +265,9 @@ def _push_out(p: np.ndarray, checker: CollisionChecker, problem: PlanningProblem
                 q[1] = lo[1] - c
             else:
                 q[1] = hi[1] + c
-        if problem.bounds is not None:
-            q = np.clip(q, problem.bounds.lo, problem.bounds.hi)
+        inner = _inner_bounds(checker)
+        if inner is not None:
+            q = np.clip(q, *inner)
     return q if checker.point_free(q) else None
 
 

@@ -122,3 +122,85 @@ def test_detours_use_the_per_altitude_radius_of_a_box_below_the_flight():
     assert res.repaired and any('detour' in a for a in res.actions)
     widest = max(abs(p[0]) for p in res.waypoints)
     assert 0.5 + math.sqrt(0.7 ** 2 - 0.6 ** 2) <= widest < 0.5 + 0.5
+
+
+def _face_distance(path, bounds) -> float:
+    """Smallest distance [m] from the path's points to a face of the (convex) bounds."""
+    p = np.asarray(path, dtype=float)
+    return float(min(np.min(p - bounds.lo), np.min(bounds.hi - p)))
+
+
+#: Points outside the arena, below the floor, above the ceiling and on its corner.
+ADVERSARIAL = [(5.0, 9.0, -1.0), (3.0, 8.0, 0.0), (-4.0, 0.0, 3.0), (-3.0, -3.0, 4.5),
+               (3.0, -8.0, 3.0)]
+
+
+@pytest.mark.parametrize('name', ['s1', 's2', 'obs4', 'obs5'])
+def test_points_outside_the_envelope_are_repaired_with_the_body_clearance(name):
+    """Issue 13 item 6: such an answer used to come back "valid" along z = 0, z = 3 and
+    the corner (3, 8). Now it is repaired (and says so) into a path that keeps
+    bounds_clearance from every face, or rejected."""
+    problem = load_scenario(name).problem()
+    assert problem.bounds_clearance == pytest.approx(0.2)
+    wps = [problem.start] + ADVERSARIAL + [problem.goal]
+    assert not raw_valid(problem, wps)
+    try:
+        res = refine(problem, wps)
+    except PlanningError as exc:
+        assert exc.code == ErrorCode.NO_VALID_PATH
+        return
+    _check(problem, res)
+    assert res.repaired and not res.raw_valid
+    assert any('clipped points to 0.20 m inside the bounds' in a for a in res.actions)
+    assert _face_distance(res.path, problem.bounds) >= problem.bounds_clearance - 1e-9
+    assert _face_distance(res.waypoints, problem.bounds) >= problem.bounds_clearance - 1e-9
+
+
+def test_property_envelope_points_never_come_back_closer_than_the_body_clearance():
+    """Random scenarios x answers with points scattered beyond every face."""
+    rng = np.random.default_rng(99)
+    repaired = 0
+    for seed in range(40):
+        problem = random_scenario(60_000 + seed).problem()
+        b = problem.bounds
+        for _ in range(2):
+            k = int(rng.integers(1, 5))
+            wps = [tuple(rng.uniform(b.lo - 1.0, b.hi + 1.0)) for _ in range(k)]
+            wps = [problem.start] + wps + [problem.goal]
+            try:
+                res = refine(problem, wps)
+            except PlanningError as exc:
+                assert exc.code == ErrorCode.NO_VALID_PATH
+                continue
+            _check(problem, res)
+            assert _face_distance(res.path, b) >= problem.bounds_clearance - 1e-9, (seed, wps)
+            if any(not b.contains(w, margin=problem.bounds_clearance) for w in wps):
+                assert res.repaired and res.actions, (seed, wps)
+            repaired += res.repaired
+    assert repaired >= 40
+
+
+def test_a_model_answer_through_the_floor_is_reported_as_repaired():
+    """The whole answer path (parse -> check -> refine -> select), as the backends run it."""
+    from fm_planner_llm.sampling import select
+    problem = load_scenario('s2').problem()
+    text = ('{"waypoints": [[0, 6, 0.5], [5, 9, -1.0], [3.0, 8.0, 0.0], [-4, 0, 3.0], '
+            '[-3, -3, 4.5], [-2.5, -7, 0.5]]}')
+    best = select(problem, [text]).best
+    assert best.parsed.ok and not best.raw_valid
+    assert best.refined is not None and best.refined.repaired
+    assert any('clipped' in a for a in best.refined.actions)
+    assert _face_distance(best.refined.path, problem.bounds) >= 0.2 - 1e-9
+
+
+def test_moving_an_end_point_onto_start_or_goal_is_a_listed_repair():
+    """In a repair, a first/last point near start/goal is replaced by it: a listed move.
+    (A raw-valid answer keeps its points; start and goal are only added to it.)"""
+    problem = load_scenario('s1').problem()
+    wps = [(0.1, 6.0, 0.5), (0.0, -6.9, 0.5)]       # straight through both boxes
+    assert not raw_valid(problem, wps)
+    res = refine(problem, wps)
+    _check(problem, res)
+    assert res.repaired
+    assert 'moved the first waypoint onto the start' in res.actions
+    assert 'moved the last waypoint onto the goal' in res.actions

@@ -120,7 +120,9 @@ class PlanarWorld:
         lo, hi: footprint rectangles (n, 2) [m] (equal in centre mode).
         radius: planar clearance radius per obstacle (n,) [m].
         owners: index into ``problem.obstacles`` of each kept obstacle.
-        bounds: (xmin, xmax, ymin, ymax) [m].
+        bounds: (xmin, xmax, ymin, ymax) [m] where the vehicle centre may be: the
+            problem's bounds shrunk by its ``bounds_clearance`` (the walls are obstacles
+            too; floor and ceiling are the caller's, via the start and goal altitudes).
         z0, z1: start and goal altitude [m].
     """
 
@@ -149,8 +151,9 @@ class PlanarWorld:
         self.hi = np.asarray(hi, dtype=float).reshape(-1, 2)
         self.radius = np.asarray(radius, dtype=float)
         self.owners = owners
-        b = problem.bounds
-        self.bounds = (b.xmin, b.xmax, b.ymin, b.ymax)
+        inner_lo, inner_hi = problem.bounds.shrunk(float(problem.bounds_clearance))
+        self.bounds = (float(inner_lo[0]), float(inner_hi[0]),
+                       float(inner_lo[1]), float(inner_hi[1]))
         self.z0, self.z1 = z0, z1
         self._rects = [(float(l[0]), float(l[1]), float(h[0]), float(h[1]), float(r))
                        for l, h, r in zip(self.lo, self.hi, self.radius)]
