@@ -1,6 +1,8 @@
 """The one corner graph (fm_planner_core.corner_graph): same optimum as the old search."""
 
+import functools
 import gzip
+import importlib.util
 import json
 import math
 from pathlib import Path
@@ -10,7 +12,7 @@ import pytest
 
 from fm_planner_core.corner_graph import (EPSILON, CornerGraph, inflated_vertices,
                                           zone_corners)
-from fm_planner_core.geometry import Bounds, Box, boxes_from_iterable, path_length
+from fm_planner_core.geometry import Box, path_length
 from fm_planner_core.planners.planar import PlanarWorld
 from fm_planner_core.planners.visibility import VisibilityPlanner
 from fm_planner_core.planning import Deadline, PlanningError, PlanningProblem
@@ -18,13 +20,18 @@ from fm_planner_core.planning import Deadline, PlanningError, PlanningProblem
 BASELINE = Path(__file__).parent / 'data' / 'visibility_baseline.json.gz'
 
 
+@functools.lru_cache(maxsize=1)
+def _recorder():
+    """The script that made the fixture (it also reads the recorded problems back)."""
+    spec = importlib.util.spec_from_file_location('make_visibility_baseline',
+                                                  BASELINE.with_name('make_visibility_baseline.py'))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
 def problem_from_row(d: dict) -> PlanningProblem:
-    """A recorded problem. The recording predates the bounds clearance (the centre could
-    touch the faces), so it is rebuilt with ``bounds_clearance=0``."""
-    return PlanningProblem(tuple(d['start']), tuple(d['goal']),
-                           tuple(boxes_from_iterable(d['obstacles'])),
-                           Bounds.from_dict(d['bounds']), d['clearance'], d['mode'],
-                           d['step'], bounds_clearance=0.0)
+    return _recorder().problem_from_dict(d)
 
 
 def _baseline():

@@ -14,8 +14,6 @@ from pathlib import Path
 
 import numpy as np
 
-from fm_planner_core.geometry import Bounds, boxes_from_iterable
-from fm_planner_core.planning import PlanningProblem
 from fm_planner_llm.constrained import CornerGraph, DialectConstraint
 from fm_planner_llm.prompt import dialect_frame
 
@@ -30,23 +28,15 @@ def _recorder():
     return mod
 
 
-def problem_from_row(d: dict) -> PlanningProblem:
-    """A recorded problem. The recording predates the bounds clearance (the centre could
-    touch the faces), so it is rebuilt with ``bounds_clearance=0``."""
-    return PlanningProblem(tuple(d['start']), tuple(d['goal']),
-                           tuple(boxes_from_iterable(d['obstacles'])),
-                           Bounds.from_dict(d['bounds']), d['clearance'], d['mode'],
-                           d['step'], bounds_clearance=0.0)
-
-
 def test_mask_on_the_core_corner_graph_equals_the_recorded_mask():
     with gzip.open(DATA / 'mask_baseline.json.gz', 'rt', encoding='utf-8') as f:
         rows = json.load(f)['scenarios']
     assert len(rows) == 500
-    record = _recorder().mask_record
+    recorder = _recorder()
+    record = recorder.mask_record
     n_nodes = 0
     for row in rows:
-        frame = dialect_frame(problem_from_row(row['problem']))
+        frame = dialect_frame(recorder.core.problem_from_dict(row['problem']))
         got = record(DialectConstraint(CornerGraph.build(frame.problem)))
         seed = row['seed']
         assert got['n_obstacles'] == row['n_obstacles'], seed

@@ -22,6 +22,18 @@ def _check(problem, res):
     assert max(gaps) <= problem.step + 1e-9
 
 
+def _refined_or_rejected(problem, wps, checker=None):
+    """refine()'s result, checked with _check; None when it rejected the answer (and then
+    only with NO_VALID_PATH)."""
+    try:
+        res = refine(problem, [tuple(w) for w in wps], checker)
+    except PlanningError as exc:
+        assert exc.code == ErrorCode.NO_VALID_PATH
+        return None
+    _check(problem, res)
+    return res
+
+
 def test_valid_path_is_kept_and_flagged_raw_valid():
     problem = load_scenario('s1').problem()
     wps = [problem.start, (1.6, -1.5, 0.5), (1.6, -5.5, 0.5), (1.0, -7.5, 0.5), problem.goal]
@@ -96,16 +108,11 @@ def test_property_never_returns_a_colliding_path():
             wps = [w + np.r_[rng.normal(0, 1.5, 2), 0.0] for w in wps]
             if rng.uniform() < 0.5:
                 wps = [s] + wps + [g]
-            try:
-                res = refine(problem, [tuple(w) for w in wps], checker)
-            except PlanningError as exc:
-                assert exc.code == ErrorCode.NO_VALID_PATH
+            res = _refined_or_rejected(problem, wps, checker)
+            if res is None:
                 failed += 1
                 continue
             assert checker.path_free(res.path), (seed, wps)
-            assert checker.path_free(res.waypoints)
-            assert res.path[0] == tuple(problem.start)
-            assert res.path[-1] == tuple(problem.goal)
             ok += 1
     assert ok >= 0.8 * (ok + failed)  # it repairs most noisy answers, not just rejects them
 
@@ -144,12 +151,9 @@ def test_points_outside_the_envelope_are_repaired_with_the_body_clearance(name):
     assert problem.bounds_clearance == pytest.approx(0.2)
     wps = [problem.start] + ADVERSARIAL + [problem.goal]
     assert not raw_valid(problem, wps)
-    try:
-        res = refine(problem, wps)
-    except PlanningError as exc:
-        assert exc.code == ErrorCode.NO_VALID_PATH
+    res = _refined_or_rejected(problem, wps)
+    if res is None:
         return
-    _check(problem, res)
     assert res.repaired and not res.raw_valid
     assert any('clipped points to 0.20 m inside the bounds' in a for a in res.actions)
     assert _face_distance(res.path, problem.bounds) >= problem.bounds_clearance - 1e-9
@@ -167,12 +171,9 @@ def test_property_envelope_points_never_come_back_closer_than_the_body_clearance
             k = int(rng.integers(1, 5))
             wps = [tuple(rng.uniform(b.lo - 1.0, b.hi + 1.0)) for _ in range(k)]
             wps = [problem.start] + wps + [problem.goal]
-            try:
-                res = refine(problem, wps)
-            except PlanningError as exc:
-                assert exc.code == ErrorCode.NO_VALID_PATH
+            res = _refined_or_rejected(problem, wps)
+            if res is None:
                 continue
-            _check(problem, res)
             assert _face_distance(res.path, b) >= problem.bounds_clearance - 1e-9, (seed, wps)
             if any(not b.contains(w, margin=problem.bounds_clearance) for w in wps):
                 assert res.repaired and res.actions, (seed, wps)

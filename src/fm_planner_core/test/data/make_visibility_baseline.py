@@ -3,9 +3,9 @@
 Run once, *before* a change to the corner-graph search, from a shell with the
 workspace sourced::
 
-    python src/fm_planner_core/test/data/make_visibility_baseline.py
+    python src/fm_planner_core/test/data/make_visibility_baseline.py [OUT]
 
-It writes ``visibility_baseline.json.gz`` next to this file: for every scenario the
+It writes ``visibility_baseline.json.gz`` next to this file (or OUT): for every scenario the
 problem itself (so the test does not depend on the generator staying the same) and
 the planner's answer (waypoints [m], length [m], vertex ids, arc segments, or the
 error code). ``test_corner_graph.py`` asserts that today's code gives the same
@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fm_planner_core.geometry import Box, path_length
+from fm_planner_core.geometry import Bounds, Box, boxes_from_iterable, path_length
 from fm_planner_core.planning import Deadline, PlanningError, PlanningProblem
 from fm_planner_core.scenarios import random_scenario
 
@@ -61,7 +61,8 @@ def baseline_problems(n: int = N_SCENARIOS):
             problem = sc.problem(clearance=PAPER_CENTER_CLEARANCE, mode='center')
         else:
             problem = sc.problem()
-        yield seed, variant, problem
+        # Recorded before the bounds had a clearance: the centre could touch the faces.
+        yield seed, variant, problem.with_(bounds_clearance=0.0)
 
 
 def problem_to_dict(p: PlanningProblem) -> dict:
@@ -69,6 +70,15 @@ def problem_to_dict(p: PlanningProblem) -> dict:
             'obstacles': [o.to_dict() for o in p.obstacles],
             'bounds': p.bounds.to_dict(), 'clearance': p.clearance, 'mode': p.mode,
             'step': p.step}
+
+
+def problem_from_dict(d: dict, bounds_clearance: float = 0.0) -> PlanningProblem:
+    """Inverse of :func:`problem_to_dict`. The recordings predate the bounds clearance
+    (the centre could touch the faces), so the default rebuilds them with 0."""
+    return PlanningProblem(tuple(d['start']), tuple(d['goal']),
+                           tuple(boxes_from_iterable(d['obstacles'])),
+                           Bounds.from_dict(d['bounds']), d['clearance'], d['mode'],
+                           d['step'], bounds_clearance=bounds_clearance)
 
 
 def main() -> int:
@@ -86,10 +96,11 @@ def main() -> int:
         except PlanningError as exc:
             row.update(ok=False, error=exc.code.name)
         rows.append(row)
-    with gzip.open(OUT, 'wt', encoding='utf-8') as f:
+    out = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
+    with gzip.open(out, 'wt', encoding='utf-8') as f:
         json.dump({'scenarios': rows}, f, separators=(',', ':'))
     n_ok = sum(r['ok'] for r in rows)
-    print(f'wrote {OUT} ({OUT.stat().st_size} bytes): {len(rows)} scenarios, {n_ok} solved')
+    print(f'wrote {out} ({out.stat().st_size} bytes): {len(rows)} scenarios, {n_ok} solved')
     assert all(math.isfinite(r['length']) for r in rows if r['ok'])
     return 0
 

@@ -2,7 +2,7 @@
 
 Run once, *before* a change to the corner graph, with the workspace sourced::
 
-    python src/fm_planner_llm/test/data/make_mask_baseline.py
+    python src/fm_planner_llm/test/data/make_mask_baseline.py [OUT]
 
 The scenarios are those of ``fm_planner_core/test/data/make_visibility_baseline.py``
 (same generator and variants; the problems are stored here again so that this
@@ -11,7 +11,7 @@ package's test reads only its own data). For each, on the dialect-framed problem
 (0 = start, 1 + 8 i + j = corner ``o<i> v<j>``, last = goal) gets: the allowed corners
 (unbounded corner budget) as a hex bitmask over the (n_obstacles, 8) corners,
 ``goal_allowed``, ``cost_to_go`` [m] (null = unreachable) and ``hops``
-(null = unreachable). Output: ``mask_baseline.json.gz`` next to this file.
+(null = unreachable). Output: ``mask_baseline.json.gz`` next to this file (or OUT).
 """
 
 from __future__ import annotations
@@ -41,6 +41,10 @@ def _core_script():
     return mod
 
 
+#: The core recording script: the scenarios, and problem_to_dict / problem_from_dict.
+core = _core_script()
+
+
 def _num(v: float):
     return float(v) if math.isfinite(v) else None
 
@@ -61,16 +65,16 @@ def mask_record(constraint: DialectConstraint) -> dict:
 
 
 def main() -> int:
-    core = _core_script()
     rows = []
     for seed, variant, problem in core.baseline_problems():
         frame = dialect_frame(problem)
         c = DialectConstraint(CornerGraph.build(frame.problem))
         rows.append({'seed': seed, 'variant': variant,
                      'problem': core.problem_to_dict(problem), **mask_record(c)})
-    with gzip.open(OUT, 'wt', encoding='utf-8') as f:
+    out = Path(sys.argv[1]) if len(sys.argv) > 1 else OUT
+    with gzip.open(out, 'wt', encoding='utf-8') as f:
         json.dump({'scenarios': rows}, f, separators=(',', ':'))
-    print(f'wrote {OUT} ({OUT.stat().st_size} bytes): {len(rows)} scenarios')
+    print(f'wrote {out} ({out.stat().st_size} bytes): {len(rows)} scenarios')
     return 0
 
 
