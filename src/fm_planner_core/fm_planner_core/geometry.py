@@ -125,6 +125,11 @@ class Bounds:
         return bool(np.all(q >= self.lo + (margin - tol))
                     and np.all(q <= self.hi - (margin - tol)))
 
+    def margin(self, p: Point) -> float:
+        """How far [m] ``p`` lies inside the nearest face (negative outside)."""
+        q = np.asarray(p, dtype=float)
+        return float(min(np.min(q - self.lo), np.min(self.hi - q)))
+
     def shrunk(self, margin: float) -> tuple[np.ndarray, np.ndarray]:
         """(lo, hi) [m] of the box ``margin`` inside every face: where a vehicle centre
         may be. Empty on an axis (lo > hi) when the bounds are thinner than 2 margin."""

@@ -113,7 +113,9 @@ def remaining_violation(path: Sequence[Point], vehicle: Point, obstacles: Sequen
 
     Inside the margin (escaping, or an obstacle seen late) the leg from the vehicle to
     the next path point is fine as long as it never gets closer than the vehicle is
-    now; the rest of the path must have the full clearance (minus the tolerance).
+    now; the rest of the path must have the full clearance (minus the tolerance). The
+    envelope likewise: a vehicle nearer a face than the bounds clearance (taking off
+    from the floor, landing) may fly its leg as long as it gets no nearer to a face.
     """
     if len(path) < 2:
         return None
@@ -123,8 +125,12 @@ def remaining_violation(path: Sequence[Point], vehicle: Point, obstacles: Sequen
     checker = CollisionChecker(obstacles, config.bounds, clearance, config.mode)
     have = CollisionChecker(obstacles, config.bounds, 0.0,
                             config.mode).point_clearance(vehicle)
-    if have < clearance and rest:
-        leg = CollisionChecker(obstacles, config.bounds, max(0.0, have - 0.01), config.mode)
+    face = math.inf if config.bounds is None else config.bounds.margin(vehicle)
+    if (have < clearance or face < checker.bounds_clearance) and rest:
+        leg = CollisionChecker(obstacles, config.bounds,
+                               clearance if have >= clearance else max(0.0, have - 0.01),
+                               config.mode,
+                               min(checker.bounds_clearance, max(0.0, face - 0.01)))
         bad = leg.first_violation([tuple(vehicle), rest[0]])
         if bad is None:
             bad = checker.first_violation(rest)

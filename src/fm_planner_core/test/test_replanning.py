@@ -108,3 +108,19 @@ def test_goal_reached_horizontally_even_when_landed():
     assert p.assess((0.1, 5.9, 0.0), []).action == Action.GOAL_REACHED
     p.clear_goal()
     assert p.assess((0.0, 0.0, 0.5), []).action == Action.GOAL_ABANDONED
+
+
+def test_a_vehicle_taking_off_below_the_floor_margin_keeps_its_path():
+    """The envelope is an obstacle too, but like a late obstacle's margin: a vehicle
+    still below the floor's body clearance (taking off) may climb on its leg; only a
+    leg that sinks nearer the floor, or a path that does, is a violation."""
+    p, _ = policy()
+    for z in (0.0, 0.05, 0.19):
+        assert p.assess((0.0, -5.9, z), []).action == Action.KEEP, z
+        assert remaining_violation(PATH, (0.0, -5.9, z), [], p.config) is None
+    low = [(0.0, -6.0, 0.5), (0.0, 0.0, 0.1), (0.0, 6.0, 0.5)]   # dips to 0.1 m
+    hit = remaining_violation(low, (0.0, -5.9, 0.05), [], p.config)
+    assert hit is not None and hit[0].kind == 'out_of_bounds'
+    sinking = [(0.0, -6.0, 0.5), (0.0, -5.0, 0.02), (0.0, 6.0, 0.5)]
+    hit = remaining_violation(sinking, (0.0, -5.9, 0.05), [], p.config)
+    assert hit is not None and hit[0].kind == 'out_of_bounds'
