@@ -82,6 +82,9 @@ def test_bounds_margin_and_shrunk():
     assert not b.contains((2.81, 0, 1), margin=0.2) and not b.contains((0, 0, 0.19), margin=0.2)
     lo, hi = b.shrunk(0.2)
     assert np.allclose(lo, (-2.8, -7.8, 0.2)) and np.allclose(hi, (2.8, 7.8, 2.8))
+    assert b.margin((0, 0, 0.15)) == pytest.approx(0.15)
+    assert b.margin((2.9, 0, 1.5)) == pytest.approx(0.1)
+    assert b.margin((0, 9.0, 1.0)) == pytest.approx(-1.0)
 
 
 def test_checker_keeps_the_body_clearance_from_every_face():

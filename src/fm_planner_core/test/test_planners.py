@@ -18,10 +18,9 @@ CLASSICAL = ('astar', 'greedy', 'rrt', 'visibility')
 
 
 def face_distance(path, bounds: Bounds) -> float:
-    """Smallest distance [m] from the path's points to a face of ``bounds`` (the
-    bounds are convex, so the points are the worst of the polyline)."""
-    p = np.asarray(path, dtype=float)
-    return float(min(np.min(p - bounds.lo), np.min(bounds.hi - p)))
+    """Smallest distance [m] from the path to a face of ``bounds`` (convex: its points
+    are the worst of the polyline)."""
+    return min(bounds.margin(p) for p in path)
 
 
 def _ok_and_valid(res, prob):

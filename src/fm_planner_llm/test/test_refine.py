@@ -132,9 +132,8 @@ def test_detours_use_the_per_altitude_radius_of_a_box_below_the_flight():
 
 
 def _face_distance(path, bounds) -> float:
-    """Smallest distance [m] from the path's points to a face of the (convex) bounds."""
-    p = np.asarray(path, dtype=float)
-    return float(min(np.min(p - bounds.lo), np.min(bounds.hi - p)))
+    """Smallest distance [m] from the path to a face of the (convex) bounds."""
+    return min(bounds.margin(p) for p in path)
 
 
 #: Points outside the arena, below the floor, above the ceiling and on its corner.
