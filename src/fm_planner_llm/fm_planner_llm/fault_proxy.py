@@ -19,6 +19,9 @@ Modes:
     pass             forward unchanged
     status           answer ``status`` (default 500) with an OpenAI-style error body,
                      and ``Retry-After: <retry_after>`` when given
+    reject_field     a server that does not know some body fields: answer ``status``
+                     (default 400) to a request whose JSON body has any of ``fields``
+                     (default ``["grammar"]``), forward the others unchanged
     drop             read the request, then close the connection without answering
                      (a server that died before it replied)
     drop_mid         forward, send the status line, headers and half the body, then
@@ -56,7 +59,7 @@ from pathlib import Path
 
 import httpx
 
-MODES = ('pass', 'status', 'drop', 'drop_mid', 'slow', 'drip', 'truncate', 'garbage',
+MODES = ('pass', 'status', 'reject_field', 'drop', 'drop_mid', 'slow', 'drip', 'truncate', 'garbage',
          'garbage_json', 'garbage_content', 'huge')
 CONTROL_PATH = '/__fault__'
 DEFAULT_GARBAGE_CONTENT = ('Sure! Here is a path: [[nan, 1e308, 0.5], [inf, "x"]] '
@@ -226,6 +229,19 @@ class ProxyHandler(BaseHTTPRequestHandler):
 
     def _apply(self, fault: dict, body: bytes) -> None:
         mode = fault['mode']
+        if mode == 'reject_field':
+            try:
+                sent = json.loads(body or b'{}')
+            except ValueError:
+                sent = {}
+            bad = [f for f in fault.get('fields', ['grammar'])
+                   if isinstance(sent, dict) and f in sent]
+            if not bad:
+                mode = 'pass'
+            else:
+                fault = {'status': 400, 'message': f'unrecognized request argument(s): '
+                                                   f'{bad}', **fault}
+                mode = 'status'
         if mode == 'status':
             status = int(fault.get('status', 500))
             headers = {}

@@ -7,6 +7,7 @@ come back.
 """
 
 import json
+import logging
 import math
 import sys
 import threading
@@ -18,7 +19,7 @@ from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create
                                       run_planner)
 from fm_planner_core.scenarios import load_scenario
 from fm_planner_ros.testing import wait_for
-from fm_planner_llm.backends.openai_transport import EndpointClient
+from fm_planner_llm.backends.openai_transport import EndpointClient, FieldRejected
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import DEFAULT_GARBAGE_CONTENT, FaultProxyControl
 from fm_planner_llm.llama_server import LlamaServer, llama_cpp_available, tiny_random_gguf
@@ -128,6 +129,99 @@ def test_transient_faults_are_retried_to_success(proxy, spec):
     assert call.attempts[-1]['status'] == 200 and isinstance(call.text, str)
     if spec.get('retry_after'):
         assert call.latency_s >= spec['retry_after']
+
+
+GRAMMAR_BODY = {'model': 'tiny', 'prompt': 'S 0.0 6.0 G 0.0 -7.0 C 0.7 >', 'max_tokens': 8,
+                'seed': 3, 'grammar': 'root ::= " W G"\n'}
+
+
+def test_a_rejected_grammar_is_dropped_alone_and_last_or_kept(proxy):
+    """A server that does not know ``grammar`` (HTTP 400): the client sends the request
+    again without it, says so in the answer and remembers; when the error names no
+    field, the grammar is the last thing given up; a caller that requires it gets a
+    typed failure instead of an unconstrained answer."""
+    url, ctl = proxy
+    cfg = EndpointConfig.from_dict('p', endpoint(url))
+    ctl.set('reject_field', fields=['grammar'])      # "unrecognized ... ['grammar']"
+    c = EndpointClient(cfg)
+    call = c.call('completions', GRAMMAR_BODY, Deadline(15.0))
+    assert [a.get('status') for a in call.attempts] == [400, 200]
+    assert call.dropped == ('grammar',)               # the seed still went
+    call = c.call('completions', GRAMMAR_BODY, Deadline(15.0))
+    assert len(call.attempts) == 1 and call.dropped == ('grammar',)
+
+    ctl.set('reject_field', fields=['grammar'], message='bad request')
+    call = EndpointClient(cfg).call('completions', GRAMMAR_BODY, Deadline(15.0))
+    assert [(a.get('status'), a.get('dropped')) for a in call.attempts] == [
+        (400, None), (400, ['seed']), (200, ['grammar', 'seed'])]
+
+    ctl.set('reject_field', fields=['grammar'])
+    before = ctl.stats()['requests']
+    with pytest.raises(FieldRejected) as err:
+        EndpointClient(cfg).call('completions', GRAMMAR_BODY, Deadline(15.0),
+                                 keep=('grammar',))
+    assert err.value.code == ErrorCode.BACKEND_UNAVAILABLE and err.value.fields == ('grammar',)
+    assert 'HTTP 400' in err.value.message
+    assert ctl.stats()['requests'] == before + 1      # not retried
+
+
+def _dialect_endpoint(url, model):
+    return {**endpoint(url), 'model': model, 'api': 'completions', 'prompt_format': 'fmp',
+            'max_tokens': 40}
+
+
+def test_llm_openai_without_its_grammar_logs_once_or_fails_when_required(proxy, caplog):
+    """After the grammar was refused, every answer is unconstrained: one error in the
+    log for all of them; with require_grammar the plan fails, typed, and the fallback
+    answers."""
+    url, ctl = proxy
+    problem = load_scenario('s1').problem()
+    ctl.set('reject_field', fields=['grammar'])
+    planner = create_planner('llm_openai', endpoint=_dialect_endpoint(url, 'tiny'))
+    with caplog.at_level(logging.WARNING, logger='fm_planner_llm'):
+        for _ in range(3):
+            assert_safe(problem, run_planner(planner, problem, 10.0))
+    errors = [r.getMessage() for r in caplog.records if r.levelno >= logging.ERROR]
+    assert len(errors) == 1 and 'rejected the grammar' in errors[0], errors
+    assert "decoding 'none'" in errors[0] and 'require_grammar' in errors[0]
+
+    strict = create_planner('llm_openai', endpoint=_dialect_endpoint(url, 'tiny'),
+                            require_grammar=True)
+    before = ctl.stats()['requests']
+    res = run_planner(strict, problem, 10.0)
+    assert res.error == ErrorCode.BACKEND_UNAVAILABLE and 'require_grammar' in res.message
+    assert ctl.stats()['requests'] == before + 1
+    res = run_planner(strict, problem, 10.0, fallback=create_planner('astar'))
+    assert res.ok and res.fallback_used and res.report.planner_used == 'astar'
+    assert res.info['primary_error'] == 'BACKEND_UNAVAILABLE'
+
+
+def test_the_report_says_decoding_none_when_the_grammar_was_refused(processes, tmp_path,
+                                                                   shipped_server):
+    """The shipped model served by llama.cpp: with its grammar the report names the
+    decoding mode; behind a server that refuses the grammar it says 'none'."""
+    _, url, ctl = start_proxy(processes, tmp_path, shipped_server.origin)
+    try:
+        problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
+        ep = _dialect_endpoint(url, 'fmp-planner-small')
+        with_grammar = create_planner('llm_openai', endpoint=ep)
+        ctl.set('reject_field', fields=['grammar'])
+        without = create_planner('llm_openai', endpoint=ep)
+        answered = 0
+        for p in problems:
+            ctl.clear()
+            res = run_planner(with_grammar, p, 30.0)
+            assert res.ok and res.report.decoding == 'visible', res.message
+            ctl.set('reject_field', fields=['grammar'])
+            res = run_planner(without, p, 30.0)
+            assert_safe(p, res)
+            if res.ok:
+                answered += 1
+                assert res.info['decoding'] == 'none' and res.report.decoding == 'none'
+                assert res.report.planner_used == 'llm_openai' and not res.fallback_used
+        assert answered, 'the unconstrained model answered none of the scenarios'
+    finally:
+        ctl.close()
 
 
 def test_server_killed_mid_request_then_restarted(processes, tmp_path):

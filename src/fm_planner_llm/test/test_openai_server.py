@@ -15,7 +15,7 @@ import pytest
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create_planner,
                                       run_planner)
 from fm_planner_core.scenarios import load_scenario, random_scenario
-from fm_planner_llm.gguf_export import GGUFExportError, export_gguf, shipped_model_dir
+from fm_planner_llm.gguf_export import shipped_model_dir
 from fm_planner_llm.llama_server import (LlamaServer, free_tcp_port, llama_cpp_available,
                                          tiny_random_gguf)
 
@@ -23,8 +23,6 @@ pytestmark = [pytest.mark.node,
               pytest.mark.skipif(not llama_cpp_available(),
                                  reason='llama-cpp-python[server] missing: '
                                         'run scripts/build_llama_cpp.sh')]
-
-SHIPPED = (shipped_model_dir() / 'config.json').is_file()
 
 
 @pytest.fixture(scope='module')
@@ -35,14 +33,7 @@ def tiny_server(tmp_path_factory):
         yield server
 
 
-@pytest.fixture(scope='module')
-def shipped_server(tmp_path_factory):
-    if not SHIPPED:
-        pytest.skip('shipped model not trained yet')
-    d = tmp_path_factory.mktemp('shipped')
-    gguf = export_gguf(shipped_model_dir(), d / 'fmp-planner-small.gguf')
-    with LlamaServer(gguf, alias='fmp-planner-small', log_path=d / 'server.log') as server:
-        yield server
+# shipped_server (the shipped model behind llama.cpp): conftest.py
 
 
 def assert_safe(problem, res):

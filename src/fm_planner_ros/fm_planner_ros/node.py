@@ -1,7 +1,9 @@
-"""``run_node()``: the one spin/shutdown block of every node's ``main()``."""
+"""``run_node()``: the one spin/shutdown block of every node's ``main()``, and
+``forward_python_logging()``: the pure-Python packages' log records in a node's log."""
 
 from __future__ import annotations
 
+import logging
 import sys
 from typing import Callable
 
@@ -61,3 +63,51 @@ def run_node(factory: Callable[[], object], name: str, args=None, threads: int =
         node.destroy_node()
         rclpy.try_shutdown()
     return code
+
+
+#: Loggers of the pure-Python packages (they log with :mod:`logging`, never rclpy).
+CORE_LOGGERS = ('fm_planner_core', 'fm_planner_llm')
+
+
+class _RosLogHandler(logging.Handler):
+    """Passes records on to an rclpy logger at the matching severity."""
+
+    def __init__(self, ros_logger, level: int):
+        super().__init__(level)
+        self.ros_logger = ros_logger
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            text = f'[{record.name}] {record.getMessage()}'
+        except Exception:  # noqa: BLE001 - a bad format string must not break a node
+            self.handleError(record)
+            return
+        # rclpy fixes a call site's severity: one call site per level.
+        if record.levelno >= logging.ERROR:
+            self.ros_logger.error(text)
+        elif record.levelno >= logging.WARNING:
+            self.ros_logger.warning(text)
+        elif record.levelno >= logging.INFO:
+            self.ros_logger.info(text)
+        else:
+            self.ros_logger.debug(text)
+
+
+def forward_python_logging(ros_logger, names: tuple[str, ...] = CORE_LOGGERS,
+                           level: int = logging.WARNING) -> Callable[[], None]:
+    """Send records of the ``names`` loggers (and their children) at ``level`` and above
+    to ``ros_logger`` (a node's ``get_logger()``), so they reach the console and
+    /rosout with the node's name; returns the function that undoes it.
+
+    Without it they would only reach stderr, bare, through :mod:`logging`'s last-resort
+    handler (e.g. ``llm_openai``'s "the server rejected the grammar" error).
+    """
+    handler = _RosLogHandler(ros_logger, level)
+    loggers = [logging.getLogger(n) for n in names]
+    for lg in loggers:
+        lg.addHandler(handler)    # the loggers' own levels still apply first
+
+    def remove() -> None:
+        for lg in loggers:
+            lg.removeHandler(handler)
+    return remove

@@ -58,6 +58,8 @@
     llm_openai:                     # any OpenAI-compatible server (config/endpoints.yaml)
       endpoint: llamacpp-fmp-small  # preset name; e.g. nim-llama-3.1-8b (NVIDIA_API_KEY)
       samples: 1
+      require_grammar: false        # true: fail when the server rejects the grammar
+                                    # (false: unconstrained answers, decoding "none")
       record_path: ""               # JSONL record of every call ("" = off)
       replay_path: ""               # answer offline from such a record
     vlm_openai:                     # bird's-eye map image + prompt (paper's VLM planner)

@@ -36,7 +36,7 @@ from fm_planner_msgs.srv import PlanPath
 from fm_planner_msgs.msg import PlanReport
 from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_from_msg,
                                         path_to_msg, pose_to_point, report_to_msg)
-from fm_planner_ros.node import run_node
+from fm_planner_ros.node import forward_python_logging, run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
@@ -60,6 +60,8 @@ class PlannerServer(Node):
 
     def __init__(self, **kwargs):
         super().__init__('planner', **kwargs)
+        # The backends' own warnings and errors (e.g. a server that rejected the grammar).
+        self._unforward_logging = forward_python_logging(self.get_logger())
         schemas = backend_schemas(available_planners())
         self.params = NodeParameters(self, SERVER_PARAMS, prefixed=schemas,
                                      validator=ServerConfig.from_values,
@@ -188,6 +190,7 @@ class PlannerServer(Node):
 
     def destroy_node(self):
         self.core.stop()
+        self._unforward_logging()
         super().destroy_node()
 
 

@@ -5,12 +5,17 @@ GBNF grammar) goes to an endpoint from ``config/endpoints.yaml`` (NVIDIA NIM, Hu
 Face, vLLM, llama.cpp, Ollama) through :class:`~.openai_transport.EndpointClient`; the
 answers are parsed with :mod:`fm_planner_llm.parser` and refined with
 :mod:`fm_planner_llm.refine` (:func:`fm_planner_llm.sampling.select`), like every other
-LLM backend. Latency and token usage end up in ``PlanResult.info``. The VLM planner
-(:mod:`.vlm_planner`) builds on this class.
+LLM backend. Latency and token usage end up in ``PlanResult.info``, and
+``info['decoding']`` says how the answer was constrained: the ``decoding`` mode when the
+server took the grammar, ``'none'`` when it answered without one (a server that rejects
+the grammar with HTTP 400/422 gets the request without it: logged once as an error, or a
+failure with ``require_grammar``). The VLM planner (:mod:`.vlm_planner`) builds on this
+class.
 """
 
 from __future__ import annotations
 
+import logging
 from typing import Any, Mapping
 
 from fm_planner_core.params import ParamSpec
@@ -18,7 +23,9 @@ from fm_planner_core.planning import (Deadline, ErrorCode, PlanResult, Planner, 
                                       PlanningProblem)
 
 from ..endpoints import EndpointConfigError, resolve_endpoint
-from .openai_transport import EndpointClient
+from .openai_transport import EndpointClient, FieldRejected
+
+log = logging.getLogger('fm_planner_llm.openai')
 
 #: JSON schema of the answer, for servers with structured output.
 WAYPOINT_SCHEMA = {
@@ -86,6 +93,9 @@ OPENAI_SCHEMA: tuple[ParamSpec, ...] = (
     ParamSpec('decoding', 'visible', "small-model dialect with llama.cpp grammar: 'visible' = "
               "only corners reachable by free segments, 'grammar' = syntax only",
               choices=('visible', 'grammar')),
+    ParamSpec('require_grammar', False, 'small-model dialect: fail (BACKEND_UNAVAILABLE) '
+              'when the server rejects the grammar, instead of using its unconstrained '
+              "answer (decoding 'none', logged once as an error)"),
     ParamSpec('record_path', '', "JSONL record of every call ('' = off)"),
     ParamSpec('replay_path', '', "answer from a JSONL record ('' = off)"),
 )
@@ -104,7 +114,11 @@ class OpenAIPlanner(Planner):
             refined path wins; stops early at the deadline (default 1).
         few_shot: number of solved examples in the paper prompt (default 0).
         grammar: send a GBNF grammar of the small-model dialect (llama.cpp; default
-            True; dropped automatically by servers that reject it).
+            True). A server that rejects it (HTTP 400/422) gets the request without
+            it: the answers are then unconstrained (``info['decoding'] == 'none'``)
+            and the first such answer is logged as an error.
+        require_grammar: fail with BACKEND_UNAVAILABLE instead when the server
+            rejects the grammar (default False).
         decoding: with the grammar, 'visible' (default) also restricts the answer to
             corners reachable by free segments (:func:`~fm_planner_llm.constrained.
             visible_grammar`); 'grammar' = the dialect's syntax only.
@@ -135,6 +149,8 @@ class OpenAIPlanner(Planner):
         # llama.cpp's GBNF grammar restricts the small model to its dialect, as
         # llm_local's decoding mask does; servers without grammar support drop it.
         self.grammar = bool(params.get('grammar', True))
+        self.require_grammar = bool(params.get('require_grammar', False))
+        self._grammar_refusal_logged = False
         # 'visible': the grammar also encodes which corners are reachable by a free
         # segment (fm_planner_llm.constrained), as llm_local's decoding mask does.
         self.decoding = str(params.get('decoding', 'visible'))
@@ -246,13 +262,21 @@ class OpenAIPlanner(Planner):
                       'finish_reason': []}
         last_exc: PlanningError | None = None
         dialect = False
+        decodings: list[str] = []
         for i in range(self.samples):
             if i > 0 and deadline.remaining() <= self.client.deadline_reserve:
                 break
             api, body, ctx = self.build_request(problem, i)
             dialect = ctx is not None
             try:
-                call = self.client.call(api, body, deadline)
+                call = self.client.call(api, body, deadline, keep=(
+                    ('grammar',) if self.require_grammar and 'grammar' in body else ()))
+            except FieldRejected as exc:
+                # Not a transient fault: every further call would be refused alike.
+                raise PlanningError(exc.code, f'{self.id} ({self.endpoint.name}): the '
+                                    'server rejected the grammar and require_grammar is '
+                                    f'set, so no unconstrained answer is used: '
+                                    f'{exc.message}', exc.raw_output) from exc
             except PlanningError as exc:
                 last_exc = exc
                 errors.append(exc.message)
@@ -260,6 +284,7 @@ class OpenAIPlanner(Planner):
                     break
                 continue
             texts.append(call.text)
+            decodings.append(self._decoding_of(body, call))
             info['samples'] += 1
             info['latency_s'].append(call.latency_s)
             info['attempts'] += len(call.attempts)
@@ -271,6 +296,8 @@ class OpenAIPlanner(Planner):
             assert last_exc is not None
             raise PlanningError(last_exc.code, last_exc.message, last_exc.raw_output)
         info['latency_total_s'] = round(sum(info['latency_s']), 4)
+        # One mode per plan: 'none' as soon as any answer came without the grammar.
+        info['decoding'] = 'none' if 'none' in decodings else decodings[0]
         parse = (lambda t: parser.parse_dialect(t, problem)) if dialect else None
         sel = sampling.select(self.refine_problem(problem), texts, parse=parse)
         info['raw_valid'] = [s.raw_valid for s in sel.samples]
@@ -287,6 +314,22 @@ class OpenAIPlanner(Planner):
         return PlanResult(path=list(best.refined.path),
                           waypoints=[tuple(map(float, p)) for p in best.parsed.waypoints],
                           planner_id=self.id, raw_output=best.text, info=info)
+
+    def _decoding_of(self, body: dict, call) -> str:
+        """How the answer to ``body`` was constrained: the decoding mode, or 'none'."""
+        if 'grammar' not in body:
+            return 'none'
+        if 'grammar' not in call.dropped:
+            return self.decoding
+        if not self._grammar_refusal_logged:
+            # Once per backend: the client remembers the refusal and sends no grammar
+            # from now on, so every later answer is unconstrained too.
+            self._grammar_refusal_logged = True
+            log.error('%s (%s): the server rejected the grammar; its answers are '
+                      "unconstrained from now on (decoding 'none' instead of %r). Set "
+                      '%s.require_grammar to fail instead.', self.id, self.endpoint.name,
+                      self.decoding, self.id)
+        return 'none'
 
     def close(self) -> None:
         self.client.close()

@@ -8,6 +8,9 @@ route of an endpoint (:class:`~fm_planner_llm.endpoints.EndpointConfig`):
   keep-alive connections are reused;
 * retries with exponential backoff and jitter on 429/5xx/connection errors and
   malformed bodies, honouring ``Retry-After``;
+* optional body fields a server rejects (HTTP 400/422) are dropped and remembered,
+  the grammar last, unless the caller marks them as required (``call(keep=...)``);
+  the answer says what was dropped (:attr:`CallResult.dropped`);
 * a hard deadline over the whole call including retries and backoff: the request is
   cancelled when it passes, whatever the server does (slow, drip-feeding);
 * a per-endpoint concurrency limit (``max_concurrency``);
@@ -50,8 +53,11 @@ log = logging.getLogger('fm_planner_llm.openai')
 
 #: Status codes worth retrying (rate limits, overload, gateway trouble).
 RETRYABLE_STATUS = frozenset({408, 409, 425, 429, 500, 502, 503, 504, 520, 522, 524, 529})
-#: Body fields the server may not know; dropped (and remembered) on a 400/422.
-_OPTIONAL_FIELDS = ('response_format', 'seed', 'grammar', 'repeat_penalty')
+#: Body fields the server may not know, dropped (and remembered) on a 400/422: those the
+#: error message names, else one tier per rejection, in this order. The grammar goes
+#: last: without it a dialect answer is unconstrained, so it is not given up for a
+#: server that only rejects a seed.
+_OPTIONAL_TIERS = (('response_format', 'seed', 'repeat_penalty'), ('grammar',))
 #: Extra wait for the loop thread beyond a call's budget before the caller gives up on
 #: it [s]; the coroutine enforces the budget itself, this only guards a stuck loop.
 _LOOP_GRACE_S = 0.25
@@ -164,6 +170,8 @@ class CallResult:
         attempts: per-attempt log (status or error, latency).
         finish_reason: as reported ("stop", "length", ...).
         replayed: answered from a replay file.
+        dropped: fields of the request body the answering attempt did not send (the
+            server rejected them; see ``_OPTIONAL_TIERS``).
     """
 
     text: str
@@ -173,6 +181,7 @@ class CallResult:
     attempts: list = field(default_factory=list)
     finish_reason: str = ''
     replayed: bool = False
+    dropped: tuple[str, ...] = ()
 
 
 @dataclass
@@ -189,13 +198,29 @@ class _Body:
         return self.content.decode('utf-8', 'replace')
 
 
-class _Retry(Exception):
-    """An attempt failed in a way worth retrying."""
+class FieldRejected(PlanningError):
+    """BACKEND_UNAVAILABLE: the server rejected a request whose ``fields`` the caller
+    required (``EndpointClient.call(keep=...)``), and nothing else was left to drop."""
 
-    def __init__(self, message: str, retry_after: float | None = None, raw: str = ''):
+    def __init__(self, fields, message: str, raw_output: str = ''):
+        super().__init__(ErrorCode.BACKEND_UNAVAILABLE, message, raw_output)
+        self.fields = tuple(fields)
+
+
+class _Retry(Exception):
+    """An attempt failed in a way worth retrying.
+
+    ``reshaped``: the request was changed (fields dropped), so the next attempt is a
+    different request: sent at once and not counted against ``max_retries`` (at most
+    one per tier of ``_OPTIONAL_TIERS``).
+    """
+
+    def __init__(self, message: str, retry_after: float | None = None, raw: str = '',
+                 reshaped: bool = False):
         super().__init__(message)
         self.retry_after = retry_after
         self.raw = raw
+        self.reshaped = reshaped
 
 
 async def _read_capped(resp: httpx.Response, cap: int) -> tuple[bytes, bool]:
@@ -244,8 +269,14 @@ class EndpointClient:
     def url(self, api: str) -> str:
         return f'{self.cfg.base_url}/{"chat/completions" if api == "chat" else "completions"}'
 
-    def call(self, api: str, body: dict, deadline: Deadline) -> CallResult:
-        """POST ``body`` to the ``api`` route; a :class:`CallResult` or PlanningError."""
+    def call(self, api: str, body: dict, deadline: Deadline,
+             keep: tuple[str, ...] = ()) -> CallResult:
+        """POST ``body`` to the ``api`` route; a :class:`CallResult` or PlanningError.
+
+        ``keep``: optional fields that must not be dropped: a server that rejects a
+        request carrying one (HTTP 400/422, nothing else left to drop) fails the call
+        with BACKEND_UNAVAILABLE instead.
+        """
         url = self.url(api)
         # Keyed on the route and body, not the host: a replay matches a recording
         # made through another port or proxy.
@@ -273,7 +304,7 @@ class EndpointClient:
                                     f'deadline passed before the request was sent')
             try:
                 result = self._run(self._call_with_deadline(api, url, body, budget,
-                                                            attempts, t0), budget)
+                                                            attempts, t0, keep), budget)
             except PlanningError as exc:
                 self.stats['errors'] += 1
                 self._record(key, url, body, None, exc, time.monotonic() - t0, attempts)
@@ -325,7 +356,8 @@ class EndpointClient:
                                 f'recorded response is malformed ({exc!r})') from exc
         return CallResult(text=text, response=entry.response, usage=usage,
                           latency_s=entry.latency_s, attempts=entry.attempts,
-                          finish_reason=finish, replayed=True)
+                          finish_reason=finish, replayed=True,
+                          dropped=_dropped(entry.attempts))
 
     def _record(self, key, url, body, response, exc, latency, attempts) -> None:
         if self.recorder is None:
@@ -349,10 +381,11 @@ class EndpointClient:
         headers['Authorization'] = f'Bearer {key or "none"}'
         return headers
 
-    async def _call_with_deadline(self, api, url, body, budget, attempts, t0) -> CallResult:
+    async def _call_with_deadline(self, api, url, body, budget, attempts, t0,
+                                  keep=()) -> CallResult:
         try:
             return await asyncio.wait_for(self._attempts(api, url, body, attempts, t0,
-                                                         time.monotonic() + budget),
+                                                         time.monotonic() + budget, keep),
                                           timeout=budget)
         except asyncio.TimeoutError:
             last = attempts[-1] if attempts else {}
@@ -375,36 +408,43 @@ class EndpointClient:
             await resp.aclose()    # unread rest: the connection is dropped, not pooled
         return _Body(resp.status_code, resp.headers, content, oversized)
 
-    async def _attempts(self, api, url, body, attempts, t0, end) -> CallResult:
+    async def _attempts(self, api, url, body, attempts, t0, end, keep=()) -> CallResult:
         cfg = self.cfg
         last_raw = ''
         client = _http_client(cfg.base_url)
-        for attempt in range(cfg.max_retries + 1):
-            send = {k: v for k, v in body.items() if k not in self._dropped_fields}
+        retry = 0        # retries of the same request so far (reshaped ones not counted)
+        while True:
+            dropped = self._dropped_fields.difference(keep)
+            send = {k: v for k, v in body.items() if k not in dropped}
             left = end - time.monotonic()
             timeout = httpx.Timeout(min(cfg.timeout, left),
                                     connect=min(cfg.connect_timeout, left))
             ta = time.monotonic()
-            rec: dict = {'attempt': attempt + 1}
+            rec: dict = {'attempt': len(attempts) + 1}
+            if len(send) < len(body):
+                # Recorded per attempt, so a replay knows what the answer was made without.
+                rec['dropped'] = sorted(set(body) - set(send))
             attempts.append(rec)
             self.stats['attempts'] += 1
             try:
                 resp = await self._post(client, url, send, timeout)
                 rec['status'] = resp.status
                 rec['latency_s'] = round(time.monotonic() - ta, 4)
-                return self._handle(api, resp, send, attempts, t0)
+                return self._handle(api, resp, send, attempts, t0, keep)
             except _Retry as exc:
                 rec['error'] = str(exc)
                 rec['raw'] = exc.raw[:500]
                 last_raw = exc.raw
                 retry_after = exc.retry_after
+                if exc.reshaped:
+                    continue
             except httpx.HTTPError as exc:
                 rec['error'] = f'{type(exc).__name__}: {exc}'
                 rec['latency_s'] = round(time.monotonic() - ta, 4)
                 retry_after = None
-            if attempt == cfg.max_retries:
+            if retry == cfg.max_retries:
                 break
-            delay = min(cfg.backoff_max, cfg.backoff_initial * 2 ** attempt)
+            delay = min(cfg.backoff_max, cfg.backoff_initial * 2 ** retry)
             delay *= 0.5 + 0.5 * self._rng.random()
             left = end - time.monotonic()
             if retry_after is not None:
@@ -417,9 +457,10 @@ class EndpointClient:
                 delay = max(delay, retry_after)
             if delay >= left:
                 break
+            retry += 1
             self.stats['retries'] += 1
             log.warning('%s: attempt %d failed (%s); retrying in %.2f s', cfg.name,
-                        attempt + 1, rec.get('error'), delay)
+                        len(attempts), rec.get('error'), delay)
             await asyncio.sleep(delay)
         if end - time.monotonic() <= 0.0:
             raise PlanningError(ErrorCode.TIMEOUT,
@@ -430,21 +471,35 @@ class EndpointClient:
                             f'endpoint {cfg.name!r} failed after {len(attempts)} attempt(s): '
                             f'{attempts[-1].get("error")}', last_raw)
 
-    def _handle(self, api, resp: _Body, sent: dict, attempts, t0) -> CallResult:
+    def _handle(self, api, resp: _Body, sent: dict, attempts, t0, keep=()) -> CallResult:
         status = resp.status
         raw = resp.text[:4000]
         if status in RETRYABLE_STATUS:
             raise _Retry(f'HTTP {status}', parse_retry_after(resp.headers.get('retry-after')),
                          raw)
         if status in (400, 422):
-            optional = [f for f in _OPTIONAL_FIELDS if f in sent]
+            tiers = [[f for f in tier if f in sent and f not in keep]
+                     for tier in _OPTIONAL_TIERS]
+            required = [f for f in keep if f in sent]
+            # The fields the error names (OpenAI: "Unrecognized request argument
+            # supplied: grammar"), else the first tier still present; a required
+            # field that is named fails the call at once.
+            named = [f for t in tiers for f in t if f in raw]
+            if not named and any(f in raw for f in required):
+                tiers = []
+            optional = named or next((t for t in tiers if t), [])
             if optional:
-                # Servers differ in what they accept (json_schema, seed): drop the
-                # optional fields once and remember, rather than fail every call.
+                # Servers differ in what they accept (json_schema, seed, grammar): drop
+                # the optional fields once and remember, rather than fail every call.
                 self._dropped_fields.update(optional)
                 log.warning('%s rejected the request (HTTP %d: %s); retrying without %s',
                             self.cfg.name, status, raw[:200], optional)
-                raise _Retry(f'HTTP {status}, retrying without {optional}', 0.0, raw)
+                raise _Retry(f'HTTP {status}, retrying without {optional}', 0.0, raw,
+                             reshaped=True)
+            if required:
+                raise FieldRejected(required, f'endpoint {self.cfg.name!r} rejected the '
+                                    f'request (HTTP {status}: {raw[:200]}); it was not '
+                                    f'sent again without {required} (required)', raw)
         if status in (401, 403):
             raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
                                 f'endpoint {self.cfg.name!r}: HTTP {status}, authentication '
@@ -468,7 +523,13 @@ class EndpointClient:
                          raw) from None
         return CallResult(text=text, response=data, usage=usage,
                           latency_s=round(time.monotonic() - t0, 4), attempts=attempts,
-                          finish_reason=finish)
+                          finish_reason=finish, dropped=_dropped(attempts))
+
+
+def _dropped(attempts: list) -> tuple[str, ...]:
+    """Fields the last (answering) attempt did not send."""
+    last = attempts[-1] if attempts else {}
+    return tuple(last.get('dropped') or ()) if isinstance(last, dict) else ()
 
 
 def _extract(data: Any, api: str) -> tuple[str, dict, str]:
