@@ -175,7 +175,7 @@ class MissionMonitor:
                                qos_profile_sensor_data)
         from geometry_msgs.msg import PoseStamped
         from nav_msgs.msg import Path as PathMsg
-        from fm_planner_msgs.msg import ExecutorState, MissionReport, ObstacleArray
+        from fm_planner_msgs.msg import ExecutorState, MissionReport, ObstacleArray, PlanReport
 
         self.scenario = scenario
         self.ctx = rclpy.context.Context()
@@ -190,6 +190,8 @@ class MissionMonitor:
         self.flown: list[tuple[float, float, float]] = []
         self.planned: list[list[tuple[float, float, float]]] = []
         self.plan_times: list[float] = []
+        #: Every PlanReport of the flight (who planned, fallback, raw validity...), as dicts.
+        self.plan_reports: list[dict] = []
         self.detected: list[Box] = []
         self.obstacle_msgs = 0
         self.obstacles_changed_at = time.monotonic()
@@ -200,6 +202,11 @@ class MissionMonitor:
         n.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
         n.create_subscription(PoseStamped, 'sim/pose', self._on_pose, qos_profile_sensor_data)
         n.create_subscription(PathMsg, 'planned_path', self._on_path, latched)
+        # As the planner publishes it (depth 10): reports sent before this subscription
+        # matched are delivered too.
+        n.create_subscription(PlanReport, 'plan_report', self._on_plan_report, QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL))
         n.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, 10)
         self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
         self._PoseStamped = PoseStamped
@@ -239,6 +246,11 @@ class MissionMonitor:
             # (a resent goal replaces one the planner never saw).
             if self.goal_sent_at is not None and self.first_path_latency is None:
                 self.first_path_latency = time.monotonic() - self.goal_sent_at
+
+    def _on_plan_report(self, msg):
+        from fm_planner_ros.conversions import report_msg_to_dict
+        with self.lock:
+            self.plan_reports.append(report_msg_to_dict(msg))
 
     def _on_obstacles(self, msg):
         boxes = []
@@ -412,6 +424,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
         'ESS': summary.ess,
         'reasoning_time': monitor.first_path_latency if monitor else None,
         'plans_received': len(monitor.planned) if monitor else 0,
+        'plan_reports': list(monitor.plan_reports) if monitor else [],
         'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,
         'flown': [tuple(round(v, 3) for v in p) for p in monitor.flown[::5]] if monitor else [],

@@ -6,6 +6,14 @@ are appended to ``results.jsonl`` as each trial ends, so an interrupted run resu
 it stopped; the Markdown tables (with the paper's numbers beside ours) and plots are
 regenerated from that file.
 
+Fair by construction: every planner flies with the same fallback setting (none by
+default, as in the paper; ``--fallback astar`` gives it to every row, classical ones
+too), and every trial keeps the PlanReport of each of its plans, so the tables show
+which share of the plans was the backend's own valid answer, repaired, or the
+fallback's. Each row carries the commit (``-dirty.<hash>`` for uncommitted changes),
+the shipped model's sha256 and the command line; a resumed run refuses rows flown by
+another commit, model or fallback setting unless told to reuse or re-fly them.
+
     python -m fm_planner_bringup.paper_benchmark --tables table1 table3 --trials 10
     python -m fm_planner_bringup.paper_benchmark --report-only      # tables from results
 
@@ -20,11 +28,15 @@ Tables:
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import math
 import os
+import shlex
 import statistics
+import subprocess
 import sys
+from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -100,19 +112,153 @@ def load_results(path: Path) -> dict[str, dict]:
     return done
 
 
-def fly(cell: Cell, args, out: Path) -> dict:
-    opt = MissionOptions(scenario=cell.scenario, planner=cell.planner,
-                         fallback=args.fallback if cell.planner.startswith(('llm', 'vlm')) else '',
-                         setpoint_rate=cell.rate, speed_factor=args.speed_factor,
-                         timeout=args.timeout, out_dir=str(out / 'runs'),
-                         record=args.record, quiet=True)
-    r = run_mission(opt)
-    r.update(key=cell.key, table=cell.table, trial=cell.trial)
+# -- provenance: which code and model flew a row -------------------------------------------
+def git_commit(repo: Path, exclude: Path | None = None) -> str:
+    """HEAD of the git checkout holding ``repo``, with ``-dirty.<8 hex>`` (a hash of the
+    uncommitted diff of tracked files) when it has changes; ``'unknown'`` outside git.
+
+    ``exclude``: a path whose changes do not count (the benchmark's own output folder,
+    which a run rewrites). Untracked files do not count either.
+    """
+    def git(*a) -> str:
+        return subprocess.run(['git', '-C', str(repo), *a], check=True, capture_output=True,
+                              text=True).stdout.strip()
+    try:
+        sha = git('rev-parse', 'HEAD')
+        top = Path(git('rev-parse', '--show-toplevel')).resolve()
+        spec = ['--', str(top)]
+        if exclude is not None and Path(exclude).resolve().is_relative_to(top):
+            spec.append(f':(exclude){Path(exclude).resolve()}')
+        diff = git('diff', 'HEAD', '--no-ext-diff', '--binary', *spec)
+    except (OSError, subprocess.CalledProcessError):
+        return 'unknown'
+    if not diff:
+        return sha
+    return f'{sha}-dirty.{hashlib.sha256(diff.encode()).hexdigest()[:8]}'
+
+
+def shipped_model_sha256() -> str:
+    """sha256 of the shipped model's weight files ('' when they are missing)."""
+    from fm_planner_llm.backends.local import DEFAULT_MODEL_DIR, weights_sha256
+    if not (DEFAULT_MODEL_DIR / 'config.json').is_file():
+        return ''
+    return weights_sha256(DEFAULT_MODEL_DIR)
+
+
+def provenance(argv: list[str], out: Path) -> dict:
+    """What every row of this run carries: commit, model sha256, command line."""
+    return {'commit': git_commit(Path(__file__).resolve().parent, exclude=out),
+            'model_sha256': shipped_model_sha256(),
+            'command': shlex.join(['python', '-m', 'fm_planner_bringup.paper_benchmark',
+                                   *argv])}
+
+
+class StaleRows(Exception):
+    """Rows of results.jsonl that this run must not reuse without being told to."""
+
+
+def _mismatch(row: dict, prov: dict, fallback: str) -> tuple[str, ...]:
+    """What differs between a flown row and this run: 'fallback', 'commit', 'model'."""
+    diff = []
+    if row.get('fallback', '') != fallback:
+        diff.append('fallback')
+    commit = row.get('commit', 'unknown')
+    if commit == 'unknown' or commit != prov['commit']:    # unknown: can't tell, so differs
+        diff.append('commit')
+    if row.get('model_sha256', '') != prov['model_sha256']:
+        diff.append('model')
+    return tuple(diff)
+
+
+def cells_to_fly(cells: list[Cell], results: dict[str, dict], prov: dict, fallback: str,
+                 reuse_other_commits: bool = False,
+                 refly_other_commits: bool = False) -> list[Cell]:
+    """The planned cells without a reusable row.
+
+    A row flown with another fallback setting is never reused (the tables would mix
+    settings); one flown by another commit or model only with ``reuse_other_commits``
+    (the tables then name each row's commit). ``refly_other_commits`` flies all such
+    cells again; otherwise :class:`StaleRows` says which rows are in the way.
+    """
+    todo, stale = [], []
+    for c in cells:
+        row = results.get(c.key)
+        diff = _mismatch(row, prov, fallback) if row is not None else ()
+        if row is None or (refly_other_commits and diff):
+            todo.append(c)
+        elif 'fallback' in diff or (diff and not reuse_other_commits):
+            stale.append((row, diff))
+    if stale:
+        by = Counter((_short(r.get('commit', 'unknown')), _short(r.get('model_sha256', '')),
+                      r.get('fallback', '') or 'none') for r, _ in stale)
+        what = '; '.join(f'{n} row(s) by commit {c}, model {m}, fallback {f}'
+                         for (c, m, f), n in sorted(by.items()))
+        hint = ('--refly-other-commits flies them again' if any('fallback' in d for _, d in stale)
+                else '--reuse-other-commits keeps them (each table names its commits), '
+                '--refly-other-commits flies them again')
+        raise StaleRows(
+            f'{len(stale)} of the {len(cells)} planned trials in results.jsonl were flown '
+            f'differently from this run (commit {_short(prov["commit"])}, model '
+            f'{_short(prov["model_sha256"])}, fallback {fallback or "none"}): {what}. '
+            f'{hint}; or choose another --out.')
+    return todo
+
+
+def _short(v: str) -> str:
+    """A commit or sha256 for a table: 10 hex digits (and the dirty mark)."""
+    if not v:
+        return 'none'
+    head, sep, rest = v.partition('-dirty')
+    return head[:10] + sep + rest
+
+
+def mission_options(cell: Cell, args, out: Path) -> MissionOptions:
+    """The mission of one cell: every planner with the same fallback (``args.fallback``)."""
+    return MissionOptions(scenario=cell.scenario, planner=cell.planner,
+                          fallback=args.fallback, setpoint_rate=cell.rate,
+                          speed_factor=args.speed_factor, timeout=args.timeout,
+                          out_dir=str(out / 'runs'), record=args.record, quiet=True)
+
+
+def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
+    r = run_mission(mission_options(cell, args, out))
+    r.update(key=cell.key, table=cell.table, trial=cell.trial, **prov)
     return r
 
 
 def _fmt(v, digits=1):
     return '–' if v is None or (isinstance(v, float) and not math.isfinite(v)) else f'{v:.{digits}f}'
+
+
+def plan_shares(rows) -> tuple[int, float, float, float]:
+    """(plans, share raw-valid, share repaired, share from the fallback) over every
+    PlanReport of ``rows`` (NaN shares when no row has reports, e.g. older rows)."""
+    reports = [p for r in rows for p in r.get('plan_reports') or []]
+    if not reports:
+        return 0, math.nan, math.nan, math.nan
+    n = len(reports)
+    return (n, sum(bool(p.get('raw_valid')) for p in reports) / n,
+            sum(bool(p.get('repaired')) for p in reports) / n,
+            sum(bool(p.get('fallback_used')) for p in reports) / n)
+
+
+#: Columns every table gains: the plans of its trials and what made them.
+PLAN_COLUMNS = ' plans | raw-valid | repaired | fallback |'
+
+
+def _plan_cells(rows) -> str:
+    n, raw, rep, fb = plan_shares(rows)
+    pct = (lambda v: '–' if not math.isfinite(v) else f'{100 * v:.0f} %')
+    return f' {n or "–"} | {pct(raw)} | {pct(rep)} | {pct(fb)} |'
+
+
+def flown_by(rows) -> str:
+    """Which commit(s), model(s) and fallback setting(s) made ``rows``."""
+    def count(field, default, fmt=_short):
+        c = Counter(fmt(r.get(field, default) or default) for r in rows)
+        return ', '.join(f'{k} ({n})' if len(c) > 1 else k for k, n in sorted(c.items()))
+    return (f'Flown by commit {count("commit", "unknown")}; model sha256 '
+            f'{count("model_sha256", "")}; fallback {count("fallback", "none", str)}.')
 
 
 def _summ(rows):
@@ -122,25 +268,35 @@ def _summ(rows):
     return s, (statistics.median(rts) if rts else math.nan)
 
 
-def report(results: dict[str, dict], out: Path) -> str:
+def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str:
+    """The Markdown tables of ``results``; ``prov``: the run that writes them (header)."""
     by = {}
     for r in results.values():
         by.setdefault(r['table'], []).append(r)
+    cmd = prov['command'] if prov else 'python -m fm_planner_bringup.paper_benchmark'
     md = ['# Paper evaluation, flown through the full stack', '',
-          'Generated by `python -m fm_planner_bringup.paper_benchmark` from '
-          f'`{out / "results.jsonl"}` ({len(results)} trials). Obstacles come from the '
+          f'Generated by `{cmd}`'
+          + (f' at commit {prov["commit"]} (shipped model sha256 '
+             f'{prov["model_sha256"] or "none"})' if prov else '')
+          + f' from `{out / "results.jsonl"}` ({len(results)} trials). Obstacles come from the '
           'synthetic camera and the depth detector. ACT is takeoff to arrival [s], PL the '
-          'flown length [m], ESS = SR[%]/ACT[s], RT the time from goal to first path [s].', '']
+          'flown length [m], ESS = SR[%]/ACT[s], RT the time from goal to first path [s]. '
+          'plans: PlanReports of the trials (first plan and replans); raw-valid: the '
+          "backend's own answer passed the collision check unrepaired; repaired: the "
+          'refiner had to fix it; fallback: the fallback planner answered. Each table names '
+          'the commit(s), model(s) and fallback setting that flew its rows.', '']
     if 'table1' in by:
-        md += ['## Table 1: planners on S1 and S2', '',
-               '| planner | scenario | n | SR | ACT [s] | PL [m] | ESS | RT [s] | paper SR / ACT / PL / ESS |',
-               '|---|---|---|---|---|---|---|---|---|']
+        md += ['## Table 1: planners on S1 and S2', '', flown_by(by['table1']), '',
+               '| planner | scenario | n | SR | ACT [s] | PL [m] | ESS | RT [s] |'
+               + PLAN_COLUMNS + ' paper SR / ACT / PL / ESS |',
+               '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
         for (p, s), rows in sorted(_group(by['table1'], 'planner', 'scenario').items()):
             sm, rt = _summ(rows)
             ref = PAPER['table1'].get(('llama' if p == 'llm_local' else p, s))
             refs = (f'{100 * ref[0]:.0f} % / {ref[1]} / {ref[2]} / {ref[3]}' if ref else '–')
             md.append(f'| {p} | {s} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | '
-                      f'{_fmt(sm.pl)} | {_fmt(sm.ess, 3)} | {_fmt(rt, 2)} | {refs} |')
+                      f'{_fmt(sm.pl)} | {_fmt(sm.ess, 3)} | {_fmt(rt, 2)} |'
+                      f'{_plan_cells(rows)} {refs} |')
         md.append('')
     if 'table2' in by:
         # S1 and S2 come from Table 1's trials when they were flown there.
@@ -148,40 +304,48 @@ def report(results: dict[str, dict], out: Path) -> str:
                                 if r['planner'] in TABLE2_PLANNERS]
         md += ['## Table 2: number of obstacles', '',
                'S1 and S2 rows are Table 1\'s trials (same planner, fallback and rate).', '',
-               '| planner | scenario | n | SR | ACT [s] | PL [m] | ESS | paper (Llama) SR / ACT / PL |',
-               '|---|---|---|---|---|---|---|---|']
+               flown_by(rows2), '',
+               '| planner | scenario | n | SR | ACT [s] | PL [m] | ESS |' + PLAN_COLUMNS
+               + ' paper (Llama) SR / ACT / PL |',
+               '|---|---|---|---|---|---|---|---|---|---|---|---|']
         for (p, s), rows in sorted(_group(rows2, 'planner', 'scenario').items()):
             sm, _ = _summ(rows)
             ref = PAPER['table2'].get(s)
             md.append(f'| {p} | {s} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | '
-                      f'{_fmt(sm.pl)} | {_fmt(sm.ess, 3)} | '
+                      f'{_fmt(sm.pl)} | {_fmt(sm.ess, 3)} |{_plan_cells(rows)} '
                       f'{f"{100 * ref[0]:.0f} % / {ref[1]} / {ref[2]}" if ref else "–"} |')
         md.append('')
     if 'table3' in by:
-        md += ['## Table 3: setpoint rate (S1, shipped LLM)', '',
-               '| rate [Hz] | n | SR | ACT [s] | PL [m] | paper SR |', '|---|---|---|---|---|---|']
+        md += ['## Table 3: setpoint rate (S1, shipped LLM)', '', flown_by(by['table3']), '',
+               '| rate [Hz] | n | SR | ACT [s] | PL [m] |' + PLAN_COLUMNS + ' paper SR |',
+               '|---|---|---|---|---|---|---|---|---|---|']
         for (rate,), rows in sorted(_group(by['table3'], 'setpoint_rate_hz').items()):
             sm, _ = _summ(rows)
             ref = PAPER['table3'].get(int(rate))
             md.append(f'| {rate:g} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | '
-                      f'{_fmt(sm.pl)} | {f"{100 * ref:.0f} %" if ref is not None else "–"} |')
+                      f'{_fmt(sm.pl)} |{_plan_cells(rows)} '
+                      f'{f"{100 * ref:.0f} %" if ref is not None else "–"} |')
         md.append('')
     if 'physical' in by:
         md += ['## Physical tasks T1-T3 (vision in the loop, simulated room)', '',
-               '| task | n | success | ACT [s] | RT [s] | paper ACT / RT |', '|---|---|---|---|---|---|']
+               flown_by(by['physical']), '',
+               '| task | n | success | ACT [s] | RT [s] |' + PLAN_COLUMNS + ' paper ACT / RT |',
+               '|---|---|---|---|---|---|---|---|---|---|']
         for (s,), rows in sorted(_group(by['physical'], 'scenario').items()):
             sm, rt = _summ(rows)
             ref = PAPER['physical'].get(s)
-            md.append(f'| {s} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | {_fmt(rt, 2)} | '
-                      f'{f"{ref[0]} s / {ref[1]} s" if ref else "–"} |')
+            md.append(f'| {s} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | {_fmt(rt, 2)} |'
+                      f'{_plan_cells(rows)} {f"{ref[0]} s / {ref[1]} s" if ref else "–"} |')
         md.append('')
     if 'random' in by:
         md += ['## Seeded random scenarios (2-8 obstacles, obstacles from the camera)', '',
-               '| planner | n | SR | ACT [s] | PL [m] | ESS |', '|---|---|---|---|---|---|']
+               flown_by(by['random']), '',
+               '| planner | n | SR | ACT [s] | PL [m] | ESS |' + PLAN_COLUMNS,
+               '|---|---|---|---|---|---|---|---|---|---|']
         for (p,), rows in sorted(_group(by['random'], 'planner').items()):
             sm, _ = _summ(rows)
             md.append(f'| {p} | {sm.n} | {100 * sm.sr:.0f} % | {_fmt(sm.act)} | {_fmt(sm.pl)} | '
-                      f'{_fmt(sm.ess, 3)} |')
+                      f'{_fmt(sm.ess, 3)} |{_plan_cells(rows)}')
         md.append('')
     fails = [r for r in results.values() if r['outcome'] != 'SUCCESS']
     if fails:
@@ -245,20 +409,31 @@ def plot_trials(results: dict[str, dict], out: Path) -> list[Path]:
     return written
 
 
-def main(argv=None) -> int:
+def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--tables', nargs='+', default=['table1', 'table2', 'table3', 'physical',
                                                     'random'])
     ap.add_argument('--trials', type=int, default=10, help='trials per cell (paper: 10)')
     ap.add_argument('--random', type=int, default=200, help='random scenarios (table random)')
     ap.add_argument('--planners', nargs='+', default=list(PLANNERS))
-    ap.add_argument('--fallback', default='astar', help='fallback of the LLM planners')
+    ap.add_argument('--fallback', default='',
+                    help="fallback planner of EVERY row, classical ones too ('' = none, as "
+                    'in the paper)')
     ap.add_argument('--speed-factor', type=float, default=1.0)
     ap.add_argument('--timeout', type=float, default=240.0, help='per mission [s]')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
     ap.add_argument('--out', default='docs/benchmarks/paper')
     ap.add_argument('--report-only', action='store_true')
-    args = ap.parse_args(argv)
+    ap.add_argument('--reuse-other-commits', action='store_true',
+                    help='keep rows flown by another commit or model (the tables name them)')
+    ap.add_argument('--refly-other-commits', action='store_true',
+                    help='fly rows of another commit, model or fallback setting again')
+    return ap
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = build_parser().parse_args(argv)
     # A DDS domain of its own (unless the user chose one): flights must not hear any other
     # ROS graph on this host, e.g. a demo or a second benchmark.
     os.environ.setdefault('ROS_DOMAIN_ID', str(100 + os.getpid() % 100))
@@ -266,13 +441,20 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     res_path = out / 'results.jsonl'
     results = load_results(res_path)
+    prov = provenance(argv, out)
     if not args.report_only:
         from tqdm import tqdm
-        cells = [c for c in plan_cells(args.tables, args.trials, args.random, args.planners, out)
-                 if c.key not in results]
+        try:
+            cells = cells_to_fly(plan_cells(args.tables, args.trials, args.random,
+                                            args.planners, out), results, prov,
+                                 args.fallback, args.reuse_other_commits,
+                                 args.refly_other_commits)
+        except StaleRows as exc:
+            print(f'paper_benchmark: {exc}', file=sys.stderr)
+            return 2
         with open(res_path, 'a', encoding='utf-8') as f:
             for cell in tqdm(cells, desc='missions', unit='flight', file=sys.stderr):
-                r = fly(cell, args, out)
+                r = fly(cell, args, out, prov)
                 if r['outcome'] == 'INTERRUPTED':  # Ctrl-C / SIGTERM: stop, don't record
                     print('interrupted; flown trials are kept, rerun to resume',
                           file=sys.stderr)
@@ -280,7 +462,7 @@ def main(argv=None) -> int:
                 results[cell.key] = r
                 f.write(json.dumps(r) + '\n')
                 f.flush()
-    md = report(results, out)
+    md = report(results, out, prov)
     (out / 'results.md').write_text(md + '\n')
     plots = plot_trials(results, out)
     print(md)

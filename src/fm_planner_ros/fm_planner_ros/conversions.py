@@ -131,3 +131,14 @@ def report_to_msg(report, trigger: str, frame_id: str, stamp: Time | None = None
     msg.raw_length = float(report.raw_length)
     msg.path_length = float(report.path_length)
     return msg
+
+
+def report_msg_to_dict(msg: PlanReport) -> dict:
+    """An ``fm_planner_msgs/PlanReport`` as a JSON-ready dict: every field by its name
+    (``error_code`` an int), the header as ``stamp`` [s] and ``frame_id``."""
+    out = {'stamp': msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec,
+           'frame_id': msg.header.frame_id}
+    for name in msg.get_fields_and_field_types():
+        if name != 'header':
+            out[name] = getattr(msg, name)
+    return out

@@ -76,3 +76,21 @@ def test_frames():
     with pytest.raises(ConversionError):
         check_frame('base_link', 'map', 'start')
     assert issubclass(ConversionError, ValueError)
+
+
+def test_plan_report_to_msg_and_to_a_json_dict():
+    import json
+    from fm_planner_core.planning import ErrorCode, PlanReport
+    from fm_planner_ros.conversions import report_msg_to_dict, report_to_msg
+    rep = PlanReport(planner_requested='llm_local', planner_used='astar', fallback_used=True,
+                     decoding='none', raw_valid=False, repaired=True, candidates=4, chosen=-1,
+                     model_id='m', model_sha256='ab' * 32, planning_time=0.25,
+                     error=ErrorCode.NONE, raw_length=3.5, path_length=12.0)
+    d = report_msg_to_dict(report_to_msg(rep, 'replan', 'map'))
+    assert json.loads(json.dumps(d)) == d
+    assert d['trigger'] == 'replan' and d['frame_id'] == 'map' and d['stamp'] == 0.0
+    for k in ('planner_requested', 'planner_used', 'fallback_used', 'decoding', 'raw_valid',
+              'repaired', 'shortcut_applied', 'candidates', 'chosen', 'model_id',
+              'model_sha256', 'planning_time', 'raw_length', 'path_length'):
+        assert d[k] == getattr(rep, k), k
+    assert d['error_code'] == 0 and d['error_msg'] == ''
