@@ -257,8 +257,14 @@ def flown_by(rows) -> str:
     def count(field, default, fmt=_short):
         c = Counter(fmt(r.get(field, default) or default) for r in rows)
         return ', '.join(f'{k} ({n})' if len(c) > 1 else k for k, n in sorted(c.items()))
-    return (f'Flown by commit {count("commit", "unknown")}; model sha256 '
-            f'{count("model_sha256", "")}; fallback {count("fallback", "none", str)}.')
+    # The weights that really answered, as the plans report them (llm_local's are the
+    # shipped model's unless a mission config points elsewhere).
+    answered = sorted({_short(p['model_sha256']) for r in rows
+                       for p in r.get('plan_reports') or [] if p.get('model_sha256')})
+    return (f'Flown by commit {count("commit", "unknown")}; shipped model sha256 '
+            f'{count("model_sha256", "")}; fallback {count("fallback", "none", str)}'
+            + (f'; plans answered by model(s) {", ".join(answered)}' if answered else '')
+            + '.')
 
 
 def _summ(rows):

@@ -59,8 +59,8 @@ from pathlib import Path
 
 import httpx
 
-MODES = ('pass', 'status', 'reject_field', 'drop', 'drop_mid', 'slow', 'drip', 'truncate', 'garbage',
-         'garbage_json', 'garbage_content', 'huge')
+MODES = ('pass', 'status', 'reject_field', 'drop', 'drop_mid', 'slow', 'drip', 'truncate',
+         'garbage', 'garbage_json', 'garbage_content', 'huge')
 CONTROL_PATH = '/__fault__'
 DEFAULT_GARBAGE_CONTENT = ('Sure! Here is a path: [[nan, 1e308, 0.5], [inf, "x"]] '
                            '<think>so the goal is')
