@@ -135,7 +135,7 @@ GRAMMAR_BODY = {'model': 'tiny', 'prompt': 'S 0.0 6.0 G 0.0 -7.0 C 0.7 >', 'max_
                 'seed': 3, 'grammar': 'root ::= " W G"\n'}
 
 
-def test_a_rejected_grammar_is_dropped_alone_and_last_or_kept(proxy):
+def test_a_rejected_grammar_is_dropped_alone_and_last_or_kept(proxy, tmp_path):
     """A server that does not know ``grammar`` (HTTP 400): the client sends the request
     again without it, says so in the answer and remembers; when the error names no
     field, the grammar is the last thing given up; a caller that requires it gets a
@@ -143,10 +143,14 @@ def test_a_rejected_grammar_is_dropped_alone_and_last_or_kept(proxy):
     url, ctl = proxy
     cfg = EndpointConfig.from_dict('p', endpoint(url))
     ctl.set('reject_field', fields=['grammar'])      # "unrecognized ... ['grammar']"
-    c = EndpointClient(cfg)
+    c = EndpointClient(cfg, record_path=str(tmp_path / 'rec.jsonl'))
     call = c.call('completions', GRAMMAR_BODY, Deadline(15.0))
     assert [a.get('status') for a in call.attempts] == [400, 200]
     assert call.dropped == ('grammar',)               # the seed still went
+    c.close()
+    replayed = EndpointClient(cfg, replay_path=str(tmp_path / 'rec.jsonl')).call(
+        'completions', GRAMMAR_BODY, Deadline(15.0))
+    assert replayed.replayed and replayed.dropped == ('grammar',)   # a replay knows it too
     call = c.call('completions', GRAMMAR_BODY, Deadline(15.0))
     assert len(call.attempts) == 1 and call.dropped == ('grammar',)
 
