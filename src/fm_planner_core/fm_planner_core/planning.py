@@ -340,12 +340,16 @@ def validate_problem(problem: PlanningProblem) -> None:
     if not (math.isfinite(problem.clearance) and problem.clearance >= 0.0):
         raise PlanningError(ErrorCode.INVALID_REQUEST,
                             f'clearance must be >= 0, got {problem.clearance}')
+    if not (math.isfinite(problem.bounds_clearance) and problem.bounds_clearance >= 0.0):
+        raise PlanningError(ErrorCode.INVALID_REQUEST,
+                            f'bounds_clearance must be >= 0, got {problem.bounds_clearance}')
     checker = problem.checker()
     for name, p in (('start', problem.start), ('goal', problem.goal)):
         if not checker.in_bounds(p):
             raise PlanningError(ErrorCode.OUT_OF_BOUNDS,
                                 f'{name} {tuple(round(v, 3) for v in p)} is outside the '
-                                f'workspace {problem.bounds.to_dict()}')
+                                f'workspace {problem.bounds.to_dict()} or nearer a face than '
+                                f'the bounds clearance {problem.bounds_clearance:.2f} m')
     for name, code, p in (('start', ErrorCode.START_IN_COLLISION, problem.start),
                           ('goal', ErrorCode.GOAL_IN_COLLISION, problem.goal)):
         box = checker.blocking_obstacle(p)

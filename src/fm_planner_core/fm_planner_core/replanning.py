@@ -33,7 +33,8 @@ from dataclasses import dataclass, field, replace
 from typing import Callable, Sequence
 
 from .escape import escape_point
-from .geometry import Bounds, Box, CollisionChecker, Violation, path_length
+from .geometry import (DEFAULT_BOUNDS_CLEARANCE, Bounds, Box, CollisionChecker, Violation,
+                       path_length)
 
 Point = tuple[float, float, float]
 
@@ -77,6 +78,7 @@ class ReplanConfig:
         goal_tolerance: horizontal distance to the goal [m] at which it is reached.
         min_replan_clearance: the lowest clearance a REDUCED replan may use [m].
         escape_distance: the longest ESCAPE leg [m] (0 = never escape).
+        bounds_clearance: how far the vehicle centre keeps inside every face [m].
     """
 
     clearance: float = 0.7
@@ -89,6 +91,7 @@ class ReplanConfig:
     goal_tolerance: float = 0.3
     min_replan_clearance: float = 0.35
     escape_distance: float = 2.0
+    bounds_clearance: float = DEFAULT_BOUNDS_CLEARANCE
 
 
 def closest_segment(path: Sequence[Sequence[float]], p: Sequence[float]) -> int:
@@ -122,7 +125,8 @@ def remaining_violation(path: Sequence[Point], vehicle: Point, obstacles: Sequen
     k = closest_segment(path, vehicle)
     rest = [tuple(p) for p in path[k + 1:]]
     clearance = max(0.0, config.clearance - config.replan_tolerance)
-    checker = CollisionChecker(obstacles, config.bounds, clearance, config.mode)
+    checker = CollisionChecker(obstacles, config.bounds, clearance, config.mode,
+                               config.bounds_clearance)
     have = CollisionChecker(obstacles, config.bounds, 0.0,
                             config.mode).point_clearance(vehicle)
     face = math.inf if config.bounds is None else config.bounds.margin(vehicle)

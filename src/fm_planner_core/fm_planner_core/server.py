@@ -24,7 +24,7 @@ import time
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
-from .geometry import Bounds, Box
+from .geometry import DEFAULT_BOUNDS_CLEARANCE, Bounds, Box
 from .params import ParamSpec
 from .planning import (ErrorCode, Planner, PlanningError, PlanningProblem, PlanResult,
                        available_planners, create_planner, param_schema, run_planner)
@@ -54,6 +54,9 @@ SERVER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec('bounds.x', [-3.0, 3.0], 'workspace x range [m]', length=2),
     ParamSpec('bounds.y', [-8.0, 8.0], 'workspace y range [m]', length=2),
     ParamSpec('bounds.z', [0.0, 3.0], 'workspace z range [m]', length=2),
+    ParamSpec('bounds_clearance', DEFAULT_BOUNDS_CLEARANCE, 'how far the vehicle centre '
+              'stays inside every face of the bounds (floor, ceiling, walls) [m]: the body '
+              'radius', 0.0, 2.0),
     ParamSpec('frame_id', 'map', 'planning frame; requests and obstacles must be in it '
               '(or empty)', read_only=True),
     ParamSpec('replan_on_obstacles', True,
@@ -92,6 +95,7 @@ class ServerConfig:
     interpolation_step: float
     timeout: float
     bounds: Bounds
+    bounds_clearance: float
     frame_id: str
     replan_on_obstacles: bool
     replan_min_interval: float
@@ -135,7 +139,8 @@ class ServerConfig:
                 ) -> PlanningProblem:
         return PlanningProblem(start, goal, tuple(obstacles), self.bounds,
                                self.clearance if clearance is None else clearance,
-                               self.clearance_mode, self.interpolation_step)
+                               self.clearance_mode, self.interpolation_step,
+                               self.bounds_clearance)
 
     def replan_config(self) -> ReplanConfig:
         return ReplanConfig(clearance=self.clearance, mode=self.clearance_mode,
@@ -143,7 +148,8 @@ class ServerConfig:
                             replan_min_interval=self.replan_min_interval,
                             goal_tolerance=self.goal_tolerance,
                             min_replan_clearance=self.min_replan_clearance,
-                            escape_distance=self.escape_distance)
+                            escape_distance=self.escape_distance,
+                            bounds_clearance=self.bounds_clearance)
 
 
 def backend_schemas(planner_ids: Sequence[str]) -> dict[str, tuple[ParamSpec, ...]]:

@@ -15,6 +15,7 @@
       x: [-3.0, 3.0]                # [m] paper workspace
       y: [-8.0, 8.0]
       z: [0.0, 3.0]
+    bounds_clearance: 0.2           # [m] body radius: the centre keeps this far inside floor, ceiling, walls
     frame_id: map                   # read-only; requests/obstacles must be in it (or empty)
     replan_on_obstacles: true       # replan the goal_pose goal when new obstacles block the path
     replan_min_interval: 1.0        # [s] at most one replan per interval
