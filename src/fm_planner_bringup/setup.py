@@ -28,6 +28,7 @@ setup(
             'bench_recorder = fm_planner_bringup.bench_recorder:main',
             'mission = fm_planner_bringup.mission:main',
             'paper_benchmark = fm_planner_bringup.paper_benchmark:main',
+            'safety_benchmark = fm_planner_bringup.safety_benchmark:main',
             'record_fixtures = fm_planner_bringup.record_fixtures:main',
         ],
     },

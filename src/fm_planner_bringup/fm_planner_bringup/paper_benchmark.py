@@ -145,12 +145,12 @@ def shipped_model_sha256() -> str:
     return weights_sha256(DEFAULT_MODEL_DIR)
 
 
-def provenance(argv: list[str], out: Path) -> dict:
+def provenance(argv: list[str], out: Path,
+               tool: str = 'fm_planner_bringup.paper_benchmark') -> dict:
     """What every row of this run carries: commit, model sha256, command line."""
     return {'commit': git_commit(Path(__file__).resolve().parent, exclude=out),
             'model_sha256': shipped_model_sha256(),
-            'command': shlex.join(['python', '-m', 'fm_planner_bringup.paper_benchmark',
-                                   *argv])}
+            'command': shlex.join(['python', '-m', tool, *argv])}
 
 
 class StaleRows(Exception):

@@ -99,7 +99,8 @@ def save_scenario(scenario: Scenario, path: str | os.PathLike) -> None:
 
 
 def random_scenario(seed: int, n_obstacles: int | Sequence[int] = (2, 8),
-                    bounds: Bounds | None = None, obstacle_size: float = 1.0,
+                    bounds: Bounds | None = None,
+                    obstacle_size: float | tuple[float, float] = 1.0,
                     clearance: float = DEFAULT_CLEARANCE, altitude: float = 0.5,
                     min_start_goal: float = 8.0, max_tries: int = 1000) -> Scenario:
     """A seeded random scenario on the paper's workspace.
@@ -113,6 +114,8 @@ def random_scenario(seed: int, n_obstacles: int | Sequence[int] = (2, 8),
     Args:
         seed: RNG seed; the same seed gives the same scenario.
         n_obstacles: a count or an inclusive (lo, hi) range.
+        obstacle_size: cube edge [m], or a (lo, hi) range each cube's edge is drawn
+            from (uniform; then the draws differ from the fixed-size ones).
     """
     rng = np.random.default_rng(seed)
     b = bounds or Bounds()
@@ -120,20 +123,23 @@ def random_scenario(seed: int, n_obstacles: int | Sequence[int] = (2, 8),
         n = n_obstacles
     else:
         n = int(rng.integers(n_obstacles[0], n_obstacles[1] + 1))
-    half = 0.5 * obstacle_size
+    ranged = not isinstance(obstacle_size, (int, float))
     z = min(max(altitude, b.zmin), b.zmax)
     for _ in range(max_tries):
         boxes: list[Box] = []
         tries = 0
         while len(boxes) < n and tries < 200 * max(n, 1):
             tries += 1
+            size = (round(float(rng.uniform(*obstacle_size)), 2) if ranged
+                    else float(obstacle_size))
+            half = 0.5 * size
             cx = rng.uniform(b.xmin + half, b.xmax - half)
             cy = rng.uniform(b.ymin + 2.0 + half, b.ymax - 2.0 - half)
-            if any(abs(cx - o.center[0]) < obstacle_size + 0.2 and
-                   abs(cy - o.center[1]) < obstacle_size + 0.2 for o in boxes):
+            if any(abs(cx - o.center[0]) < half + 0.5 * o.size[0] + 0.2 and
+                   abs(cy - o.center[1]) < half + 0.5 * o.size[1] + 0.2 for o in boxes):
                 continue
             boxes.append(Box((round(cx, 2), round(cy, 2), half),
-                             (obstacle_size,) * 3, id=f'o{len(boxes) + 1}'))
+                             (size,) * 3, id=f'o{len(boxes) + 1}'))
         if len(boxes) < n:
             continue
         checker = CollisionChecker(boxes, b, clearance)

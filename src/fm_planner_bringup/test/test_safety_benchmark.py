@@ -1,0 +1,49 @@
+"""Safety benchmark bookkeeping (no missions flown here)."""
+
+import math
+
+from fm_planner_bringup import safety_benchmark as sb
+
+
+def row(cond, scen, outcome, act=20.0, holds=0, clearance=0.4, stops=()):
+    return {'key': f'{cond}|{scen}', 'condition': cond, 'scenario': scen, 'outcome': outcome,
+            'ACT': act, 'holds': holds, 'min_clearance': clearance,
+            'stop_distances': list(stops), 'reason': 'r|x', 'commit': 'abc', 'model_sha256': 'f'}
+
+
+def test_plan_trials_makes_seeded_random_scenarios_once(tmp_path):
+    trials = sb.plan_trials(['s1'], 2, ['0s', '3s'], tmp_path)
+    assert [t.key.split('|')[0] for t in trials] == ['0s'] * 3 + ['3s'] * 3
+    files = sorted((tmp_path / 'scenarios').glob('*.yaml'))
+    assert len(files) == 2
+    before = [f.read_text() for f in files]
+    sb.plan_trials(['s1'], 2, ['0s'], tmp_path)
+    assert [f.read_text() for f in files] == before
+
+
+def test_random_scenarios_have_varied_sizes(tmp_path):
+    from fm_planner_core.scenarios import load_scenario
+    sb.plan_trials([], 5, ['0s'], tmp_path)
+    sizes = {o.size[0] for f in (tmp_path / 'scenarios').glob('*.yaml')
+             for o in load_scenario(str(f)).obstacles}
+    assert min(sizes) >= 0.5 and max(sizes) <= 1.2 and len(sizes) > 3
+
+
+def test_summary_counts_collisions_holds_and_stops():
+    rows = [row('3s', 's1', 'SUCCESS', holds=2, stops=[0.3, 0.6]),
+            row('3s', 's2', 'COLLISION', clearance=-0.01),
+            row('3s', 'obs4', 'NO_SAFE_PATH', act=math.nan)]
+    s = sb.summarize(rows)
+    assert (s['n'], s['collisions'], s['holds'], s['no_safe_path']) == (3, 1, 2, 1)
+    assert s['SR'] == 1 / 3 and s['ACT'] == 20.0
+    assert s['min_clearance'] == -0.01 and s['max_stop'] == 0.6
+    text = sb.report({r['key']: r for r in rows})
+    assert '| 3s | 3 | 1 | 33 % |' in text and 'r/x' in text
+
+
+def test_conditions_inject_delay_and_raise_the_deadline(tmp_path):
+    class A:
+        timeout, record = 100.0, False
+    opt = sb.mission_options(sb.Trial('s1', '10s'), A(), tmp_path)
+    assert opt.extra_params['planner'] == {'llm_local.delay': 10.0, 'timeout': 20.0}
+    assert opt.fallback == ''
