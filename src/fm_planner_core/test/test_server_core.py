@@ -267,3 +267,40 @@ def test_report_says_who_did_what():
     fb = run_planner(Broken(), problem, timeout=5.0, fallback=create_planner('astar')).report
     assert fb.fallback_used and fb.planner_requested == 'broken' and fb.planner_used == 'astar'
     assert fb.raw_valid
+
+
+def test_a_third_party_package_adds_a_planner_by_entry_point(tmp_path, monkeypatch):
+    """No edit of this repository: an installed distribution's entry point is enough."""
+    import sys
+    from fm_planner_core import planning
+    pkg = tmp_path / 'thirdparty_planner'
+    pkg.mkdir()
+    (pkg / '__init__.py').write_text(
+        'from fm_planner_core.params import ParamSpec\n'
+        'from fm_planner_core.planning import Planner, PlanResult\n'
+        'class Straight(Planner):\n'
+        "    id = 'straight'\n"
+        "    param_schema = (ParamSpec('gain', 1.0, 'unused [-]', 0.0, 10.0),)\n"
+        '    def __init__(self, gain=1.0):\n'
+        '        super().__init__(gain=gain)\n'
+        '    def plan(self, problem, deadline):\n'
+        '        return PlanResult(waypoints=[problem.start, problem.goal])\n')
+    dist = tmp_path / 'thirdparty_planner-1.0.dist-info'
+    dist.mkdir()
+    (dist / 'METADATA').write_text('Metadata-Version: 2.1\nName: thirdparty-planner\n'
+                                   'Version: 1.0\n')
+    (dist / 'entry_points.txt').write_text('[fm_planner.planners]\n'
+                                           'straight = thirdparty_planner:Straight\n')
+    monkeypatch.syspath_prepend(str(tmp_path))
+    try:
+        assert 'straight' in planning.planner_registry(refresh=True)
+        assert [p.name for p in planning.param_schema('straight')] == ['gain', 'delay']
+        problem = PlanningProblem((0.0, -6.0, 0.5), (0.0, 6.0, 0.5))
+        res = run_planner(create_planner('straight', gain=2.0), problem, timeout=5.0)
+        assert res.ok and res.report.planner_used == 'straight'
+        cfg = config(planners=['straight', 'astar'], default_planner='straight')
+        assert cfg.default_planner == 'straight'
+    finally:
+        sys.modules.pop('thirdparty_planner', None)
+        monkeypatch.undo()
+        planning.planner_registry(refresh=True)
