@@ -217,7 +217,7 @@ class RosBridge:
 
     def __init__(self, sim: Simulator, ros_args: list[str], publish_clock: bool):
         import rclpy
-        from rclpy.executors import SingleThreadedExecutor
+        from fm_planner_ros.spinner import BackgroundSpinner
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
                                qos_profile_sensor_data)
         from rclpy.signals import SignalHandlerOptions
@@ -257,21 +257,8 @@ class RosBridge:
             o.size.x, o.size.y, o.size.z = b.size
             arr.obstacles.append(o)
         self.obst_pub.publish(arr)
-        self.executor = SingleThreadedExecutor()
-        self.executor.add_node(self.node)
-        import threading
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._spin, daemon=True)
-        self._thread.start()
-
-    def _spin(self) -> None:
-        # Only the node's own services (parameters) need spinning; a short timeout lets
-        # close() stop and join this thread before the node is destroyed.
-        try:
-            while not self._stop.is_set() and self._rclpy.ok():
-                self.executor.spin_once(timeout_sec=0.1)
-        except Exception:  # context shut down under us: nothing left to serve
-            pass
+        # Only the node's own services (parameters) need spinning.
+        self.spinner = BackgroundSpinner(self.node, period=0.1)
 
     def log(self, line: str) -> None:
         self.node.get_logger().info(line)
@@ -321,11 +308,9 @@ class RosBridge:
             self.publish_report(self.sim.truth.report)
 
     def close(self) -> None:
-        self._stop.set()
-        self._thread.join(2.0)
         try:
-            self.executor.shutdown(timeout_sec=1.0)
-        except Exception:  # already shut down
+            self.spinner.stop()
+        except Exception:  # noqa: BLE001 - already shut down
             pass
         self.node.destroy_node()
         self._rclpy.try_shutdown()
