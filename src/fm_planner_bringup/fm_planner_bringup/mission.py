@@ -175,7 +175,7 @@ class MissionMonitor:
                                qos_profile_sensor_data)
         from geometry_msgs.msg import PoseStamped
         from nav_msgs.msg import Path as PathMsg
-        from fm_planner_msgs.msg import ExecutorState, MissionReport, ObstacleArray
+        from fm_planner_msgs.msg import ExecutorState, MissionReport, ObstacleArray, PlanReport
 
         self.scenario = scenario
         self.ctx = rclpy.context.Context()
@@ -190,6 +190,8 @@ class MissionMonitor:
         self.flown: list[tuple[float, float, float]] = []
         self.planned: list[list[tuple[float, float, float]]] = []
         self.plan_times: list[float] = []
+        #: Every PlanReport of the flight (who planned, fallback, raw validity...), as dicts.
+        self.plan_reports: list[dict] = []
         self.detected: list[Box] = []
         self.obstacle_msgs = 0
         self.obstacles_changed_at = time.monotonic()
@@ -198,11 +200,21 @@ class MissionMonitor:
         # (monotonic time, executor speed bound [m/s] (NaN: not following), hold reason)
         self.safety: list[tuple[float, float, str]] = []
         self.holds = 0
+        # Safety stops: how far the vehicle went (ground truth) from the moment the
+        # executor reported the stop until the hold ended [m].
+        self.stop_distances: list[float] = []
+        self._stop_from: tuple | None = None
+        self._stop_max = 0.0
         n = self.node
         n.create_subscription(ExecutorState, 'executor/state', self._on_state, 10)
         n.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
         n.create_subscription(PoseStamped, 'sim/pose', self._on_pose, qos_profile_sensor_data)
         n.create_subscription(PathMsg, 'planned_path', self._on_path, latched)
+        # As the planner publishes it (depth 10): reports sent before this subscription
+        # matched are delivered too.
+        n.create_subscription(PlanReport, 'plan_report', self._on_plan_report, QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL))
         n.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, 10)
         self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
         self._PoseStamped = PoseStamped
@@ -224,6 +236,10 @@ class MissionMonitor:
             reason = getattr(msg, 'hold_reason', '')
             if reason and (not self.safety or not self.safety[-1][2]):
                 self.holds += 1
+            if reason.startswith('safety stop') and self._stop_from is None and self.flown:
+                self._stop_from, self._stop_max = self.flown[-1], 0.0
+            elif not reason.startswith('safety stop'):
+                self.end_stop()
             if hasattr(msg, 'speed_bound'):
                 self.safety.append((time.monotonic(), float(msg.speed_bound), reason))
             self.state = msg
@@ -237,6 +253,15 @@ class MissionMonitor:
         with self.lock:
             if not self.flown or math.dist(self.flown[-1], (p.x, p.y, p.z)) > 0.02:
                 self.flown.append((p.x, p.y, p.z))
+            if self._stop_from is not None:
+                self._stop_max = max(self._stop_max, math.dist(self._stop_from,
+                                                               (p.x, p.y, p.z)))
+
+    def end_stop(self):
+        """Close the safety stop in progress, if any (call with the lock held)."""
+        if self._stop_from is not None:
+            self.stop_distances.append(self._stop_max)
+            self._stop_from = None
 
     def _on_path(self, msg):
         pts = [(q.pose.position.x, q.pose.position.y, q.pose.position.z) for q in msg.poses]
@@ -247,6 +272,11 @@ class MissionMonitor:
             # (a resent goal replaces one the planner never saw).
             if self.goal_sent_at is not None and self.first_path_latency is None:
                 self.first_path_latency = time.monotonic() - self.goal_sent_at
+
+    def _on_plan_report(self, msg):
+        from fm_planner_ros.conversions import report_msg_to_dict
+        with self.lock:
+            self.plan_reports.append(report_msg_to_dict(msg))
 
     def _on_obstacles(self, msg):
         boxes = []
@@ -428,6 +458,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
     if monitor is not None:
         from .mission_plot import plot_mission
         with monitor.lock:
+            monitor.end_stop()      # a stop still in progress counts as it stands
             plot = plot_mission(run_dir / 'trajectory.png', scenario.bounds,
                                 scenario.obstacles, monitor.detected, monitor.planned,
                                 monitor.flown, scenario.start, scenario.goal,
@@ -446,6 +477,8 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
         'reasoning_time': monitor.first_path_latency if monitor else None,
         'plans_received': len(monitor.planned) if monitor else 0,
         'holds': monitor.holds if monitor else 0,
+        'stop_distances': list(monitor.stop_distances) if monitor else [],
+        'plan_reports': list(monitor.plan_reports) if monitor else [],
         'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,
         'flown': [tuple(round(v, 3) for v in p) for p in monitor.flown[::5]] if monitor else [],

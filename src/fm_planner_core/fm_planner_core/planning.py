@@ -26,8 +26,8 @@ from dataclasses import dataclass, field, replace
 from importlib import metadata
 from typing import Any, Callable, Sequence
 
-from .geometry import (Bounds, Box, CollisionChecker, DEFAULT_CLEARANCE, interpolate,
-                       is_finite_point, path_length)
+from .geometry import (Bounds, Box, CollisionChecker, DEFAULT_BOUNDS_CLEARANCE,
+                       DEFAULT_CLEARANCE, interpolate, is_finite_point, path_length)
 from .params import ParamSpec
 
 #: Entry-point group of planner backends (``id = module:Class``).
@@ -73,6 +73,8 @@ class PlanningProblem:
         clearance: required surface (or centre, see ``mode``) clearance [m].
         mode: ``"surface"`` or ``"center"`` (see geometry).
         step: interpolation step of the refined path [m] (paper: 0.5).
+        bounds_clearance: how far [m] the vehicle centre must stay inside every face of
+            ``bounds`` (see :class:`~fm_planner_core.geometry.CollisionChecker`).
     """
 
     start: Waypoint
@@ -82,6 +84,7 @@ class PlanningProblem:
     clearance: float = DEFAULT_CLEARANCE
     mode: str = 'surface'
     step: float = 0.5
+    bounds_clearance: float = DEFAULT_BOUNDS_CLEARANCE
 
     def __post_init__(self):
         object.__setattr__(self, 'obstacles', tuple(self.obstacles))
@@ -89,7 +92,8 @@ class PlanningProblem:
         object.__setattr__(self, 'goal', _as_tuple(self.goal))
 
     def checker(self) -> CollisionChecker:
-        return CollisionChecker(self.obstacles, self.bounds, self.clearance, self.mode)
+        return CollisionChecker(self.obstacles, self.bounds, self.clearance, self.mode,
+                                self.bounds_clearance)
 
     def with_(self, **kw) -> 'PlanningProblem':
         return replace(self, **kw)
@@ -336,12 +340,16 @@ def validate_problem(problem: PlanningProblem) -> None:
     if not (math.isfinite(problem.clearance) and problem.clearance >= 0.0):
         raise PlanningError(ErrorCode.INVALID_REQUEST,
                             f'clearance must be >= 0, got {problem.clearance}')
+    if not (math.isfinite(problem.bounds_clearance) and problem.bounds_clearance >= 0.0):
+        raise PlanningError(ErrorCode.INVALID_REQUEST,
+                            f'bounds_clearance must be >= 0, got {problem.bounds_clearance}')
     checker = problem.checker()
     for name, p in (('start', problem.start), ('goal', problem.goal)):
         if not checker.in_bounds(p):
             raise PlanningError(ErrorCode.OUT_OF_BOUNDS,
                                 f'{name} {tuple(round(v, 3) for v in p)} is outside the '
-                                f'workspace {problem.bounds.to_dict()}')
+                                f'workspace {problem.bounds.to_dict()} or nearer a face than '
+                                f'the bounds clearance {problem.bounds_clearance:.2f} m')
     for name, code, p in (('start', ErrorCode.START_IN_COLLISION, problem.start),
                           ('goal', ErrorCode.GOAL_IN_COLLISION, problem.goal)):
         box = checker.blocking_obstacle(p)

@@ -33,7 +33,8 @@ from dataclasses import dataclass, field, replace
 from typing import Callable, Sequence
 
 from .escape import escape_point
-from .geometry import Bounds, Box, CollisionChecker, Violation, path_length
+from .geometry import (DEFAULT_BOUNDS_CLEARANCE, Bounds, Box, CollisionChecker, Violation,
+                       path_length)
 
 Point = tuple[float, float, float]
 
@@ -77,6 +78,7 @@ class ReplanConfig:
         goal_tolerance: horizontal distance to the goal [m] at which it is reached.
         min_replan_clearance: the lowest clearance a REDUCED replan may use [m].
         escape_distance: the longest ESCAPE leg [m] (0 = never escape).
+        bounds_clearance: how far the vehicle centre keeps inside every face [m].
     """
 
     clearance: float = 0.7
@@ -89,6 +91,7 @@ class ReplanConfig:
     goal_tolerance: float = 0.3
     min_replan_clearance: float = 0.35
     escape_distance: float = 2.0
+    bounds_clearance: float = DEFAULT_BOUNDS_CLEARANCE
 
 
 def closest_segment(path: Sequence[Sequence[float]], p: Sequence[float]) -> int:
@@ -113,18 +116,25 @@ def remaining_violation(path: Sequence[Point], vehicle: Point, obstacles: Sequen
 
     Inside the margin (escaping, or an obstacle seen late) the leg from the vehicle to
     the next path point is fine as long as it never gets closer than the vehicle is
-    now; the rest of the path must have the full clearance (minus the tolerance).
+    now; the rest of the path must have the full clearance (minus the tolerance). The
+    envelope likewise: a vehicle nearer a face than the bounds clearance (taking off
+    from the floor, landing) may fly its leg as long as it gets no nearer to a face.
     """
     if len(path) < 2:
         return None
     k = closest_segment(path, vehicle)
     rest = [tuple(p) for p in path[k + 1:]]
     clearance = max(0.0, config.clearance - config.replan_tolerance)
-    checker = CollisionChecker(obstacles, config.bounds, clearance, config.mode)
+    checker = CollisionChecker(obstacles, config.bounds, clearance, config.mode,
+                               config.bounds_clearance)
     have = CollisionChecker(obstacles, config.bounds, 0.0,
                             config.mode).point_clearance(vehicle)
-    if have < clearance and rest:
-        leg = CollisionChecker(obstacles, config.bounds, max(0.0, have - 0.01), config.mode)
+    face = math.inf if config.bounds is None else config.bounds.margin(vehicle)
+    if (have < clearance or face < checker.bounds_clearance) and rest:
+        leg = CollisionChecker(obstacles, config.bounds,
+                               clearance if have >= clearance else max(0.0, have - 0.01),
+                               config.mode,
+                               min(checker.bounds_clearance, max(0.0, face - 0.01)))
         bad = leg.first_violation([tuple(vehicle), rest[0]])
         if bad is None:
             bad = checker.first_violation(rest)
