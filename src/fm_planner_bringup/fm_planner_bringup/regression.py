@@ -118,12 +118,17 @@ def node_command(kind: str) -> List[str]:
     raise ValueError(kind)
 
 
-def replayer_command(bag: Path, wait_topics: List[str], rate: float = 1.0) -> List[str]:
+def replayer_command(bag: Path, wait_topics: List[str], rate: float = 1.0,
+                     restamp: List[str] = ()) -> List[str]:
+    """``restamp``: topics played with fresh header stamps (see the replayer)."""
     from fm_planner_ros.runtime import executable
-    return [str(executable('fm_planner_bringup', 'replayer')), '--ros-args',
-            '-p', f'bag:={bag}', '-p', f'rate:={rate}', '-p', 'linger:=1.0',
-            '-p', 'wait_timeout:=30.0',
-            '-p', 'wait_for_subscribers:=[' + ', '.join(f'"{t}"' for t in wait_topics) + ']']
+    cmd = [str(executable('fm_planner_bringup', 'replayer')), '--ros-args',
+           '-p', f'bag:={bag}', '-p', f'rate:={rate}', '-p', 'linger:=1.0',
+           '-p', 'wait_timeout:=30.0',
+           '-p', 'wait_for_subscribers:=[' + ', '.join(f'"{t}"' for t in wait_topics) + ']']
+    if restamp:
+        cmd += ['-p', 'restamp:=[' + ', '.join(f'"{t}"' for t in restamp) + ']']
+    return cmd
 
 
 # --------------------------------------------------------------------------- collecting
@@ -258,7 +263,10 @@ def replay(fixture: Fixture, bag: Path, context, log_dir: Path,
                 raise RuntimeError('no executor/state within 30 s of starting the executor')
         # half speed for images: the detector keeps up even on a loaded 2-core machine
         rate = 0.5 if fixture.kind == 'camera' else 1.0
-        rep = launch(replayer_command(bag, fixture.topics, rate), 'replayer')
+        # The executor ignores paths planned before it started (planned_path is latched):
+        # the recorded path is replayed as if planned now.
+        restamp = ['/planned_path'] if fixture.kind == 'executor' else []
+        rep = launch(replayer_command(bag, fixture.topics, rate, restamp), 'replayer')
         end = time.monotonic() + 2 * fixture.duration + 60.0
         while rep.poll() is None and time.monotonic() < end:
             time.sleep(0.1)

@@ -62,6 +62,10 @@ PARAMS = (
               read_only=True),
     ParamSpec('latched_depth', 1, 'Keep-last depth of transient-local topics (how many a '
               'late subscriber gets) [messages]', 1, 100000, read_only=True),
+    ParamSpec('restamp', [], 'Played topics whose header stamps (the message\'s and its '
+              'poses\') are set to the publish time: a node that refuses stale messages '
+              '(the executor: paths planned before it started) takes them as fresh',
+              read_only=True),
 )
 
 
@@ -216,6 +220,8 @@ class Replayer(Node):
         self.publishers_: Dict[int, object] = {}
         self.out_topic: Dict[int, str] = {}
         self.counts: Dict[str, int] = {}
+        restamp = {t if t.startswith('/') else '/' + t for t in p['restamp'] if t}
+        self.restamp_types: Dict[int, type] = {}
         for cid, (topic, type_name, meta) in sorted(self.bag.channels.items()):
             if not filt(topic):
                 continue
@@ -235,6 +241,8 @@ class Replayer(Node):
             out = self.remap.get(topic, topic)
             self.publishers_[cid] = self.create_publisher(msg_type, out, qos)
             self.out_topic[cid] = out
+            if out in restamp or topic in restamp:
+                self.restamp_types[cid] = msg_type
             self.counts[out] = 0
             self.get_logger().info(
                 f'{topic} -> {out} [{type_name}] {qos.reliability.name.lower()}/'
@@ -254,6 +262,17 @@ class Replayer(Node):
     # -- parameters
 
     # -- playback
+
+    def _restamped(self, cid: int, data: bytes) -> bytes:
+        from rclpy.serialization import deserialize_message, serialize_message
+        msg = deserialize_message(data, self.restamp_types[cid])
+        now = self.get_clock().now().to_msg()
+        if hasattr(msg, 'header'):
+            msg.header.stamp = now
+        for pose in getattr(msg, 'poses', ()):
+            if hasattr(pose, 'header'):
+                pose.header.stamp = now
+        return serialize_message(msg)
 
     def _publish_clock(self, ns: int):
         msg = Clock()
@@ -322,6 +341,8 @@ class Replayer(Node):
                     return
             if self.clock_pub is not None:
                 self._publish_clock(log_time)
+            if cid in self.restamp_types:
+                data = self._restamped(cid, data)
             self.publishers_[cid].publish(data)
             self.counts[self.out_topic[cid]] += 1
 

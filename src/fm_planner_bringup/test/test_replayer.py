@@ -221,3 +221,27 @@ def test_replays_a_bag_written_by_rosbags(processes, listener, tmp_path):
         durability=DurabilityPolicy.TRANSIENT_LOCAL))
     assert wait_for(lambda: len(listener.got['/state']) == 1, 10), processes.log(rep)
     assert listener.got['/state'][0][1].data == 'ready'
+
+
+def test_restamp_plays_a_recorded_path_as_if_planned_now(processes, listener, tmp_path):
+    """``restamp``: header stamps (the path's and its poses') become the publish time; the
+    other topics keep theirs (the synthetic bag was recorded in 2023)."""
+    import rclpy.clock
+    from nav_msgs.msg import Path as PathMsg
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import Int32
+    bag = synthetic_bag(tmp_path / 'tick.mcap', n=3, span=0.2)
+    listener.listen(Int32, '/tick')
+    listener.listen(PathMsg, '/map_path', QoSProfile(
+        depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    rep = processes.start(replayer_args(bag, 'restamp:=["/map_path"]', 'linger:=2.0',
+                                        'wait_for_subscribers:=["/map_path", "/tick"]'),
+                          'replayer')
+    assert wait_for(lambda: len(listener.got['/map_path']) == 1
+                    and len(listener.got['/tick']) == 3, 20), processes.log(rep)
+    stamp = listener.got['/map_path'][0][1].header.stamp
+    now = rclpy.clock.Clock().now().nanoseconds * 1e-9
+    assert abs(now - (stamp.sec + stamp.nanosec * 1e-9)) < 30.0
+    rep.wait(10)
+    assert rep.returncode == 0, processes.log(rep)
