@@ -1,4 +1,4 @@
-"""Shared pytest fixtures: DDS isolation, installed executables, process cleanup."""
+"""Shared pytest fixtures: DDS isolation, installed executables, process cleanup, PX4 SITL."""
 
 from __future__ import annotations
 
@@ -44,3 +44,37 @@ def rclpy_context():
     rclpy.try_shutdown(context=ctx)
 
 
+
+
+@pytest.fixture
+def px4_sitl(tmp_path, request):
+    """Factory: start a real PX4 SITL (its own instance number) and wait until it is ready.
+
+    ``start(params=None, origin_enu=(0, 0, 0), wait=True, timeout=120)`` returns a
+    :class:`fm_planner_sim.px4_sitl.Px4Sitl`; every one is stopped (working directory
+    removed) after the test; its console log stays in the test's tmp dir and is printed
+    when the test fails. Skips the test when ``FMP_PX4_SITL`` names no PX4 SITL folder.
+    """
+    from fm_planner_sim.px4_sitl import Px4Sitl, unavailable_reason
+    reason = unavailable_reason()
+    if reason:
+        pytest.skip(reason)
+    made = []
+
+    def start(params=None, origin_enu=(0.0, 0.0, 0.0), wait=True, timeout=120.0):
+        sitl = Px4Sitl(params=params, log_path=tmp_path / f'px4-{len(made)}.log',
+                       origin_enu=origin_enu)
+        made.append(sitl)
+        sitl.start()
+        if wait:
+            sitl.wait_ready(timeout)
+        return sitl
+
+    yield start
+    for sitl in made:
+        sitl.stop()
+    if getattr(request.node, 'rep_call', None) is not None and request.node.rep_call.failed:
+        for sitl in made:
+            if sitl.log_path is not None and sitl.log_path.exists():
+                sys.stderr.write(f'\n----- {sitl.log_path.name} (instance {sitl.instance}) -----\n'
+                                 + sitl.log_path.read_text(errors='replace')[-4000:])

@@ -23,11 +23,14 @@ def sim_command(send_port: int, listen_port: int, scenario: str = 's1',
             '--speed-factor', str(speed_factor), *extra]
 
 
-def executor_command(send_port: int, rate_hz: float = 20.0, params: dict | None = None
-                     ) -> list[str]:
-    args = [str(executable('fm_planner_exec', 'executor')), '--ros-args',
-            '-p', f'connection:=udpin:127.0.0.1:{send_port}',
-            '-p', f'setpoint_rate_hz:={float(rate_hz)}']
+def executor_command(send_port: int, rate_hz: float = 20.0, params: dict | None = None,
+                     params_file: str | None = None) -> list[str]:
+    """The executor's command line; ``params`` override ``params_file`` (a config YAML)."""
+    args = [str(executable('fm_planner_exec', 'executor')), '--ros-args']
+    if params_file is not None:
+        args += ['--params-file', str(params_file)]
+    args += ['-p', f'connection:=udpin:127.0.0.1:{send_port}',
+             '-p', f'setpoint_rate_hz:={float(rate_hz)}']
     for k, v in (params or {}).items():
         if isinstance(v, bool):
             v = 'true' if v else 'false'

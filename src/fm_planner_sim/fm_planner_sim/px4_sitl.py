@@ -1,0 +1,401 @@
+"""A real PX4 SITL autopilot (SIH quadrotor) for tests and tools: start, wait, truth, stop.
+
+The PX4 build is an external folder (with ``run-sih.sh``, ``bin/px4``, ``etc/``) found
+through the environment variable ``FMP_PX4_SITL`` only; nothing here knows where it is.
+:class:`Px4Sitl` starts ``run-sih.sh -i N`` with its own instance number N (so several
+test runs can each fly their own autopilot), waits for "Ready for takeoff!" and PX4's
+heartbeat, records PX4's ground truth and stops it, removing its working directory.
+
+PX4's system id is N+1 (its rcS). Ports of instance N (PX4's ``px4-rc.mavlink``): the offboard link is sent to UDP 14540+N
+(where the executor listens) from 14580+N; the SIH display link sends HEARTBEAT and
+HIL_STATE_QUATERNION (the simulator's true state, 25 Hz) to 19410+N, which this module
+listens on; PX4 also binds 18570+N, 14280+N, 13030+N and 19450+N.
+
+Pure Python (sockets, subprocess, pymavlink): no rclpy.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import math
+import os
+import shutil
+import signal
+import socket
+import subprocess
+import tempfile
+import threading
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional, Sequence
+
+os.environ.setdefault('MAVLINK20', '1')
+from pymavlink.dialects.v20 import common as mavlink  # noqa: E402
+
+#: The environment variable naming the PX4 SITL folder.
+ENV = 'FMP_PX4_SITL'
+#: PX4 SITL instances (PX4 shifts every port by the instance; 0..9 keep them distinct).
+INSTANCES = range(10)
+READY_TEXT = 'Ready for takeoff'
+PX4_CUSTOM_MODE_OFFBOARD = 6 << 16
+_EARTH_RADIUS = 6378137.0   # [m], WGS-84 equatorial; flat-earth over a few metres
+
+
+def offboard_port(instance: int) -> int:
+    """UDP port PX4 sends its offboard link to (the executor's ``udpin`` port)."""
+    return 14540 + instance
+
+
+def truth_port(instance: int) -> int:
+    """UDP port PX4's SIH display link sends HEARTBEAT + HIL_STATE_QUATERNION to."""
+    return 19410 + instance
+
+
+def instance_ports(instance: int) -> tuple[int, ...]:
+    """Every UDP port an instance binds or is sent to (all must be free to run it)."""
+    i = instance
+    return (14540 + i, 14580 + i, 18570 + i, 14280 + i, 13030 + i, 19450 + i, 19410 + i)
+
+
+def sitl_folder() -> Optional[Path]:
+    """The folder ``$FMP_PX4_SITL`` names, if it holds ``run-sih.sh`` (else None)."""
+    value = os.environ.get(ENV, '').strip()
+    if not value:
+        return None
+    p = Path(value).expanduser().resolve()
+    return p if (p / 'run-sih.sh').is_file() and (p / 'bin' / 'px4').is_file() else None
+
+
+def unavailable_reason() -> str:
+    """Why PX4 SITL cannot be used here ('' when it can)."""
+    value = os.environ.get(ENV, '').strip()
+    if not value:
+        return (f'PX4 SITL not available: set {ENV}=<folder with run-sih.sh> '
+                '(e.g. ../shared/px4-sitl; .ci/run does when it exists)')
+    if sitl_folder() is None:
+        return f'PX4 SITL not available: {ENV}={value} holds no run-sih.sh and bin/px4'
+    return ''
+
+
+def _port_free(port: int) -> bool:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        try:
+            s.bind(('0.0.0.0', port))
+        except OSError:
+            return False
+    return True
+
+
+class _InstanceClaim:
+    """An instance number held through a lock file (other test processes skip it)."""
+
+    def __init__(self, preferred: Optional[int] = None):
+        start = os.getpid() % len(INSTANCES) if preferred is None else preferred
+        order = [INSTANCES[(start + k) % len(INSTANCES)] for k in range(len(INSTANCES))]
+        if preferred is not None:
+            order = [preferred]
+        self.instance = -1
+        self._fd = None
+        for i in order:
+            fd = os.open(os.path.join(tempfile.gettempdir(), f'fmp-px4-sitl-{i}.lock'),
+                         os.O_RDWR | os.O_CREAT, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError:
+                os.close(fd)
+                continue
+            # The lock keeps our own runs apart; the ports catch anyone else's PX4.
+            if all(_port_free(p) for p in instance_ports(i)):
+                self.instance, self._fd = i, fd
+                return
+            fcntl.flock(fd, fcntl.LOCK_UN)
+            os.close(fd)
+        raise RuntimeError('no free PX4 SITL instance (0..9): every one is locked or its '
+                           'UDP ports are in use')
+
+    def release(self) -> None:
+        if self._fd is not None:
+            fcntl.flock(self._fd, fcntl.LOCK_UN)
+            os.close(self._fd)
+            self._fd = None
+
+
+def runnable_view(folder: Path, into: Path) -> Path:
+    """A folder that runs ``folder``'s PX4: ``folder`` itself, or a view of links.
+
+    PX4's shell commands (``px4-param``, ...) are symlinks to ``bin/px4``. A copy that
+    flattened them into small text files (not executable: every startup command fails
+    with "Permission denied") is run through a view in ``into``: ``run-sih.sh`` and
+    ``etc`` linked, ``bin/px4-*`` re-made as links to ``px4``. The original is not
+    touched (it may be read-only).
+    """
+    bin_dir = folder / 'bin'
+    flattened = any(f.name.startswith('px4-') and not f.name.endswith('.sh')
+                    and not f.is_symlink() and not os.access(f, os.X_OK)
+                    for f in bin_dir.iterdir())
+    if not flattened:
+        return folder
+    view = into / 'px4-sitl'
+    (view / 'bin').mkdir(parents=True)
+    (view / 'run-sih.sh').symlink_to(folder / 'run-sih.sh')
+    (view / 'etc').symlink_to(folder / 'etc')
+    for f in bin_dir.iterdir():
+        if f.name.startswith('px4-') and not f.name.endswith('.sh'):
+            (view / 'bin' / f.name).symlink_to('px4')
+        else:
+            (view / 'bin' / f.name).symlink_to(f)
+    return view
+
+
+@dataclass(frozen=True)
+class Truth:
+    """The SIH vehicle's true state from HIL_STATE_QUATERNION.
+
+    ``position`` is map ENU [m]: ``origin_enu`` plus the displacement from where the
+    vehicle was first seen (on the ground at boot), so z is the true height above the
+    ground; ``velocity`` ENU [m/s]; ``time`` is ``time.monotonic()`` at arrival [s].
+    """
+
+    time: float
+    position: tuple[float, float, float]
+    velocity: tuple[float, float, float]
+
+
+class Px4Sitl:
+    """One PX4 SITL (SIH) process with its own instance number and working directory.
+
+    Args:
+        folder: the PX4 SITL folder (default: ``$FMP_PX4_SITL``).
+        instance: PX4 instance (default: the first free one from ``pid % 10``).
+        params: PX4 parameters set at boot, e.g. ``{'COM_OBL_RC_ACT': 4}``.
+        log_path: where PX4's console output goes (default: in the working directory,
+            removed by :meth:`stop`; pass a path in the test's tmp dir to keep it).
+        origin_enu: map position of the vehicle's spawn point [m] (for :class:`Truth`).
+        keep_workdir: leave the working directory (parameters, ulogs) after stop.
+    """
+
+    def __init__(self, folder: Optional[Path] = None, instance: Optional[int] = None,
+                 params: Optional[dict] = None, log_path: Optional[Path] = None,
+                 origin_enu: Sequence[float] = (0.0, 0.0, 0.0), keep_workdir: bool = False):
+        folder = Path(folder) if folder is not None else sitl_folder()
+        if folder is None:
+            raise RuntimeError(unavailable_reason())
+        self.folder = folder
+        self.params = dict(params or {})
+        self.origin = tuple(float(v) for v in origin_enu)
+        self.keep_workdir = keep_workdir
+        self._preferred = instance
+        self._claim: Optional[_InstanceClaim] = None
+        self.instance = -1
+        self.base: Optional[Path] = None
+        self.workdir: Optional[Path] = None
+        self.log_path = Path(log_path) if log_path is not None else None
+        self.proc: Optional[subprocess.Popen] = None
+        self._log_file = None
+        self._sock: Optional[socket.socket] = None
+        self._rx: Optional[threading.Thread] = None
+        self._stop_rx = threading.Event()
+        self._lock = threading.Lock()
+        self._geo0: Optional[tuple[float, float, float]] = None
+        self._truth: list[Truth] = []
+        self._hb_time: Optional[float] = None
+        self._hb: Optional[object] = None
+        self.started_at = math.nan
+
+    # -- ports --------------------------------------------------------------------------
+
+    @property
+    def offboard_port(self) -> int:
+        return offboard_port(self.instance)
+
+    @property
+    def system_id(self) -> int:
+        """PX4's MAVLink system id: its rcS sets MAV_SYS_ID = instance + 1."""
+        return self.instance + 1
+
+    @property
+    def connection(self) -> str:
+        """The executor's ``connection`` parameter for this instance."""
+        return f'udpin:127.0.0.1:{self.offboard_port}'
+
+    # -- life cycle ---------------------------------------------------------------------
+
+    def start(self) -> 'Px4Sitl':
+        """Claim an instance, start ``run-sih.sh`` and the truth receiver (no wait)."""
+        self._claim = _InstanceClaim(self._preferred)
+        self.instance = self._claim.instance
+        try:
+            self.base = Path(tempfile.mkdtemp(prefix=f'fmp-px4-{self.instance}-'))
+            self.workdir = self.base / 'wd'
+            self.workdir.mkdir()
+            if self.log_path is None:
+                self.log_path = self.base / 'px4.log'
+            view = runnable_view(self.folder, self.base)
+            self._open_truth()
+            args = [str(view / 'run-sih.sh'), '-i', str(self.instance), '-w', str(self.workdir)]
+            args += [f'{k}={v}' for k, v in self.params.items()]
+            self._log_file = open(self.log_path, 'w')
+            self.started_at = time.monotonic()
+            self.proc = subprocess.Popen(args, stdout=self._log_file, stderr=subprocess.STDOUT,
+                                         stdin=subprocess.DEVNULL, cwd=str(self.base),
+                                         start_new_session=True)
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def _open_truth(self) -> None:
+        self._sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self._sock.bind(('127.0.0.1', truth_port(self.instance)))
+        self._sock.settimeout(0.1)
+        self._stop_rx.clear()
+        self._rx = threading.Thread(target=self._rx_loop, daemon=True,
+                                    name=f'px4-truth-{self.instance}')
+        self._rx.start()
+
+    def _rx_loop(self) -> None:
+        parser = mavlink.MAVLink(None)
+        parser.robust_parsing = True
+        while not self._stop_rx.is_set():
+            try:
+                data = self._sock.recv(65535)
+            except (socket.timeout, OSError):
+                continue
+            now = time.monotonic()
+            for m in parser.parse_buffer(data) or []:
+                t = m.get_type()
+                if t == 'HIL_STATE_QUATERNION':
+                    self._on_state(m, now)
+                elif t == 'HEARTBEAT' and m.autopilot == mavlink.MAV_AUTOPILOT_PX4:
+                    with self._lock:
+                        self._hb_time, self._hb = now, m
+
+    def _on_state(self, m, now: float) -> None:
+        geo = (m.lat * 1e-7, m.lon * 1e-7, m.alt * 1e-3)
+        with self._lock:
+            if self._geo0 is None:
+                self._geo0 = geo
+            lat0, lon0, alt0 = self._geo0
+            north = math.radians(geo[0] - lat0) * _EARTH_RADIUS
+            east = math.radians(geo[1] - lon0) * _EARTH_RADIUS * math.cos(math.radians(lat0))
+            up = geo[2] - alt0
+            o = self.origin
+            self._truth.append(Truth(now, (o[0] + east, o[1] + north, o[2] + up),
+                                     (m.vy * 0.01, m.vx * 0.01, -m.vz * 0.01)))
+
+    def wait_ready(self, timeout: float = 120.0) -> None:
+        """Block until PX4 logged "Ready for takeoff!" and its heartbeat arrived.
+
+        Raises:
+            RuntimeError: PX4 exited, or was not ready within ``timeout`` [s].
+        """
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if self.proc is None or self.proc.poll() is not None:
+                raise RuntimeError(f'PX4 SITL exited before it was ready: {self.log_tail()}')
+            if self.heartbeat() is not None and READY_TEXT in self.log_text():
+                return
+            time.sleep(0.1)
+        raise RuntimeError(f'PX4 SITL not ready within {timeout:.0f} s: {self.log_tail()}')
+
+    def stop(self, timeout: float = 15.0) -> Optional[int]:
+        """Stop PX4 (SIGTERM to run-sih.sh, which SIGINTs PX4; SIGKILL after ``timeout``),
+        close the truth receiver, remove the working directory, release the instance."""
+        rc = None
+        if self.proc is not None:
+            if self.proc.poll() is None:
+                try:
+                    # The script's trap stops PX4 cleanly; a group kill would race it.
+                    os.kill(self.proc.pid, signal.SIGTERM)
+                    self.proc.wait(timeout)
+                except subprocess.TimeoutExpired:
+                    pass
+                except ProcessLookupError:
+                    pass
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)   # whatever is left of the group
+            except (ProcessLookupError, PermissionError):
+                pass
+            try:
+                self.proc.wait(5.0)
+            except subprocess.TimeoutExpired:
+                pass
+            rc = self.proc.returncode
+        self._stop_rx.set()
+        if self._rx is not None:
+            self._rx.join(2.0)
+            self._rx = None
+        if self._sock is not None:
+            self._sock.close()
+            self._sock = None
+        if self._log_file is not None:
+            self._log_file.close()
+            self._log_file = None
+        if self.base is not None and not self.keep_workdir:
+            log_inside = self.log_path is not None and self.base in self.log_path.parents
+            shutil.rmtree(self.base, ignore_errors=True)
+            if log_inside:
+                self.log_path = None
+            self.base = None
+        if self._claim is not None:
+            self._claim.release()
+            self._claim = None
+        return rc
+
+    def kill(self) -> None:
+        """SIGKILL PX4 and its script at once (a crash of the autopilot)."""
+        if self.proc is not None and self.proc.poll() is None:
+            try:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            self.proc.wait(5.0)
+
+    def __enter__(self) -> 'Px4Sitl':
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    # -- what PX4 says ------------------------------------------------------------------
+
+    def log_text(self) -> str:
+        if self.log_path is None or not self.log_path.exists():
+            return ''
+        return self.log_path.read_text(errors='replace')
+
+    def log_tail(self, n: int = 2000) -> str:
+        return self.log_text()[-n:]
+
+    def heartbeat(self):
+        """The latest PX4 HEARTBEAT on the truth link (None: none yet)."""
+        with self._lock:
+            return self._hb
+
+    def heartbeat_age(self) -> float:
+        with self._lock:
+            return math.inf if self._hb_time is None else time.monotonic() - self._hb_time
+
+    def armed(self) -> bool:
+        hb = self.heartbeat()
+        return bool(hb is not None and hb.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
+
+    def custom_mode(self) -> Optional[int]:
+        hb = self.heartbeat()
+        return None if hb is None else int(hb.custom_mode)
+
+    def truth(self) -> Optional[Truth]:
+        with self._lock:
+            return self._truth[-1] if self._truth else None
+
+    def truth_track(self, since: float = 0.0) -> list[Truth]:
+        """Every truth sample that arrived at or after ``since`` (time.monotonic()) [s]."""
+        with self._lock:
+            return [t for t in self._truth if t.time >= since]
+
+    def ulogs(self) -> list[Path]:
+        """PX4's flight logs (.ulg) in the working directory."""
+        if self.workdir is None:
+            return []
+        return sorted(self.workdir.glob('log/**/*.ulg'))
