@@ -330,9 +330,12 @@ class ExecutorNode(Node):
             if ps.header.frame_id and ps.header.frame_id != frame:
                 frame = f'{frame} (pose {i}: {ps.header.frame_id})'
                 break
+        # When the planner published it: a latched path older than this executor is not
+        # an order to fly by itself (a restart must not relaunch an old mission).
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         with self._lock:
             try:
-                self.controller.set_path(pts, frame)
+                self.controller.set_path(pts, frame, stamp=stamp)
                 self.get_logger().info(f'path accepted: {len(pts)} poses in {frame!r}')
             except PathRejected as e:
                 if not pts:  # the planner's way of saying "no safe path: stop"

@@ -15,6 +15,12 @@ our control the stream never pauses; if the pilot or a failsafe takes the vehicl
 OFFBOARD (or disarms it) the controller stops commanding at once (no setpoints, no
 commands) and goes ABORTED: it never fights the pilot.
 
+A landing (ours, the pilot's, a failsafe's) ends the flight: with ``auto_start`` a path
+starts a flight by itself only when it is a plan for a new goal (its last pose farther
+than ``new_goal_distance`` from the goal of the flight that ended or was taken over) and
+was published after this controller started (a latched path left over from before a
+restart is not an order to fly). ``request_start`` always flies the current path.
+
 All times are seconds on one clock (the caller's), positions map ENU [m], yaw ENU [rad].
 """
 
@@ -130,6 +136,9 @@ class OffboardConfig:
     """Controller settings; times [s], distances [m].
 
     ``takeoff_altitude`` <= 0 means "the path's first z" (0.5 m without a path).
+    ``new_goal_distance``: a path whose goal is within this horizontal distance [m] of
+    the goal of a flight that ended (landed, aborted, failed) or was taken over by
+    someone else is a replan for that goal and does not start a flight by itself.
     """
 
     follower: FollowerConfig = field(default_factory=FollowerConfig)
@@ -149,9 +158,10 @@ class OffboardConfig:
     takeoff_timeout: float = 30.0
     position_timeout: float = 1.0
     setpoint_period: float = 0.05
+    new_goal_distance: float = 0.5
 
     def __post_init__(self):
-        for name in ('link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
+        for name in ('new_goal_distance', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period'):
             v = getattr(self, name)
@@ -210,9 +220,13 @@ class OffboardController:
         self.path: Optional[list[tuple[float, float, float]]] = None
         self.follower: Optional[PathFollower] = None
         self._path_new = False
+        self._path_stamp: Optional[float] = None
         self._start_requested = False
         self._land_requested = False
         self._in_control = False
+        self._born: Optional[float] = None          # first step's time [s]
+        self._flight_goal: Optional[tuple[float, float, float]] = None
+        self._done_goal: Optional[tuple[float, float, float]] = None
         self._state_since = 0.0
         self._pending: Optional[_Pending] = None
         self._step = ''            # sub-step inside ARMING / LANDING
@@ -230,8 +244,13 @@ class OffboardController:
 
     # -- inputs -------------------------------------------------------------------------
 
-    def set_path(self, points: Sequence[Sequence[float]], frame_id: str = 'map') -> None:
+    def set_path(self, points: Sequence[Sequence[float]], frame_id: str = 'map',
+                 stamp: Optional[float] = None) -> None:
         """Offer a new path (map ENU [m]); it replaces the current one.
+
+        ``stamp`` is when the planner published it, on the ``now`` clock of :meth:`step`
+        [s] (None or <= 0: unknown); a path older than this controller never starts a
+        flight by itself.
 
         Raises:
             PathRejected: the path fails validation; the vehicle then holds where it is.
@@ -248,6 +267,7 @@ class OffboardController:
             raise
         self.path = path
         self._path_new = True
+        self._path_stamp = stamp if stamp is not None and stamp > 0.0 else None
 
     def request_start(self) -> None:
         """Arm and take off with the current path (what ``auto_start`` does by itself)."""
@@ -349,13 +369,21 @@ class OffboardController:
 
     def _fail(self, reason: str) -> None:
         self._pending = None
+        self._end_flight()
         self._set(State.ERROR, reason, level='error')
 
     def _abort(self, reason: str) -> None:
         self._in_control = False
         self._pending = None
         self.follower = None
+        self._end_flight()
         self._set(State.ABORTED, reason + '; stopped commanding', level='warn')
+
+    def _end_flight(self) -> None:
+        """The flight attempt is over: its goal is done (only a new goal auto-starts)."""
+        if self._flight_goal is not None:
+            self._done_goal = self._flight_goal
+        self._flight_goal = None
 
     def _takeoff_altitude(self) -> float:
         if self.config.takeoff_altitude > 0.0:
@@ -369,6 +397,8 @@ class OffboardController:
     def step(self, now: float, v: VehicleSnapshot) -> Output:
         """Decide the setpoint and commands for time ``now`` [s]."""
         self._now = now
+        if self._born is None:
+            self._born = now
         self._logs = []
         self._changed = False
         commands: list[Command] = []
@@ -435,6 +465,7 @@ class OffboardController:
                 return
             self._in_control = False
             if prev == State.LANDING:
+                self._end_flight()
                 self._set(State.LANDED, 'link recovered; vehicle landed and disarmed')
             else:
                 self._abort('link recovered but the vehicle is disarmed')
@@ -461,8 +492,34 @@ class OffboardController:
         return self._on_idle(now, v, fresh_pos, offboard, commands)
 
     def _wants_start(self) -> bool:
-        return bool(self.path) and (self._start_requested
-                                    or (self.config.auto_start and self._path_new))
+        if not self.path:
+            return False
+        if self._start_requested:
+            return True
+        return self.config.auto_start and self._path_new and self._may_start_by_itself()
+
+    def _may_start_by_itself(self) -> bool:
+        """Whether the new path is an order to fly (else it is consumed, with a log)."""
+        why = ''
+        goal = self.path[-1]
+        if self._path_stamp is not None and self._born is not None \
+                and self._path_stamp < self._born:
+            why = (f'it was published {self._born - self._path_stamp:.1f} s before the '
+                   'executor started (left over from an earlier run)')
+        elif self._done_goal is not None and math.dist(
+                goal[:2], self._done_goal[:2]) <= self.config.new_goal_distance:
+            why = (f'its goal ({goal[0]:.2f}, {goal[1]:.2f}) is the goal of the flight '
+                   'that ended (a landing ends the flight)')
+        if not why:
+            return True
+        self._path_new = False
+        self._log('warn', f'path not started: {why}; call start (or send a new goal) to fly')
+        return False
+
+    def _abandon_offer(self) -> None:
+        """Someone else flies the vehicle: the offered path's goal is theirs to finish."""
+        if self.path:
+            self._done_goal = self.path[-1]
 
     def _on_idle(self, now, v, fresh_pos, offboard, commands):
         if not fresh_pos:
@@ -477,6 +534,7 @@ class OffboardController:
                 if self._path_new:
                     self._log('warn', f'path not started: the vehicle is armed in '
                                       f'{px4.mode_name(v.custom_mode)}; call start to take over')
+                    self._abandon_offer()
                 self._path_new = False
                 return None
             return self._begin(now, v)
@@ -487,6 +545,7 @@ class OffboardController:
         self._start_requested = False
         self._path_new = False
         self._land_requested = False
+        self._flight_goal = self.path[-1]
         self._takeoff_alt = self._takeoff_altitude()
         # Hold exactly where the vehicle is (not clamped into the fence): a ground
         # estimate a little below the fence floor must not make it lift off on arming.
@@ -583,6 +642,7 @@ class OffboardController:
 
     def _start_following(self, now, v):
         self._path_new = False
+        self._flight_goal = self.path[-1]
         self.follower = PathFollower(self.path, self.config.follower, self._last_position, now,
                                      yaw=self._yaw, hold_time=self.config.setpoint_period)
         self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
@@ -606,6 +666,7 @@ class OffboardController:
         if self._path_new and self.path:
             self._path_new = False
             n0 = self.follower.length
+            self._flight_goal = self.path[-1]
             self.follower.replace(self.path, self._last_position, now)
             self._log('info', f'path replaced ({n0:.1f} m -> {self.follower.length:.1f} m), '
                               'continuing from the current position')
@@ -656,6 +717,7 @@ class OffboardController:
                 return None
             if not v.armed:
                 self._in_control = False
+                self._end_flight()
                 self._set(State.LANDED, 'vehicle disarmed')
                 return None
             if not offboard:
@@ -674,6 +736,7 @@ class OffboardController:
             return self._hold
         # descending in AUTO.LAND
         if not v.armed and v.landed_state in (px4.LANDED_ON_GROUND, px4.LANDED_UNDEFINED):
+            self._end_flight()
             self._set(State.LANDED, 'landed and disarmed')
             return None
         if v.armed and not px4.is_auto_land(v.custom_mode):

@@ -2,8 +2,8 @@
 
 It keeps the rules the controller relies on: 1 Hz heartbeats that show mode changes and
 the armed bit only on the next beat, double ACKs for DO_SET_MODE, OFFBOARD and arming
-need a live stream, offboard loss -> RTL after 1 s, NAV_LAND -> AUTO.LAND -> touchdown ->
-disarm 2 s later. Knobs make it refuse things or drop the link.
+need a live stream, offboard loss -> RTL after 1 s, NAV_LAND -> AUTO.LAND (or RTL) ->
+touchdown -> disarm 2 s later. Knobs make it refuse things or drop the link.
 """
 
 from __future__ import annotations
@@ -103,7 +103,7 @@ class FakePX4:
             elif self.mode == LAND or self.mode == RTL:
                 self.pos[2] = max(0.0, self.pos[2] - 0.7 * dt)
             self.in_air = self.pos[2] > 0.05
-            if self.mode == LAND and not self.in_air:
+            if self.mode in (LAND, RTL) and not self.in_air:
                 self.landed_time = self.landed_time or self.t
                 if self.t - self.landed_time >= 2.0:
                     self.armed = False

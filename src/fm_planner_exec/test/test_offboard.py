@@ -376,3 +376,99 @@ def test_pre_arm_hold_is_the_vehicle_position_even_below_the_fence_floor():
     outs = run(ctrl, fake, 10.0, stop=lambda o: o.state == State.TAKEOFF)
     pre = [o for _, o in outs if o.state in (State.PRE_STREAM, State.ARMING)]
     assert pre and all(o.setpoint.position[2] == pytest.approx(-0.3) for o in pre)
+
+
+# -- a landing ends the flight (issue 15 item 1) ---------------------------------------
+
+def _quiet(outs):
+    """Nothing streamed, nothing commanded."""
+    return all(o.setpoint is None and not o.commands for _, o in outs)
+
+
+def _logged(outs, text):
+    return any(text in line for _, o in outs for _, line in o.logs)
+
+
+def test_replan_for_the_reached_goal_after_landing_does_not_fly_again():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path(PATH, stamp=0.5)
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED)
+    assert ctrl.state == State.LANDED and not fake.armed
+    n_cmd = len(fake.commands)
+    fake.mode = OFFBOARD            # PX4 returns to the last selected mode after a disarm
+    # The planner keeps replanning for the same goal from the landed vehicle.
+    outs = []
+    for k in range(5):
+        ctrl.set_path([tuple(fake.pos[:2]) + (1.0,), PATH[-1]], stamp=fake.t)
+        outs += run(ctrl, fake, fake.t + 1.0)
+    assert ctrl.state == State.LANDED and _quiet(outs)
+    assert len(fake.commands) == n_cmd and not fake.armed
+    assert _logged(outs, 'a landing ends the flight')
+    # Explicit start flies the current path; so does a plan for a new goal.
+    ctrl.request_start()
+    outs = run(ctrl, fake, fake.t + 2.0)
+    assert State.PRE_STREAM in _states(outs)
+
+
+def test_plan_for_a_new_goal_after_landing_starts_by_itself():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 2.0, 1.0)])
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED)
+    ctrl.set_path([(0.0, 2.0, 1.0), (0.0, 2.0 + 0.6, 1.0)])     # 0.6 m > new_goal_distance
+    outs = run(ctrl, fake, fake.t + 3.0)
+    assert State.PRE_STREAM in _states(outs)
+
+
+def test_after_failsafe_rtl_a_replan_for_the_same_goal_does_not_re_arm():
+    fake = FakePX4()
+    ctrl = _ctrl()
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+
+    def failsafe(f, c):
+        f.mode = RTL
+    run(ctrl, fake, fake.t + 2.0, hooks={fake.t + 0.2: failsafe})
+    assert ctrl.state == State.ABORTED
+    outs = []
+    for k in range(30):             # RTL descends and disarms; the planner keeps replanning
+        ctrl.set_path([tuple(fake.pos[:2]) + (1.0,), (0.0, 8.0, 1.0)], stamp=fake.t)
+        outs += run(ctrl, fake, fake.t + 0.5)
+    assert not fake.armed and ctrl.state == State.ABORTED and _quiet(outs)
+
+
+def test_executor_restarted_during_rtl_stays_hands_off_and_never_re_arms():
+    fake = FakePX4()
+    first = _ctrl()
+    first.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
+    run(first, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    # The executor dies: no setpoints -> PX4's offboard-loss failsafe (RTL).
+    t_dead = fake.t
+    while fake.mode != RTL:
+        fake.advance(0.05)
+    ctrl = _ctrl()                  # the restarted executor; the latched path comes again
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)], stamp=t_dead - 10.0)
+    outs = run(ctrl, fake, fake.t + 2.0)
+    assert _quiet(outs) and fake.mode == RTL
+    for k in range(30):             # replans for the same goal during and after RTL
+        ctrl.set_path([tuple(fake.pos[:2]) + (1.0,), (0.0, 8.0, 1.0)], stamp=fake.t)
+        outs += run(ctrl, fake, fake.t + 0.5)
+    assert not fake.armed and _quiet(outs)
+    assert ctrl.state == State.IDLE
+    assert _logged(outs, 'call start to take over')
+
+
+def test_executor_restarted_after_rtl_does_not_fly_the_latched_path():
+    fake = FakePX4(start=(0.0, 0.0, 0.0))
+    run(_ctrl(), fake, 40.0)        # (the vehicle has flown and landed; it is disarmed)
+    ctrl = _ctrl()
+    ctrl.step(fake.t, fake.snapshot())          # the executor starts ...
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)], stamp=fake.t - 30.0)   # ... latched
+    outs = run(ctrl, fake, fake.t + 5.0)
+    assert ctrl.state == State.IDLE and _quiet(outs) and not fake.armed
+    assert _logged(outs, 'before the executor started')
+    # A path published after the start (a new plan) flies.
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)], stamp=fake.t)
+    outs = run(ctrl, fake, fake.t + 3.0)
+    assert State.PRE_STREAM in _states(outs)

@@ -10,22 +10,37 @@ Skipped without ``FMP_PX4_SITL``.
 from __future__ import annotations
 
 import math
+import signal
+import time
 from pathlib import Path
 
 import pytest
 
 from fm_planner_core.testing import wait_for
+from fm_planner_exec import px4
 from fm_planner_exec.harness import Observer, executor_command
 
 pytestmark = [pytest.mark.px4, pytest.mark.node, pytest.mark.e2e, pytest.mark.slow]
 
 #: A short path at a height no ground-estimate bias can fake (L-shaped, 4 m).
 SHORT_PATH = [(0.0, 0.0, 1.5), (2.0, 0.0, 1.5), (2.0, 2.0, 1.5)]
+#: A straight 7 m leg (long enough to kill the executor on the way).
+LONG_PATH = [(0.0, 0.0, 1.5), (0.0, 7.0, 1.5)]
+RTL = px4.custom_mode(px4.MAIN_AUTO, px4.SUB_AUTO_RTL)
+#: RTL returns at 2.5 m (PX4's default climbs to 30 m first: slow, and out of the arena).
+LOW_RTL = {'RTL_RETURN_ALT': 2.5, 'RTL_DESCEND_ALT': 2.5}
 
 
 def _config(name: str) -> Path:
     from ament_index_python.packages import get_package_share_directory
     return Path(get_package_share_directory('fm_planner_exec')) / 'config' / name
+
+
+def executor_for(sitl, params=None, rate=20.0) -> list[str]:
+    """The executor's command line for this PX4 (its port and system id, px4_sitl.yaml)."""
+    return executor_command(sitl.offboard_port, rate,
+                            {'target_system': sitl.system_id, **(params or {})},
+                            _config('px4_sitl.yaml'))
 
 
 @pytest.fixture
@@ -35,9 +50,7 @@ def px4_flight(px4_sitl, processes, rclpy_context):
 
     def start(params=None, px4_params=None, rate=20.0):
         sitl = px4_sitl(px4_params)
-        ex = processes.start(executor_command(
-            sitl.offboard_port, rate, {'target_system': sitl.system_id, **(params or {})},
-            _config('px4_sitl.yaml')), 'executor')
+        ex = processes.start(executor_for(sitl, params, rate), 'executor')
         obs = Observer(rclpy_context)
         made.append(obs)
         assert wait_for(lambda: obs.state is not None, 30.0), 'no executor/state'
@@ -46,12 +59,24 @@ def px4_flight(px4_sitl, processes, rclpy_context):
         return sitl, ex, obs
 
     yield start
+    # Executors first: a DDS participant leaving while the observer's is destroyed has
+    # deadlocked Fast DDS here once.
+    processes.stop_all()
     for obs in made:
         obs.close()
 
 
 def _max_height(sitl, since=0.0) -> float:
     return max((t.position[2] for t in sitl.truth_track(since)), default=-math.inf)
+
+
+def _truth_summary(sitl) -> str:
+    tr = sitl.truth_track()
+    if not tr:
+        return 'no ground truth received'
+    zs = [t.position[2] for t in tr]
+    return (f'{len(tr)} truth samples over {tr[-1].time - tr[0].time:.1f} s, last '
+            f'{time.monotonic() - tr[-1].time:.1f} s ago, z {min(zs):.2f}..{max(zs):.2f}')
 
 
 def test_px4_takeoff_follow_short_path_land(px4_flight):
@@ -65,7 +90,7 @@ def test_px4_takeoff_follow_short_path_land(px4_flight):
         < names.index('LANDING') < names.index('LANDED'), names
     assert 'ERROR' not in names and 'ABORTED' not in names, names
     # Really flew (truth, not the estimate), landed at the goal and disarmed.
-    assert _max_height(sitl) > 1.0, _max_height(sitl)
+    assert _max_height(sitl) > 1.0, _truth_summary(sitl)
     assert wait_for(lambda: not sitl.armed(), 15.0), 'PX4 still armed after LANDED'
     end = sitl.truth().position
     goal = SHORT_PATH[-1]
@@ -73,3 +98,66 @@ def test_px4_takeoff_follow_short_path_land(px4_flight):
     # (measured 0.55 m: the follower overshoots on PX4, issue 15 item 4).
     assert math.dist(end[:2], goal[:2]) <= 0.9, end
     assert end[2] < 0.3, end
+
+
+def _replan_same_goal(obs, sitl, goal, beats: int) -> None:
+    """Act as a planner that keeps replanning for ``goal`` from where the vehicle is,
+    once per PX4 heartbeat, for ``beats`` heartbeats."""
+    for _ in range(beats):
+        p = sitl.truth().position
+        obs.publish_path([(p[0], p[1], goal[2]), goal])
+        assert sitl.wait_beats(1, 10.0), 'PX4 heartbeat lost'
+
+
+def test_px4_landing_ends_the_flight(px4_flight):
+    """LANDED, then the planner replans for the reached goal: PX4 is never armed again."""
+    sitl, ex, obs = px4_flight()
+    obs.publish_path(SHORT_PATH)
+    assert obs.wait_state('LANDED', 150.0), (obs.state_names(), obs.last_state)
+    assert wait_for(lambda: not sitl.armed(), 15.0), 'PX4 still armed after LANDED'
+    t_landed = time.monotonic()
+    _replan_same_goal(obs, sitl, SHORT_PATH[-1], 8)
+    assert not any(b.armed for b in sitl.beats(t_landed)), 're-armed after landing'
+    assert obs.state == 'LANDED', obs.state_names()
+
+
+def test_px4_executor_killed_then_restarted_during_and_after_rtl_never_re_arms(
+        px4_flight, processes):
+    sitl, ex, obs = px4_flight(px4_params=LOW_RTL)
+    obs.publish_path(LONG_PATH)
+    assert obs.wait_state('FOLLOWING', 90.0), obs.state_names()
+    assert wait_for(lambda: sitl.truth().position[2] > 1.0, 20.0)
+    processes.stop(ex, signal.SIGKILL)
+    t_kill = time.monotonic()
+    # PX4's offboard-loss failsafe (COM_OF_LOSS_T 1 s, no RC): RTL.
+    assert wait_for(lambda: sitl.custom_mode() == RTL, 20.0), px4.mode_name(sitl.custom_mode())
+    t_rtl = time.monotonic()
+    assert sitl.armed()
+    # Restart during RTL: the latched path arrives again, replans keep coming.
+    ex2 = processes.start(executor_for(sitl), 'executor-during-rtl')
+    assert wait_for(lambda: any(m.state_name == 'IDLE' and t > t_rtl
+                                for t, m in list(obs.states)), 30.0), obs.state_names()
+    assert sitl.armed(), 'RTL ended before the restarted executor was up (test too slow)'
+    t0 = time.monotonic()
+    while sitl.armed() and time.monotonic() - t0 < 120.0:
+        _replan_same_goal(obs, sitl, LONG_PATH[-1], 1)
+    assert not sitl.armed(), 'RTL did not land within 120 s'
+    t_disarm = time.monotonic()
+    _replan_same_goal(obs, sitl, LONG_PATH[-1], 8)
+    modes = {px4.mode_name(b.custom_mode) for b in sitl.beats(t_rtl)}
+    assert not any(b.armed for b in sitl.beats(t_disarm)), 're-armed after RTL'
+    assert not any(px4.is_offboard(b.custom_mode) and b.armed for b in sitl.beats(t_rtl)), modes
+    log2 = processes.log(ex2)
+    assert 'sending DO_SET_MODE' not in log2 and 'sending ARM' not in log2, log2[-3000:]
+    # Restart after RTL (disarmed on the ground): the latched path is not flown.
+    processes.stop(ex2)
+    t_stop = time.monotonic()
+    ex3 = processes.start(executor_for(sitl), 'executor-after-rtl')
+    assert wait_for(lambda: any(m.state_name == 'IDLE' and t > t_stop
+                                for t, m in list(obs.states)), 30.0), obs.state_names()
+    assert sitl.wait_beats(8, 30.0)
+    assert not any(b.armed for b in sitl.beats(t_disarm)), 're-armed after the restart'
+    log3 = processes.log(ex3)
+    assert 'sending ARM' not in log3 and 'before the executor started' in log3, log3[-3000:]
+    print(f'PX4: offboard loss -> RTL {t_rtl - t_kill:.1f} s after SIGKILL; RTL landed and '
+          f'disarmed {t_disarm - t_rtl:.1f} s later; modes seen {sorted(modes)}')

@@ -16,6 +16,7 @@ Pure Python (sockets, subprocess, pymavlink): no rclpy.
 
 from __future__ import annotations
 
+import ctypes
 import fcntl
 import math
 import os
@@ -76,6 +77,15 @@ def unavailable_reason() -> str:
     if sitl_folder() is None:
         return f'PX4 SITL not available: {ENV}={value} holds no run-sih.sh and bin/px4'
     return ''
+
+
+def _stop_with_parent() -> None:
+    """(In the child, before exec) SIGTERM when the starting process dies, so a killed
+    test run leaves no PX4 behind: run-sih.sh's trap then stops PX4 itself."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
 
 
 def _port_free(port: int) -> bool:
@@ -162,6 +172,15 @@ class Truth:
     velocity: tuple[float, float, float]
 
 
+@dataclass(frozen=True)
+class Beat:
+    """One PX4 HEARTBEAT: arrival ``time.monotonic()`` [s], custom mode, armed bit."""
+
+    time: float
+    custom_mode: int
+    armed: bool
+
+
 class Px4Sitl:
     """One PX4 SITL (SIH) process with its own instance number and working directory.
 
@@ -201,6 +220,7 @@ class Px4Sitl:
         self._truth: list[Truth] = []
         self._hb_time: Optional[float] = None
         self._hb: Optional[object] = None
+        self._beats: list[Beat] = []
         self.started_at = math.nan
 
     # -- ports --------------------------------------------------------------------------
@@ -239,7 +259,8 @@ class Px4Sitl:
             self.started_at = time.monotonic()
             self.proc = subprocess.Popen(args, stdout=self._log_file, stderr=subprocess.STDOUT,
                                          stdin=subprocess.DEVNULL, cwd=str(self.base),
-                                         start_new_session=True)
+                                         start_new_session=True,
+                                         preexec_fn=_stop_with_parent)
         except BaseException:
             self.stop()
             raise
@@ -268,8 +289,10 @@ class Px4Sitl:
                 if t == 'HIL_STATE_QUATERNION':
                     self._on_state(m, now)
                 elif t == 'HEARTBEAT' and m.autopilot == mavlink.MAV_AUTOPILOT_PX4:
+                    armed = bool(m.base_mode & mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
                     with self._lock:
                         self._hb_time, self._hb = now, m
+                        self._beats.append(Beat(now, int(m.custom_mode), armed))
 
     def _on_state(self, m, now: float) -> None:
         geo = (m.lat * 1e-7, m.lon * 1e-7, m.alt * 1e-3)
@@ -372,6 +395,24 @@ class Px4Sitl:
         """The latest PX4 HEARTBEAT on the truth link (None: none yet)."""
         with self._lock:
             return self._hb
+
+    def beats(self, since: float = 0.0) -> list[Beat]:
+        """Every PX4 heartbeat that arrived at or after ``since`` (time.monotonic()) [s]."""
+        with self._lock:
+            return [b for b in self._beats if b.time >= since]
+
+    def wait_beats(self, n: int, timeout: float) -> bool:
+        """Wait until ``n`` more heartbeats arrived (PX4 beats at 1 Hz of its own time:
+        a window measured in the autopilot's time, however slowly it runs)."""
+        with self._lock:
+            start = len(self._beats)
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            with self._lock:
+                if len(self._beats) - start >= n:
+                    return True
+            time.sleep(0.05)
+        return False
 
     def heartbeat_age(self) -> float:
         with self._lock:
