@@ -4,7 +4,10 @@ The connection string is pymavlink's: ``udpin:0.0.0.0:14540`` listens for PX4 SI
 the embedded simulator) and answers to whoever sends; ``/dev/ttyTHS0`` with
 ``baud=921600`` is the QAV250's TELEM2. The link sends its own HEARTBEAT at 1 Hz
 (MAV_TYPE_ONBOARD_CONTROLLER) from a thread of its own, so nothing the node does can
-stall it, keeps a thread-safe snapshot of what the vehicle said (mode, armed bit, landed
+stall it, and beside it a MAV_TYPE_GCS heartbeat from component 190 (``announce_gcs``):
+PX4 sends STATUSTEXT only on links where it has heard a GCS (its STATUSTEXT stream), so
+without it a refusal comes with no reason (measured on PX4 SITL: "Arming denied: Resolve
+system health failures first" arrives only with the GCS heartbeat). It keeps a thread-safe snapshot of what the vehicle said (mode, armed bit, landed
 state, local position/velocity, attitude, STATUSTEXTs, COMMAND_ACKs) and detects link
 loss by heartbeat age. Positions here are PX4's local NED; conversion to the map frame
 is the caller's (via :mod:`fm_planner_core.frames`).
@@ -34,6 +37,7 @@ MAV_TYPE_ONBOARD_CONTROLLER = 18
 MAV_AUTOPILOT_INVALID = 8
 MAV_STATE_ACTIVE = 4
 MAV_TYPE_GCS = 6
+MAV_COMP_ID_MISSIONPLANNER = 190
 
 
 class LinkError(RuntimeError):
@@ -88,7 +92,7 @@ class MavlinkLink:
                  source_component: int = 191, clock: Callable[[], float] = time.monotonic,
                  log: Callable[[str, str], None] | None = None,
                  on_statustext: Callable[[StatusText], None] | None = None,
-                 heartbeat_period: float = 1.0):
+                 heartbeat_period: float = 1.0, announce_gcs: bool = True):
         self.connection = connection
         self.baud = int(baud)
         self.target_system = int(target_system)
@@ -99,6 +103,7 @@ class MavlinkLink:
         self._log = log or (lambda level, text: None)
         self._on_statustext = on_statustext
         self.heartbeat_period = float(heartbeat_period)
+        self.announce_gcs = bool(announce_gcs)
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
         self._ack_cv = threading.Condition(self._lock)
@@ -258,7 +263,7 @@ class MavlinkLink:
             parts.append(text)
             if len(text) >= 50 and len(parts) < 8:
                 return                     # more chunks follow
-            text = ''.join(self._text_parts.pop(sid))
+            text = ''.join(self._text_parts.pop(sid)).rstrip()   # PX4 pads the last chunk
         st = StatusText(now, int(msg.severity), text)
         with self._lock:
             self._texts.append(st)
@@ -318,8 +323,21 @@ class MavlinkLink:
             return False
 
     def send_heartbeat(self) -> bool:
-        return self._send(lambda mav: mav.heartbeat_send(
+        ok = self._send(lambda mav: mav.heartbeat_send(
             MAV_TYPE_ONBOARD_CONTROLLER, MAV_AUTOPILOT_INVALID, 0, 0, MAV_STATE_ACTIVE))
+        if self.announce_gcs:
+            self._send(self._gcs_heartbeat)
+        return ok
+
+    @staticmethod
+    def _gcs_heartbeat(mav) -> None:
+        # Same system, its own component (a GCS's): PX4 then streams STATUSTEXT to us.
+        own = mav.srcComponent
+        mav.srcComponent = MAV_COMP_ID_MISSIONPLANNER
+        try:
+            mav.heartbeat_send(MAV_TYPE_GCS, MAV_AUTOPILOT_INVALID, 0, 0, MAV_STATE_ACTIVE)
+        finally:
+            mav.srcComponent = own
 
     def send_command(self, command: int, params, confirmation: int = 0) -> bool:
         p = [float(x) for x in params]

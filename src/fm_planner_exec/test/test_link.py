@@ -97,10 +97,30 @@ def test_snapshot_from_heartbeat_position_and_landed_state(pair):
 def test_own_heartbeat_is_an_onboard_controller(pair):
     link, veh = pair
     veh.heartbeat(0)    # udpin answers to whoever spoke last
-    assert wait_for(lambda: len(veh.of_type('HEARTBEAT')) >= 3, 3.0)
-    hb = veh.of_type('HEARTBEAT')[-1]
-    assert hb.type == 18 and hb.autopilot == 8
-    assert hb.get_srcSystem() == 1 and hb.get_srcComponent() == 191
+    assert wait_for(lambda: len(veh.of_type('HEARTBEAT')) >= 6, 3.0)
+    beats = veh.of_type('HEARTBEAT')
+    own = [hb for hb in beats if hb.get_srcComponent() == 191]
+    assert own and all(hb.type == 18 and hb.autopilot == 8 and hb.get_srcSystem() == 1
+                       for hb in own)
+    # ... and a GCS's from component 190, so PX4 sends us its STATUSTEXTs.
+    gcs = [hb for hb in beats if hb.get_srcComponent() == 190]
+    assert gcs and all(hb.type == 6 and hb.autopilot == 8 and hb.get_srcSystem() == 1
+                       for hb in gcs)
+    assert {hb.get_srcComponent() for hb in beats} == {190, 191}
+
+
+def test_gcs_heartbeat_can_be_left_out():
+    port = free_udp_port()
+    link = MavlinkLink(f'udpin:127.0.0.1:{port}', heartbeat_period=0.2,
+                       announce_gcs=False).open()
+    veh = Vehicle(port)
+    try:
+        veh.heartbeat(0)
+        assert wait_for(lambda: len(veh.of_type('HEARTBEAT')) >= 3, 3.0)
+        assert {hb.get_srcComponent() for hb in veh.of_type('HEARTBEAT')} == {191}
+    finally:
+        link.close()
+        veh.close()
 
 
 def test_double_ack_and_wait_ack(pair):

@@ -161,3 +161,34 @@ def test_px4_executor_killed_then_restarted_during_and_after_rtl_never_re_arms(
     assert 'sending ARM' not in log3 and 'before the executor started' in log3, log3[-3000:]
     print(f'PX4: offboard loss -> RTL {t_rtl - t_kill:.1f} s after SIGKILL; RTL landed and '
           f'disarmed {t_disarm - t_rtl:.1f} s later; modes seen {sorted(modes)}')
+
+
+def test_px4_sends_refusal_reasons_to_the_executor_link(px4_sitl):
+    """PX4 sends STATUSTEXT only on a link where it heard a GCS heartbeat: without it an
+    ARM refusal has no reason; with the link's GCS heartbeat the reason arrives."""
+    from fm_planner_exec.mavlink_link import MavlinkLink
+    sitl = px4_sitl()
+
+    def refused_arm(announce_gcs: bool) -> list[str]:
+        link = MavlinkLink(sitl.connection, target_system=sitl.system_id,
+                           announce_gcs=announce_gcs).open()
+        try:
+            assert wait_for(lambda: link.snapshot().heartbeat_time is not None, 20.0)
+            assert sitl.wait_beats(2, 10.0)        # PX4 has heard our heartbeats
+            t0 = link.clock()
+            # OFFBOARD is accepted with no setpoint stream; ARM then is refused.
+            link.send_command(px4.CMD_DO_SET_MODE, (1, px4.MAIN_OFFBOARD, 0, 0, 0, 0, 0))
+            assert link.wait_ack(px4.CMD_DO_SET_MODE, 5.0, t0).result == px4.RESULT_ACCEPTED
+            t1 = link.clock()
+            link.send_command(px4.CMD_COMPONENT_ARM_DISARM, (1, 0, 0, 0, 0, 0, 0))
+            ack = link.wait_ack(px4.CMD_COMPONENT_ARM_DISARM, 5.0, t1)
+            assert ack.result == px4.RESULT_TEMPORARILY_REJECTED, ack
+            assert sitl.wait_beats(2, 10.0)        # time for a reason to arrive
+            return [s.text for s in link.snapshot().statustexts if s.time >= t1]
+        finally:
+            link.close()
+
+    assert refused_arm(announce_gcs=False) == []
+    texts = refused_arm(announce_gcs=True)
+    assert any(t.startswith('Arming denied') for t in texts), texts
+    assert not sitl.armed()
