@@ -219,7 +219,8 @@ class ExecutorNode(Node):
                               land_at_goal=p['land_at_goal'], auto_start=p['auto_start'],
                               link_timeout=p['link_timeout'],
                               pre_stream_time=p['pre_stream_time'],
-                              setpoint_period=1.0 / p['setpoint_rate_hz'])
+                              setpoint_period=1.0 / p['setpoint_rate_hz'],
+                              ground_z=p['local_origin_enu'][2])
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         new = dict(self._p)
@@ -263,6 +264,8 @@ class ExecutorNode(Node):
         vehicle = self.frame.vehicle(self.link.snapshot())
         with self._lock:
             out = self.controller.step(now, vehicle)
+            # The ground measured at arming: every z from here on is relative to it.
+            self.frame.ground_offset = self.controller.ground_offset
         # Commands before the setpoint: a refusal must not hinge on packet order.
         for cmd in out.commands:
             self.link.send_command(cmd.command, cmd.params)

@@ -16,7 +16,11 @@ class LocalFrame:
     """PX4's local NED frame whose origin sits at ``origin_enu`` in the map [m].
 
     The axes are assumed aligned with the map's (PX4's local frame is north-aligned; the
-    map is ENU), so only the origin differs.
+    map is ENU), so only the origin differs. ``ground_offset`` [m] is how far above the
+    ground's map height PX4's z estimate read the ground when the vehicle last armed
+    (:attr:`fm_planner_exec.offboard.OffboardController.ground_offset`; 0 before): it is
+    taken off every z read and put back on every z sent, so map altitudes are heights
+    above the ground the vehicle took off from, whatever the estimator's bias.
     """
 
     def __init__(self, origin_enu: Sequence[float] = (0.0, 0.0, 0.0)):
@@ -24,14 +28,16 @@ class LocalFrame:
         if len(o) != 3 or not all(math.isfinite(v) for v in o):
             raise ValueError(f'local_origin_enu must be 3 finite numbers, got {origin_enu!r}')
         self.origin = o
+        self.ground_offset = 0.0
 
     def to_map(self, p_ned: Sequence[float]) -> tuple[float, float, float]:
         e = ned_to_enu(p_ned)
-        return (e[0] + self.origin[0], e[1] + self.origin[1], e[2] + self.origin[2])
+        return (e[0] + self.origin[0], e[1] + self.origin[1],
+                e[2] + self.origin[2] - self.ground_offset)
 
     def to_local(self, p_map: Sequence[float]) -> tuple[float, float, float]:
         return enu_to_ned((float(p_map[0]) - self.origin[0], float(p_map[1]) - self.origin[1],
-                           float(p_map[2]) - self.origin[2]))
+                           float(p_map[2]) - self.origin[2] + self.ground_offset))
 
     @staticmethod
     def velocity_to_local(v_map: Sequence[float]) -> tuple[float, float, float]:

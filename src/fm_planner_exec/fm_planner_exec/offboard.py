@@ -15,6 +15,15 @@ our control the stream never pauses; if the pilot or a failsafe takes the vehicl
 OFFBOARD (or disarms it) the controller stops commanding at once (no setpoints, no
 commands) and goes ABORTED: it never fights the pilot.
 
+Altitudes are relative to the ground measured at arming: PX4's z estimate on the ground
+is biased (SITL: -0.58..+0.71 m from boot to boot), so the controller takes the
+estimate's z when it sends ARM as the ground (``config.ground_z`` in the map) and keeps
+the difference in :attr:`OffboardController.ground_offset`, which the node's
+:class:`~fm_planner_exec.local_frame.LocalFrame` subtracts from every z it reads and adds
+to every z it sends. Takeoff completes only when the vehicle is really up: within
+``takeoff_tolerance`` of the takeoff height above that ground, climbing or sinking
+slower than ``takeoff_max_vertical_speed``, and (when PX4 reports it) in the air.
+
 A landing (ours, the pilot's, a failsafe's) ends the flight: with ``auto_start`` a path
 starts a flight by itself only when it is a plan for a new goal (its last pose farther
 than ``new_goal_distance`` from the goal of the flight that ended or was taken over) and
@@ -136,6 +145,9 @@ class OffboardConfig:
     """Controller settings; times [s], distances [m].
 
     ``takeoff_altitude`` <= 0 means "the path's first z" (0.5 m without a path).
+    ``ground_z``: map height of the ground the vehicle arms on [m] (the local origin's
+    z; the estimate's z at arming is taken to be this height).
+    ``takeoff_max_vertical_speed`` [m/s]: takeoff is complete only below this climb rate.
     ``new_goal_distance``: a path whose goal is within this horizontal distance [m] of
     the goal of a flight that ended (landed, aborted, failed) or was taken over by
     someone else is a replan for that goal and does not start a flight by itself.
@@ -159,9 +171,11 @@ class OffboardConfig:
     position_timeout: float = 1.0
     setpoint_period: float = 0.05
     new_goal_distance: float = 0.5
+    ground_z: float = 0.0
+    takeoff_max_vertical_speed: float = 0.2
 
     def __post_init__(self):
-        for name in ('new_goal_distance', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
+        for name in ('new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period'):
             v = getattr(self, name)
@@ -171,6 +185,8 @@ class OffboardConfig:
             raise ValueError('max_attempts must be >= 1')
         if not math.isfinite(self.takeoff_altitude):
             raise ValueError('takeoff_altitude must be finite')
+        if not math.isfinite(self.ground_z):
+            raise ValueError('ground_z must be finite')
 
 
 @dataclass(frozen=True)
@@ -227,6 +243,10 @@ class OffboardController:
         self._born: Optional[float] = None          # first step's time [s]
         self._flight_goal: Optional[tuple[float, float, float]] = None
         self._done_goal: Optional[tuple[float, float, float]] = None
+        #: PX4's estimate of the ground's z minus its map height ``config.ground_z`` [m],
+        #: measured at the last arming; the node's LocalFrame applies it to every z.
+        self.ground_offset = 0.0
+        self._ground_at_arm: Optional[float] = None
         self._state_since = 0.0
         self._pending: Optional[_Pending] = None
         self._step = ''            # sub-step inside ARMING / LANDING
@@ -573,8 +593,11 @@ class OffboardController:
                     # Already flying (e.g. the executor restarted): no takeoff, follow.
                     return self._start_following(now, v)
                 if v.armed:
+                    if v.landed_state != px4.LANDED_IN_AIR:
+                        self._ground_at_arm = self._last_position[2]
                     return self._start_climb(now, v)
                 self._step = 'arm'
+                self._ground_at_arm = self._last_position[2]
                 self._set(State.ARMING, 'OFFBOARD confirmed; arming')
                 self._send(cmd_arm(), now, commands)
                 return self._hold
@@ -608,6 +631,16 @@ class OffboardController:
         return self._hold
 
     def _start_climb(self, now, v):
+        if self._ground_at_arm is not None:
+            # From now on z is relative to the ground just measured (in this frame too).
+            d = self._ground_at_arm - self.config.ground_z
+            self._ground_at_arm = None
+            self.ground_offset += d
+            p = self._last_position
+            self._last_position = (p[0], p[1], p[2] - d)
+            if abs(d) > 0.05:
+                self._log('info', f'ground measured at arming: the estimate reads '
+                                  f'{d:+.2f} m off; altitudes are relative to it')
         p = self._last_position
         self._hold = self._hold_at((p[0], p[1], self._takeoff_alt))
         self._set(State.TAKEOFF, f'armed; climbing to {self._takeoff_alt:.2f} m', now)
@@ -629,16 +662,27 @@ class OffboardController:
         c = self.config
         if self._land_requested:
             return self._begin_landing(now, commands)
-        if fresh_pos and abs(self._last_position[2] - self._takeoff_alt) <= c.takeoff_tolerance:
+        if fresh_pos and self._really_up(v):
             if self.path:
                 return self._start_following(now, v)
             self._set(State.HOLDING, 'at takeoff altitude; no path, holding', now)
             return self._hold
         if now - self._state_since > c.takeoff_timeout:
-            self._log('error', f'takeoff did not reach {self._takeoff_alt:.2f} m within '
-                               f'{c.takeoff_timeout:.0f} s; landing')
+            self._log('error', f'takeoff did not reach {self._takeoff_alt:.2f} m above the '
+                               f'ground within {c.takeoff_timeout:.0f} s; landing')
             return self._begin_landing(now, commands)
         return self._hold
+
+    def _really_up(self, v) -> bool:
+        """At the takeoff height above the ground measured at arming, settled, in the air."""
+        c = self.config
+        if abs(self._last_position[2] - self._takeoff_alt) > c.takeoff_tolerance:
+            return False
+        vel = self._last_velocity
+        if vel is not None and abs(vel[2]) > c.takeoff_max_vertical_speed:
+            return False
+        # PX4's land detector: a vehicle still "on the ground" has not taken off.
+        return v.landed_state in (px4.LANDED_UNDEFINED, px4.LANDED_IN_AIR)
 
     def _start_following(self, now, v):
         self._path_new = False

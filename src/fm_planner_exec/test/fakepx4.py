@@ -8,6 +8,8 @@ touchdown -> disarm 2 s later. Knobs make it refuse things or drop the link.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 
 from fm_planner_exec import px4
@@ -22,8 +24,9 @@ POSCTL = px4.custom_mode(px4.MAIN_POSCTL)
 
 class FakePX4:
     def __init__(self, start=(0.0, 0.0, 0.0), refuse_offboard=False, refuse_arm=False,
-                 silent=(), never_arm_bit=False):
+                 silent=(), never_arm_bit=False, z_bias=0.0):
         self.t = 0.0
+        self.z_bias = z_bias            # the estimate's z error (PX4's ground bias) [m]
         self.pos = np.array(start, dtype=float)
         self.mode = LOITER
         self.shown_mode = LOITER
@@ -96,6 +99,7 @@ class FakePX4:
         if self.armed:
             if self.mode == OFFBOARD and self.sp is not None:
                 d = np.array(self.sp.position) - self.pos
+                d[2] -= self.z_bias     # the setpoint is in the (biased) estimate's frame
                 if self.pos[2] <= 0.0 and d[2] <= 0.0:
                     d[:] = 0.0
                 step = d * min(1.0, 2.0 * dt)
@@ -119,12 +123,16 @@ class FakePX4:
         pos_time = self.t if self.link_up else (self.hb_time or 0.0)
         return VehicleSnapshot(heartbeat_time=self.hb_time, custom_mode=self.shown_mode,
                                armed=self.shown_armed, landed_state=landed,
-                               position=tuple(self.pos), position_time=pos_time, yaw=0.0,
+                               position=(self.pos[0], self.pos[1], self.pos[2] + self.z_bias),
+                               position_time=pos_time, yaw=0.0,
                                acks=dict(self.acks), statustexts=tuple(self.texts[-8:]))
 
 
 def run(ctrl, fake, until, rate=20.0, stop=None, hooks=None):
-    """Drive ``ctrl`` against ``fake`` until time ``until`` or ``stop(out)``; returns outs."""
+    """Drive ``ctrl`` against ``fake`` until time ``until`` or ``stop(out)``; returns outs.
+
+    Like the node's LocalFrame, z read is corrected by ``ctrl.ground_offset`` and z sent
+    gets it back (the ground measured at arming)."""
     dt = 1.0 / rate
     outs = []
     hooks = dict(hooks or {})
@@ -132,9 +140,16 @@ def run(ctrl, fake, until, rate=20.0, stop=None, hooks=None):
         for t_hook in sorted(list(hooks)):
             if fake.t >= t_hook:
                 hooks.pop(t_hook)(fake, ctrl)
-        out = ctrl.step(fake.t, fake.snapshot())
+        snap = fake.snapshot()
+        g = ctrl.ground_offset
+        p = snap.position
+        out = ctrl.step(fake.t, replace(snap, position=(p[0], p[1], p[2] - g)))
         outs.append((fake.t, out))
-        fake.handle(out)
+        sp = out.setpoint
+        if sp is not None:
+            g = ctrl.ground_offset
+            sp = replace(sp, position=(sp.position[0], sp.position[1], sp.position[2] + g))
+        fake.handle(replace(out, setpoint=sp))
         if stop is not None and stop(out):
             break
         sub = 5

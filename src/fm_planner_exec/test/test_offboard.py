@@ -472,3 +472,42 @@ def test_executor_restarted_after_rtl_does_not_fly_the_latched_path():
     ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)], stamp=fake.t)
     outs = run(ctrl, fake, fake.t + 3.0)
     assert State.PRE_STREAM in _states(outs)
+
+
+# -- altitudes relative to the ground measured at arming (issue 15 item 2) ------------
+
+@pytest.mark.parametrize('bias', [0.45, -0.58, 0.71])
+def test_takeoff_is_relative_to_the_ground_measured_at_arming(bias):
+    """PX4's ground z estimate is off by -0.58..+0.71 m per boot: at 0.5 m the vehicle
+    must really be 0.5 m up when FOLLOWING starts, and fly the path 0.5 m up."""
+    fake = FakePX4(z_bias=bias)
+    ctrl = _ctrl()
+    run(ctrl, fake, 2.0)
+    ctrl.set_path([(0.0, 0.0, 0.5), (0.0, 3.0, 0.5)])
+    outs = run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    assert ctrl.state == State.FOLLOWING, _states(outs)
+    assert ctrl.ground_offset == pytest.approx(bias, abs=1e-6)
+    assert fake.pos[2] == pytest.approx(0.5, abs=0.15)           # true height
+    outs = run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.LANDING)
+    following = [o for _, o in outs if o.state == State.FOLLOWING and o.setpoint]
+    assert all(o.setpoint.position[2] == pytest.approx(0.5) for o in following)
+    assert fake.pos[2] == pytest.approx(0.5, abs=0.15)
+
+
+def test_takeoff_waits_for_the_vehicle_to_settle_and_leave_the_ground():
+    ctrl = _ctrl()
+    base = dict(heartbeat_time=0.0, custom_mode=OFFBOARD, armed=True, yaw=0.0)
+    ctrl.state = State.TAKEOFF
+    ctrl._takeoff_alt = 0.5
+    ctrl._in_control = True
+    ctrl.path = [(0.0, 0.0, 0.5), (0.0, 3.0, 0.5)]
+    from fm_planner_exec.offboard import Setpoint
+    ctrl._hold = Setpoint((0.0, 0.0, 0.5), 0.0)
+
+    def at(t, z, vz, landed):
+        return ctrl.step(t, VehicleSnapshot(position=(0.0, 0.0, z), position_time=t,
+                                            velocity=(0.0, 0.0, vz), landed_state=landed,
+                                            **{**base, 'heartbeat_time': t}))
+    assert at(0.1, 0.45, 0.6, px4.LANDED_IN_AIR).state == State.TAKEOFF      # still climbing
+    assert at(0.2, 0.5, 0.0, px4.LANDED_ON_GROUND).state == State.TAKEOFF    # PX4: on ground
+    assert at(0.3, 0.5, 0.05, px4.LANDED_IN_AIR).state == State.FOLLOWING

@@ -192,3 +192,29 @@ def test_px4_sends_refusal_reasons_to_the_executor_link(px4_sitl):
     texts = refused_arm(announce_gcs=True)
     assert any(t.startswith('Arming denied') for t in texts), texts
     assert not sitl.armed()
+
+
+def _truth_at(sitl, t: float):
+    """The truth sample nearest to monotonic time ``t``."""
+    return min(sitl.truth_track(), key=lambda s: abs(s.time - t))
+
+
+def test_px4_takeoff_at_half_a_metre_is_relative_to_the_ground(px4_flight):
+    """At the paper's 0.5 m: FOLLOWING starts only once the vehicle is really 0.5 m up
+    (PX4's ground z estimate is off by up to +-0.7 m per boot), and the path is flown at
+    0.5 m above the ground, judged from PX4's ground truth."""
+    sitl, ex, obs = px4_flight()
+    path = [(x, y, 0.5) for x, y, _ in SHORT_PATH]
+    obs.publish_path(path)
+    assert obs.wait_state('LANDING', 150.0), (obs.state_names(), obs.last_state)
+    assert 'ABORTED' not in obs.state_names(), obs.state_names()
+    with obs.lock:
+        states = list(obs.states)
+    t_follow = next(t for t, m in states if m.state_name == 'FOLLOWING')
+    t_land = next(t for t, m in states if m.state_name == 'LANDING')
+    z_start = _truth_at(sitl, t_follow).position[2]
+    assert z_start == pytest.approx(0.5, abs=0.2), _truth_summary(sitl)
+    flown = [s.position[2] for s in sitl.truth_track(t_follow) if s.time <= t_land]
+    assert min(flown) > 0.25 and max(flown) < 0.8, (min(flown), max(flown))
+    print(f'PX4 0.5 m takeoff: truth z {z_start:.2f} m at FOLLOWING, {min(flown):.2f}..'
+          f'{max(flown):.2f} m while following')

@@ -108,6 +108,16 @@ def test_local_frame_round_trip_and_setpoint():
         LocalFrame((0.0, math.nan, 0.0))
 
 
+def test_local_frame_ground_offset_makes_z_relative_to_the_ground_at_arming():
+    f = LocalFrame((0.0, 6.0, 0.0))
+    f.ground_offset = -0.4          # PX4's estimate read the ground 0.4 m low at arming
+    on_ground = f.to_map((0.0, 0.0, 0.4))           # NED z +0.4: 0.4 m "below" the origin
+    assert on_ground == pytest.approx((0.0, 6.0, 0.0))
+    pos, _, _ = f.setpoint_to_local(Setpoint((0.0, 6.0, 0.5), 0.0))
+    assert pos == pytest.approx((0.0, 0.0, -0.1))   # 0.5 m above that ground
+    assert f.to_map(f.to_local((1.0, 2.0, 0.5))) == pytest.approx((1.0, 2.0, 0.5))
+
+
 def test_local_frame_vehicle_snapshot():
     f = LocalFrame((0.0, 0.0, 0.0))
     s = LinkSnapshot(heartbeat_time=1.0, custom_mode=px4.custom_mode(px4.MAIN_OFFBOARD),
