@@ -125,19 +125,31 @@ def test_simulator_killed_mid_flight_reports_link_lost(flight, processes):
     assert 'Traceback' not in processes.log(ex)
 
 
-def test_offboard_refused_is_reported_with_the_vehicle_reason(flight, processes):
+def test_arming_refused_is_reported_with_the_vehicle_reason(flight, processes):
     # A stream timeout shorter than the setpoint period makes the sim see no offboard
-    # signal when the mode command arrives: it refuses OFFBOARD as PX4 does.
+    # signal: like PX4 main it accepts OFFBOARD, then refuses ARM, and (as the executor
+    # announces itself as a GCS too) says why.
     obs, sim, ex, _ = flight(rate=20.0, sim_config='px4:\n  com_of_loss_t: 0.001\n')
+    _fly_s1(obs)
+    assert obs.wait_state('ERROR', 20.0), obs.state_names()
+    detail = obs.last_state.detail
+    assert 'ARM refused: TEMPORARILY_REJECTED' in detail, detail
+    assert 'Arming denied: Resolve system health failures first' in detail, detail
+    assert 'TAKEOFF' not in obs.state_names()
+    assert not obs.last_state.armed
+    log = processes.log(ex)
+    assert 'vehicle: Arming denied' in log
+
+
+def test_offboard_refused_by_an_older_px4_is_reported_with_the_reason(flight, processes):
+    obs, sim, ex, _ = flight(rate=20.0, sim_config='px4:\n  com_of_loss_t: 0.001\n'
+                                                   '  offboard_needs_signal: true\n')
     _fly_s1(obs)
     assert obs.wait_state('ERROR', 20.0), obs.state_names()
     detail = obs.last_state.detail
     assert 'DO_SET_MODE OFFBOARD refused: TEMPORARILY_REJECTED' in detail, detail
     assert 'Offboard' in detail and 'not possible' in detail, detail
-    assert 'TAKEOFF' not in obs.state_names()
-    assert not obs.last_state.armed
-    log = processes.log(ex)
-    assert 'vehicle: Switching to Offboard is currently not possible' in log
+    assert 'vehicle: Switching to Offboard is currently not possible' in processes.log(ex)
 
 
 def test_bad_paths_are_rejected_and_the_vehicle_holds(flight, processes):

@@ -8,6 +8,7 @@ link:                       # MAVLink 2 over UDP, shaped like PX4 SITL's offboar
   bind_address: 0.0.0.0
   sysid: 1
   compid: 1
+  statustext_to_gcs_only: true  # as PX4: STATUSTEXT only to peers that sent a GCS heartbeat
 
 sim:
   scenario: s1              # --scenario: obstacles, start (x, y on the floor) and goal
@@ -16,6 +17,7 @@ sim:
   speed_factor: 1.0         # --speed-factor: sim time runs this many times wall time
   physics_rate_hz: 250.0    # >= 250
   estimator_bias_z: 0.0     # --estimator-bias-z: added to the reported NED z (SITL: ~-0.4)
+  estimator_bias_z_range: null  # [lo, hi]: plus a bias drawn per boot from seed (SITL: [-0.58, 0.71])
   position_noise_std: 0.0   # estimator drift std [m] (first-order Gauss-Markov); 0 = perfect
   position_noise_tau: 2.0   # its time constant [s]
   seed: 0                   # --seed: drift RNG seed
@@ -31,9 +33,9 @@ telemetry:                  # stream rates [Hz]; 0 disables (PX4 onboard link in
 
 px4:                        # commander / navigator (PX4 parameter names in comments)
   com_of_loss_t: 1.0        # COM_OF_LOSS_T: offboard stream timeout
-  failsafe_action: land     # --failsafe land|rtl|hold (SITL without RC: rtl)
+  failsafe_action: rtl      # --failsafe land|rtl|hold (SITL without RC: rtl, no hold first)
   failsafe_delay: 0.2       # extra delay before the action (SITL: ~1.2 s after the last setpoint)
-  failsafe_resume_offboard: false  # SITL (RTL, no RC) returns to OFFBOARD when the stream resumes
+  failsafe_resume_offboard: true   # SITL (RTL, no RC) returns to OFFBOARD when the stream resumes
   failsafe_resume_delay: 0.25
   arm_delay: 0.5            # ACK -> armed; the 1 Hz heartbeat adds 0..1 s (SITL: ~1 s)
   spoolup_time: 1.0         # COM_SPOOLUP_TIME
@@ -49,6 +51,7 @@ px4:                        # commander / navigator (PX4 parameter names in comm
   vision_timeout: 0.5
   rc_available: false       # manual modes (POSCTL, ...) are refused without RC, as in PX4
   double_set_mode_ack: true # SITL acks DO_SET_MODE twice
+  offboard_needs_signal: false  # PX4 main switches to OFFBOARD with no stream (ARM is refused)
   deny_offboard: false      # fault injection: refuse every switch to OFFBOARD
   deny_arming: false        # fault injection: refuse every arm command
 

@@ -27,6 +27,7 @@ from .px4_model import MAV_FRAME_LOCAL_NED, CommandReply, Px4Model, Result  # no
 
 MAV_AUTOPILOT_PX4 = mavlink.MAV_AUTOPILOT_PX4
 MAV_TYPE_QUADROTOR = mavlink.MAV_TYPE_QUADROTOR
+MAV_TYPE_GCS = mavlink.MAV_TYPE_GCS
 
 #: Default stream rates [Hz, sim time]. PX4's onboard link sends ATTITUDE at 100 Hz;
 #: 50 Hz is the default here to spare the CPU (set ``attitude: 100`` to match).
@@ -158,7 +159,7 @@ class MavlinkServer:
     """
 
     def __init__(self, link: MavlinkLink, model: Px4Model, rates: dict | None = None,
-                 log: Callable[[str], None] = print):
+                 log: Callable[[str], None] = print, statustext_to_gcs_only: bool = True):
         self.link = link
         self.model = model
         self.sysid = link.mav.srcSystem
@@ -176,6 +177,10 @@ class MavlinkServer:
         self.commands_ignored = 0
         self.counts: dict[str, int] = {}
         self._wall = 0.0
+        #: PX4 streams STATUSTEXT only on links where it heard a GCS heartbeat
+        #: (its STATUSTEXT stream); False sends them to every peer.
+        self.statustext_to_gcs_only = statustext_to_gcs_only
+        self.gcs_peers: set[tuple] = set()
 
     # -- inbound ---------------------------------------------------------------------
     def _for_us(self, target_system: int, target_component: int, allow_broadcast: bool) -> bool:
@@ -215,6 +220,8 @@ class MavlinkServer:
                 m.set_mode(msg.base_mode, msg.custom_mode, now)
         elif t in ('VISION_POSITION_ESTIMATE', 'ODOMETRY'):
             m.handle_vision(now)
+        elif t == 'HEARTBEAT' and msg.type == MAV_TYPE_GCS:
+            self.gcs_peers.add(addr)
 
     def _command(self, command: int, params, msg, addr, now: float) -> None:
         if command == CMD_SET_MESSAGE_INTERVAL:
@@ -276,9 +283,11 @@ class MavlinkServer:
             chunks = [data[i:i + 50] for i in range(0, max(len(data), 1), 50)]
             # MAVLink 2: multi-chunk texts share an id; a one-chunk text uses id 0.
             sid = (self.link.mav.seq + 1) if len(chunks) > 1 else 0
+            dst = [a for a in self.link.destinations(self._wall)
+                   if not self.statustext_to_gcs_only or a in self.gcs_peers]
             for k, c in enumerate(chunks):
-                self.link.send(mavlink.MAVLink_statustext_message(sev, c, sid, k),
-                               self.link.destinations(self._wall))
+                if dst:
+                    self.link.send(mavlink.MAVLink_statustext_message(sev, c, sid, k), dst)
             self.log(f'STATUSTEXT [{sev}] {text}')
 
     def tick(self, now: float, est: VehicleState, cmd: ControlCommand) -> None:

@@ -181,9 +181,11 @@ class Px4Params:
     """Commander/navigator parameters; names in comments are PX4's."""
 
     com_of_loss_t: float = 1.0          #: COM_OF_LOSS_T: setpoint stream timeout [s]
-    failsafe_action: str = 'land'       #: offboard-loss action: land | rtl | hold
+    #: offboard-loss action: land | rtl | hold (PX4 SITL without RC: RTL, no hold first)
+    failsafe_action: str = 'rtl'
     failsafe_delay: float = 0.2         #: extra delay before the action (SITL shows ~1.2 s) [s]
-    failsafe_resume_offboard: bool = False  #: back to OFFBOARD when the stream returns
+    #: back to OFFBOARD when the stream returns (PX4 main does, by itself)
+    failsafe_resume_offboard: bool = True
     failsafe_resume_delay: float = 0.25  #: stream must be back this long first [s]
     arm_delay: float = 0.5              #: ACK -> armed (the heartbeat's phase adds 0..1 s) [s]
     spoolup_time: float = 1.0           #: COM_SPOOLUP_TIME: no thrust after arming [s]
@@ -199,6 +201,9 @@ class Px4Params:
     vision_timeout: float = 0.5         #: vision data older than this is lost [s]
     rc_available: bool = False          #: manual modes need RC; PX4 refuses them without
     double_set_mode_ack: bool = True    #: accepted DO_SET_MODE is acked twice (as SITL)
+    #: OFFBOARD needs a live setpoint stream (PX4 <= 1.14); PX4 main accepts the switch
+    #: without one and refuses ARM instead ("Arming denied: Resolve system health ...")
+    offboard_needs_signal: bool = False
     deny_offboard: bool = False         #: fault injection: OFFBOARD always refused
     deny_arming: bool = False           #: fault injection: arming always refused
 
@@ -444,7 +449,8 @@ class Px4Model:
         except ValueError:
             return False
         if main == MainMode.OFFBOARD:
-            if not self.offboard_signal or self.p.deny_offboard:
+            if (self.p.offboard_needs_signal and not self.offboard_signal) \
+                    or self.p.deny_offboard:
                 self._text(Severity.CRITICAL, 'Switching to Offboard is currently not possible')
                 self._text(Severity.INFO, 'No offboard signal')
                 return False

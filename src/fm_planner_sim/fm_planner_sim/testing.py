@@ -36,16 +36,20 @@ class MavClient:
         port: local port (the simulator's ``--send-port``).
         vehicle: the vehicle's address; learnt from the first packet when None.
         sysid, compid: our ids (an onboard computer: 1/191; a GCS: 255/190).
+        gcs_heartbeat: send a MAV_TYPE_GCS heartbeat at 1 Hz once the vehicle is known
+            (PX4, and the simulator, send STATUSTEXT only to links that do).
     """
 
     def __init__(self, port: int, vehicle: Optional[tuple] = None, sysid: int = 255,
-                 compid: int = 190):
+                 compid: int = 190, gcs_heartbeat: bool = True):
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.bind(('127.0.0.1', port))
         self.sock.settimeout(0.1)
         self.mav = mavlink.MAVLink(None, srcSystem=sysid, srcComponent=compid)
         self.mav.robust_parsing = True
         self.vehicle = vehicle
+        self.gcs_heartbeat = gcs_heartbeat
+        self._next_hb = 0.0
         self.log: list[Received] = []
         self._lock = threading.Lock()
         self._stop = threading.Event()
@@ -59,6 +63,14 @@ class MavClient:
         parser = mavlink.MAVLink(None)
         parser.robust_parsing = True
         while not self._stop.is_set():
+            if self.gcs_heartbeat and self.vehicle is not None \
+                    and time.monotonic() >= self._next_hb:
+                self._next_hb = time.monotonic() + 1.0
+                try:
+                    self.send(mavlink.MAVLink_heartbeat_message(
+                        mavlink.MAV_TYPE_GCS, mavlink.MAV_AUTOPILOT_INVALID, 0, 0, 4, 3))
+                except OSError:
+                    pass
             try:
                 data, addr = self.sock.recvfrom(65535)
             except (socket.timeout, OSError):

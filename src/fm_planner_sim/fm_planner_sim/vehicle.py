@@ -35,9 +35,11 @@ from .px4_model import Px4Model, Px4Params
 #: Built-in defaults; config/sim.yaml repeats them with comments.
 DEFAULTS: dict = {
     'link': {'host': '127.0.0.1', 'send_port': 14540, 'listen_port': 14580,
-             'bind_address': '0.0.0.0', 'sysid': 1, 'compid': 1},
+             'bind_address': '0.0.0.0', 'sysid': 1, 'compid': 1,
+             'statustext_to_gcs_only': True},
     'sim': {'scenario': 's1', 'start': None, 'start_yaw_deg': 0.0, 'speed_factor': 1.0,
-            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0, 'position_noise_std': 0.0,
+            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0,
+            'estimator_bias_z_range': None, 'position_noise_std': 0.0,
             'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1},
     'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
@@ -122,6 +124,18 @@ class Simulator:
         self.bias = (0.0, 0.0, float(sim['estimator_bias_z']))
         if not math.isfinite(self.bias[2]):
             raise ConfigError('estimator_bias_z must be finite')
+        span = sim.get('estimator_bias_z_range')
+        if span is not None:
+            # PX4's ground z estimate differs per boot (SITL: -0.58..+0.71 m over 19
+            # boots): a bias drawn per boot, from its own seeded stream (repeatable).
+            try:
+                lo, hi = (float(v) for v in span)
+            except (TypeError, ValueError):
+                raise ConfigError(f'estimator_bias_z_range must be [lo, hi], got {span!r}')
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+                raise ConfigError(f'estimator_bias_z_range must be finite lo <= hi, got {span!r}')
+            draw = random.Random(f"bias-{int(sim['seed'])}").uniform(lo, hi)
+            self.bias = (0.0, 0.0, self.bias[2] + draw)
         # Estimator error: a first-order Gauss-Markov drift (std sigma, time constant tau),
         # seeded, so runs are repeatable; sigma 0 = a perfect estimate.
         self.noise_std = float(sim['position_noise_std'])
@@ -145,7 +159,8 @@ class Simulator:
         self.link = MavlinkLink(str(link['host']), int(link['send_port']),
                                 int(link['listen_port']), str(link['bind_address']),
                                 int(link['sysid']), int(link['compid']))
-        self.server = MavlinkServer(self.link, self.model, cfg['telemetry'], log)
+        self.server = MavlinkServer(self.link, self.model, cfg['telemetry'], log,
+                                    bool(link['statustext_to_gcs_only']))
         self.t = 0.0
         self.steps = 0
         self.cmd = ControlCommand(motors=False)

@@ -79,8 +79,21 @@ def test_position_estimate_needs_init_time_and_gates_arming():
     assert h.m.position_valid
 
 
-def test_offboard_needs_a_stream_and_is_double_acked():
+def test_offboard_without_a_stream_is_accepted_but_arming_is_refused():
+    """PX4 main (measured on SITL): OFFBOARD with no setpoint stream is accepted, twice
+    acked; ARM then is TEMPORARILY_REJECTED for the missing offboard signal."""
     h = Harness()
+    h.run(2.0)
+    r = h.cmd(176, 1, 6)
+    assert r.result == Result.ACCEPTED and r.acks == 2 and h.m.mode == OFFBOARD
+    assert h.cmd(400, 1).result == Result.TEMPORARILY_REJECTED and not h.m.armed
+    assert ARMING_DENIED_HEALTH in h.texts()
+    h.sp(0, 0, -1)
+    assert h.cmd(400, 1).result == Result.ACCEPTED
+
+
+def test_offboard_needs_a_stream_in_older_px4():
+    h = Harness(offboard_needs_signal=True)
     h.run(2.0)
     r = h.cmd(176, 1, 6)
     assert r.result == Result.TEMPORARILY_REJECTED and h.m.mode == LOITER
@@ -157,6 +170,19 @@ def test_offboard_loss_failsafe_timing_and_actions():
         assert 'Failsafe activated' in h.texts()
 
 
+def test_offboard_loss_defaults_are_px4_sitl_rtl_then_back_to_offboard():
+    """As PX4 SITL without RC: offboard loss -> AUTO.RTL at once (no hold first), and
+    OFFBOARD again by itself when the setpoints resume."""
+    h = Harness()
+    h.takeoff_offboard()
+    h.target = None
+    modes = set()
+    h.run(3.0, until=lambda h: modes.add(h.m.mode) or h.m.failsafe)
+    assert h.m.mode == RTL and LOITER not in modes
+    h.target = (0.0, 0.0, -1.0)
+    assert h.run(2.0, until=lambda h: h.m.mode == OFFBOARD) is not None
+
+
 def test_failsafe_resume_offboard_option():
     h = Harness(failsafe_action='rtl', failsafe_resume_offboard=True)
     h.takeoff_offboard()
@@ -168,7 +194,7 @@ def test_failsafe_resume_offboard_option():
     t = h.run(2.0, until=lambda h: h.m.mode == OFFBOARD)
     assert t is not None and t - t0 == pytest.approx(0.25, abs=0.06)
     # Without the option the vehicle stays in the failsafe mode.
-    h = Harness(failsafe_action='rtl')
+    h = Harness(failsafe_action='rtl', failsafe_resume_offboard=False)
     h.takeoff_offboard()
     h.target = None
     h.run(3.0, until=lambda h: h.m.failsafe)

@@ -69,17 +69,20 @@ def test_boot_commands_and_robustness(vehicle, processes):
     time.sleep(0.2)
     assert p.poll() is None
     assert not c.heartbeat().base_mode & 128
-    # OFFBOARD without a stream, or with only setpoints PX4 ignores: rejected.
+    # OFFBOARD without a stream, or with only setpoints PX4 ignores: accepted (PX4 main),
+    # but ARM is then refused, with PX4's reason (we announce ourselves as a GCS).
     t0 = time.monotonic()
-    assert c.command(176, 1, 6).result == 1                       # TEMPORARILY_REJECTED
+    assert c.command(176, 1, 6).result == 0
     x, y, z = c.position()
     for _ in range(5):
         c.setpoint(x, y, -1.0, target_system=2)                   # not for us
         c.setpoint(x, y, -1.0, frame=7)                           # unsupported frame
         c.setpoint(x, y, -1.0, type_mask=POS_ONLY_MASK | 512)     # force bit
         time.sleep(0.05)
-    assert c.command(176, 1, 6).result == 1
-    assert any('Offboard' in t for t in c.statustexts(t0))
+    assert c.command(400, 1).result == 1                          # TEMPORARILY_REJECTED
+    assert wait_for(lambda: any('Arming denied' in t for t in c.statustexts(t0)), 2.0), \
+        c.statustexts(t0)
+    assert c.command(176, 1, 4, 3).result == 0                    # back to AUTO.LOITER
     # With a live stream: accepted, acknowledged twice a few ms apart, heartbeat follows.
     c.start_stream(lambda: (x, y, -1.0), 20.0)
     time.sleep(0.5)
@@ -100,7 +103,7 @@ def test_boot_commands_and_robustness(vehicle, processes):
 
 def test_offboard_flight_failsafe_landing_and_rearm(vehicle, processes):
     k = 2.0
-    p, c = vehicle(speed=k)
+    p, c = vehicle('--failsafe', 'land', speed=k)     # (PX4 SITL's default is RTL)
     assert c.wait('LOCAL_POSITION_NED', timeout=5.0, since=0.0)
     x, y, _ = c.position()
     target = [x, y, -1.0]
@@ -276,3 +279,36 @@ def test_bad_flags_fail_cleanly(processes):
         p = processes.start([exe, '--no-ros', '--listen-port', port], 'port_in_use')
         assert p.wait(20) == 2
         assert 'Address already in use' in processes.log(p)
+
+
+def test_statustext_only_to_a_link_that_announced_a_gcs(vehicle, processes):
+    """As PX4's STATUSTEXT stream: a peer that never sent a GCS heartbeat gets no text."""
+    p, c = vehicle()
+    quiet = MavClient(free_udp_port(), vehicle=('127.0.0.1', c.listen_port),
+                      gcs_heartbeat=False)
+    try:
+        quiet.send(quiet.mav.heartbeat_encode(18, 8, 0, 0, 4))    # an onboard controller
+        assert quiet.wait('HEARTBEAT', timeout=5.0) is not None   # the sim answers it
+        assert c.wait('LOCAL_POSITION_NED', timeout=5.0, since=0.0)
+        t0 = time.monotonic()
+        assert quiet.command(176, 1, 6).result == 0
+        assert quiet.command(400, 1).result == 1                  # refused ...
+        assert wait_for(lambda: any('Arming denied' in t for t in c.statustexts(t0)), 3.0)
+        assert quiet.statustexts(t0) == []                        # ... with no reason here
+    finally:
+        quiet.close()
+
+
+def test_ground_z_estimate_bias_is_drawn_per_boot_from_the_seed(vehicle, processes, tmp_path):
+    cfg = tmp_path / 'bias.yaml'
+    cfg.write_text('sim:\n  estimator_bias_z_range: [-0.58, 0.71]\n')
+    z = {}
+    for seed in (1, 2, 1):
+        p, c = vehicle('--config', cfg, '--seed', seed, name=f'vehicle-seed{seed}')
+        r = c.wait('LOCAL_POSITION_NED', timeout=5.0, since=0.0)
+        assert r is not None
+        z.setdefault(seed, []).append(r.msg.z)
+        processes.stop(p)
+    assert all(-0.58 - 0.01 <= v <= 0.71 + 0.01 for vs in z.values() for v in vs), z
+    assert z[1][0] == pytest.approx(z[1][1], abs=1e-3)            # same seed, same bias
+    assert abs(z[1][0] - z[2][0]) > 1e-3                          # another boot, another
