@@ -50,8 +50,9 @@ def rclpy_context():
 def px4_sitl(tmp_path, request):
     """Factory: start a real PX4 SITL (its own instance number) and wait until it is ready.
 
-    ``start(params=None, origin_enu=(0, 0, 0), wait=True, timeout=120)`` returns a
-    :class:`fm_planner_sim.px4_sitl.Px4Sitl`; every one is stopped (working directory
+    ``start(params=None, origin_enu=(0, 0, 0), wait=True, timeout=120, launch=True)``
+    returns a :class:`fm_planner_sim.px4_sitl.Px4Sitl` (``launch=False``: its instance
+    reserved, not started, for a test that starts something before PX4); every one is stopped (working directory
     removed) after the test; its console log stays in the test's tmp dir and is printed
     when the test fails. Skips the test when ``FMP_PX4_SITL`` names no PX4 SITL folder.
     """
@@ -61,10 +62,12 @@ def px4_sitl(tmp_path, request):
         pytest.skip(reason)
     made = []
 
-    def start(params=None, origin_enu=(0.0, 0.0, 0.0), wait=True, timeout=120.0):
+    def start(params=None, origin_enu=(0.0, 0.0, 0.0), wait=True, timeout=120.0, launch=True):
         sitl = Px4Sitl(params=params, log_path=tmp_path / f'px4-{len(made)}.log',
                        origin_enu=origin_enu)
         made.append(sitl)
+        if not launch:
+            return sitl.reserve()
         sitl.start()
         if wait:
             sitl.wait_ready(timeout)

@@ -218,3 +218,54 @@ def test_px4_takeoff_at_half_a_metre_is_relative_to_the_ground(px4_flight):
     assert min(flown) > 0.25 and max(flown) < 0.8, (min(flown), max(flown))
     print(f'PX4 0.5 m takeoff: truth z {z_start:.2f} m at FOLLOWING, {min(flown):.2f}..'
           f'{max(flown):.2f} m while following')
+
+
+def test_px4_executor_started_before_px4_waits_then_flies(px4_sitl, processes, rclpy_context):
+    sitl = px4_sitl(launch=False)           # its instance (ports) reserved, not started
+    processes.start(executor_for(sitl), 'executor')
+    obs = Observer(rclpy_context)
+    try:
+        assert wait_for(lambda: obs.state is not None, 30.0), 'no executor/state'
+        assert obs.state == 'CONNECTING'
+        assert obs.wait_for_subscriber(15.0)
+        sitl.start()
+        sitl.wait_ready(120.0)
+        assert obs.wait_state('IDLE', 30.0), obs.state_names()
+        obs.publish_path(SHORT_PATH)
+        assert obs.wait_state('LANDED', 150.0), (obs.state_names(), obs.last_state)
+        assert _max_height(sitl) > 1.0, _truth_summary(sitl)
+    finally:
+        processes.stop_all()
+        obs.close()
+
+
+def test_px4_pilot_mode_change_is_not_fought(px4_flight):
+    """A GCS switches PX4 to AUTO.LOITER mid-path: the executor stops commanding (ABORTED),
+    PX4 stays in LOITER, hovering; a replan for the same goal does not take it back."""
+    from fm_planner_sim.testing import MavClient
+    from fm_planner_core.testing import free_udp_port
+    sitl, ex, obs = px4_flight()
+    obs.publish_path(LONG_PATH)
+    assert obs.wait_state('FOLLOWING', 90.0), obs.state_names()
+    assert wait_for(lambda: sitl.truth().position[2] > 1.0, 20.0)
+    gcs = MavClient(free_udp_port(), vehicle=('127.0.0.1', 18570 + sitl.instance))
+    try:
+        loiter = px4.custom_mode(px4.MAIN_AUTO, px4.SUB_AUTO_LOITER)
+        ack = gcs.command(px4.CMD_DO_SET_MODE, 1, px4.MAIN_AUTO, px4.SUB_AUTO_LOITER,
+                          target_system=sitl.system_id)
+        assert ack is not None and ack.result == px4.RESULT_ACCEPTED, ack
+        assert obs.wait_state('ABORTED', 15.0), obs.state_names()
+        t_abort = time.monotonic()
+        _replan_same_goal(obs, sitl, LONG_PATH[-1], 5)
+        beats = sitl.beats(t_abort)
+        assert beats and all(b.custom_mode == loiter and b.armed for b in beats), \
+            [px4.mode_name(b.custom_mode) for b in beats]
+        assert sitl.truth().position[2] > 1.0                        # hovering, not landing
+        assert obs.state == 'ABORTED'
+        # The pilot lands it.
+        ack = gcs.command(px4.CMD_NAV_LAND, 0, 0, 0, math.nan, math.nan, math.nan, math.nan,
+                          target_system=sitl.system_id)
+        assert ack is not None and ack.result == px4.RESULT_ACCEPTED, ack
+        assert wait_for(lambda: not sitl.armed(), 60.0)
+    finally:
+        gcs.close()

@@ -241,10 +241,16 @@ class Px4Sitl:
 
     # -- life cycle ---------------------------------------------------------------------
 
+    def reserve(self) -> 'Px4Sitl':
+        """Claim the instance number (its ports are then known) without starting PX4."""
+        if self._claim is None:
+            self._claim = _InstanceClaim(self._preferred)
+            self.instance = self._claim.instance
+        return self
+
     def start(self) -> 'Px4Sitl':
         """Claim an instance, start ``run-sih.sh`` and the truth receiver (no wait)."""
-        self._claim = _InstanceClaim(self._preferred)
-        self.instance = self._claim.instance
+        self.reserve()
         try:
             self.base = Path(tempfile.mkdtemp(prefix=f'fmp-px4-{self.instance}-'))
             self.workdir = self.base / 'wd'
