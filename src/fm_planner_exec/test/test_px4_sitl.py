@@ -269,3 +269,73 @@ def test_px4_pilot_mode_change_is_not_fought(px4_flight):
         assert wait_for(lambda: not sitl.armed(), 60.0)
     finally:
         gcs.close()
+
+
+def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_context):
+    """S1 on PX4: planner (A*) with the scenario's obstacles as known obstacles, executor,
+    PX4. Issue 15's criterion from PX4's ground truth: landed within 1 m of the goal, the
+    body (0.2 m) never touched a box, and no relaunch after the landing (the planner is
+    left running and replanning)."""
+    from ament_index_python.packages import get_package_share_directory
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    from fm_planner_core.geometry import CollisionChecker
+    from fm_planner_core.scenarios import load_scenario
+    from fm_planner_core.testing import executable
+    from fm_planner_llm.conversions import obstacles_to_msg
+    from fm_planner_msgs.msg import ObstacleArray
+
+    sc = load_scenario('s1')
+    b = sc.bounds
+    origin = (sc.start[0], sc.start[1], 0.0)          # PX4 boots at the scenario start
+    sitl = px4_sitl(origin_enu=origin)
+    processes.start(executor_for(sitl, {
+        'local_origin_enu': f'[{origin[0]}, {origin[1]}, {origin[2]}]',
+        'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
+        'geofence.y': f'[{b.ymin - 0.5}, {b.ymax + 0.5}]'}), 'executor')
+    planner_yaml = Path(get_package_share_directory('fm_planner_llm')) / 'config' / 'planner.yaml'
+    processes.start([executable('fm_planner_llm', 'planner'), '--ros-args', '--params-file',
+                     planner_yaml, '-p', 'default_planner:=astar', '-p', 'planners:=[astar]'],
+                    'planner')
+    obs = Observer(rclpy_context)
+    reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
+    obstacles_pub = obs.node.create_publisher(ObstacleArray, 'obstacles', reliable)
+    goal_pub = obs.node.create_publisher(PoseStamped, 'goal_pose', reliable)
+    try:
+        assert obs.wait_state('IDLE', 60.0), obs.state_names()
+        assert wait_for(lambda: goal_pub.get_subscription_count() > 0
+                        and obstacles_pub.get_subscription_count() > 0, 60.0), 'no planner'
+        obstacles_pub.publish(obstacles_to_msg(sc.obstacles))
+        assert sitl.wait_beats(1, 10.0)
+        goal = PoseStamped()
+        goal.header.frame_id = 'map'
+        goal.pose.position.x, goal.pose.position.y, goal.pose.position.z = sc.goal
+        goal.pose.orientation.w = 1.0
+        goal_pub.publish(goal)
+        t0 = time.monotonic()
+        while obs.state != 'LANDED' and time.monotonic() - t0 < 240.0:
+            obstacles_pub.publish(obstacles_to_msg(sc.obstacles))   # as a detector would
+            assert sitl.wait_beats(1, 10.0), 'PX4 heartbeat lost'
+            assert obs.state not in ('ABORTED', 'ERROR'), obs.state_names()
+        assert obs.state == 'LANDED', (obs.state_names(), obs.last_state)
+        t_landed = time.monotonic()
+        assert wait_for(lambda: not sitl.armed(), 15.0)
+        t_disarm = time.monotonic()
+        for _ in range(8):                           # the planner keeps running
+            obstacles_pub.publish(obstacles_to_msg(sc.obstacles))
+            assert sitl.wait_beats(1, 10.0)
+        assert not any(b.armed for b in sitl.beats(t_disarm)), 'relaunched after landing'
+        flown = [s.position for s in sitl.truth_track(t0) if s.time <= t_landed]
+        airborne = [p for p in flown if p[2] > 0.3]
+        assert airborne, _truth_summary(sitl)
+        touch = CollisionChecker(sc.obstacles, None, 0.0)
+        min_clear = min(touch.point_clearance(p) for p in airborne)
+        end = sitl.truth().position
+        landing_error = math.dist(end[:2], sc.goal[:2])
+        print(f'PX4 S1: flight {t_landed - t0:.1f} s, min truth clearance {min_clear:.2f} m, '
+              f'landing error {landing_error:.2f} m, {len(airborne)} truth samples airborne')
+        assert landing_error <= 1.0, end
+        assert min_clear >= 0.2, min_clear
+    finally:
+        processes.stop_all()
+        obs.close()
