@@ -54,7 +54,8 @@ def one_run(k: float) -> dict:
     c = MavClient(send)
     p = subprocess.Popen([str(executable('fm_planner_sim', 'vehicle')), '--no-ros',
                           '--send-port', str(send), '--listen-port', str(listen),
-                          '--speed-factor', str(k)], stdout=subprocess.DEVNULL,
+                          '--speed-factor', str(k), '--failsafe', 'land'],
+                         stdout=subprocess.DEVNULL,
                          stderr=subprocess.DEVNULL, start_new_session=True)
     out: dict = {}
     try:
