@@ -455,6 +455,11 @@ class PlannerCore:
     def _assess(self, vehicle, obstacles, version: int, config: ServerConfig) -> None:
         if self.policy.goal is None or not config.replan_on_obstacles:
             return
+        if vehicle is not None and config.plan_at_goal_altitude:
+            # Plans fly at the goal's altitude and the executor climbs there first; on
+            # the ground PX4's z estimate may read below the floor (-0.6 m seen), which
+            # must not look like a path leaving the workspace.
+            vehicle = (vehicle[0], vehicle[1], self.policy.goal[2])
         d = self.policy.assess(vehicle, obstacles)
         if d.action == Action.REPLAN_LATER:
             self._due_at = d.due

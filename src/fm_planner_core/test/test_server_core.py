@@ -304,3 +304,21 @@ def test_a_third_party_package_adds_a_planner_by_entry_point(tmp_path, monkeypat
         sys.modules.pop('thirdparty_planner', None)
         monkeypatch.undo()
         planning.planner_registry(refresh=True)
+
+
+def test_a_vehicle_on_the_ground_below_the_floor_estimate_does_not_replan():
+    """PX4's ground z estimate can read below the floor: no 'leaves the bounds' replans."""
+    core, pub, logs = core_with(config())
+    try:
+        core.on_pose((0.0, -6.0, -0.58))
+        core.on_obstacles([])
+        core.on_goal((0.0, 6.0, 0.5))
+        assert pub.wait(1)
+        for _ in range(5):
+            core.on_obstacles([Box((2.5, 0.0, 0.5), (0.2, 0.2, 1.0))])
+            time.sleep(0.05)
+        time.sleep(0.3)
+        assert len(pub.items) == 1
+        assert not any('replanning' in t for _, t in logs)
+    finally:
+        core.stop()
