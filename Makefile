@@ -10,18 +10,22 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/scripts/env.sh
 PYTEST_ARGS ?=
 
-.PHONY: all setup build test test-unit demo benchmark clean
+.PHONY: all setup llama build test test-unit demo benchmark clean
 
 all: build
 
 setup:
 	@scripts/setup_env.sh
+
+# llama-cpp-python (compiled once, then cached): only the tests and benchmarks that serve
+# the model over HTTP need it, so the demo never waits for it.
+llama: setup
 	@scripts/build_llama_cpp.sh
 
 build: setup
 	@scripts/build.sh
 
-test: build
+test: build llama
 	@$(ENV) && python -m pytest $(PYTEST_ARGS)
 
 test-unit: build
