@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from fm_planner_core.testing import wait_for
+from fm_planner_ros.testing import wait_for
 from fm_planner_exec import px4
 from fm_planner_exec.harness import Observer, executor_command
 
@@ -243,7 +243,7 @@ def test_px4_pilot_mode_change_is_not_fought(px4_flight):
     """A GCS switches PX4 to AUTO.LOITER mid-path: the executor stops commanding (ABORTED),
     PX4 stays in LOITER, hovering; a replan for the same goal does not take it back."""
     from fm_planner_sim.testing import MavClient
-    from fm_planner_core.testing import free_udp_port
+    from fm_planner_ros.testing import free_udp_port
     sitl, ex, obs = px4_flight()
     obs.publish_path(LONG_PATH)
     assert obs.wait_state('FOLLOWING', 90.0), obs.state_names()
@@ -281,8 +281,8 @@ def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_conte
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from fm_planner_core.geometry import CollisionChecker
     from fm_planner_core.scenarios import load_scenario
-    from fm_planner_core.testing import executable
-    from fm_planner_llm.conversions import obstacles_to_msg
+    from fm_planner_ros.testing import executable
+    from fm_planner_ros.conversions import obstacles_to_msg
     from fm_planner_msgs.msg import ObstacleArray
 
     sc = load_scenario('s1')
