@@ -301,7 +301,8 @@ class ExecutorNode(Node):
                               setpoint_period=1.0 / p['setpoint_rate_hz'],
                               max_hold_time=p['max_hold_time'],
                               look_yaw_rate=p['look_yaw_rate'],
-                              look_yaw_range=p['look_yaw_range'])
+                              look_yaw_range=p['look_yaw_range'],
+                              ground_z=p['local_origin_enu'][2])
 
     @staticmethod
     def _monitor_config(p: dict) -> MonitorConfig:
@@ -374,6 +375,8 @@ class ExecutorNode(Node):
         vehicle = self.frame.vehicle(self.link.snapshot())
         with self._lock:
             out = self.controller.step(now, vehicle)
+            # The ground measured at arming: every z from here on is relative to it.
+            self.frame.ground_offset = self.controller.ground_offset
         # Commands before the setpoint: a refusal must not hinge on packet order.
         for cmd in out.commands:
             self.link.send_command(cmd.command, cmd.params)
@@ -451,6 +454,8 @@ class ExecutorNode(Node):
             if ps.header.frame_id and ps.header.frame_id != frame:
                 frame = f'{frame} (pose {i}: {ps.header.frame_id})'
                 break
+        # When the planner published it: a latched path older than this executor is not
+        # an order to fly by itself (a restart must not relaunch an old mission).
         stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         with self._lock:
             try:
@@ -462,7 +467,7 @@ class ExecutorNode(Node):
                 self.get_logger().warning(f'path ignored ({len(pts)} poses): {e}')
                 return
             try:
-                self.controller.set_path(pts, frame)
+                self.controller.set_path(pts, frame, stamp=stamp)
                 self.get_logger().info(f'path accepted: {len(pts)} poses in {frame!r}')
             except PathRejected as e:
                 if not pts:  # the planner's way of saying "no safe path: stop"

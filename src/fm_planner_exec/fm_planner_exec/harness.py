@@ -22,14 +22,18 @@ def sim_command(send_port: int, listen_port: int, scenario: str = 's1',
             '--speed-factor', str(speed_factor), *extra]
 
 
-def executor_command(send_port: int, rate_hz: float = 20.0, params: dict | None = None
-                     ) -> list[str]:
-    """The executor's command line. These flights have no camera: ``perception`` is
-    ``known_map`` (obstacles, if any, come from :meth:`Observer.publish_obstacles`)
-    unless ``params`` say otherwise."""
-    args = [str(executable('fm_planner_exec', 'executor')), '--ros-args',
-            '-p', f'connection:=udpin:127.0.0.1:{send_port}',
-            '-p', f'setpoint_rate_hz:={float(rate_hz)}']
+def executor_command(send_port: int, rate_hz: float = 20.0, params: dict | None = None,
+                     params_file: str | None = None) -> list[str]:
+    """The executor's command line; ``params`` override ``params_file`` (a config YAML).
+
+    These flights have no camera: ``perception`` is ``known_map`` (obstacles, if any,
+    come from :meth:`Observer.publish_obstacles`) unless ``params`` say otherwise.
+    """
+    args = [str(executable('fm_planner_exec', 'executor')), '--ros-args']
+    if params_file is not None:
+        args += ['--params-file', str(params_file)]
+    args += ['-p', f'connection:=udpin:127.0.0.1:{send_port}',
+             '-p', f'setpoint_rate_hz:={float(rate_hz)}']
     params = {'perception': 'known_map', **(params or {})}
     for k, v in params.items():
         if isinstance(v, bool):

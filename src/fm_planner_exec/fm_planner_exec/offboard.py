@@ -15,6 +15,21 @@ our control the stream never pauses; if the pilot or a failsafe takes the vehicl
 OFFBOARD (or disarms it) the controller stops commanding at once (no setpoints, no
 commands) and goes ABORTED: it never fights the pilot.
 
+Altitudes are relative to the ground measured at arming: PX4's z estimate on the ground
+is biased (SITL: -0.58..+0.71 m from boot to boot), so the controller takes the
+estimate's z when it sends ARM as the ground (``config.ground_z`` in the map) and keeps
+the difference in :attr:`OffboardController.ground_offset`, which the node's
+:class:`~fm_planner_exec.local_frame.LocalFrame` subtracts from every z it reads and adds
+to every z it sends. Takeoff completes only when the vehicle is really up: within
+``takeoff_tolerance`` of the takeoff height above that ground, climbing or sinking
+slower than ``takeoff_max_vertical_speed``, and (when PX4 reports it) in the air.
+
+A landing (ours, the pilot's, a failsafe's) ends the flight: with ``auto_start`` a path
+starts a flight by itself only when it is a plan for a new goal (its last pose farther
+than ``new_goal_distance`` from the goal of the flight that ended or was taken over) and
+was published after this controller started (a latched path left over from before a
+restart is not an order to fly). ``request_start`` always flies the current path.
+
 All times are seconds on one clock (the caller's), positions map ENU [m], yaw ENU [rad].
 """
 
@@ -131,6 +146,12 @@ class OffboardConfig:
     """Controller settings; times [s], distances [m].
 
     ``takeoff_altitude`` <= 0 means "the path's first z" (0.5 m without a path).
+    ``ground_z``: map height of the ground the vehicle arms on [m] (the local origin's
+    z; the estimate's z at arming is taken to be this height).
+    ``takeoff_max_vertical_speed`` [m/s]: takeoff is complete only below this climb rate.
+    ``new_goal_distance``: a path whose goal is within this horizontal distance [m] of
+    the goal of a flight that ended (landed, aborted, failed) or was taken over by
+    someone else is a replan for that goal and does not start a flight by itself.
     """
 
     follower: FollowerConfig = field(default_factory=FollowerConfig)
@@ -156,9 +177,12 @@ class OffboardConfig:
     look_yaw_rate: float = 0.3
     #: ... this far either side of its heading [rad] (the camera looks for a gap).
     look_yaw_range: float = math.pi / 2.0
+    new_goal_distance: float = 0.5
+    ground_z: float = 0.0
+    takeoff_max_vertical_speed: float = 0.2
 
     def __post_init__(self):
-        for name in ('link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
+        for name in ('new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period',
                      'max_hold_time', 'look_yaw_rate', 'look_yaw_range'):
@@ -169,6 +193,8 @@ class OffboardConfig:
             raise ValueError('max_attempts must be >= 1')
         if not math.isfinite(self.takeoff_altitude):
             raise ValueError('takeoff_altitude must be finite')
+        if not math.isfinite(self.ground_z):
+            raise ValueError('ground_z must be finite')
 
 
 @dataclass(frozen=True)
@@ -230,9 +256,17 @@ class OffboardController:
         self.path: Optional[list[tuple[float, float, float]]] = None
         self.follower: Optional[PathFollower] = None
         self._path_new = False
+        self._path_stamp: Optional[float] = None
         self._start_requested = False
         self._land_requested = False
         self._in_control = False
+        self._born: Optional[float] = None          # first step's time [s]
+        self._flight_goal: Optional[tuple[float, float, float]] = None
+        self._done_goal: Optional[tuple[float, float, float]] = None
+        #: PX4's estimate of the ground's z minus its map height ``config.ground_z`` [m],
+        #: measured at the last arming; the node's LocalFrame applies it to every z.
+        self.ground_offset = 0.0
+        self._ground_at_arm: Optional[float] = None
         self._state_since = 0.0
         self._pending: Optional[_Pending] = None
         self._step = ''            # sub-step inside ARMING / LANDING
@@ -263,8 +297,13 @@ class OffboardController:
 
     # -- inputs -------------------------------------------------------------------------
 
-    def set_path(self, points: Sequence[Sequence[float]], frame_id: str = 'map') -> None:
+    def set_path(self, points: Sequence[Sequence[float]], frame_id: str = 'map',
+                 stamp: Optional[float] = None) -> None:
         """Offer a new path (map ENU [m]); it replaces the current one.
+
+        ``stamp`` is when the planner published it, on the ``now`` clock of :meth:`step`
+        [s] (None or <= 0: unknown); a path older than this controller never starts a
+        flight by itself.
 
         Raises:
             PathRejected: the path fails validation; the vehicle then holds where it is.
@@ -293,6 +332,7 @@ class OffboardController:
         self.path = path
         self._path_new = True
         self._threshold = threshold
+        self._path_stamp = stamp if stamp is not None and stamp > 0.0 else None
 
     def request_start(self) -> None:
         """Arm and take off with the current path (what ``auto_start`` does by itself)."""
@@ -499,13 +539,21 @@ class OffboardController:
 
     def _fail(self, reason: str) -> None:
         self._pending = None
+        self._end_flight()
         self._set(State.ERROR, reason, level='error')
 
     def _abort(self, reason: str) -> None:
         self._in_control = False
         self._pending = None
         self.follower = None
+        self._end_flight()
         self._set(State.ABORTED, reason + '; stopped commanding', level='warn')
+
+    def _end_flight(self) -> None:
+        """The flight attempt is over: its goal is done (only a new goal auto-starts)."""
+        if self._flight_goal is not None:
+            self._done_goal = self._flight_goal
+        self._flight_goal = None
 
     def _takeoff_altitude(self) -> float:
         if self.config.takeoff_altitude > 0.0:
@@ -519,6 +567,8 @@ class OffboardController:
     def step(self, now: float, v: VehicleSnapshot) -> Output:
         """Decide the setpoint and commands for time ``now`` [s]."""
         self._now = now
+        if self._born is None:
+            self._born = now
         commands: list[Command] = []
         c = self.config
 
@@ -592,6 +642,7 @@ class OffboardController:
                 return
             self._in_control = False
             if prev == State.LANDING:
+                self._end_flight()
                 self._set(State.LANDED, 'link recovered; vehicle landed and disarmed')
             else:
                 self._abort('link recovered but the vehicle is disarmed')
@@ -618,8 +669,34 @@ class OffboardController:
         return self._on_idle(now, v, fresh_pos, offboard, commands)
 
     def _wants_start(self) -> bool:
-        return bool(self.path) and (self._start_requested
-                                    or (self.config.auto_start and self._path_new))
+        if not self.path:
+            return False
+        if self._start_requested:
+            return True
+        return self.config.auto_start and self._path_new and self._may_start_by_itself()
+
+    def _may_start_by_itself(self) -> bool:
+        """Whether the new path is an order to fly (else it is consumed, with a log)."""
+        why = ''
+        goal = self.path[-1]
+        if self._path_stamp is not None and self._born is not None \
+                and self._path_stamp < self._born:
+            why = (f'it was published {self._born - self._path_stamp:.1f} s before the '
+                   'executor started (left over from an earlier run)')
+        elif self._done_goal is not None and math.dist(
+                goal[:2], self._done_goal[:2]) <= self.config.new_goal_distance:
+            why = (f'its goal ({goal[0]:.2f}, {goal[1]:.2f}) is the goal of the flight '
+                   'that ended (a landing ends the flight)')
+        if not why:
+            return True
+        self._path_new = False
+        self._log('warn', f'path not started: {why}; call start (or send a new goal) to fly')
+        return False
+
+    def _abandon_offer(self) -> None:
+        """Someone else flies the vehicle: the offered path's goal is theirs to finish."""
+        if self.path:
+            self._done_goal = self.path[-1]
 
     def _on_idle(self, now, v, fresh_pos, offboard, commands):
         if not fresh_pos:
@@ -634,6 +711,7 @@ class OffboardController:
                 if self._path_new:
                     self._log('warn', f'path not started: the vehicle is armed in '
                                       f'{px4.mode_name(v.custom_mode)}; call start to take over')
+                    self._abandon_offer()
                 self._path_new = False
                 return None
             return self._begin(now, v)
@@ -646,6 +724,7 @@ class OffboardController:
         self._land_requested = False
         self._clear_hold()
         self.gave_up = False
+        self._flight_goal = self.path[-1]
         self._takeoff_alt = self._takeoff_altitude()
         # Hold exactly where the vehicle is (not clamped into the fence): a ground
         # estimate a little below the fence floor must not make it lift off on arming.
@@ -673,8 +752,11 @@ class OffboardController:
                     # Already flying (e.g. the executor restarted): no takeoff, follow.
                     return self._start_following(now, v)
                 if v.armed:
+                    if v.landed_state != px4.LANDED_IN_AIR:
+                        self._ground_at_arm = self._last_position[2]
                     return self._start_climb(now, v)
                 self._step = 'arm'
+                self._ground_at_arm = self._last_position[2]
                 self._set(State.ARMING, 'OFFBOARD confirmed; arming')
                 self._send(cmd_arm(), now, commands)
                 return self._hold
@@ -708,6 +790,16 @@ class OffboardController:
         return self._hold
 
     def _start_climb(self, now, v):
+        if self._ground_at_arm is not None:
+            # From now on z is relative to the ground just measured (in this frame too).
+            d = self._ground_at_arm - self.config.ground_z
+            self._ground_at_arm = None
+            self.ground_offset += d
+            p = self._last_position
+            self._last_position = (p[0], p[1], p[2] - d)
+            if abs(d) > 0.05:
+                self._log('info', f'ground measured at arming: the estimate reads '
+                                  f'{d:+.2f} m off; altitudes are relative to it')
         p = self._last_position
         self._hold = self._hold_at((p[0], p[1], self._takeoff_alt))
         self._set(State.TAKEOFF, f'armed; climbing to {self._takeoff_alt:.2f} m', now)
@@ -729,21 +821,33 @@ class OffboardController:
         c = self.config
         if self._land_requested:
             return self._begin_landing(now, commands)
-        if fresh_pos and abs(self._last_position[2] - self._takeoff_alt) <= c.takeoff_tolerance:
+        if fresh_pos and self._really_up(v):
             if self.path:
                 return self._start_following(now, v)
             self._set(State.HOLDING, 'at takeoff altitude; no path, holding', now)
             self._start_hold_reason('no safe path (none received)')
             return self._hold
         if now - self._state_since > c.takeoff_timeout:
-            self._log('error', f'takeoff did not reach {self._takeoff_alt:.2f} m within '
-                               f'{c.takeoff_timeout:.0f} s; landing')
+            self._log('error', f'takeoff did not reach {self._takeoff_alt:.2f} m above the '
+                               f'ground within {c.takeoff_timeout:.0f} s; landing')
             return self._begin_landing(now, commands)
         return self._hold
+
+    def _really_up(self, v) -> bool:
+        """At the takeoff height above the ground measured at arming, settled, in the air."""
+        c = self.config
+        if abs(self._last_position[2] - self._takeoff_alt) > c.takeoff_tolerance:
+            return False
+        vel = self._last_velocity
+        if vel is not None and abs(vel[2]) > c.takeoff_max_vertical_speed:
+            return False
+        # PX4's land detector: a vehicle still "on the ground" has not taken off.
+        return v.landed_state in (px4.LANDED_UNDEFINED, px4.LANDED_IN_AIR)
 
     def _start_following(self, now, v):
         self._path_new = False
         self._clear_hold()
+        self._flight_goal = self.path[-1]
         self.follower = PathFollower(self.path, self.config.follower, self._last_position, now,
                                      yaw=self._yaw, hold_time=self.config.setpoint_period)
         self._set(State.FOLLOWING, f'following a path of {len(self.path)} poses, '
@@ -793,6 +897,7 @@ class OffboardController:
     def _replace_path(self, now):
         self._path_new = False
         self._clear_hold()
+        self._flight_goal = self.path[-1]
         n0 = self.follower.length
         self.follower.replace(self.path, self._last_position, now)
         self.follower.set_stop(math.inf)
@@ -855,6 +960,7 @@ class OffboardController:
                 return None
             if not v.armed:
                 self._in_control = False
+                self._end_flight()
                 self._set(State.LANDED, 'vehicle disarmed')
                 return None
             if not offboard:
@@ -873,6 +979,7 @@ class OffboardController:
             return self._hold
         # descending in AUTO.LAND
         if not v.armed and v.landed_state in (px4.LANDED_ON_GROUND, px4.LANDED_UNDEFINED):
+            self._end_flight()
             self._set(State.LANDED, 'landed and disarmed')
             return None
         if v.armed and not px4.is_auto_land(v.custom_mode):

@@ -2,11 +2,13 @@
 
 It keeps the rules the controller relies on: 1 Hz heartbeats that show mode changes and
 the armed bit only on the next beat, double ACKs for DO_SET_MODE, OFFBOARD and arming
-need a live stream, offboard loss -> RTL after 1 s, NAV_LAND -> AUTO.LAND -> touchdown ->
-disarm 2 s later. Knobs make it refuse things or drop the link.
+need a live stream, offboard loss -> RTL after 1 s, NAV_LAND -> AUTO.LAND (or RTL) ->
+touchdown -> disarm 2 s later. Knobs make it refuse things or drop the link.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 
@@ -22,8 +24,9 @@ POSCTL = px4.custom_mode(px4.MAIN_POSCTL)
 
 class FakePX4:
     def __init__(self, start=(0.0, 0.0, 0.0), refuse_offboard=False, refuse_arm=False,
-                 silent=(), never_arm_bit=False):
+                 silent=(), never_arm_bit=False, z_bias=0.0):
         self.t = 0.0
+        self.z_bias = z_bias            # the estimate's z error (PX4's ground bias) [m]
         self.pos = np.array(start, dtype=float)
         self.mode = LOITER
         self.shown_mode = LOITER
@@ -90,6 +93,7 @@ class FakePX4:
     def move_offboard(self, dt):
         """Track the setpoint for ``dt`` [s] (a first-order lag; subclasses: dynamics)."""
         d = np.array(self.sp.position) - self.pos
+        d[2] -= self.z_bias     # the setpoint is in the (biased) estimate's frame
         if self.pos[2] <= 0.0 and d[2] <= 0.0:
             d[:] = 0.0
         self.pos += d * min(1.0, 2.0 * dt)
@@ -106,7 +110,7 @@ class FakePX4:
             elif self.mode == LAND or self.mode == RTL:
                 self.pos[2] = max(0.0, self.pos[2] - 0.7 * dt)
             self.in_air = self.pos[2] > 0.05
-            if self.mode == LAND and not self.in_air:
+            if self.mode in (LAND, RTL) and not self.in_air:
                 self.landed_time = self.landed_time or self.t
                 if self.t - self.landed_time >= 2.0:
                     self.armed = False
@@ -122,12 +126,16 @@ class FakePX4:
         pos_time = self.t if self.link_up else (self.hb_time or 0.0)
         return VehicleSnapshot(heartbeat_time=self.hb_time, custom_mode=self.shown_mode,
                                armed=self.shown_armed, landed_state=landed,
-                               position=tuple(self.pos), position_time=pos_time, yaw=0.0,
+                               position=(self.pos[0], self.pos[1], self.pos[2] + self.z_bias),
+                               position_time=pos_time, yaw=0.0,
                                acks=dict(self.acks), statustexts=tuple(self.texts[-8:]))
 
 
 def run(ctrl, fake, until, rate=20.0, stop=None, hooks=None):
-    """Drive ``ctrl`` against ``fake`` until time ``until`` or ``stop(out)``; returns outs."""
+    """Drive ``ctrl`` against ``fake`` until time ``until`` or ``stop(out)``; returns outs.
+
+    Like the node's LocalFrame, z read is corrected by ``ctrl.ground_offset`` and z sent
+    gets it back (the ground measured at arming)."""
     dt = 1.0 / rate
     outs = []
     hooks = dict(hooks or {})
@@ -135,9 +143,16 @@ def run(ctrl, fake, until, rate=20.0, stop=None, hooks=None):
         for t_hook in sorted(list(hooks)):
             if fake.t >= t_hook:
                 hooks.pop(t_hook)(fake, ctrl)
-        out = ctrl.step(fake.t, fake.snapshot())
+        snap = fake.snapshot()
+        g = ctrl.ground_offset
+        p = snap.position
+        out = ctrl.step(fake.t, replace(snap, position=(p[0], p[1], p[2] - g)))
         outs.append((fake.t, out))
-        fake.handle(out)
+        sp = out.setpoint
+        if sp is not None:
+            g = ctrl.ground_offset
+            sp = replace(sp, position=(sp.position[0], sp.position[1], sp.position[2] + g))
+        fake.handle(replace(out, setpoint=sp))
         if stop is not None and stop(out):
             break
         sub = 5
