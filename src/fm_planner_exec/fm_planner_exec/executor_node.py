@@ -37,14 +37,13 @@ import threading
 import time
 from collections import deque
 
-import rclpy
+from fm_planner_core.params import ParamSpec
+from fm_planner_ros.node import run_node
+from fm_planner_ros.params import NodeParameters
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                SetParametersResult)
 
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
@@ -65,110 +64,100 @@ from .safety_monitor import PERCEPTION_MODES, CameraFrustum, MonitorConfig, Safe
 #: is late [s].
 HEARTBEAT_PERIOD = px4.HEARTBEAT_PERIOD
 
-#: name -> (default, description, range or None, read_only). Ranges: (lo, hi) floats or ints.
-PARAMS = {
-    'connection': ('udpin:0.0.0.0:14540', 'pymavlink connection string (udpin:HOST:PORT '
-                   'for SITL, /dev/ttyTHS0 for the QAV250 TELEM2)', None, True),
-    'baud': (921600, 'serial baud rate (ignored for UDP)', (9600, 3000000), True),
-    'target_system': (1, 'vehicle MAVLink system id', (1, 255), True),
-    'target_component': (1, 'vehicle MAVLink component id', (0, 255), True),
-    'source_system': (1, 'our MAVLink system id', (1, 255), True),
-    'source_component': (191, 'our MAVLink component id (191 = onboard computer)', (1, 255),
-                         True),
-    'frame_id': ('map', 'frame of accepted paths and of published poses', None, True),
-    'setpoint_rate_hz': (20.0, 'setpoint stream rate [Hz]', (2.0, 250.0), True),
-    'takeoff_altitude': (0.0, 'takeoff altitude in the map [m]; 0 = the path\'s first z '
-                         '(0.5 m without a path)', (0.0, 10.0), True),
-    'cruise_speed': (1.0, 'speed along the path [m/s]', (0.05, 5.0), False),
-    'lookahead': (1.0, 'most the setpoint leads the vehicle along the path [m]', (0.1, 5.0),
-                  False),
-    'max_accel': (0.7, 'path follower acceleration / braking [m/s^2]', (0.1, 5.0), False),
-    'goal_tolerance': (0.3, 'goal reached within this distance [m]', (0.05, 2.0), False),
-    'velocity_feedforward': (True, 'send the path velocity as feed-forward with positions',
-                             None, False),
-    'yaw_mode': ('path', "'path' (face along the path) or 'fixed' (keep takeoff heading)",
-                 None, False),
-    'land_at_goal': (True, 'NAV_LAND at the goal (false: hold there)', None, False),
-    'auto_start': (True, 'arm and take off as soon as a valid path arrives', None, False),
-    'link_timeout': (2.5, 'vehicle heartbeat timeout before LINK_LOST [s] (PX4 beats at '
-                     '1 Hz: 2.5 s survives one lost heartbeat)', (0.5, 10.0), True),
-    'pre_stream_time': (1.0, 'hold setpoints streamed before OFFBOARD is requested [s]',
-                        (1.0, 10.0), True),
-    'geofence.x': ([-3.5, 3.5], 'geofence x range, map ENU [m]', None, True),
-    'geofence.y': ([-8.5, 8.5], 'geofence y range, map ENU [m]', None, True),
-    'geofence.z': ([0.0, 3.0], 'geofence z range, map ENU [m]', None, True),
-    'max_speed': (2.0, 'hard cap on commanded speed [m/s]', (0.1, 10.0), True),
-    'local_origin_enu': ([0.0, 0.0, 0.0], "map position of PX4's local NED origin [m]",
-                         None, True),
-    'mocap_forward_rate_hz': (30.0, 'VISION_POSITION_ESTIMATE rate from mocap/pose [Hz]',
-                              (30.0, 50.0), True),
-    'state_rate_hz': (10.0, 'executor/state publication rate [Hz]', (1.0, 50.0), True),
+#: The executor's parameters (ranges, choices and lengths are checked on start and change).
+PARAMS = (
+    ParamSpec('connection', 'udpin:0.0.0.0:14540', 'pymavlink connection string (udpin:HOST:PORT '
+              'for SITL, /dev/ttyTHS0 for the QAV250 TELEM2)', read_only=True),
+    ParamSpec('baud', 921600, 'serial baud rate (ignored for UDP)', 9600, 3000000, read_only=True),
+    ParamSpec('target_system', 1, 'vehicle MAVLink system id', 1, 255, read_only=True),
+    ParamSpec('target_component', 1, 'vehicle MAVLink component id', 0, 255, read_only=True),
+    ParamSpec('source_system', 1, 'our MAVLink system id', 1, 255, read_only=True),
+    ParamSpec('source_component', 191, 'our MAVLink component id (191 = onboard computer)',
+              1, 255, read_only=True),
+    ParamSpec('frame_id', 'map', 'frame of accepted paths and of published poses', read_only=True),
+    ParamSpec('setpoint_rate_hz', 20.0, 'setpoint stream rate [Hz]', 2.0, 250.0, read_only=True),
+    ParamSpec('takeoff_altitude', 0.0, 'takeoff altitude in the map [m]; 0 = the path\'s first z '
+              '(0.5 m without a path)', 0.0, 10.0, read_only=True),
+    ParamSpec('cruise_speed', 1.0, 'speed along the path [m/s]', 0.05, 5.0),
+    ParamSpec('lookahead', 1.0, 'most the setpoint leads the vehicle along the path [m]',
+              0.1, 5.0),
+    ParamSpec('max_accel', 0.7, 'path follower acceleration / braking [m/s^2]', 0.1, 5.0),
+    ParamSpec('goal_tolerance', 0.3, 'goal reached within this distance [m]', 0.05, 2.0),
+    ParamSpec('velocity_feedforward',
+              True, 'send the path velocity as feed-forward with positions'),
+    ParamSpec('yaw_mode', 'path', "'path' (face along the path) or 'fixed' (keep takeoff "
+              "heading)", choices=('path', 'fixed')),
+    ParamSpec('land_at_goal', True, 'NAV_LAND at the goal (false: hold there)'),
+    ParamSpec('auto_start', True, 'arm and take off as soon as a valid path arrives'),
+    ParamSpec('link_timeout', 2.5, 'vehicle heartbeat timeout before LINK_LOST [s] (PX4 beats at '
+              '1 Hz: 2.5 s survives one lost heartbeat)', 0.5, 10.0, read_only=True),
+    ParamSpec('pre_stream_time', 1.0, 'hold setpoints streamed before OFFBOARD is requested [s]',
+              1.0, 10.0, read_only=True),
+    ParamSpec('geofence.x', [-3.5, 3.5], 'geofence x range, map ENU [m]',
+              length=2, read_only=True),
+    ParamSpec('geofence.y', [-8.5, 8.5], 'geofence y range, map ENU [m]',
+              length=2, read_only=True),
+    ParamSpec('geofence.z', [0.0, 3.0], 'geofence z range, map ENU [m]', length=2, read_only=True),
+    ParamSpec('max_speed', 2.0, 'hard cap on commanded speed [m/s]', 0.1, 10.0, read_only=True),
+    ParamSpec('local_origin_enu', [0.0, 0.0, 0.0], "map position of PX4's local NED origin [m]",
+              length=3, read_only=True),
+    ParamSpec('mocap_forward_rate_hz', 30.0, 'VISION_POSITION_ESTIMATE rate from mocap/pose [Hz]',
+              30.0, 50.0, read_only=True),
+    ParamSpec('state_rate_hz', 10.0, 'executor/state publication rate [Hz]',
+              1.0, 50.0, read_only=True),
     # -- safety (fm_planner_exec/safety_monitor.py, README "Safety") --------------------
-    'perception': ('camera', "where obstacles come from: 'camera' (the detector: the speed "
-                   "is bounded by what the camera has seen, stale perception stops the "
-                   "vehicle) or 'known_map' (obstacles given, e.g. ground truth)", None, True),
-    'clearance': (0.7, 'obstacle surface to vehicle centre incl. the body radius [m] (the '
-                  "planner's clearance)", (0.0, 5.0), False),
-    'clearance_mode': ('surface', "'surface' or 'center' (the planner's clearance_mode)",
-                       None, False),
-    'replan_tolerance': (0.1, 'a path is invalidated only below clearance - this [m] '
-                         "(detection jitter must not brake; the planner's replan_tolerance)",
-                         (0.0, 2.0), False),
-    'body_radius': (0.2, 'vehicle radius [m]: the geofence is shrunk by it, and no path may '
-                    'come closer to an obstacle', (0.0, 1.0), False),
-    'stop_margin': (0.15, 'a safety stop holds this far before the first violating path '
-                    'point [m]', (0.0, 2.0), False),
-    'known_free_horizon': (5.0, 'camera views older than this no longer count as known free '
-                           'space [s]', (0.1, 60.0), False),
-    'known_margin': (0.3, 'the vehicle can always stop this far before unseen space [m]',
-                     (0.0, 5.0), False),
-    'perception_timeout': (2.0, 'camera perception: no obstacles message for this long = '
-                           'stale, the vehicle slows to a stop [s]', (0.1, 30.0), False),
-    'max_hold_time': (60.0, 'a hold without a safe path longer than this ends the mission: '
-                      'land [s]', (1.0, 3600.0), False),
-    'look_yaw_rate': (0.3, 'yaw rate of the look-around sweep while holding [rad/s]',
-                      (0.05, 2.0), False),
-    'look_yaw_range': (1.57, 'the sweep turns this far either side [rad]', (0.1, 3.14),
-                       False),
-    'max_path_age': (5.0, 'paths older than this at receipt are ignored [s]', (0.1, 600.0),
-                     False),
-    'camera.hfov_deg': (55.0, 'camera horizontal field of view [deg] (the sim camera: '
-                        '640 px, fx 615)', (10.0, 170.0), True),
-    'camera.vfov_deg': (42.6, 'camera vertical field of view [deg]', (10.0, 170.0), True),
-    'camera.min_range': (0.3, "depth camera's shortest range [m] (detector min_range)",
-                         (0.0, 5.0), True),
-    'camera.max_range': (8.0, "depth used for obstacles up to [m] (detector max_range)",
-                         (0.5, 50.0), True),
-    'camera.mount_xyz': ([0.1, 0.0, 0.0], 'camera optical centre in base_link (FLU) [m]',
-                         None, True),
-    'camera.mount_pitch': (0.0, 'camera pitch, > 0 looks down [rad]', (-1.6, 1.6), True),
-}
-
-
-def _descriptor(name, default, description, rng, read_only) -> ParameterDescriptor:
-    d = ParameterDescriptor(name=name, description=description, read_only=read_only)
-    if isinstance(default, float):
-        # `-p setpoint_rate_hz:=20` arrives as an integer; accept it and coerce.
-        d.dynamic_typing = True
-    if rng is not None:
-        if isinstance(default, float):
-            d.floating_point_range = [FloatingPointRange(from_value=float(rng[0]),
-                                                         to_value=float(rng[1]))]
-        elif isinstance(default, int) and not isinstance(default, bool):
-            d.integer_range = [IntegerRange(from_value=int(rng[0]), to_value=int(rng[1]), step=1)]
-    return d
+    ParamSpec('perception', 'camera',
+              "where obstacles come from: 'camera' (the detector: the speed "
+              "is bounded by what the camera has seen, stale perception stops the "
+              "vehicle) or 'known_map' (obstacles given, e.g. ground truth)",
+              choices=PERCEPTION_MODES, read_only=True),
+    ParamSpec('clearance',
+              0.7, 'obstacle surface to vehicle centre incl. the body radius [m] (the '
+              "planner's clearance)", 0.0, 5.0),
+    ParamSpec('clearance_mode', 'surface', "'surface' or 'center' (the planner's "
+              "clearance_mode)", choices=('surface', 'center')),
+    ParamSpec('replan_tolerance', 0.1, 'a path is invalidated only below clearance - this [m] '
+              "(detection jitter must not brake; the planner's replan_tolerance)", 0.0, 2.0),
+    ParamSpec('body_radius',
+              0.2, 'vehicle radius [m]: the geofence is shrunk by it, and no path may '
+              'come closer to an obstacle', 0.0, 1.0),
+    ParamSpec('stop_margin', 0.15, 'a safety stop holds this far before the first violating path '
+              'point [m]', 0.0, 2.0),
+    ParamSpec('known_free_horizon',
+              5.0, 'camera views older than this no longer count as known free '
+              'space [s]', 0.1, 60.0),
+    ParamSpec('known_margin', 0.3, 'the vehicle can always stop this far before unseen space [m]',
+              0.0, 5.0),
+    ParamSpec('perception_timeout', 2.0, 'camera perception: no obstacles message for this long = '
+              'stale, the vehicle slows to a stop [s]', 0.1, 30.0),
+    ParamSpec('max_hold_time',
+              60.0, 'a hold without a safe path longer than this ends the mission: '
+              'land [s]', 1.0, 3600.0),
+    ParamSpec('look_yaw_rate', 0.3, 'yaw rate of the look-around sweep while holding [rad/s]',
+              0.05, 2.0),
+    ParamSpec('look_yaw_range', 1.57, 'the sweep turns this far either side [rad]', 0.1, 3.14),
+    ParamSpec('max_path_age', 5.0, 'paths older than this at receipt are ignored [s]', 0.1, 600.0),
+    ParamSpec('camera.hfov_deg', 55.0, 'camera horizontal field of view [deg] (the sim camera: '
+              '640 px, fx 615)', 10.0, 170.0, read_only=True),
+    ParamSpec('camera.vfov_deg', 42.6, 'camera vertical field of view [deg]',
+              10.0, 170.0, read_only=True),
+    ParamSpec('camera.min_range', 0.3, "depth camera's shortest range [m] (detector min_range)",
+              0.0, 5.0, read_only=True),
+    ParamSpec('camera.max_range', 8.0, "depth used for obstacles up to [m] (detector max_range)",
+              0.5, 50.0, read_only=True),
+    ParamSpec('camera.mount_xyz', [0.1, 0.0, 0.0], 'camera optical centre in base_link (FLU) [m]',
+              length=3, read_only=True),
+    ParamSpec('camera.mount_pitch', 0.0, 'camera pitch, > 0 looks down [rad]',
+              -1.6, 1.6, read_only=True),
+)
 
 
 class ExecutorNode(Node):
     def __init__(self, **kwargs):
         super().__init__('executor', **kwargs)
-        for name, (default, desc, rng, ro) in PARAMS.items():
-            self.declare_parameter(name, default, _descriptor(name, default, desc, rng, ro))
-        p = self._coerce({name: self.get_parameter(name).value for name in PARAMS})
-        problem = self._validate(p)
-        if problem:
-            raise ValueError(problem)
-        self._p = p
+        self.params = NodeParameters(self, PARAMS, validator=self._validated,
+                                     on_change=self._on_params)
+        p = self._p = dict(self.params.values)
         self.frame = LocalFrame(p['local_origin_enu'])
         self.monitor = SafetyMonitor(self._monitor_config(p))
         self.controller = OffboardController(self._make_config(p), self.monitor)
@@ -178,7 +167,6 @@ class ExecutorNode(Node):
         self._started_at = self._now()
         self._goal: tuple | None = None
         self._warn_link_timeout(p['link_timeout'])
-        self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.link = MavlinkLink(p['connection'], p['baud'], p['target_system'],
                                 p['target_component'], p['source_system'],
@@ -237,28 +225,15 @@ class ExecutorNode(Node):
     # -- parameters -----------------------------------------------------------------------
 
     @staticmethod
-    def _coerce(p: dict) -> dict:
-        out = dict(p)
-        for name, (default, _, _, _) in PARAMS.items():
-            v = out[name]
-            if isinstance(default, float) and isinstance(v, (int, float)) \
-                    and not isinstance(v, bool):
-                out[name] = float(v)
-            elif isinstance(default, list) and v is not None:
-                out[name] = [float(x) for x in v]
-        return out
+    def _validated(p: dict) -> dict:
+        """``p`` (types and ranges already checked) when its values fit together."""
+        problem = ExecutorNode._validate(p)
+        if problem:
+            raise ValueError(problem)
+        return p
 
     @staticmethod
     def _validate(p: dict) -> str:
-        for name, (default, _, rng, _) in PARAMS.items():
-            v = p[name]
-            if type(v) is not type(default) and not (isinstance(default, float)
-                                                     and isinstance(v, float)):
-                return f'{name} must be a {type(default).__name__}, got {v!r}'
-            if rng is not None and not (rng[0] <= v <= rng[1]):
-                return f'{name} = {v} is outside [{rng[0]}, {rng[1]}]'
-            if isinstance(v, float) and not math.isfinite(v):
-                return f'{name} must be finite'
         try:
             for axis in 'xyz':
                 r = list(p[f'geofence.{axis}'])
@@ -270,10 +245,6 @@ class ExecutorNode(Node):
                            goal_tolerance=p['goal_tolerance'], max_accel=p['max_accel'],
                            max_speed=p['max_speed'], yaw_mode=p['yaw_mode'],
                            min_corner_speed=min(0.2, p['cruise_speed']))
-            if p['perception'] not in PERCEPTION_MODES:
-                return f"perception must be one of {PERCEPTION_MODES}, got {p['perception']!r}"
-            if len(p['camera.mount_xyz']) != 3:
-                return 'camera.mount_xyz must be [x, y, z]'
             ExecutorNode._monitor_config(p)
             Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']),
                      tuple(p['geofence.z'])).shrunk(p['body_radius'])
@@ -323,28 +294,16 @@ class ExecutorNode(Node):
             blind_radius=(abs(cam.mount_xyz[0]) + cam.min_range + p['body_radius']),
             max_speed=p['max_speed'], camera=cam)
 
-    def _on_set_parameters(self, params) -> SetParametersResult:
-        new = dict(self._p)
-        for prm in params:
-            if prm.name in PARAMS:
-                new[prm.name] = prm.value
-        try:
-            new = self._coerce(new)
-        except (TypeError, ValueError) as e:
-            return SetParametersResult(successful=False, reason=str(e))
-        problem = self._validate(new)
-        if problem:
-            return SetParametersResult(successful=False, reason=problem)
-        if new['link_timeout'] != self._p['link_timeout']:
+    def _on_params(self, new: dict, changed: set) -> None:
+        if 'link_timeout' in changed:
             self._warn_link_timeout(new['link_timeout'])
         with self._lock:
-            self._p = new
+            self._p = dict(new)
             cfg = self._make_config(new)
             self.controller.config = cfg
             self.monitor.set_config(self._monitor_config(new))
             if self.controller.follower is not None:
                 self.controller.follower.set_config(cfg.follower)
-        return SetParametersResult(successful=True)
 
     # -- helpers --------------------------------------------------------------------------
 
@@ -585,23 +544,8 @@ class ExecutorNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    try:
-        node = ExecutorNode()
-    except (ValueError, LinkError) as e:
-        rclpy.logging.get_logger('executor').fatal(f'cannot start: {e}')
-        rclpy.try_shutdown()
-        return 2
-    executor = MultiThreadedExecutor(num_threads=4)
-    executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node(ExecutorNode, 'executor', args=args, threads=4,
+                    fatal=(ValueError, LinkError))
 
 
 if __name__ == '__main__':

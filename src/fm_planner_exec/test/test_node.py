@@ -9,25 +9,33 @@ import pytest
 import yaml
 
 from fm_planner_ros.testing import executable, free_udp_port, wait_for
+from fm_planner_core.params import defaults, validate
 from fm_planner_exec.executor_node import PARAMS, ExecutorNode
 from fm_planner_exec.harness import Observer, executor_command, sim_command
 
 CONFIG = Path(__file__).resolve().parents[1] / 'config'
 
 
-def _params(overrides):
-    p = {k: v[0] for k, v in PARAMS.items()}
-    p.update(overrides)
-    return ExecutorNode._coerce(p)
+DEFAULTS = defaults(PARAMS)
+
+
+def _problem(overrides) -> str:
+    """Why the executor refuses ``overrides`` ('' = accepted): the table's own checks
+    (types, ranges, choices, lengths), then the node's (values that must fit together)."""
+    try:
+        p = validate(PARAMS, {**DEFAULTS, **overrides})
+    except ValueError as exc:
+        return str(exc)
+    return ExecutorNode._validate(p)
 
 
 @pytest.mark.parametrize('name', ['sim.yaml', 'px4_sitl.yaml', 'qav250.yaml'])
 def test_shipped_configs_are_valid_and_complete(name):
     data = yaml.safe_load((CONFIG / name).read_text())
     params = data['/**']['ros__parameters']
-    unknown = set(params) - set(PARAMS)
+    unknown = set(params) - set(DEFAULTS)
     assert not unknown, unknown
-    assert ExecutorNode._validate(_params(params)) == ''
+    assert _problem(params) == ''
 
 
 def test_defaults_in_code_match_sim_yaml():
@@ -35,14 +43,14 @@ def test_defaults_in_code_match_sim_yaml():
     for k, v in params.items():
         if k == 'connection':
             continue
-        default = PARAMS[k][0]
+        default = DEFAULTS[k]
         assert (v == default) or (isinstance(v, (int, float)) and float(v) == default), k
 
 
 @pytest.mark.parametrize('overrides,needle', [
     ({'cruise_speed': 3.0, 'max_speed': 2.0}, 'exceeds max_speed'),
     ({'geofence.x': [1.0, -1.0]}, 'lo < hi'),
-    ({'geofence.y': [1.0]}, 'geofence.y must be [lo, hi]'),
+    ({'geofence.y': [1.0]}, 'geofence.y must have 2 elements'),
     ({'setpoint_rate_hz': 500.0}, 'setpoint_rate_hz = 500.0 is outside [2.0, 250.0]'),
     ({'mocap_forward_rate_hz': 120.0}, 'outside [30.0, 50.0]'),
     ({'yaw_mode': 'spin'}, 'yaw_mode'),
@@ -50,7 +58,7 @@ def test_defaults_in_code_match_sim_yaml():
     ({'lookahead': float('nan')}, 'lookahead'),
 ])
 def test_invalid_parameters_are_refused_with_a_reason(overrides, needle):
-    assert needle in ExecutorNode._validate(_params(overrides))
+    assert needle in _problem(overrides)
 
 
 @pytest.mark.node
