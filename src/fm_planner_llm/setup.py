@@ -35,6 +35,9 @@ setup(
             'llm_local = fm_planner_llm.backends.local:LocalLLMPlanner',
             'llm_openai = fm_planner_llm.backends.openai_planner:OpenAIPlanner',
             'vlm_openai = fm_planner_llm.backends.vlm_planner:VLMPlanner',
+            # Model-free baselines under the same mask (issue 14): what the mask does alone.
+            'corner_random = fm_planner_llm.backends.corner_baselines:CornerRandomPlanner',
+            'corner_argmin = fm_planner_llm.backends.corner_baselines:CornerArgminPlanner',
         ],
     },
 )

@@ -113,3 +113,31 @@ def select(problem: PlanningProblem, texts: Sequence[str], checker=None,
         sel.best = min(pool, key=lambda s: s.refined.length)
     return sel
 
+
+
+def dialect_result(planner_id: str, problem: PlanningProblem, texts: Sequence[str],
+                   sel: Selection, decoding: str, t0: float, **extra):
+    """The :class:`~fm_planner_core.planning.PlanResult` of a selection (or the
+    NO_VALID_PATH error), with the attribution ``info`` every answer-drawing backend
+    gives: samples, raw-valid counts, greedy (first) sample's raw validity, decoding,
+    repaired, chosen; ``t0``: :func:`time.monotonic` at the start of the query [s]."""
+    import time
+
+    from fm_planner_core.planning import ErrorCode, PlanResult
+    info = {'samples': len(sel.samples), 'valid_samples': sel.valid_samples,
+            'raw_valid_samples': sel.raw_valid_samples,
+            'raw_valid': bool(sel.best is not None and sel.best.raw_valid),
+            'greedy_raw_valid': bool(sel.samples and sel.samples[0].raw_valid),
+            'latency': time.monotonic() - t0, 'texts': list(texts), 'decoding': decoding,
+            **extra}
+    if sel.best is None:
+        raise PlanningError(ErrorCode.NO_VALID_PATH,
+                            f'no valid path among {len(texts)} samples: {sel.failure()}',
+                            sel.raw_output())
+    best = sel.best
+    info['repaired'] = best.refined.repaired
+    info['repairs'] = best.refined.actions
+    info['chosen'] = sel.samples.index(best)
+    info['refined_waypoints'] = list(best.refined.waypoints)
+    return PlanResult(path=best.refined.waypoints, waypoints=best.parsed.waypoints,
+                      planner_id=planner_id, raw_output=best.text, info=info)

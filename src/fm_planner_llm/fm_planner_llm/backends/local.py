@@ -3,11 +3,12 @@
 Default model: the shipped small planner model ``models/fmp-planner-small`` (a small
 task-specific Llama-architecture model trained from scratch, *not* Llama-3.1). A
 model directory with ``fmp.json`` (``{"fmp_format": "dialect"}``) speaks the token
-dialect of :mod:`fm_planner_llm.prompt` and is decoded with a mask: the grammar
-(only ``o<i>`` of existing obstacles, ``v<j>`` and ``G`` can follow each other) and,
-with ``decoding = 'visible'`` (default), the geometry of
-:mod:`fm_planner_llm.constrained` (only corners and a goal reachable by a free
-segment); any other causal LM gets the paper's chat prompt and answers in JSON.
+dialect of :mod:`fm_planner_llm.prompt` and is decoded with the mask of
+:mod:`fm_planner_llm.constrained` in mode ``decoding``: ``syntax`` (the grammar only:
+the model alone), ``collision`` (default: only free, unvisited corners and a goal in
+sight; the model chooses the route) or ``guided`` (collision + exact shortest-path
+progress + reachability: the mask routes, the model breaks ties); any other causal LM
+gets the paper's chat prompt and answers in JSON.
 
 Per query, ``samples`` answers are drawn in one batch (the first greedy, the others
 at ``temperature``), parsed, checked, refined, and the shortest valid one wins
@@ -28,17 +29,16 @@ from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import (Deadline, ErrorCode, Planner, PlanningError,
                                       PlanningProblem, PlanResult)
 
-from ..constrained import CornerGraph, DecodeState, DialectConstraint
+from ..constrained import (DECODING_CHOICES, DEFAULT_DECODING, MAX_CORNERS, DecodeState,
+                           DialectConstraint, resolve_decoding)
 from ..parser import parse_dialect, parse_response
 from ..prompt import build_messages, dialect_frame, dialect_prompt
-from ..sampling import select
+from ..sampling import dialect_result, select
 from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
 
 #: The shipped model, inside the package.
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parent.parent / 'models' / 'fmp-planner-small'
-MAX_DIALECT_WAYPOINTS = 16
-#: Decoding modes of dialect models (see :class:`LocalLLMPlanner`).
-DECODINGS = ('visible', 'grammar')
+MAX_DIALECT_WAYPOINTS = MAX_CORNERS
 
 
 def weights_sha256(model_dir: Path, adapter_path: str = '') -> str:
@@ -66,9 +66,9 @@ class LocalLLMPlanner(Planner):
         device (str): 'cpu', 'cuda' or 'auto'.
         seed (int): torch RNG seed, re-applied per query (reproducible plans).
         threads (int): torch CPU threads (0 = leave torch's default).
-        decoding (str, default 'visible'): dialect models only; 'visible' = grammar
-            plus collision-aware mask (:mod:`fm_planner_llm.constrained`),
-            'grammar' = grammar only (the model's unconstrained choice).
+        decoding (str, default 'collision'): dialect models only, the mask's mode
+            (:mod:`fm_planner_llm.constrained`): 'syntax', 'collision' or 'guided'
+            ('visible' and 'grammar': deprecated names of 'guided' and 'syntax').
     """
 
     id = 'llm_local'
@@ -85,21 +85,23 @@ class LocalLLMPlanner(Planner):
         ParamSpec('seed', 0, 'torch seed, re-applied per query (reproducible plans)', 0,
                   2 ** 31 - 1),
         ParamSpec('threads', 0, 'torch CPU threads (0 = torch default)', 0, 256),
-        ParamSpec('decoding', 'visible', "dialect models: 'visible' = grammar + collision-aware "
-                  "mask (fm_planner_llm.constrained), 'grammar' = grammar only",
-                  choices=DECODINGS),
+        ParamSpec('decoding', DEFAULT_DECODING, "dialect models, the mask "
+                  "(fm_planner_llm.constrained): 'syntax' = grammar only (the model alone), "
+                  "'collision' = only free, unvisited corners, goal when in sight (the "
+                  "model chooses the route), 'guided' = collision + shortest-path progress "
+                  "+ reachability (the mask routes); 'visible'/'grammar' = deprecated "
+                  "aliases of guided/syntax", choices=DECODING_CHOICES),
     )
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
-                 seed: int = 0, threads: int = 0, decoding: str = 'visible', **params):
+                 seed: int = 0, threads: int = 0, decoding: str = DEFAULT_DECODING,
+                 **params):
         super().__init__(model_path=model_path, adapter_path=adapter_path, samples=samples,
                          temperature=temperature, max_new_tokens=max_new_tokens,
                          device=device, seed=seed, threads=threads, decoding=decoding,
                          **params)
-        if decoding not in DECODINGS:
-            raise ValueError(f'decoding must be one of {DECODINGS}, got {decoding!r}')
-        self.decoding = decoding
+        self.decoding = resolve_decoding(decoding)
         if int(samples) < 1:
             raise ValueError(f'samples must be >= 1, got {samples}')
         if not (math.isfinite(float(temperature)) and float(temperature) >= 0.0):
@@ -162,28 +164,13 @@ class LocalLLMPlanner(Planner):
         self._torch.manual_seed(self.seed)
         if self.format == 'dialect':
             texts = self._generate_dialect(problem, deadline)
-            sel = select(problem, texts, parse=lambda t: parse_dialect(t, problem))
+            parse = lambda t: parse_dialect(t, problem)  # noqa: E731
         else:
             texts = self._generate_chat(problem, deadline)
-            sel = select(problem, texts, parse=lambda t: parse_response(t, problem))
-        latency = time.monotonic() - t0
-        info = {'samples': len(sel.samples), 'valid_samples': sel.valid_samples,
-                'raw_valid_samples': sel.raw_valid_samples,
-                'raw_valid': bool(sel.best is not None and sel.best.raw_valid),
-                'greedy_raw_valid': bool(sel.samples and sel.samples[0].raw_valid),
-                'latency': latency, 'format': self.format, 'texts': texts,
-                'decoding': self.decoding if self.format == 'dialect' else 'free'}
-        if sel.best is None:
-            raise PlanningError(ErrorCode.NO_VALID_PATH,
-                                f'no valid path among {len(texts)} samples: {sel.failure()}',
-                                sel.raw_output())
-        best = sel.best
-        info['repaired'] = best.refined.repaired
-        info['repairs'] = best.refined.actions
-        info['chosen'] = sel.samples.index(best)
-        info['refined_waypoints'] = list(best.refined.waypoints)
-        return PlanResult(path=best.refined.waypoints, waypoints=best.parsed.waypoints,
-                          planner_id=self.id, raw_output=best.text, info=info)
+            parse = lambda t: parse_response(t, problem)  # noqa: E731
+        return dialect_result(self.id, problem, texts, select(problem, texts, parse=parse),
+                              self.decoding if self.format == 'dialect' else 'free', t0,
+                              format=self.format)
 
     def _generate_dialect(self, problem: PlanningProblem, deadline: Deadline) -> list[str]:
         torch = self._torch
@@ -199,24 +186,15 @@ class LocalLLMPlanner(Planner):
         x = torch.tensor([ids] * n, device=self.device)
         vocab = self.model.config.vocab_size
         w_id, g_id, eos = self._word['W'], self._word['G'], self.tok.eos_token_id
-        allow_o = torch.full((vocab,), -math.inf, device=self.device)
-        allow_o[self._o[:n_obs]] = 0.0
-        allow_o[g_id] = 0.0
-        allow_g = torch.full((vocab,), -math.inf, device=self.device)
-        allow_g[g_id] = 0.0
-        allow_v = torch.full((vocab,), -math.inf, device=self.device)
-        allow_v[self._v] = 0.0
         out = [[w_id] for _ in range(n)]
         done = [False] * n
-        constraint = None
-        if self.decoding == 'visible':
-            constraint = DialectConstraint(CornerGraph.build(frame.problem, deadline))
-            states = [DecodeState() for _ in range(n)]
-            if not constraint.solvable(MAX_DIALECT_WAYPOINTS):
-                raise PlanningError(ErrorCode.NO_VALID_PATH,
-                                    'no collision-free route through the corners of the '
-                                    'clearance zones: the goal is walled off at this '
-                                    'clearance', 'W')
+        constraint = DialectConstraint.for_problem(frame.problem, self.decoding, deadline)
+        states = [DecodeState() for _ in range(n)]
+        if not constraint.solvable(MAX_DIALECT_WAYPOINTS):
+            raise PlanningError(ErrorCode.NO_VALID_PATH,
+                                'no collision-free route through the corners of the '
+                                'clearance zones: the goal is walled off at this '
+                                'clearance', 'W')
         past = None
         step_in = torch.cat([x, torch.full((n, 1), w_id, device=self.device)], dim=1)
         temps = torch.tensor([0.0] + [self.temperature] * (n - 1), device=self.device)
@@ -237,33 +215,23 @@ class LocalLLMPlanner(Planner):
                         continue
                     last = out[r][-1]
                     n_pairs = (len(out[r]) - 1) // 2
-                    last_pair = n_pairs >= MAX_DIALECT_WAYPOINTS or t >= self.max_new_tokens - 2
-                    if constraint is not None:
-                        obstacle = self._o.index(last) if last in self._o else None
-                        # Corners that still fit before G in the token budget (this
-                        # pair included).
-                        tokens_left = self.max_new_tokens - t - (obstacle is None)
-                        slots = min(MAX_DIALECT_WAYPOINTS - n_pairs, tokens_left // 2)
-                        mask = self._visible_mask(constraint, states[r], obstacle,
-                                                  slots, vocab)
-                        if mask is None:  # dead end: the answer stops without G
-                            done[r] = True
-                            nxt.append(eos)
-                            continue
-                    elif last in self._o:
-                        mask = allow_v
-                    elif last_pair:
-                        mask = allow_g
-                    else:
-                        mask = allow_o
+                    obstacle = self._o.index(last) if last in self._o else None
+                    # Corners that still fit before G in the token budget (this pair
+                    # included).
+                    tokens_left = self.max_new_tokens - t - (obstacle is None)
+                    slots = min(MAX_DIALECT_WAYPOINTS - n_pairs, tokens_left // 2)
+                    mask = self._mask(constraint, states[r], obstacle, slots, vocab)
+                    if mask is None:  # dead end: the answer stops without G
+                        done[r] = True
+                        nxt.append(eos)
+                        continue
                     lg = logits[r] + mask
                     if temps[r] <= 0.0:
                         k = int(torch.argmax(lg))
                     else:
                         k = int(torch.multinomial(torch.softmax(lg / temps[r], -1), 1))
-                    if constraint is not None:
-                        if last in self._o:
-                            states[r].step_corner(self._o.index(last), self._v.index(k))
+                    if obstacle is not None:
+                        states[r].step_corner(obstacle, self._v.index(k))
                     out[r].append(k)
                     if k == g_id:
                         done[r] = True
@@ -273,20 +241,15 @@ class LocalLLMPlanner(Planner):
                 step_in = torch.tensor(nxt, device=self.device).view(n, 1)
         return [self._words(o) for o in out]
 
-    def _visible_mask(self, constraint: DialectConstraint, state: DecodeState,
-                      obstacle: int | None, slots: int, vocab: int):
-        """Additive logit mask of the collision-aware decoder, or None at a dead end.
+    def _mask(self, constraint: DialectConstraint, state: DecodeState,
+              obstacle: int | None, slots: int, vocab: int):
+        """Additive logit mask of :meth:`DialectConstraint.allowed_words`, or None at a
+        dead end.
 
         ``obstacle``: the index i when the answer's last word is ``o<i>`` (a corner
         ``v<j>`` must follow), else None; ``slots``: corners the answer may still name.
         """
-        allowed: list[int] = []
-        if obstacle is not None:
-            allowed = [self._v[j] for j in constraint.vertices(state, obstacle, slots)]
-        else:
-            allowed = [self._o[i] for i in constraint.obstacles(state, slots)]
-            if constraint.goal_allowed(state):
-                allowed.append(self._word['G'])
+        allowed = [self._word[w] for w in constraint.allowed_words(state, obstacle, slots)]
         if not allowed:
             return None
         mask = self._torch.full((vocab,), -math.inf, device=self.device)

@@ -22,6 +22,7 @@ from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanResult, Planner, PlanningError,
                                       PlanningProblem)
 
+from ..constrained import DECODING_CHOICES, DEFAULT_DECODING, resolve_decoding
 from ..endpoints import EndpointConfigError, resolve_endpoint
 from .openai_transport import EndpointClient, FieldRejected
 
@@ -39,20 +40,6 @@ WAYPOINT_SCHEMA = {
 _ENDPOINT_OVERRIDES = ('base_url', 'model', 'api_key_env', 'api', 'prompt_format',
                        'response_format', 'timeout', 'max_tokens', 'temperature', 'top_p',
                        'seed', 'max_retries', 'max_concurrency', 'vision')
-
-
-def dialect_grammar(n_obstacles: int) -> str:
-    """GBNF grammar of a small-model answer for ``n_obstacles`` obstacles:
-    ``W (o<i> v<j>)* G`` with only existing obstacle indices (llama.cpp ``grammar``)."""
-    from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
-    from .local import MAX_DIALECT_WAYPOINTS
-    n = max(0, min(int(n_obstacles), MAX_OBSTACLES))
-    lines = [f'root ::= " W" pair{{0,{MAX_DIALECT_WAYPOINTS}}} " G"' if n else 'root ::= " W G"']
-    if n:
-        lines.append('pair ::= " " obs " " vtx')
-        lines.append('obs ::= ' + ' | '.join(f'"o{i}"' for i in range(n)))
-        lines.append('vtx ::= ' + ' | '.join(f'"v{j}"' for j in range(MAX_VERTICES)))
-    return '\n'.join(lines) + '\n'
 
 
 def _clean_overrides(params: Mapping[str, Any]) -> dict:
@@ -90,9 +77,12 @@ OPENAI_SCHEMA: tuple[ParamSpec, ...] = (
               0.0, 600.0),
     ParamSpec('samples', 1, 'answers per query; the shortest valid wins', 1, 64),
     ParamSpec('few_shot', 0, 'solved examples in the paper prompt', 0, 8),
-    ParamSpec('decoding', 'visible', "small-model dialect with llama.cpp grammar: 'visible' = "
-              "only corners reachable by free segments, 'grammar' = syntax only",
-              choices=('visible', 'grammar')),
+    ParamSpec('decoding', DEFAULT_DECODING, "small-model dialect, the mask sent as llama.cpp "
+              "grammar (fm_planner_llm.constrained, as llm_local's): 'syntax' = grammar "
+              "only, 'collision' = only free corners, goal when in sight (repeats not "
+              "encoded), 'guided' = collision + shortest-path progress + reachability; "
+              "'visible'/'grammar' = deprecated aliases of guided/syntax",
+              choices=DECODING_CHOICES),
     ParamSpec('require_grammar', False, 'small-model dialect: fail (BACKEND_UNAVAILABLE) '
               'when the server rejects the grammar, instead of using its unconstrained '
               "answer (decoding 'none', logged once as an error)"),
@@ -119,9 +109,8 @@ class OpenAIPlanner(Planner):
             and the first such answer is logged as an error.
         require_grammar: fail with BACKEND_UNAVAILABLE instead when the server
             rejects the grammar (default False).
-        decoding: with the grammar, 'visible' (default) also restricts the answer to
-            corners reachable by free segments (:func:`~fm_planner_llm.constrained.
-            visible_grammar`); 'grammar' = the dialect's syntax only.
+        decoding: with the grammar, the mask's mode (:func:`~fm_planner_llm.constrained.
+            gbnf_grammar`): 'syntax', 'collision' (default) or 'guided'.
         sample_temperature: temperature of samples 2..n (default -1: 0.7 when the
             endpoint is greedy, else the endpoint's temperature).
         plus any endpoint field as an override: base_url, model, temperature, ...
@@ -151,13 +140,11 @@ class OpenAIPlanner(Planner):
         self.grammar = bool(params.get('grammar', True))
         self.require_grammar = bool(params.get('require_grammar', False))
         self._grammar_refusal_logged = False
-        # 'visible': the grammar also encodes which corners are reachable by a free
-        # segment (fm_planner_llm.constrained), as llm_local's decoding mask does.
-        self.decoding = str(params.get('decoding', 'visible'))
-        if self.decoding not in ('visible', 'grammar'):
-            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE,
-                                f"decoding must be 'visible' or 'grammar', got "
-                                f'{self.decoding!r}')
+        # The grammar is llm_local's decoding mask (fm_planner_llm.constrained).
+        try:
+            self.decoding = resolve_decoding(params.get('decoding', DEFAULT_DECODING))
+        except ValueError as exc:
+            raise PlanningError(ErrorCode.BACKEND_UNAVAILABLE, str(exc)) from exc
         st = params.get('sample_temperature', -1.0)
         st = float(-1.0 if st is None else st)
         if st < 0:
@@ -204,17 +191,15 @@ class OpenAIPlanner(Planner):
                 body['messages'] = [{'role': 'user', 'content': text}]
             else:
                 body['prompt'] = text
-            if self.grammar and self.decoding == 'visible':
-                from ..constrained import CornerGraph, DialectConstraint, visible_grammar
-                constraint = DialectConstraint(CornerGraph.build(frame.problem))
+            if self.grammar:
+                from ..constrained import DialectConstraint, gbnf_grammar
+                constraint = DialectConstraint.for_problem(frame.problem, self.decoding)
                 if not constraint.solvable():
                     raise PlanningError(ErrorCode.NO_VALID_PATH,
                                         'no collision-free route through the corners of '
                                         'the clearance zones: the goal is walled off at '
                                         'this clearance')
-                body['grammar'] = visible_grammar(constraint)
-            elif self.grammar:
-                body['grammar'] = dialect_grammar(len(frame.problem.obstacles))
+                body['grammar'] = gbnf_grammar(constraint)
             return cfg.api, body, frame
         messages = prompt.build_messages(problem, self._examples(problem))
         if cfg.api == 'chat':
