@@ -39,6 +39,12 @@ from .prompt import DialectFrame, chat_example, dialect_answer, dialect_frame, d
 #: Seeds of training scenarios are TRAIN_SEED_BASE + k; held-out ones HELDOUT_SEED_BASE + k.
 TRAIN_SEED_BASE = 1_000_000
 HELDOUT_SEED_BASE = 0
+#: First seed of ``evaluate_llm``'s held-out scenarios. Disjoint from every seed the
+#: shipped model saw: its training pool (TRAIN_SEED_BASE + k, < 1,100,000), its streamed
+#: data (``train --stream-seed`` 10,000,000 and 20,000,000 on) and its validation-loss
+#: records (``dataset --heldout 512``: the first chunk of held-out seeds, 0..999). The
+#: evaluation reads seeds 100,000 on (a 500-scenario run ends below 101,000).
+EVAL_SEED_BASE = 100_000
 #: Paper: labels keep >= 1 m from the obstacles.
 DEFAULT_LABEL_CLEARANCE = 1.0
 LABELERS = ('visibility', 'rrt')

@@ -1,25 +1,44 @@
-"""Benchmark of the llm_local backend (default: the shipped small model) beside A*, RRT, greedy.
+"""Benchmark of the small model beside its model-free baselines, in every decoding mode.
 
 Usage::
 
     evaluate_llm [--model DIR] [--samples 4] [--random 500] [--paper-repeats 10]
-                 [--baseline-random 500] [--out docs/benchmarks/llm_small.md]
+                 [--decodings syntax collision guided]
+                 [--planners llm_local corner_random corner_argmin]
+                 [--baselines astar rrt greedy] [--baseline-random 100]
+                 [--out docs/benchmarks/llm_small.md] [--rows out/evaluate_llm/rows.jsonl]
+                 [--resume]
 
-Groups: each paper scenario (S1, S2, 4 and 5 obstacles) ``--paper-repeats`` times
-(seeds 0..n-1), and ``--random`` held-out random scenarios (seeds from
-:data:`fm_planner_llm.dataset.HELDOUT_SEED_BASE`, never used for training; scenarios
-the ``visibility`` planner cannot solve are skipped). Metrics per planner and group:
+Every decoding mode (:mod:`fm_planner_llm.constrained`: ``syntax``, ``collision``,
+``guided``) is measured with the model (``llm_local``) and with the model-free
+baselines under the same mask (``corner_random``: uniform choice of the allowed words;
+``corner_argmin``: least segment + cost-to-go), all through the same parser, refiner
+and selection, on two groups:
 
-* raw validity: the model's own waypoints, before any repair, collision-free with the
-  shared checker: the chosen of n samples ("best of n") and the greedy sample alone;
-* system SR: a checked path after refinement, before any fallback;
-* fallback rate: queries that would go to ``fallback_planner`` (1 - SR);
-* PL ratio: path length / ``visibility`` path length on the same problem (successes);
-* latency: wall time of :func:`~fm_planner_core.planning.run_planner` [ms] on this
-  machine (validation, generation, refinement, final check).
+* ``paper``: each paper scenario (S1, S2, 4 and 5 obstacles) ``--paper-repeats`` times
+  (seed k on repeat k, for the samples);
+* ``heldout``: ``--random`` solvable random scenarios from seed
+  :data:`fm_planner_llm.dataset.EVAL_SEED_BASE` on (disjoint from the training seeds
+  and from the seeds of the validation-loss records, see there; scenarios the
+  ``visibility`` planner cannot solve are skipped).
 
-Prints the Markdown report, writes it to ``--out`` and one JSON line per query next
-to it (``.jsonl``).
+Metrics per mode, planner and group (``docs/benchmarks/llm_small.json``):
+
+* ``raw_valid_greedy``: the first answer (greedy for the model; the first random walk
+  for ``corner_random``), as decoded, before any repair, passes the shared checker;
+* ``raw_valid_best_of_n``: the chosen of ``samples`` answers does (the backend picks a
+  raw-valid one whenever there is one);
+* ``system_sr``: a checked path after refinement, before any fallback;
+* ``pl_ratio_raw``: the chosen answer's own path length (before shortcut/refinement)
+  over the ``visibility`` optimum, mean over queries whose chosen answer is raw-valid;
+* ``pl_ratio_final``: the returned path's length over the optimum, mean over successes;
+* ``p50_ms``: median wall time of :func:`~fm_planner_core.planning.run_planner` [ms];
+* ``n``: queries.
+
+Classical planners (``--baselines``) get system SR, final PL and latency on the paper
+group and the first ``--baseline-random`` held-out scenarios. Per-query rows are
+appended to ``--rows`` as they finish; ``--resume`` skips the queries already there
+(same model weights and settings), so an interrupted run continues.
 """
 
 from __future__ import annotations
@@ -28,6 +47,9 @@ import argparse
 import json
 import os
 import platform
+import shlex
+import statistics
+import subprocess
 import sys
 import time
 from pathlib import Path
@@ -36,26 +58,20 @@ from typing import Any
 from fm_planner_core.planning import PlanningProblem, create_planner, run_planner
 from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_scenario
 
-from .dataset import HELDOUT_SEED_BASE
+from .constrained import DECODINGS
+from .dataset import EVAL_SEED_BASE
 
 BASELINES = ('astar', 'rrt', 'greedy')
+#: The model and its model-free baselines under the same mask.
+PLANNERS = ('llm_local', 'corner_random', 'corner_argmin')
+GROUPS = ('paper', 'heldout')
+METRICS = ('raw_valid_greedy', 'raw_valid_best_of_n', 'system_sr', 'pl_ratio_raw',
+           'pl_ratio_final', 'p50_ms', 'n')
 
 
-def _pct(v: float) -> str:
-    return '—' if v != v else f'{100 * v:.1f} %'
-
-
-def _q(values: list[float], q: float) -> float:
-    if not values:
-        return float('nan')
-    s = sorted(values)
-    k = min(len(s) - 1, max(0, int(round(q * (len(s) - 1)))))
-    return s[k]
-
-
-def heldout_problems(n: int, clearance: float, first_seed: int = HELDOUT_SEED_BASE
+def heldout_problems(n: int, clearance: float, first_seed: int = EVAL_SEED_BASE
                      ) -> list[tuple[str, PlanningProblem, float]]:
-    """``n`` solvable held-out problems with their visibility path length."""
+    """``n`` solvable held-out problems (name, problem, visibility path length [m])."""
     out = []
     vis = create_planner('visibility')
     seed = first_seed
@@ -73,133 +89,258 @@ def heldout_problems(n: int, clearance: float, first_seed: int = HELDOUT_SEED_BA
     return out
 
 
+def _mean(v: list[float]) -> float | None:
+    return sum(v) / len(v) if v else None
+
+
 def summarize(rows: list[dict]) -> dict[str, Any]:
+    """The :data:`METRICS` of one mode/planner/group (None where undefined)."""
     n = len(rows)
+    if not n:
+        return {k: None for k in METRICS} | {'n': 0}
     ok = [r for r in rows if r['ok']]
-    ratios = [r['length'] / r['ref_length'] for r in ok if r['ref_length'] > 0]
-    lat = [1000 * r['latency'] for r in rows]
-    llm = rows and rows[0]['raw_valid'] is not None
+    raw = [r for r in rows if r['raw_valid'] and r['raw_length'] > 0]
     return {
+        'raw_valid_greedy': sum(bool(r['greedy_raw_valid']) for r in rows) / n,
+        'raw_valid_best_of_n': sum(bool(r['raw_valid']) for r in rows) / n,
+        'system_sr': len(ok) / n,
+        'pl_ratio_raw': _mean([r['raw_length'] / r['ref_length'] for r in raw
+                               if r['ref_length'] > 0]),
+        'pl_ratio_final': _mean([r['length'] / r['ref_length'] for r in ok
+                                 if r['ref_length'] > 0]),
+        'p50_ms': statistics.median(1000 * r['latency'] for r in rows),
         'n': n,
-        'raw_valid': (sum(bool(r['raw_valid']) for r in rows) / n) if llm and n else float('nan'),
-        'greedy_raw_valid': (sum(bool(r['greedy_raw_valid']) for r in rows) / n)
-        if llm and n else float('nan'),
-        'sr': len(ok) / n if n else float('nan'),
-        'fallback': 1 - len(ok) / n if n else float('nan'),
-        'pl_med': _q(ratios, 0.5), 'pl_mean': sum(ratios) / len(ratios) if ratios else float('nan'),
-        'pl_p95': _q(ratios, 0.95), 'lat_p50': _q(lat, 0.5), 'lat_p95': _q(lat, 0.95),
     }
 
 
-def markdown(rows: list[dict], planners: list[str], groups: list[str]) -> str:
-    head = ('| planner | scenarios | n | raw valid (best of n) | raw valid (greedy) | system SR '
-            '| fallback rate | PL / visibility (mean, median, p95) | latency p50 / p95 [ms] |\n'
-            '|---|---|---|---|---|---|---|---|---|\n')
+def _pct(v) -> str:
+    return '—' if v is None else f'{100 * v:.1f} %'
+
+
+def _ratio(v) -> str:
+    return '—' if v is None else f'{v:.3f}'
+
+
+def markdown_tables(results: dict, baselines: dict) -> str:
+    """The Markdown tables of ``llm_small.json``'s results."""
+    head = ('| decoding | planner | scenarios | n | raw valid (greedy) | raw valid (best of n) '
+            '| system SR | PL raw / optimum | PL final / optimum | latency p50 [ms] |\n'
+            '|---|---|---|---|---|---|---|---|---|---|\n')
     lines = []
-    for p in planners:
-        for g in groups:
-            sel = [r for r in rows if r['planner'] == p and r['group'] == g]
-            if not sel:
-                continue
-            s = summarize(sel)
-            lines.append(
-                f"| {p} | {g} | {s['n']} | {_pct(s['raw_valid'])} | {_pct(s['greedy_raw_valid'])} "
-                f"| {_pct(s['sr'])} | {_pct(s['fallback'])} "
-                f"| {s['pl_mean']:.3f}, {s['pl_med']:.3f}, {s['pl_p95']:.3f} "
-                f"| {s['lat_p50']:.0f} / {s['lat_p95']:.0f} |")
-    return head + '\n'.join(lines) + '\n'
+    for mode, per_planner in results.items():
+        for planner, per_group in per_planner.items():
+            for group, s in per_group.items():
+                if not s['n']:
+                    continue
+                lines.append(
+                    f"| {mode} | {planner} | {group} | {s['n']} "
+                    f"| {_pct(s['raw_valid_greedy'])} | {_pct(s['raw_valid_best_of_n'])} "
+                    f"| {_pct(s['system_sr'])} | {_ratio(s['pl_ratio_raw'])} "
+                    f"| {_ratio(s['pl_ratio_final'])} | {s['p50_ms']:.0f} |")
+    out = head + '\n'.join(lines) + '\n'
+    if baselines:
+        out += ('\nClassical planners (no dialect, no mask):\n\n'
+                '| planner | scenarios | n | system SR | PL final / optimum '
+                '| latency p50 [ms] |\n|---|---|---|---|---|---|\n')
+        for planner, per_group in baselines.items():
+            for group, s in per_group.items():
+                if s['n']:
+                    out += (f"| {planner} | {group} | {s['n']} | {_pct(s['system_sr'])} "
+                            f"| {_ratio(s['pl_ratio_final'])} | {s['p50_ms']:.0f} |\n")
+    return out
 
 
-def run(args) -> str:
+def git_commit() -> str:
+    """HEAD of the checkout this module runs from (``+dirty`` with uncommitted changes)."""
+    here = Path(__file__).resolve().parent
+    try:
+        sha = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=here, capture_output=True,
+                             text=True, check=True).stdout.strip()
+        dirty = subprocess.run(['git', 'status', '--porcelain', '--untracked-files=no'],
+                               cwd=here, capture_output=True, text=True).stdout.strip()
+        return sha + ('+dirty' if dirty else '')
+    except (OSError, subprocess.CalledProcessError):
+        return 'unknown'
+
+
+def _row(planner: str, decoding: str, group: str, name: str, k: int, res, ref: float
+         ) -> dict:
+    rep = res.report
+    return {'planner': planner, 'decoding': decoding, 'group': group, 'scenario': name,
+            'repeat': k, 'ok': res.ok, 'error': res.error.name, 'length': res.length,
+            'ref_length': ref, 'latency': res.planning_time,
+            'raw_valid': bool(res.info.get('raw_valid', False)),
+            'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
+            'raw_length': float(rep.raw_length if rep is not None and rep.raw_valid else 0.0),
+            'repaired': bool(rep is not None and rep.repaired),
+            'raw_output': res.raw_output}
+
+
+def _key(r: dict) -> tuple:
+    return (r['planner'], r['decoding'], r['group'], r['scenario'], r['repeat'])
+
+
+def _load_rows(path: Path, meta: dict) -> dict[tuple, dict]:
+    """Rows of an earlier run with the same ``meta`` (model, settings), by query."""
+    if not path.is_file():
+        return {}
+    with open(path) as f:
+        lines = [json.loads(line) for line in f if line.strip()]
+    if not lines or lines[0].get('meta') != meta:
+        raise SystemExit(f'{path} was written with other settings or weights '
+                         f'({lines[0].get("meta") if lines else "empty"}); remove it or '
+                         'run without --resume')
+    return {_key(r): r for r in lines[1:]}
+
+
+def run(args) -> dict:
+    """Measure; write ``--out`` (Markdown) and its ``.json``; return the JSON document."""
     from tqdm import tqdm
-    llms = {dec: create_planner('llm_local', model_path=args.model, samples=args.samples,
-                                temperature=args.temperature, threads=args.threads, seed=0,
-                                decoding=dec)
-            for dec in args.decodings}
+
+    from .backends.local import DEFAULT_MODEL_DIR, weights_sha256
+    model_dir = Path(args.model or DEFAULT_MODEL_DIR)
+    sha = weights_sha256(model_dir)
+    settings = {'samples': args.samples, 'temperature': args.temperature,
+                'clearance': args.clearance, 'timeout_s': args.timeout,
+                'paper': list(args.paper), 'paper_repeats': args.paper_repeats,
+                'heldout': args.random, 'heldout_first_seed': EVAL_SEED_BASE,
+                'baseline_heldout': args.baseline_random}
+    meta = {'model_sha256': sha, **settings}
+    rows_path = Path(args.rows)
+    rows_path.parent.mkdir(parents=True, exist_ok=True)
+    done = _load_rows(rows_path, meta) if args.resume else {}
+    if not args.resume or not rows_path.is_file():
+        rows_path.write_text(json.dumps({'meta': meta}) + '\n')
     vis = create_planner('visibility')
     problems: list[tuple[str, str, PlanningProblem, float, int]] = []
     for name in args.paper:
         problem = load_scenario(name).problem(clearance=args.clearance)
         ref = run_planner(vis, problem, 30.0)
         for k in range(args.paper_repeats):
-            problems.append((f'paper {name}', name, problem, ref.length if ref.ok else 0.0, k))
+            problems.append(('paper', name, problem, ref.length if ref.ok else 0.0, k))
+    print(f'held-out problems: {args.random} from seed {EVAL_SEED_BASE} ...', flush=True)
     held = heldout_problems(args.random, args.clearance) if args.random else []
-    problems += [('held-out random', name, p, ref, 0) for name, p, ref in held]
+    problems += [('heldout', name, p, ref, 0) for name, p, ref in held]
 
-    rows: list[dict] = []
-    model_name = 'shipped' if not args.model else Path(args.model).name
-    llm_labels = []
-    for dec, llm in llms.items():
-        label = f'llm_local ({model_name}, {dec} decoding)'
-        llm_labels.append(label)
-        for group, name, problem, ref, k in tqdm(problems, desc=f'llm_local {dec}',
-                                                 unit='query'):
-            llm.seed = k
-            res = run_planner(llm, problem, args.timeout)
-            rows.append({'planner': label, 'decoding': dec, 'group': group, 'scenario': name,
-                         'repeat': k, 'ok': res.ok, 'error': res.error.name,
-                         'length': res.length, 'ref_length': ref,
-                         'latency': res.planning_time,
-                         'raw_valid': bool(res.info.get('raw_valid', False)),
-                         'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
-                         'valid_samples': res.info.get('valid_samples', 0),
-                         'raw_output': res.raw_output})
+    rows: list[dict] = list(done.values())
+    out_rows = open(rows_path, 'a')
+
+    def measure(planner, pid: str, decoding: str, todo) -> None:
+        for group, name, problem, ref, k in tqdm(todo, desc=f'{pid} {decoding}',
+                                                 unit='query', mininterval=2.0):
+            key = (pid, decoding, group, name, k)
+            if key in done:
+                continue
+            planner.seed = k
+            row = _row(pid, decoding, group, name, k, run_planner(planner, problem,
+                                                                   args.timeout), ref)
+            rows.append(row)
+            out_rows.write(json.dumps(row) + '\n')
+            out_rows.flush()
+
+    model_id = ''
+    for dec in args.decodings:
+        for pid in args.planners:
+            kw = dict(samples=args.samples, seed=0, decoding=dec)
+            if pid == 'llm_local':
+                kw.update(model_path=args.model, temperature=args.temperature,
+                          threads=args.threads)
+            planner = create_planner(pid, **kw)
+            model_id = getattr(planner, 'model_id', model_id) if pid == 'llm_local' \
+                else model_id
+            measure(planner, pid, dec, problems)
+    base_todo = [p for p in problems if p[0] == 'paper'] + \
+        [p for p in problems if p[0] == 'heldout'][:args.baseline_random]
     for base in args.baselines:
-        n_random = 0
-        for group, name, problem, ref, k in tqdm(problems, desc=base, unit='query'):
-            if group == 'held-out random':
-                if n_random >= args.baseline_random:
-                    continue
-                n_random += 1
-            planner = create_planner(base, seed=k) if base in ('rrt', 'greedy') \
-                else create_planner(base)
-            res = run_planner(planner, problem, args.timeout)
-            rows.append({'planner': base, 'group': group, 'scenario': name, 'repeat': k,
-                         'ok': res.ok, 'error': res.error.name, 'length': res.length,
-                         'ref_length': ref, 'latency': res.planning_time,
-                         'raw_valid': None, 'greedy_raw_valid': None})
-    groups = [f'paper {n}' for n in args.paper] + (['held-out random'] if held else [])
-    planners = llm_labels + list(args.baselines)
-    table = markdown(rows, planners, groups)
-    meta = getattr(next(iter(llms.values()), None), 'model_path', '')
-    report = (
-        f'# Small planner model benchmark\n\n'
-        f'Command: `evaluate_llm {" ".join(sys.argv[1:])}`\n\n'
-        f'Model: `{os.path.relpath(meta, Path.cwd()) if meta else "?"}`, {args.samples} samples '
-        f'per query (1 greedy + {args.samples - 1} at T = {args.temperature}), '
-        f'clearance {args.clearance} m (surface), deadline {args.timeout} s. '
-        f'Machine: {platform.machine()}, {os.cpu_count()} CPU cores (shared with other '
-        f'jobs while measured), torch threads = {args.threads or "default"}, '
-        f'{time.strftime("%Y-%m-%d %H:%M")}.\n\n'
-        f'Paper scenarios: {args.paper_repeats} queries each (seeds 0..{args.paper_repeats - 1}); '
-        f'held-out random: {len(held)} solvable scenarios from seed {HELDOUT_SEED_BASE} '
-        f'(baselines: the first {min(args.baseline_random, len(held))}).\n\n'
-        + table + '\n'
-        'raw valid: the model\'s own waypoints (before refinement) pass the shared '
-        'collision checker; best of n = the sample the backend chose. Decoding: '
-        '`grammar` = the model\'s unconstrained choice among well-formed words; '
-        '`visible` = the collision-aware mask of `fm_planner_llm.constrained` (only '
-        'corners reachable by a free segment, from which the goal stays reachable). '
-        'system SR: a checked '
-        'path after refinement, before any fallback. PL / visibility: path length over the '
-        'exact shortest path (visibility planner) on the same problem, successes only.\n')
+        planner = create_planner(base, seed=0) if base in ('rrt', 'greedy') \
+            else create_planner(base)
+        measure(planner, base, 'none', base_todo)
+    out_rows.close()
+
+    results = {dec: {pid: {g: summarize([r for r in rows if r['planner'] == pid
+                                         and r['decoding'] == dec and r['group'] == g])
+                           for g in GROUPS} for pid in args.planners}
+               for dec in args.decodings}
+    baselines = {b: {g: summarize([r for r in rows if r['planner'] == b and r['group'] == g])
+                     for g in GROUPS} for b in args.baselines}
+    command = 'evaluate_llm ' + ' '.join(shlex.quote(a) for a in (args.argv or []))
+    doc = {'commit': git_commit(), 'model': str(os.path.relpath(model_dir, Path.cwd())),
+           'model_id': model_id, 'model_sha256': sha, 'command': command.strip(),
+           'date': time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime()),
+           'machine': f'{platform.machine()}, {os.cpu_count()} CPU cores (shared), '
+                      f'torch threads {args.threads or "default"}',
+           'settings': settings,
+           'heldout_seeds': [int(n.split('_')[1]) for n, _, _ in held[:1]]
+           + [int(n.split('_')[1]) for n, _, _ in held[-1:]],
+           'metrics': {
+               'raw_valid_greedy': 'first answer (greedy / first walk) collision-free '
+                                   'as decoded, before any repair',
+               'raw_valid_best_of_n': 'the chosen answer collision-free as decoded',
+               'system_sr': 'a checked path after refinement, no fallback',
+               'pl_ratio_raw': 'chosen answer length before shortcut/refine / visibility '
+                               'optimum, mean over raw-valid chosen answers',
+               'pl_ratio_final': 'returned path length / visibility optimum, mean over '
+                                 'successes',
+               'p50_ms': 'median run_planner wall time [ms]', 'n': 'queries'},
+           'results': results, 'classical': baselines}
     if args.out:
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
-        out.write_text(report)
-        with open(out.with_suffix('.jsonl'), 'w') as f:
-            for r in rows:
-                f.write(json.dumps(r) + '\n')
-    return report
+        out.with_suffix('.json').write_text(json.dumps(doc, indent=1) + '\n')
+        out.write_text(markdown_report(doc))
+    print(markdown_tables(results, baselines))
+    return doc
+
+
+def markdown_report(doc: dict) -> str:
+    """``llm_small.md`` from the JSON document (tables and how they were made)."""
+    s = doc['settings']
+    seeds = doc['heldout_seeds']
+    return (
+        '# Small planner model benchmark\n\n'
+        'Generated by `evaluate_llm` from the numbers in `llm_small.json` (same run). '
+        f"Command: `{doc['command']}`; commit `{doc['commit']}`; model `{doc['model']}` "
+        f"(weights sha256 `{doc['model_sha256'][:16]}…`); {doc['machine']}; {doc['date']}.\n\n"
+        f"{s['samples']} answers per query (1 greedy + {s['samples'] - 1} at T = "
+        f"{s['temperature']} for the model; {s['samples']} seeded walks for corner_random), "
+        f"clearance {s['clearance']} m (surface), deadline {s['timeout_s']} s. "
+        f"`paper`: {', '.join(s['paper'])}, {s['paper_repeats']} queries each; `heldout`: "
+        f"{s['heldout']} solvable random scenarios, seeds {seeds[0] if seeds else '-'} to "
+        f"{seeds[-1] if seeds else '-'} (from `EVAL_SEED_BASE` = {s['heldout_first_seed']}: "
+        'disjoint from the training seeds and the validation-loss seeds, see '
+        '`fm_planner_llm/dataset.py`).\n\n'
+        + markdown_tables(doc['results'], doc['classical']) + '\n'
+        'What the mask knows in each mode (`fm_planner_llm/constrained.py`):\n\n'
+        '* `syntax`: the grammar only (existing obstacle indices, at most 16 corners): the '
+        'model alone.\n'
+        '* `collision`: a corner may follow only if the segment to it is collision-free '
+        'and the answer has not named it; `G` only when the goal is in sight. Nothing '
+        'about distance to the goal: the model chooses the route, and can walk into a '
+        'dead end.\n'
+        '* `guided`: collision + every corner strictly closer to the goal in exact '
+        'shortest-path length (Dijkstra cost-to-go) + the goal reachable within the '
+        'corners left: every allowed word leads to the goal, the model only breaks '
+        'ties.\n\n'
+        'Planners: `llm_local` = the shipped model; `corner_random` = uniform choice among '
+        'the allowed words; `corner_argmin` = the allowed word of least segment + exact '
+        'cost-to-go (under `syntax` that is the straight line `W G`). All three go through '
+        'the same parser, refiner and selection (`fm_planner_llm.sampling.select`).\n\n'
+        'raw valid: the answer as decoded (before any repair) passes the shared '
+        'collision checker; greedy = the first answer, best of n = the chosen one. system '
+        'SR: a checked path after refinement, no fallback. PL raw: the chosen answer\'s '
+        'own length (before shortcut/refinement) over the exact optimum (`visibility`), '
+        'over raw-valid chosen answers; PL final: the returned path over the optimum, '
+        'over successes.\n')
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--model', default='', help="model directory ('' = shipped)")
     ap.add_argument('--samples', type=int, default=4)
-    ap.add_argument('--decodings', nargs='+', default=['visible', 'grammar'],
-                    choices=('visible', 'grammar'),
-                    help='llm_local decoding modes to measure (one table row each)')
+    ap.add_argument('--decodings', nargs='+', default=list(DECODINGS), choices=DECODINGS,
+                    help='decoding modes to measure')
+    ap.add_argument('--planners', nargs='+', default=list(PLANNERS), choices=PLANNERS,
+                    help='the model and its model-free baselines')
     ap.add_argument('--temperature', type=float, default=0.7)
     ap.add_argument('--threads', type=int, default=1)
     ap.add_argument('--clearance', type=float, default=0.7)
@@ -207,12 +348,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument('--paper', nargs='*', default=list(PAPER_SCENARIOS))
     ap.add_argument('--paper-repeats', type=int, default=10)
     ap.add_argument('--random', type=int, default=500, help='held-out random scenarios')
-    ap.add_argument('--baselines', nargs='*', default=list(BASELINES))
-    ap.add_argument('--baseline-random', type=int, default=500,
-                    help='held-out scenarios the baselines run on (the first N)')
-    ap.add_argument('--out', default='', help='write the Markdown report here')
+    ap.add_argument('--baselines', nargs='*', default=list(BASELINES),
+                    help='classical planners measured beside (system SR, PL, latency)')
+    ap.add_argument('--baseline-random', type=int, default=100,
+                    help='held-out scenarios the classical planners run on (the first N)')
+    ap.add_argument('--out', default='', help='write the Markdown report here and the '
+                    'JSON document next to it (.json)')
+    ap.add_argument('--rows', default='out/evaluate_llm/rows.jsonl',
+                    help='per-query rows, appended as they finish')
+    ap.add_argument('--resume', action='store_true',
+                    help='skip the queries already in --rows (same weights and settings)')
     args = ap.parse_args(argv)
-    print(run(args))
+    args.argv = sys.argv[1:] if argv is None else list(argv)
+    run(args)
     return 0
 
 

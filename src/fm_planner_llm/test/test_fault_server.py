@@ -208,14 +208,14 @@ def test_the_report_says_decoding_none_when_the_grammar_was_refused(processes, t
     try:
         problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
         ep = _dialect_endpoint(url, 'fmp-planner-small')
-        with_grammar = create_planner('llm_openai', endpoint=ep)
+        with_grammar = create_planner('llm_openai', endpoint=ep, decoding='guided')
         ctl.set('reject_field', fields=['grammar'])
         without = create_planner('llm_openai', endpoint=ep)
         answered = 0
         for p in problems:
             ctl.clear()
             res = run_planner(with_grammar, p, 30.0)
-            assert res.ok and res.report.decoding == 'visible', res.message
+            assert res.ok and res.report.decoding == 'guided', res.message
             ctl.set('reject_field', fields=['grammar'])
             res = run_planner(without, p, 30.0)
             assert_safe(p, res)

@@ -96,10 +96,10 @@ def test_impossible_problem_is_a_typed_failure_with_raw_text(planner):
                  for i, x in enumerate((-2.5, -1.5, -0.5, 0.5, 1.5, 2.5)))
     problem = PlanningProblem((0.0, 6.0, 0.5), (0.0, -6.0, 0.5), wall)
     res = run_planner(planner, problem, timeout=30.0)
-    # the collision-aware decoder sees the wall before generating anything
+    # the collision mask (the default) sees the wall before generating anything
     assert res.error == ErrorCode.NO_VALID_PATH and not res.path
     assert 'walled off' in res.message and res.raw_output == 'W'
-    free = create_planner('llm_local', samples=4, threads=1, decoding='grammar')
+    free = create_planner('llm_local', samples=4, threads=1, decoding='syntax')
     res = run_planner(free, problem, timeout=30.0)
     assert res.error == ErrorCode.NO_VALID_PATH and not res.path
     assert res.raw_output.count('W') == 4  # every sample's text
@@ -129,14 +129,49 @@ def test_nan_request_is_rejected_before_the_model(planner):
     assert res.error == ErrorCode.INVALID_REQUEST
 
 
+@pytest.fixture(scope='module')
+def guided():
+    pytest.importorskip('torch')
+    return create_planner('llm_local', samples=4, threads=1, decoding='guided')
+
+
 @pytest.mark.parametrize('name', PAPER_SCENARIOS)
-def test_visible_decoding_answers_are_raw_valid_on_the_paper_scenarios(planner, name):
-    """The collision-aware mask: every sample reaches G and is collision-free unrepaired."""
+def test_guided_decoding_every_sample_reaches_the_goal_collision_free(guided, name):
+    """guided (shortest-path progress in the mask): every sample reaches G and is
+    collision-free unrepaired, whatever the model prefers."""
     problem = load_scenario(name).problem()
-    res = run_planner(planner, problem, timeout=30.0)
-    assert res.ok and res.info['decoding'] == 'visible'
+    res = run_planner(guided, problem, timeout=30.0)
+    assert res.ok and res.info['decoding'] == 'guided'
     assert res.info['raw_valid_samples'] == res.info['samples'] == 4
     assert not res.info['repaired'] and problem.checker().path_free(res.waypoints)
+
+
+@pytest.mark.parametrize('name', PAPER_SCENARIOS)
+def test_collision_decoding_answers_that_reach_the_goal_are_collision_free(planner, name):
+    """collision (the default): the mask forbids colliding segments and repeats but not
+    detours, so a sample may end in a dead end (no G); those that reach G are raw-valid,
+    and the model's chosen answer is on the paper scenarios."""
+    from fm_planner_llm.parser import parse_dialect
+    problem = load_scenario(name).problem()
+    res = run_planner(planner, problem, timeout=30.0)
+    assert res.ok and res.info['decoding'] == 'collision' and res.info['raw_valid']
+    checker = problem.checker()
+    for text in res.info['texts']:
+        corners = text.split()[1:-1] if text.endswith('G') else None
+        if corners is None:
+            continue  # a dead end: the answer stops without G
+        assert len(set(zip(corners[::2], corners[1::2]))) == len(corners) // 2, text
+        assert checker.path_free(parse_dialect(text, problem).waypoints), text
+
+
+def test_deprecated_decoding_names_are_aliases_with_a_warning():
+    pytest.importorskip('torch')
+    with pytest.warns(DeprecationWarning, match="'visible' is deprecated: it is 'guided'"):
+        p = create_planner('llm_local', samples=1, threads=1, decoding='visible')
+    assert p.decoding == 'guided'
+    with pytest.warns(DeprecationWarning, match="'grammar' is deprecated: it is 'syntax'"):
+        p = create_planner('llm_local', samples=1, threads=1, decoding='grammar')
+    assert p.decoding == 'syntax'
 
 
 def test_shipped_tokenizer_has_byte_fallback():

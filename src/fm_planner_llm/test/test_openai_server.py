@@ -18,6 +18,7 @@ from fm_planner_core.scenarios import load_scenario, random_scenario
 from fm_planner_llm.gguf_export import shipped_model_dir
 from fm_planner_llm.llama_server import (LlamaServer, free_tcp_port, llama_cpp_available,
                                          tiny_random_gguf)
+from fm_planner_llm.parser import parse_dialect
 
 pytestmark = [pytest.mark.node,
               pytest.mark.skipif(not llama_cpp_available(),
@@ -79,22 +80,27 @@ def test_small_model_dialect_over_completions(tiny_server):
     inside it (``W (o<i> v<j>)* G``); without the grammar the answer is garbage."""
     import re
     problem = load_scenario('s2').problem()
-    for decoding in ('grammar', 'visible'):
+    for decoding in ('syntax', 'collision', 'guided'):
         planner = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
                                  base_url=tiny_server.base_url, model='tiny', samples=2,
                                  decoding=decoding)
         api, body, _ = planner.build_request(problem)
         assert api == 'completions' and body['prompt'].startswith('S 0.0 6.0 G -2.5 -7.0')
-        if decoding == 'grammar':
+        if decoding == 'syntax':
             assert 'obs ::= "o0" | "o1" | "o2"' in body['grammar']
         else:
             assert body['grammar'].startswith('root ::= " W" n0\n')
         res = run_planner(planner, problem, 30.0)
         answers = res.raw_output.split('\n---\n') if not res.ok else [res.raw_output]
         for text in answers:
-            assert re.fullmatch(r' ?W( o[0-2] v[0-7])* G', text), text
+            # collision: the grammar cannot remember visited corners, so a random model
+            # may loop until max_tokens cuts it (no G)
+            assert re.fullmatch(r' ?W( o[0-2] v[0-7])*( G)?' if decoding == 'collision'
+                                else r' ?W( o[0-2] v[0-7])* G', text), text
+            if decoding == 'collision' and text.endswith('G'):
+                assert problem.checker().path_free(parse_dialect(text, problem).waypoints)
         assert_safe(problem, res)
-        if decoding == 'visible':  # even a random model's own answer is collision-free
+        if decoding == 'guided':  # even a random model's own answer is collision-free
             assert res.ok and problem.checker().path_free(res.waypoints), res.raw_output
     free = create_planner('llm_openai', endpoint='llamacpp-fmp-small', grammar=False,
                           base_url=tiny_server.base_url, model='tiny', samples=2)
@@ -221,9 +227,9 @@ def test_shipped_gguf_tokenizer_matches_hugging_face(shipped_server):
 def test_served_gguf_answers_exactly_as_transformers(shipped_server):
     """Greedy answers of the served GGUF (llm_openai) equal those of the same model
     run by transformers (llm_local), scenario by scenario."""
-    local = create_planner('llm_local', samples=1, decoding='grammar')
+    local = create_planner('llm_local', samples=1, decoding='syntax')
     served = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
-                            base_url=shipped_server.base_url, decoding='grammar')
+                            base_url=shipped_server.base_url, decoding='syntax')
     problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
     problems += [random_scenario(i).problem() for i in range(8)]
     for p in problems:
@@ -232,11 +238,12 @@ def test_served_gguf_answers_exactly_as_transformers(shipped_server):
         assert_safe(p, b)
 
 
-def test_served_visible_grammar_gives_raw_valid_answers(shipped_server):
-    """The collision-aware GBNF grammar: the served model's own answers are collision-free
-    (before any repair) on the paper scenarios and random ones."""
+def test_served_guided_grammar_gives_raw_valid_answers(shipped_server):
+    """The guided GBNF grammar (collision + shortest-path progress): the served model's
+    own answers are collision-free (before any repair) on the paper scenarios and random
+    ones."""
     served = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
-                            base_url=shipped_server.base_url)
+                            base_url=shipped_server.base_url, decoding='guided')
     problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
     problems += [random_scenario(i).problem() for i in range(8)]
     for p in problems:

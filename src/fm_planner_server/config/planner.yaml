@@ -55,14 +55,25 @@
       device: cpu                   # cpu | cuda | auto
       seed: 0
       threads: 0                    # torch CPU threads (0 = torch default)
-      decoding: visible             # visible = only collision-free corners | grammar
+      decoding: collision           # the mask (fm_planner_llm.constrained): syntax = grammar only |
+                                    # collision = free unvisited corners, the model routes |
+                                    # guided = + shortest-path progress, the mask routes
     llm_openai:                     # any OpenAI-compatible server (config/endpoints.yaml)
       endpoint: llamacpp-fmp-small  # preset name; e.g. nim-llama-3.1-8b (NVIDIA_API_KEY)
       samples: 1
+      decoding: collision           # as llm_local's, sent as a llama.cpp grammar
       require_grammar: false        # true: fail when the server rejects the grammar
                                     # (false: unconstrained answers, decoding "none")
       record_path: ""               # JSONL record of every call ("" = off)
       replay_path: ""               # answer offline from such a record
+    corner_random:                  # model-free baseline: uniform choice under the mask
+      decoding: collision
+      seed: 0
+      samples: 4
+    corner_argmin:                  # model-free baseline: least segment + exact cost-to-go
+      decoding: collision
+      seed: 0
+      samples: 4
     vlm_openai:                     # bird's-eye map image + prompt (paper's VLM planner)
       endpoint: openai-gpt-4o
       few_shot: 3
