@@ -2,7 +2,7 @@
 
 Every search that bends a path only at the corners of the obstacles' clearance zones
 uses this module: the ``visibility`` planner (exact shortest polyline), the
-collision-aware decoding mask of the small model's dialect
+decoding masks of the small model's dialect (collision and guided modes)
 (:mod:`fm_planner_llm.constrained`) and the refiner's detours
 (:mod:`fm_planner_llm.refine`). The free-space tests are those of
 :class:`~fm_planner_core.planners.planar.PlanarWorld`: in the horizontal plane,

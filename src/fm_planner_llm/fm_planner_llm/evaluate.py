@@ -7,7 +7,9 @@ Usage::
                  [--planners llm_local corner_random corner_argmin]
                  [--baselines astar rrt greedy] [--baseline-random 100]
                  [--out docs/benchmarks/llm_small.md] [--rows out/evaluate_llm/rows.jsonl]
-                 [--resume]
+                 [--resume] [--card fm_planner_llm/models/fmp-planner-small/README.md]
+    evaluate_llm --render docs/benchmarks/llm_small.json --out docs/benchmarks/llm_small.md
+                 --card .../README.md      # re-render from the JSON, measuring nothing
 
 Every decoding mode (:mod:`fm_planner_llm.constrained`: ``syntax``, ``collision``,
 ``guided``) is measured with the model (``llm_local``) and with the model-free
@@ -198,6 +200,7 @@ def run(args) -> dict:
     from tqdm import tqdm
 
     from .backends.local import DEFAULT_MODEL_DIR, weights_sha256
+    commit = git_commit()  # the code measured: at the start (edits during a run don't count)
     model_dir = Path(args.model or DEFAULT_MODEL_DIR)
     sha = weights_sha256(model_dir)
     settings = {'samples': args.samples, 'temperature': args.temperature,
@@ -264,7 +267,7 @@ def run(args) -> dict:
     baselines = {b: {g: summarize([r for r in rows if r['planner'] == b and r['group'] == g])
                      for g in GROUPS} for b in args.baselines}
     command = 'evaluate_llm ' + ' '.join(shlex.quote(a) for a in (args.argv or []))
-    doc = {'commit': git_commit(), 'model': str(os.path.relpath(model_dir, Path.cwd())),
+    doc = {'commit': commit, 'model': str(os.path.relpath(model_dir, Path.cwd())),
            'model_id': model_id, 'model_sha256': sha, 'command': command.strip(),
            'date': time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime()),
            'machine': f'{platform.machine()}, {os.cpu_count()} CPU cores (shared), '
@@ -287,9 +290,36 @@ def run(args) -> dict:
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
         out.with_suffix('.json').write_text(json.dumps(doc, indent=1) + '\n')
-        out.write_text(markdown_report(doc))
+    render(doc, args.out, args.card)
     print(markdown_tables(results, baselines))
     return doc
+
+
+#: The model card's measured block lies between these lines (``--card``).
+CARD_BEGIN = '<!-- evaluate_llm: begin (generated from llm_small.json) -->'
+CARD_END = '<!-- evaluate_llm: end -->'
+
+
+def render(doc: dict, out: str = '', card: str = '') -> None:
+    """Write the Markdown report (``out``) and the model card's block (``card``) from
+    the JSON document ``doc``."""
+    if out:
+        Path(out).write_text(markdown_report(doc))
+    if card:
+        path = Path(card)
+        text = path.read_text()
+        if CARD_BEGIN not in text or CARD_END not in text:
+            raise SystemExit(f'{card}: no {CARD_BEGIN!r} ... {CARD_END!r} block')
+        head, rest = text.split(CARD_BEGIN, 1)
+        _, tail = rest.split(CARD_END, 1)
+        s = doc['settings']
+        block = (f"\n`{doc['command']}` (commit `{doc['commit'][:12]}`, weights sha256 "
+                 f"`{doc['model_sha256'][:16]}…`, {doc['date']}): {s['samples']} answers per "
+                 f"query, clearance {s['clearance']} m; `paper` = {len(s['paper'])} "
+                 f"scenarios x {s['paper_repeats']}, `heldout` = {s['heldout']} random "
+                 f"scenarios from seed {s['heldout_first_seed']}.\n\n"
+                 + markdown_tables(doc['results'], {}))
+        path.write_text(head + CARD_BEGIN + block + CARD_END + tail)
 
 
 def markdown_report(doc: dict) -> str:
@@ -358,8 +388,15 @@ def main(argv: list[str] | None = None) -> int:
                     help='per-query rows, appended as they finish')
     ap.add_argument('--resume', action='store_true',
                     help='skip the queries already in --rows (same weights and settings)')
+    ap.add_argument('--card', default='',
+                    help="also rewrite this model card's measured block (README.md)")
+    ap.add_argument('--render', default='', metavar='JSON',
+                    help='measure nothing: write --out and --card from this llm_small.json')
     args = ap.parse_args(argv)
     args.argv = sys.argv[1:] if argv is None else list(argv)
+    if args.render:
+        render(json.loads(Path(args.render).read_text()), args.out, args.card)
+        return 0
     run(args)
     return 0
 
