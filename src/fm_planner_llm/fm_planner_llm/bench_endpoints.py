@@ -43,6 +43,7 @@ from fm_planner_core.metrics import percentile
 from fm_planner_core.planning import PlanningError, create_planner, run_planner
 from fm_planner_core.scenarios import load_scenario
 
+from .constrained import DEFAULT_DECODING
 from .endpoints import EndpointConfig, load_endpoints
 
 #: Paper Table 1: SR [%] and PL [m] for 2 obstacles (S1) and 3 obstacles (S2).
@@ -173,7 +174,11 @@ def to_markdown(rows: list[Row], meta: dict) -> str:
            'machine (the paper reports ~9.4–9.8 s for Llama-3.1-8B); raw valid: the '
            "model's own waypoints before any repair are collision-free; fallback: trials "
            'answered by the A* fallback instead. Paper columns: Table 1 of the paper '
-           '(2 m cubes in Gazebo, so PL is comparable only roughly).', '',
+           '(2 m cubes in Gazebo, so PL is comparable only roughly). The shipped small '
+           f'model decodes with its default mask, `{DEFAULT_DECODING}` (corners reached by '
+           'collision-free segments, none twice; nothing about distance to the goal: '
+           'the model chooses the route; see fm_planner_llm/constrained.py and '
+           'docs/benchmarks/llm_small.md for every mode beside model-free baselines).', '',
            '| planner | model | scen. | SR | PL [m] | latency p50 [s] | p95 [s] | raw valid '
            '| fallback | paper SR | paper PL [m] | notes |',
            '|---|---|---|---|---|---|---|---|---|---|---|---|']
