@@ -219,7 +219,8 @@ class ExecutorNode(Node):
                               land_at_goal=p['land_at_goal'], auto_start=p['auto_start'],
                               link_timeout=p['link_timeout'],
                               pre_stream_time=p['pre_stream_time'],
-                              setpoint_period=1.0 / p['setpoint_rate_hz'])
+                              setpoint_period=1.0 / p['setpoint_rate_hz'],
+                              ground_z=p['local_origin_enu'][2])
 
     def _on_set_parameters(self, params) -> SetParametersResult:
         new = dict(self._p)
@@ -263,6 +264,8 @@ class ExecutorNode(Node):
         vehicle = self.frame.vehicle(self.link.snapshot())
         with self._lock:
             out = self.controller.step(now, vehicle)
+            # The ground measured at arming: every z from here on is relative to it.
+            self.frame.ground_offset = self.controller.ground_offset
         # Commands before the setpoint: a refusal must not hinge on packet order.
         for cmd in out.commands:
             self.link.send_command(cmd.command, cmd.params)
@@ -330,9 +333,12 @@ class ExecutorNode(Node):
             if ps.header.frame_id and ps.header.frame_id != frame:
                 frame = f'{frame} (pose {i}: {ps.header.frame_id})'
                 break
+        # When the planner published it: a latched path older than this executor is not
+        # an order to fly by itself (a restart must not relaunch an old mission).
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         with self._lock:
             try:
-                self.controller.set_path(pts, frame)
+                self.controller.set_path(pts, frame, stamp=stamp)
                 self.get_logger().info(f'path accepted: {len(pts)} poses in {frame!r}')
             except PathRejected as e:
                 if not pts:  # the planner's way of saying "no safe path: stop"

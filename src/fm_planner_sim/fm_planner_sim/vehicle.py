@@ -35,9 +35,11 @@ from .px4_model import Px4Model, Px4Params
 #: Built-in defaults; config/sim.yaml repeats them with comments.
 DEFAULTS: dict = {
     'link': {'host': '127.0.0.1', 'send_port': 14540, 'listen_port': 14580,
-             'bind_address': '0.0.0.0', 'sysid': 1, 'compid': 1},
+             'bind_address': '0.0.0.0', 'sysid': 1, 'compid': 1,
+             'statustext_to_gcs_only': True},
     'sim': {'scenario': 's1', 'start': None, 'start_yaw_deg': 0.0, 'speed_factor': 1.0,
-            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0, 'position_noise_std': 0.0,
+            'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0,
+            'estimator_bias_z_range': None, 'position_noise_std': 0.0,
             'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1},
     'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
@@ -122,6 +124,18 @@ class Simulator:
         self.bias = (0.0, 0.0, float(sim['estimator_bias_z']))
         if not math.isfinite(self.bias[2]):
             raise ConfigError('estimator_bias_z must be finite')
+        span = sim.get('estimator_bias_z_range')
+        if span is not None:
+            # PX4's ground z estimate differs per boot (SITL: -0.58..+0.71 m over 19
+            # boots): a bias drawn per boot, from its own seeded stream (repeatable).
+            try:
+                lo, hi = (float(v) for v in span)
+            except (TypeError, ValueError):
+                raise ConfigError(f'estimator_bias_z_range must be [lo, hi], got {span!r}')
+            if not (math.isfinite(lo) and math.isfinite(hi) and lo <= hi):
+                raise ConfigError(f'estimator_bias_z_range must be finite lo <= hi, got {span!r}')
+            draw = random.Random(f"bias-{int(sim['seed'])}").uniform(lo, hi)
+            self.bias = (0.0, 0.0, self.bias[2] + draw)
         # Estimator error: a first-order Gauss-Markov drift (std sigma, time constant tau),
         # seeded, so runs are repeatable; sigma 0 = a perfect estimate.
         self.noise_std = float(sim['position_noise_std'])
@@ -145,7 +159,8 @@ class Simulator:
         self.link = MavlinkLink(str(link['host']), int(link['send_port']),
                                 int(link['listen_port']), str(link['bind_address']),
                                 int(link['sysid']), int(link['compid']))
-        self.server = MavlinkServer(self.link, self.model, cfg['telemetry'], log)
+        self.server = MavlinkServer(self.link, self.model, cfg['telemetry'], log,
+                                    bool(link['statustext_to_gcs_only']))
         self.t = 0.0
         self.steps = 0
         self.cmd = ControlCommand(motors=False)
@@ -217,7 +232,7 @@ class RosBridge:
 
     def __init__(self, sim: Simulator, ros_args: list[str], publish_clock: bool):
         import rclpy
-        from rclpy.executors import SingleThreadedExecutor
+        from fm_planner_ros.spinner import BackgroundSpinner
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
                                qos_profile_sensor_data)
         from rclpy.signals import SignalHandlerOptions
@@ -257,21 +272,8 @@ class RosBridge:
             o.size.x, o.size.y, o.size.z = b.size
             arr.obstacles.append(o)
         self.obst_pub.publish(arr)
-        self.executor = SingleThreadedExecutor()
-        self.executor.add_node(self.node)
-        import threading
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._spin, daemon=True)
-        self._thread.start()
-
-    def _spin(self) -> None:
-        # Only the node's own services (parameters) need spinning; a short timeout lets
-        # close() stop and join this thread before the node is destroyed.
-        try:
-            while not self._stop.is_set() and self._rclpy.ok():
-                self.executor.spin_once(timeout_sec=0.1)
-        except Exception:  # context shut down under us: nothing left to serve
-            pass
+        # Only the node's own services (parameters) need spinning.
+        self.spinner = BackgroundSpinner(self.node, period=0.1)
 
     def log(self, line: str) -> None:
         self.node.get_logger().info(line)
@@ -321,11 +323,9 @@ class RosBridge:
             self.publish_report(self.sim.truth.report)
 
     def close(self) -> None:
-        self._stop.set()
-        self._thread.join(2.0)
         try:
-            self.executor.shutdown(timeout_sec=1.0)
-        except Exception:  # already shut down
+            self.spinner.stop()
+        except Exception:  # noqa: BLE001 - already shut down
             pass
         self.node.destroy_node()
         self._rclpy.try_shutdown()
