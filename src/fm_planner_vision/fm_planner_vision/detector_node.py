@@ -17,13 +17,12 @@ from __future__ import annotations
 import time
 
 import numpy as np
-import rclpy
+from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from fm_planner_ros.node import run_node
+from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
-from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                SetParametersResult)
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
@@ -43,65 +42,63 @@ from .tracking import TrackerConfig
 _THROTTLE = 5.0  # [s] between repeats of one warning
 
 
-def _fp(lo, hi, step=0.0):
-    return [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=float(step))]
-
-
-def _int(lo, hi, step=1):
-    return [IntegerRange(from_value=int(lo), to_value=int(hi), step=int(step))]
-
-
-# name: (default, description, range or None, read_only)
-PARAMS = {
-    'backend': ('depth', "detector backend: 'depth' (no weights) or 'yolo_onnx'", None, True),
-    'model_path': ('', 'YOLOv8/YOLO11 .onnx file (backend yolo_onnx)', None, True),
-    'classes': (['__all__'], "class names or ids to keep (yolo_onnx); ['__all__'] = all",
-                None, True),
-    'onnx_runtime': ('opencv', "'opencv' (OpenCV DNN) or 'onnxruntime'", None, True),
-    'imgsz': (640, 'network input size [px] (yolo_onnx)', _int(32, 2048, 32), True),
-    'confidence_threshold': (0.25, 'least detection confidence kept [0-1]', _fp(0, 1), False),
-    'iou_threshold': (0.45, 'NMS IoU threshold (yolo_onnx) [0-1]', _fp(0, 1), False),
-    'depth_unit_scale': (0.001, 'metres per unit of integer depth (16UC1: 0.001)',
-                         _fp(1e-6, 1.0), False),
-    'min_range': (0.3, 'nearest depth used [m]', _fp(0.0, 20.0), False),
-    'max_range': (8.0, 'farthest depth used [m]', _fp(0.1, 50.0), False),
-    'floor_height': (0.10, 'points below this map z are floor [m]', _fp(-1.0, 2.0), False),
-    'max_height': (3.0, 'points above this map z are ignored [m]', _fp(0.1, 50.0), False),
-    'roi': ([0.0], 'map crop [xmin, xmax, ymin, ymax, zmin, zmax] [m]; [0.0] = none',
-            None, False),
-    'min_region_px': (300, 'smallest obstacle region at full resolution [px]',
-                      _int(1, 1000000), False),
-    'edge_rel': (0.04, 'relative depth jump that separates regions', _fp(0.001, 1.0), False),
-    'max_obstacle_size': (3.0, 'wider regions are structure (walls) [m]', _fp(0.1, 50.0), False),
-    'max_obstacle_height': (2.5, 'taller regions are structure [m]', _fp(0.1, 50.0), False),
-    'downsample': (2, 'process every n-th pixel (1, 2 or 4)', _int(1, 4), False),
-    'median_ksize': (5, 'depth median filter size (0, 3 or 5)', _int(0, 5), False),
-    'reject_side_regions': (True, 'drop regions touching the left/right image border (wall '
-                            'patches beside near obstacles); with an roi only those '
-                            'farther than side_cut_max_range', None, False),
-    'side_cut_max_range': (3.0, 'with an roi, regions cut by a side border are reported as '
-                           'partial boxes up to this range [m]', _fp(0.0, 20.0), False),
-    'noise_coeff': (0.005, 'expected depth noise sigma = 0.002 + coeff * z^2 [1/m]',
-                    _fp(0.0, 1.0), False),
-    'sync_slop': (0.02, 'largest stamp difference of colour, depth and info [s]',
-                  _fp(0.0, 1.0), False),
-    'sync_queue_size': (10, 'messages kept per synchronised stream', _int(1, 100), True),
-    'pose_topic': ('vehicle/pose', 'vehicle pose (PoseStamped, map ENU)', None, True),
-    'pose_buffer_length': (2.0, 'pose history kept [s]', _fp(0.1, 60.0), False),
-    'pose_tolerance': (0.1, 'how far an image stamp may lie outside the pose history [s]',
-                       _fp(0.0, 5.0), False),
-    'tracker_confirm_frames': (3, 'frames an obstacle must be seen before it is published (k)',
-                               _int(1, 100), False),
-    'tracker_max_misses': (5, 'expected-but-unseen frames before it is dropped (m)',
-                           _int(1, 1000), False),
-    'tracker_gate': (0.6, 'association gate on the horizontal centre distance [m]',
-                     _fp(0.01, 10.0), False),
-    'tracker_smoothing': (0.3, 'weight of a new observation (1 = no smoothing)',
-                          _fp(0.01, 1.0), False),
-    'camera_mount_xyz': ([0.1, 0.0, 0.0], 'camera in base_link (FLU) [m]', None, True),
-    'camera_mount_rpy': ([0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]', None, True),
-    'map_frame': ('map', 'frame of the published obstacles', None, True),
-}
+#: The detector's parameters.
+PARAMS = (
+    ParamSpec('backend', 'depth', "detector backend: 'depth' (no weights) or 'yolo_onnx'",
+              choices=('depth', 'yolo_onnx'), read_only=True),
+    ParamSpec('model_path', '', 'YOLOv8/YOLO11 .onnx file (backend yolo_onnx)', read_only=True),
+    ParamSpec('classes', ['__all__'], "class names or ids to keep (yolo_onnx); ['__all__'] = all",
+              read_only=True),
+    ParamSpec('onnx_runtime', 'opencv', "'opencv' (OpenCV DNN) or 'onnxruntime'",
+              choices=('opencv', 'onnxruntime'), read_only=True),
+    ParamSpec('imgsz', 640, 'network input size [px] (yolo_onnx)', 32, 2048, read_only=True),
+    ParamSpec('confidence_threshold', 0.25, 'least detection confidence kept [0-1]', 0, 1),
+    ParamSpec('iou_threshold', 0.45, 'NMS IoU threshold (yolo_onnx) [0-1]', 0, 1),
+    ParamSpec('depth_unit_scale', 0.001, 'metres per unit of integer depth (16UC1: 0.001)',
+              1e-6, 1.0),
+    ParamSpec('min_range', 0.3, 'nearest depth used [m]', 0.0, 20.0),
+    ParamSpec('max_range', 8.0, 'farthest depth used [m]', 0.1, 50.0),
+    ParamSpec('floor_height', 0.10, 'points below this map z are floor [m]', -1.0, 2.0),
+    ParamSpec('max_height', 3.0, 'points above this map z are ignored [m]', 0.1, 50.0),
+    ParamSpec('roi', [0.0], 'map crop [xmin, xmax, ymin, ymax, zmin, zmax] [m]; [0.0] = none'),
+    ParamSpec('min_region_px', 300, 'smallest obstacle region at full resolution [px]',
+              1, 1000000),
+    ParamSpec('edge_rel', 0.04, 'relative depth jump that separates regions', 0.001, 1.0),
+    ParamSpec('max_obstacle_size', 3.0, 'wider regions are structure (walls) [m]', 0.1, 50.0),
+    ParamSpec('max_obstacle_height', 2.5, 'taller regions are structure [m]', 0.1, 50.0),
+    ParamSpec('downsample', 2, 'process every n-th pixel (1, 2 or 4)', 1, 4),
+    ParamSpec('median_ksize', 5, 'depth median filter size (0, 3 or 5)', 0, 5),
+    ParamSpec('reject_side_regions',
+              True, 'drop regions touching the left/right image border (wall '
+              'patches beside near obstacles); with an roi only those '
+              'farther than side_cut_max_range'),
+    ParamSpec('side_cut_max_range',
+              3.0, 'with an roi, regions cut by a side border are reported as '
+              'partial boxes up to this range [m]', 0.0, 20.0),
+    ParamSpec('noise_coeff', 0.005, 'expected depth noise sigma = 0.002 + coeff * z^2 [1/m]',
+              0.0, 1.0),
+    ParamSpec('sync_slop', 0.02, 'largest stamp difference of colour, depth and info [s]',
+              0.0, 1.0),
+    ParamSpec('sync_queue_size', 10, 'messages kept per synchronised stream',
+              1, 100, read_only=True),
+    ParamSpec('pose_topic', 'vehicle/pose', 'vehicle pose (PoseStamped, map ENU)', read_only=True),
+    ParamSpec('pose_buffer_length', 2.0, 'pose history kept [s]', 0.1, 60.0),
+    ParamSpec('pose_tolerance', 0.1, 'how far an image stamp may lie outside the pose history [s]',
+              0.0, 5.0),
+    ParamSpec('tracker_confirm_frames', 3, 'frames an obstacle must be seen before it is '
+              'published (k)', 1, 100),
+    ParamSpec('tracker_max_misses', 5, 'expected-but-unseen frames before it is dropped (m)',
+              1, 1000),
+    ParamSpec('tracker_gate', 0.6, 'association gate on the horizontal centre distance [m]',
+              0.01, 10.0),
+    ParamSpec('tracker_smoothing', 0.3, 'weight of a new observation (1 = no smoothing)',
+              0.01, 1.0),
+    ParamSpec('camera_mount_xyz', [0.1, 0.0, 0.0], 'camera in base_link (FLU) [m]',
+              length=3, read_only=True),
+    ParamSpec('camera_mount_rpy', [0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]',
+              length=3, read_only=True),
+    ParamSpec('map_frame', 'map', 'frame of the published obstacles', read_only=True),
+)
 
 
 def image_to_array(msg: Image) -> np.ndarray:
@@ -136,15 +133,9 @@ class ObstacleDetectorNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('obstacle_detector', **kwargs)
-        for name, (default, desc, rng, ro) in PARAMS.items():
-            d = ParameterDescriptor(description=desc, read_only=ro)
-            if rng and isinstance(rng[0], FloatingPointRange):
-                d.floating_point_range = rng
-            elif rng:
-                d.integer_range = rng
-            self.declare_parameter(name, default, d)
-        self._validate(self._values({}))  # raises on bad launch parameters
-        p = self._values({})
+        self.params = NodeParameters(self, PARAMS, validator=self._validated,
+                                     on_change=self._on_params)
+        p = self.params.values
         mount = Mount(tuple(p['camera_mount_xyz']), tuple(p['camera_mount_rpy']))
         depth_cfg, trk_cfg = self._configs(p)
         classes = [c for c in p['classes'] if c != '__all__']
@@ -157,7 +148,6 @@ class ObstacleDetectorNode(Node):
         self.poses = PoseBuffer(p['pose_buffer_length'], p['pose_tolerance'])
         self.unit_scale = p['depth_unit_scale']
         self.frame_id = p['map_frame']
-        self.add_on_set_parameters_callback(self._on_set)
 
         self.sync = ApproximateSync(3, p['sync_slop'], p['sync_queue_size'], self._on_frame)
         self._last = {'color': 0.0, 'depth': 0.0, 'info': 0.0}
@@ -189,11 +179,6 @@ class ObstacleDetectorNode(Node):
             f"k={trk_cfg.confirm_frames} m={trk_cfg.max_misses}")
 
     # ------------------------------------------------------------ parameters
-    def _values(self, changes: dict) -> dict:
-        vals = {n: self.get_parameter(n).value for n in PARAMS}
-        vals.update(changes)
-        return vals
-
     @staticmethod
     def _configs(p: dict) -> tuple[DepthConfig, TrackerConfig]:
         roi = list(p['roi'])
@@ -216,25 +201,16 @@ class ObstacleDetectorNode(Node):
                             p['tracker_gate'], p['tracker_smoothing'])
         return depth, trk
 
-    def _validate(self, p: dict) -> None:
-        if p['backend'] not in ('depth', 'yolo_onnx'):
-            raise ValueError(f"backend must be 'depth' or 'yolo_onnx', got {p['backend']!r}")
-        if p['onnx_runtime'] not in ('opencv', 'onnxruntime'):
-            raise ValueError("onnx_runtime must be 'opencv' or 'onnxruntime'")
-        if len(p['camera_mount_xyz']) != 3 or len(p['camera_mount_rpy']) != 3:
-            raise ValueError('camera_mount_xyz and camera_mount_rpy need 3 values each')
+    @classmethod
+    def _validated(cls, p: dict) -> dict:
+        """``p`` (types, ranges, choices checked) when its values fit together."""
         if not p['pose_topic']:
             raise ValueError('pose_topic must not be empty')
-        self._configs(p)
+        cls._configs(p)
+        return p
 
-    def _on_set(self, params) -> SetParametersResult:
-        changes = {q.name: q.value for q in params if q.name in PARAMS}
-        try:
-            p = self._values(changes)
-            self._validate(p)
-            depth_cfg, trk_cfg = self._configs(p)
-        except (ValueError, TypeError) as e:
-            return SetParametersResult(successful=False, reason=str(e))
+    def _on_params(self, p: dict, changes: set) -> None:
+        depth_cfg, trk_cfg = self._configs(p)
         self.pipeline.depth_config = depth_cfg
         if hasattr(self.pipeline.backend, 'config'):
             self.pipeline.backend.config = depth_cfg
@@ -248,7 +224,6 @@ class ObstacleDetectorNode(Node):
             self.pipeline.backend.conf_threshold = p['confidence_threshold']
         if 'iou_threshold' in changes and p['backend'] != 'depth':
             self.pipeline.backend.iou_threshold = p['iou_threshold']
-        return SetParametersResult(successful=True)
 
     # ------------------------------------------------------------ inputs
     def _on_pose(self, msg: PoseStamped) -> None:
@@ -358,24 +333,9 @@ class ObstacleDetectorNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args)
-    node = None
-    try:
-        try:
-            node = ObstacleDetectorNode()
-        except (ValueError, RuntimeError) as e:  # bad parameters, model that won't load
-            import sys
-            print(f'obstacle_detector: {e}', file=sys.stderr)
-            return 2
-        executor = MultiThreadedExecutor(num_threads=2)
-        executor.add_node(node)
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    # ValueError: bad parameters; RuntimeError: a model that won't load.
+    return run_node(ObstacleDetectorNode, 'obstacle_detector', args=args, threads=2,
+                    fatal=(ValueError, RuntimeError))
 
 
 if __name__ == '__main__':
