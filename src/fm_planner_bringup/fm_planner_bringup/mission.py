@@ -31,6 +31,7 @@ from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
 from fm_planner_ros.runtime import executable, free_udp_port
+from fm_planner_ros.spinner import BackgroundSpinner
 from fm_planner_core.scenarios import load_scenario
 
 from .launcher import ProcessFailure, ProcessSpec, Supervisor
@@ -218,18 +219,7 @@ class MissionMonitor:
         n.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, 10)
         self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
         self._PoseStamped = PoseStamped
-        self._executor = rclpy.executors.SingleThreadedExecutor(context=self.ctx)
-        self._executor.add_node(n)
-        self._spin = threading.Thread(target=self._spin_loop, daemon=True)
-        self._running = True
-        self._spin.start()
-
-    def _spin_loop(self):
-        while self._running and self.ctx.ok():
-            try:
-                self._executor.spin_once(timeout_sec=0.1)
-            except Exception:  # shutdown races
-                break
+        self._spinner = BackgroundSpinner(n, context=self.ctx, period=0.1)
 
     def _on_state(self, msg):
         with self.lock:
@@ -312,8 +302,7 @@ class MissionMonitor:
                        self.node.resolve_topic_name('goal_pose')))
 
     def close(self):
-        self._running = False
-        self._spin.join(timeout=2.0)
+        self._spinner.stop()
         self.node.destroy_node()
         import rclpy
         rclpy.try_shutdown(context=self.ctx)

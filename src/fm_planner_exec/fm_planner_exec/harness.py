@@ -47,7 +47,7 @@ class Observer:
 
     def __init__(self, context=None, name: str = 'flight_observer'):
         import rclpy
-        from rclpy.executors import SingleThreadedExecutor
+        from fm_planner_ros.spinner import BackgroundSpinner
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
                                qos_profile_sensor_data)
         from geometry_msgs.msg import PoseStamped
@@ -75,16 +75,7 @@ class Observer:
                                       qos_profile_sensor_data)
         self.node.create_subscription(PoseStamped, 'vehicle/pose', self._on_vehicle_pose,
                                       qos_profile_sensor_data)
-        self.executor = SingleThreadedExecutor(context=context)
-        self.executor.add_node(self.node)
-        self._thread = threading.Thread(target=self._spin, daemon=True)
-        self._thread.start()
-
-    def _spin(self):
-        try:
-            self.executor.spin()
-        except Exception:   # shutdown races end the spin thread
-            pass
+        self.spinner = BackgroundSpinner(self.node, context=context)
 
     def _on_state(self, m):
         with self.lock:
@@ -203,7 +194,7 @@ class Observer:
 
     def close(self) -> None:
         try:
-            self.executor.shutdown(timeout_sec=1.0)
-        except Exception:
+            self.spinner.stop()
+        except Exception:  # noqa: BLE001 - context already shut down
             pass
         self.node.destroy_node()
