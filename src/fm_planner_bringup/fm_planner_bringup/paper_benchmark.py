@@ -437,17 +437,25 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
-def main(argv=None) -> int:
+def start_run(argv, parser: argparse.ArgumentParser, tool: str):
+    """What every benchmark of missions does first: parse ``argv``, take a DDS domain of
+    its own (unless the user chose one: flights must not hear any other ROS graph on this
+    host, e.g. a demo or a second benchmark), create ``--out`` and read its results.
+
+    Returns ``(args, out, results path, results, provenance)``.
+    """
     argv = list(sys.argv[1:] if argv is None else argv)
-    args = build_parser().parse_args(argv)
-    # A DDS domain of its own (unless the user chose one): flights must not hear any other
-    # ROS graph on this host, e.g. a demo or a second benchmark.
+    args = parser.parse_args(argv)
     os.environ.setdefault('ROS_DOMAIN_ID', str(100 + os.getpid() % 100))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     res_path = out / 'results.jsonl'
-    results = load_results(res_path)
-    prov = provenance(argv, out)
+    return args, out, res_path, load_results(res_path), provenance(argv, out, tool)
+
+
+def main(argv=None) -> int:
+    args, out, res_path, results, prov = start_run(argv, build_parser(),
+                                                   'fm_planner_bringup.paper_benchmark')
     if not args.report_only:
         from tqdm import tqdm
         try:

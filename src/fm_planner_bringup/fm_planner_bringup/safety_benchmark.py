@@ -30,7 +30,7 @@ from pathlib import Path
 from fm_planner_core.scenarios import random_scenario, save_scenario
 
 from .mission import MissionOptions, run_mission
-from .paper_benchmark import _fmt, _short, load_results, provenance
+from .paper_benchmark import _fmt, _short, start_run
 
 PAPER_SCENARIOS = ('s1', 's2', 'obs4', 'obs5', 't1', 't2', 't3')
 #: condition name -> (planner delay [s], CPU hog on every core)
@@ -167,13 +167,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    args = build_parser().parse_args(argv)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    prov = provenance(argv, out, tool='fm_planner_bringup.safety_benchmark')
-    path = out / 'results.jsonl'
-    results = load_results(path)
+    args, out, path, results, prov = start_run(argv, build_parser(),
+                                               'fm_planner_bringup.safety_benchmark')
     if not args.report_only:
         # Rows of other commits are kept (the table names every commit that flew) unless
         # --refly-other-commits: a long benchmark must survive commits made meanwhile.

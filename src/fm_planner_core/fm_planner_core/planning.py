@@ -163,7 +163,8 @@ class PlanReport:
     path_length: float = 0.0
 
 
-def _with_endpoints(problem: 'PlanningProblem', pts) -> list:
+def with_endpoints(problem: 'PlanningProblem', pts) -> list[Waypoint]:
+    """``pts`` with the exact start/goal added where they are missing (nothing moved)."""
     pts = [tuple(float(v) for v in p) for p in pts]
     if not pts or math.dist(pts[0], problem.start) > 1e-9:
         pts.insert(0, tuple(problem.start))
@@ -177,7 +178,7 @@ def attribute(result: 'PlanResult', problem: 'PlanningProblem', requested: str,
     """The :class:`PlanReport` of a finished result (see :func:`run_planner`)."""
     info = result.info
     raw = [w for w in result.waypoints if len(w) == 3]
-    raw_pts = _with_endpoints(problem, raw) if raw else []
+    raw_pts = with_endpoints(problem, raw) if raw else []
     try:
         raw_ok = bool(raw_pts) and problem.checker().path_free(raw_pts)
     except (TypeError, ValueError):
@@ -186,7 +187,7 @@ def attribute(result: 'PlanResult', problem: 'PlanningProblem', requested: str,
     shortcut = bool(info.get('shortcut', False))
     if result.ok and raw_ok and not repaired and not shortcut and 'shortcut' not in info:
         # A valid answer whose returned corners are fewer than its own: shortcuts.
-        sparse = _with_endpoints(problem, info.get('refined_waypoints', raw))
+        sparse = with_endpoints(problem, info.get('refined_waypoints', raw))
         shortcut = len(sparse) < len(raw_pts)
     return PlanReport(
         planner_requested=requested, planner_used=result.planner_id,

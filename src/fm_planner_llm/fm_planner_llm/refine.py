@@ -40,7 +40,8 @@ import numpy as np
 
 from fm_planner_core.corner_graph import CornerGraph, inflated_vertices, zone_corners
 from fm_planner_core.geometry import CollisionChecker, interpolate, path_length, simplify
-from fm_planner_core.planning import ErrorCode, PlanningError, PlanningProblem
+from fm_planner_core.planning import (ErrorCode, PlanningError, PlanningProblem,
+                                      with_endpoints)
 from fm_planner_core.planners.planar import PlanarWorld
 
 #: Extra distance beyond the clearance for pushed points and detour vertices [m].
@@ -66,17 +67,6 @@ class RefineResult:
     @property
     def length(self) -> float:
         return path_length(self.path)
-
-
-def with_endpoints(problem: PlanningProblem, waypoints: Sequence[Sequence[float]]
-                   ) -> list[tuple[float, float, float]]:
-    """``waypoints`` with the exact start/goal added where they are missing (no moving)."""
-    pts = [tuple(float(v) for v in p) for p in waypoints]
-    if not pts or math.dist(pts[0], problem.start) > 1e-9:
-        pts.insert(0, tuple(problem.start))
-    if math.dist(pts[-1], problem.goal) > 1e-9:
-        pts.append(tuple(problem.goal))
-    return pts
 
 
 def raw_valid(problem: PlanningProblem, waypoints: Sequence[Sequence[float]],
