@@ -293,8 +293,8 @@ def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_conte
         'local_origin_enu': f'[{origin[0]}, {origin[1]}, {origin[2]}]',
         'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
         'geofence.y': f'[{b.ymin - 0.5}, {b.ymax + 0.5}]'}), 'executor')
-    planner_yaml = Path(get_package_share_directory('fm_planner_llm')) / 'config' / 'planner.yaml'
-    processes.start([executable('fm_planner_llm', 'planner'), '--ros-args', '--params-file',
+    planner_yaml = Path(get_package_share_directory('fm_planner_server')) / 'config' / 'planner.yaml'
+    processes.start([executable('fm_planner_server', 'planner'), '--ros-args', '--params-file',
                      planner_yaml, '-p', 'default_planner:=astar', '-p', 'planners:=[astar]'],
                     'planner')
     obs = Observer(rclpy_context)

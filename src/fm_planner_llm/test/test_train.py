@@ -1,6 +1,7 @@
 """Fine-tuning end to end on tiny configs: LoRA on a random Llama, and from scratch."""
 
 import json
+import re
 
 import pytest
 
@@ -98,11 +99,13 @@ def test_from_scratch_end_to_end(tmp_path):
     planner = create_planner('llm_local', model_path=str(out), samples=3)
     assert planner.format == 'dialect'
     res = run_planner(planner, load_scenario('s1').problem(), timeout=30.0)
-    # 4 steps teach nothing, but every answer is well-formed dialect (grammar mask),
-    # and the result is either a checked path or a typed failure.
+    # 4 steps teach nothing, but every answer is well-formed dialect (the mask allows
+    # only grammatical words: W, corner pairs, G), and the result is either a checked
+    # path or a typed failure. Under the default 'collision' mask an answer may stop at a
+    # dead end (no free corner left and the goal out of sight) before its G.
     assert res.ok or res.error == ErrorCode.NO_VALID_PATH
     for text in (res.info.get('texts') or res.raw_output.split('\n---\n')):
-        assert text.startswith('W') and text.endswith('G'), text
+        assert re.fullmatch(r'W( o\d+ v\d+)*( G)?', text), text
 
 
 def test_bad_arguments_are_refused(tmp_path):
