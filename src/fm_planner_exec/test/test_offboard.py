@@ -150,7 +150,9 @@ def test_pilot_takeover_stops_commanding():
     assert ctrl.state == State.ABORTED and all(o.setpoint is None for _, o in outs)
 
 
-def test_failsafe_rtl_is_not_fought():
+def _following_then_rtl(seconds: float):
+    """A controller following a path when PX4's failsafe switches to RTL; ``seconds``
+    simulated after that."""
     fake = FakePX4()
     ctrl = _ctrl()
     ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
@@ -158,7 +160,12 @@ def test_failsafe_rtl_is_not_fought():
 
     def failsafe(f, c):
         f.mode = RTL
-    run(ctrl, fake, fake.t + 3.0, hooks={fake.t + 0.2: failsafe})
+    run(ctrl, fake, fake.t + seconds, hooks={fake.t + 0.2: failsafe})
+    return fake, ctrl
+
+
+def test_failsafe_rtl_is_not_fought():
+    fake, ctrl = _following_then_rtl(3.0)
     assert ctrl.state == State.ABORTED and 'AUTO.RTL' in ctrl.detail
     assert fake.mode == RTL
 
@@ -422,14 +429,7 @@ def test_plan_for_a_new_goal_after_landing_starts_by_itself():
 
 
 def test_after_failsafe_rtl_a_replan_for_the_same_goal_does_not_re_arm():
-    fake = FakePX4()
-    ctrl = _ctrl()
-    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)])
-    run(ctrl, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
-
-    def failsafe(f, c):
-        f.mode = RTL
-    run(ctrl, fake, fake.t + 2.0, hooks={fake.t + 0.2: failsafe})
+    fake, ctrl = _following_then_rtl(2.0)
     assert ctrl.state == State.ABORTED
     outs = []
     for k in range(30):             # RTL descends and disarms; the planner keeps replanning

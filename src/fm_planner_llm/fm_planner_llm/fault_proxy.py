@@ -131,6 +131,15 @@ class ProxyHandler(BaseHTTPRequestHandler):
         self.wfile.flush()
         self.close_connection = True
 
+    def _json_head(self, status: int, length: int, close: bool) -> None:
+        """Status line and headers of a JSON body of ``length`` bytes (sent or not)."""
+        self.send_response(status)
+        self.send_header('Content-Type', 'application/json')
+        self.send_header('Content-Length', str(length))
+        if close:
+            self.send_header('Connection', 'close')
+        self.end_headers()
+
     def _reset(self) -> None:
         """Abort the TCP connection (RST), as a crashed server's kernel does."""
         try:
@@ -279,29 +288,18 @@ class ProxyHandler(BaseHTTPRequestHandler):
                 'content', DEFAULT_GARBAGE_CONTENT)))
         elif mode == 'truncate':
             data = resp.content
-            self.send_response(resp.status_code)
-            self.send_header('Content-Type', 'application/json')
-            self.send_header('Content-Length', str(len(data)))
-            self.send_header('Connection', 'close')
-            self.end_headers()
+            self._json_head(resp.status_code, len(data), close=True)
             self.wfile.write(data[:len(data) // 2])
             self.wfile.flush()
             self.close_connection = True
         elif mode == 'drop_mid':
             data = resp.content
-            self.send_response(resp.status_code)
-            self.send_header('Content-Type', 'application/json')
-            self.send_header('Content-Length', str(len(data)))
-            self.end_headers()
+            self._json_head(resp.status_code, len(data), close=False)
             self.wfile.write(data[:len(data) // 2])
             self._reset()
         elif mode == 'drip':
             data = resp.content
-            self.send_response(resp.status_code)
-            self.send_header('Content-Type', 'application/json')
-            self.send_header('Content-Length', str(len(data)))
-            self.send_header('Connection', 'close')
-            self.end_headers()
+            self._json_head(resp.status_code, len(data), close=True)
             step = max(1, int(fault.get('chunk', 8)))
             delay = float(fault.get('delay_s', 0.5))
             for i in range(0, len(data), step):

@@ -17,6 +17,8 @@ import sys
 import time
 from pathlib import Path
 
+from fm_planner_core.processes import kill_group
+
 import httpx
 
 
@@ -114,12 +116,7 @@ class LlamaServer:
 
     def kill(self) -> None:
         """SIGKILL the server (a crash, for fault tests)."""
-        if self.proc is not None and self.proc.poll() is None:
-            try:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            self.proc.wait(10)
+        kill_group(self.proc, 10)
 
     def stop(self) -> None:
         if self.proc is not None and self.proc.poll() is None:

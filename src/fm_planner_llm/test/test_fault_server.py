@@ -18,7 +18,7 @@ import pytest
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create_planner,
                                       run_planner)
 from fm_planner_core.scenarios import load_scenario
-from fm_planner_ros.testing import wait_for
+from fm_planner_ros.testing import assert_safe as check_safe, wait_for
 from fm_planner_llm.backends.openai_transport import EndpointClient, FieldRejected
 from fm_planner_llm.endpoints import EndpointConfig
 from fm_planner_llm.fault_proxy import DEFAULT_GARBAGE_CONTENT, FaultProxyControl
@@ -77,12 +77,7 @@ def endpoint(url, **kw):
 
 
 def assert_safe(problem, res):
-    if res.ok:
-        assert math.dist(res.path[0], problem.start) < 1e-6
-        assert math.dist(res.path[-1], problem.goal) < 1e-6
-        assert problem.checker().first_violation(res.path) is None
-    else:
-        assert res.path == [] and res.error in TYPED, (res.error, res.message)
+    check_safe(problem, res, TYPED)
 
 
 @pytest.mark.parametrize('name, spec, deadline', FAULTS, ids=[f[0] for f in FAULTS])

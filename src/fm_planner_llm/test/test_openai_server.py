@@ -7,11 +7,11 @@ it must plan S1.
 """
 
 import json
-import math
 
 import httpx
 import pytest
 
+from fm_planner_ros.testing import assert_safe
 from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create_planner,
                                       run_planner)
 from fm_planner_core.scenarios import load_scenario, random_scenario
@@ -35,16 +35,6 @@ def tiny_server(tmp_path_factory):
 
 
 # shipped_server (the shipped model behind llama.cpp): conftest.py
-
-
-def assert_safe(problem, res):
-    """Whatever came back, no invalid path left the planner."""
-    if res.ok:
-        assert math.dist(res.path[0], problem.start) < 1e-6
-        assert math.dist(res.path[-1], problem.goal) < 1e-6
-        assert problem.checker().first_violation(res.path) is None
-    else:
-        assert res.path == [] and res.error != ErrorCode.NONE
 
 
 def paper_planner(server, **kw):

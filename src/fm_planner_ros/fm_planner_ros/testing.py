@@ -62,3 +62,18 @@ def wait_for(predicate, timeout: float, period: float = 0.05) -> bool:
             return True
         time.sleep(period)
     return predicate()
+
+
+def assert_safe(problem, res, allowed_errors=None) -> None:
+    """Whatever a planner returned, no invalid path left it: a success starts at the
+    start, ends at the goal and passes the shared checker; a failure has no path and a
+    typed error (one of ``allowed_errors`` when given)."""
+    import math
+    if res.ok:
+        assert math.dist(res.path[0], problem.start) < 1e-6
+        assert math.dist(res.path[-1], problem.goal) < 1e-6
+        assert problem.checker().first_violation(res.path) is None
+    else:
+        assert res.path == [] and res.error != 0, (res.error, res.message)
+        if allowed_errors is not None:
+            assert res.error in allowed_errors, (res.error, res.message)

@@ -29,6 +29,8 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
+
+from fm_planner_core.processes import kill_group
 from typing import Optional, Sequence
 
 os.environ.setdefault('MAVLINK20', '1')
@@ -374,12 +376,7 @@ class Px4Sitl:
 
     def kill(self) -> None:
         """SIGKILL PX4 and its script at once (a crash of the autopilot)."""
-        if self.proc is not None and self.proc.poll() is None:
-            try:
-                os.killpg(self.proc.pid, signal.SIGKILL)
-            except ProcessLookupError:
-                pass
-            self.proc.wait(5.0)
+        kill_group(self.proc, 5.0)
 
     def __enter__(self) -> 'Px4Sitl':
         return self.start()

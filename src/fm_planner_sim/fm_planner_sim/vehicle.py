@@ -371,30 +371,25 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
+#: command-line flag -> (config section, key) it overrides when given.
+_FLAG_KEYS = {
+    'scenario': ('sim', 'scenario'), 'host': ('link', 'host'),
+    'send_port': ('link', 'send_port'), 'listen_port': ('link', 'listen_port'),
+    'speed_factor': ('sim', 'speed_factor'), 'start': ('sim', 'start'),
+    'failsafe': ('px4', 'failsafe_action'),
+    'arrival_tolerance': ('ground_truth', 'arrival_tolerance'), 'seed': ('sim', 'seed'),
+    'estimator_bias_z': ('sim', 'estimator_bias_z'),
+}
+
+
 def apply_flags(cfg: dict, a: argparse.Namespace) -> dict:
     """Overlay command-line flags on a config."""
-    if a.scenario is not None:
-        cfg['sim']['scenario'] = a.scenario
-    if a.host is not None:
-        cfg['link']['host'] = a.host
-    if a.send_port is not None:
-        cfg['link']['send_port'] = a.send_port
-    if a.listen_port is not None:
-        cfg['link']['listen_port'] = a.listen_port
-    if a.speed_factor is not None:
-        cfg['sim']['speed_factor'] = a.speed_factor
+    for flag, (section, key) in _FLAG_KEYS.items():
+        value = getattr(a, flag)
+        if value is not None:
+            cfg[section][key] = list(value) if isinstance(value, (list, tuple)) else value
     if a.clock:
         cfg['ros']['clock'] = True
-    if a.start is not None:
-        cfg['sim']['start'] = list(a.start)
-    if a.failsafe is not None:
-        cfg['px4']['failsafe_action'] = a.failsafe
-    if a.arrival_tolerance is not None:
-        cfg['ground_truth']['arrival_tolerance'] = a.arrival_tolerance
-    if a.seed is not None:
-        cfg['sim']['seed'] = a.seed
-    if a.estimator_bias_z is not None:
-        cfg['sim']['estimator_bias_z'] = a.estimator_bias_z
     k = float(cfg['sim']['speed_factor'])
     if not (math.isfinite(k) and 0.01 <= k <= 100.0):
         raise ConfigError(f'speed factor must be within 0.01..100, got {k}')
