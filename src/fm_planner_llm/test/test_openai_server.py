@@ -7,6 +7,7 @@ it must plan S1.
 """
 
 import json
+import math
 
 import httpx
 import pytest
