@@ -7,7 +7,6 @@ it must plan S1.
 """
 
 import json
-import math
 
 import httpx
 import pytest
