@@ -173,6 +173,9 @@ class ReplanPolicy:
             self.path, self.holding, self.pending = [tuple(p) for p in path], False, ''
             return Decision(Action.KEEP, 'new path')
         if not replan:
+            # Nothing was published for this goal yet: try again (obstacle estimates
+            # improve), without a hold (the vehicle is not flying a path for it).
+            self.pending = 'retry: no path for the goal yet'
             return Decision(Action.KEEP, 'no path for the new goal')
         # The path being flown is known to be unsafe and there is no new one: the
         # vehicle must hold (an empty path), and the planner keeps trying.

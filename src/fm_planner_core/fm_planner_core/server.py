@@ -424,6 +424,11 @@ class PlannerCore:
         vehicle = self._vehicle
         obstacles = list(self._obstacles or [])
         version = self._obstacles_version
+        if self._new_goal is not None and self._new_goal == self.policy.goal:
+            # The same goal again (a resend, e.g. by a mission that cannot tell whether
+            # its first one arrived): keep planning and flying it, never start over -
+            # a slow planner would otherwise be restarted by every resend and never answer.
+            self._new_goal = None
         if self._new_goal is not None and vehicle is not None:
             goal, self._new_goal = self._new_goal, None
             self._flying_seen = False
@@ -489,7 +494,7 @@ class PlannerCore:
                 if newer:
                     obstacles, version = list(self._obstacles or []), self._obstacles_version
                     vehicle = self._vehicle or vehicle
-                if self.policy.goal != goal or self._new_goal is not None:
+                if self.policy.goal != goal or self._new_goal not in (None, goal):
                     return  # superseded while planning: the worker takes the new goal
             if not (res.ok and newer):
                 break
@@ -506,7 +511,7 @@ class PlannerCore:
         with self._cond:
             self._assessed_version = version
         decision = self.policy.plan_done(res.ok, res.path, replan)
-        if self.policy.pending:   # a failed replan: retry after replan_min_interval
+        if self.policy.pending:   # a failed plan: retry after replan_min_interval
             self._due_at = self.policy.last_replan + config.replan_min_interval
         if res.ok:
             self._publish(res, why)

@@ -322,3 +322,38 @@ def test_a_vehicle_on_the_ground_below_the_floor_estimate_does_not_replan():
         assert not any('replanning' in t for _, t in logs)
     finally:
         core.stop()
+
+
+def test_a_resent_goal_does_not_restart_a_slow_plan():
+    """A mission resending its goal every few seconds must not livelock a slow planner."""
+    core, pub, logs = core_with(config(), delays={'visibility': 0.6})
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([])
+        for _ in range(6):                      # resent faster than the planner answers
+            core.on_goal((0.0, 6.0, 0.5))
+            time.sleep(0.2)
+        assert pub.wait(1, timeout=10.0)
+        assert pub.items[0][0] is not None and pub.items[0][0].ok
+        planned = [t for _, t in logs if t.startswith('goal_pose: planner=')]
+        assert len(planned) == 1
+    finally:
+        core.stop()
+
+
+def test_a_failed_first_plan_is_retried():
+    core, pub, logs = core_with(config(replan_min_interval=0.2))
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        wall = [Box((0.0, 0.0, 0.5), (6.0, 1.0, 1.0), id='wall')]   # no way through
+        core.on_obstacles(wall)
+        core.on_goal((0.0, 6.0, 0.5))
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and sum(
+                t.startswith('goal_pose: planner=') for _, t in logs) < 1:
+            time.sleep(0.05)
+        core.on_obstacles([])                    # the wall was a detection error
+        assert pub.wait(1, timeout=10.0)
+        assert pub.items[0][0] is not None and pub.items[0][0].ok
+    finally:
+        core.stop()
