@@ -424,11 +424,6 @@ class PlannerCore:
         vehicle = self._vehicle
         obstacles = list(self._obstacles or [])
         version = self._obstacles_version
-        if self._new_goal is not None and self._new_goal == self.policy.goal:
-            # The same goal again (a resend, e.g. by a mission that cannot tell whether
-            # its first one arrived): keep planning and flying it, never start over -
-            # a slow planner would otherwise be restarted by every resend and never answer.
-            self._new_goal = None
         if self._new_goal is not None and vehicle is not None:
             goal, self._new_goal = self._new_goal, None
             self._flying_seen = False
@@ -495,7 +490,11 @@ class PlannerCore:
                     obstacles, version = list(self._obstacles or []), self._obstacles_version
                     vehicle = self._vehicle or vehicle
                 if self.policy.goal != goal or self._new_goal not in (None, goal):
-                    return  # superseded while planning: the worker takes the new goal
+                    # Superseded by another goal while planning: the worker takes it. The
+                    # same goal resent meanwhile (a mission that cannot tell whether its
+                    # first one arrived) does not discard this plan: a slow planner would
+                    # otherwise be restarted by every resend and never answer.
+                    return
             if not (res.ok and newer):
                 break
             # Obstacles arrived while this was planned: never publish a path they block.

@@ -324,20 +324,27 @@ def test_a_vehicle_on_the_ground_below_the_floor_estimate_does_not_replan():
         core.stop()
 
 
-def test_a_resent_goal_does_not_restart_a_slow_plan():
-    """A mission resending its goal every few seconds must not livelock a slow planner."""
+def test_a_resent_goal_does_not_discard_a_slow_plan():
+    """A mission resending its goal every few seconds must not livelock a slow planner:
+    the plan in progress is published (without the rule, every resend discarded it)."""
     core, pub, logs = core_with(config(), delays={'visibility': 0.6})
+    stop = threading.Event()
+
+    def resend():
+        while not stop.is_set():            # faster than the planner answers, until served
+            core.on_goal((0.0, 6.0, 0.5))
+            stop.wait(0.2)
+
+    t = threading.Thread(target=resend, daemon=True)
     try:
         core.on_pose((0.0, -6.0, 0.5))
         core.on_obstacles([])
-        for _ in range(6):                      # resent faster than the planner answers
-            core.on_goal((0.0, 6.0, 0.5))
-            time.sleep(0.2)
-        assert pub.wait(1, timeout=10.0)
+        t.start()
+        assert pub.wait(1, timeout=5.0)
         assert pub.items[0][0] is not None and pub.items[0][0].ok
-        planned = [t for _, t in logs if t.startswith('goal_pose: planner=')]
-        assert len(planned) == 1
     finally:
+        stop.set()
+        t.join(2.0)
         core.stop()
 
 
