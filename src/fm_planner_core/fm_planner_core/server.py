@@ -251,6 +251,7 @@ class PlannerCore:
         self._executor_state = ''
         self._flying_seen = False
         self._due_at = math.inf        # when a deferred replan becomes due [s]
+        self._last_deferred = ''       # reason of the deferral last logged (log it once)
         self._stop = False
         self._thread = threading.Thread(target=self._run, name='planner-worker', daemon=True)
 
@@ -471,8 +472,6 @@ class PlannerCore:
         elif d.action == Action.REPLAN_NOW:
             self._log('info', f'replanning: {d.reason}')
             self._plan_and_publish(vehicle, obstacles, version, config, 'replan', replan=True)
-
-    _last_deferred = ''
 
     def _was_deferred(self, d: Decision) -> bool:
         seen = self._last_deferred == d.reason
