@@ -50,11 +50,14 @@ def rclpy_context():
 def px4_sitl(tmp_path, request):
     """Factory: start a real PX4 SITL (its own instance number) and wait until it is ready.
 
-    ``start(params=None, origin_enu=(0, 0, 0), wait=True, timeout=120, launch=True)``
-    returns a :class:`fm_planner_sim.px4_sitl.Px4Sitl` (``launch=False``: its instance
+    ``start(params=None, origin_enu=(0, 0, 0), wait=True, timeout=120, launch=True,
+    mocap_node=None)`` returns a :class:`fm_planner_sim.px4_sitl.Px4Sitl` (``launch=False``: its instance
     reserved, not started, for a test that starts something before PX4); every one is stopped (working directory
     removed) after the test; its console log stays in the test's tmp dir and is printed
     when the test fails. Skips the test when ``FMP_PX4_SITL`` names no PX4 SITL folder.
+    With ``mocap_node`` (an rclpy node) PX4 flies on emulated motion capture published by
+    that node on ``mocap/pose`` (the executor must run for PX4 to become ready: pass
+    ``wait=False`` and wait after starting it).
     """
     from fm_planner_sim.px4_sitl import Px4Sitl, unavailable_reason
     reason = unavailable_reason()
@@ -62,9 +65,20 @@ def px4_sitl(tmp_path, request):
         pytest.skip(reason)
     made = []
 
-    def start(params=None, origin_enu=(0.0, 0.0, 0.0), wait=True, timeout=120.0, launch=True):
+    def start(params=None, origin_enu=(0.0, 0.0, 0.0), wait=True, timeout=120.0, launch=True,
+              mocap_node=None):
+        params = dict(params or {})
+        if mocap_node is not None:
+            # Emulated OptiTrack from PX4's ground truth, published by ``mocap_node``
+            # (the executor forwards it; PX4 is ready only once it fuses it).
+            from fm_planner_sim.px4_sitl import MOCAP_PARAMS
+            from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
+            params = {**MOCAP_PARAMS, **params}
         sitl = Px4Sitl(params=params, log_path=tmp_path / f'px4-{len(made)}.log',
-                       origin_enu=origin_enu)
+                       origin_enu=origin_enu,
+                       truth_rate_hz=100.0 if mocap_node is not None else None)
+        if mocap_node is not None:
+            sitl.add_truth_listener(TruthPublisher(mocap_node, mocap=MocapEmulator()).on_truth)
         made.append(sitl)
         if not launch:
             return sitl.reserve()

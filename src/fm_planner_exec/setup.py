@@ -23,6 +23,7 @@ setup(
         'console_scripts': [
             'executor = fm_planner_exec.executor_node:main',
             'bench_rates = fm_planner_exec.bench_rates:main',
+            'bench_px4 = fm_planner_exec.bench_px4:main',
         ],
     },
 )

@@ -24,6 +24,7 @@ setup(
             'vehicle = fm_planner_sim.vehicle:main',
             'sim_bench = fm_planner_sim.bench:main',
             'camera = fm_planner_sim.camera_node:main',
+            'px4_vehicle = fm_planner_sim.px4_vehicle:main',
         ],
     },
 )

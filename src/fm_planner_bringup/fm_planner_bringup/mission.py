@@ -78,6 +78,11 @@ class MissionOptions:
     obstacle_settle: float = 2.0
     quiet: bool = False
     extra_params: dict = field(default_factory=dict)
+    #: 'sim' (the embedded vehicle simulator) or 'px4-sitl' (a real PX4 SITL from
+    #: $FMP_PX4_SITL, started by ``fm_planner_sim px4_vehicle``; real time only).
+    autopilot: str = 'sim'
+    #: With px4-sitl: 'mocap' (emulated OptiTrack, as the QAV250) or 'gps'.
+    px4_estimator: str = 'mocap'
 
 
 def configure_dds() -> None:
@@ -135,20 +140,27 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     # Per-run values go into one params file passed last: node-specific entries of later
     # files win over earlier ones (a plain `-p` would lose to the files' node sections).
     run_params = run_dir / 'mission_params.yaml'
+    if opt.autopilot == 'px4-sitl':
+        vehicle = _px4_vehicle(opt, scenario, run_dir, per_node)
+    else:
+        vehicle = ProcessSpec('vehicle', [
+            executable(*NODES['vehicle']), '--scenario', opt.scenario,
+            '--send-port', str(send_port), '--listen-port', str(listen_port),
+            '--speed-factor', str(opt.speed_factor), '--config', str(sim_cfg)]
+            + (['--clock'] if use_sim_time else []))
     run_params.write_text(yaml.safe_dump(
         {node: {'ros__parameters': {**common, **per_node.get(node, {})}}
          for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder')}))
-    specs = [ProcessSpec('vehicle', [
-        executable(*NODES['vehicle']), '--scenario', opt.scenario,
-        '--send-port', str(send_port), '--listen-port', str(listen_port),
-        '--speed-factor', str(opt.speed_factor), '--config', str(sim_cfg)]
-        + (['--clock'] if use_sim_time else []))]
+    specs = [vehicle]
+    configs = dict(NODE_CONFIGS)
+    if opt.autopilot == 'px4-sitl':
+        configs['executor'] = ('fm_planner_exec', 'config/px4_sitl.yaml')
     for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder'):
         if node == 'recorder' and not opt.record:
             continue
         cmd = [str(executable(*NODES[node])), '--ros-args']
-        if NODE_CONFIGS.get(node):
-            cmd += ['--params-file', str(share_file(*NODE_CONFIGS[node]))]
+        if configs.get(node):
+            cmd += ['--params-file', str(share_file(*configs[node]))]
         if mission_cfg.is_file():
             cmd += ['--params-file', str(mission_cfg)]
         cmd += ['--params-file', str(run_params)]
@@ -156,6 +168,38 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
             'use_sim_time': use_sim_time}
     return specs, info
+
+
+AUTOPILOTS = ('sim', 'px4-sitl')
+
+
+def _px4_vehicle(opt: MissionOptions, scenario, run_dir: Path, per_node: dict) -> ProcessSpec:
+    """The PX4 SITL vehicle process; points the executor at its instance."""
+    from fm_planner_sim import px4_sitl
+    why = px4_sitl.unavailable_reason()
+    if why:
+        raise ValueError(why)
+    if opt.speed_factor != 1.0:
+        raise ValueError('PX4 SITL flies in real time: --speed-factor must be 1')
+    # Pick a free instance (its lock is released again: the vehicle process claims it).
+    claim = px4_sitl.Px4Sitl().reserve()
+    instance = claim.instance
+    claim.stop()
+    start = [float(scenario.start[0]), float(scenario.start[1]), 0.0]
+    per_node.setdefault('executor', {}).update({
+        'connection': f'udpin:127.0.0.1:{px4_sitl.offboard_port(instance)}',
+        'target_system': instance + 1,
+        # PX4 boots at the scenario start: that is its local origin in the map.
+        'local_origin_enu': start})
+    if opt.px4_estimator == 'mocap':
+        # As in the lab: the detector places what it sees with the OptiTrack pose. PX4's
+        # height estimate wanders 0.1-0.2 m around it, enough to turn the floor into
+        # obstacles.
+        per_node.setdefault('obstacle_detector', {})['pose_topic'] = 'mocap/pose'
+    return ProcessSpec('vehicle', [
+        executable('fm_planner_sim', 'px4_vehicle'), '--scenario', opt.scenario,
+        '--instance', str(instance), '--estimator', opt.px4_estimator,
+        '--log', str(run_dir / 'logs' / 'px4.log')])
 
 
 #: Margin [m] of the detector's crop box around the scenario bounds: half way to the
@@ -381,7 +425,9 @@ def run_mission(opt: MissionOptions) -> dict:
             with monitor.lock:
                 state, report = monitor.state, monitor.report
                 n_obs = len(monitor.detected)
-            if phase == 'waiting for the vehicle link' and state is not None and state.link_ok:
+            # The vehicle's judge reports once the vehicle is ready (PX4: ready for takeoff).
+            if phase == 'waiting for the vehicle link' and state is not None \
+                    and state.link_ok and report is not None:
                 phase = 'looking for obstacles'
                 look_until = now + 20.0
             # Send the goal once the detector's obstacle set has been stable for a while
@@ -505,12 +551,22 @@ def main(argv=None) -> int:
     ap.add_argument('--no-record', action='store_true', help='do not start the recorder')
     ap.add_argument('--config', default='', help='mission params file (ROS params YAML)')
     ap.add_argument('--quiet', action='store_true')
+    ap.add_argument('--autopilot', choices=AUTOPILOTS, default='sim',
+                    help="'sim': the embedded vehicle simulator; 'px4-sitl': a real PX4 SITL "
+                         '(from $FMP_PX4_SITL)')
+    ap.add_argument('--px4-estimator', choices=('mocap', 'gps'), default='mocap',
+                    help='with px4-sitl: what PX4 fuses (emulated OptiTrack or GPS)')
     args = ap.parse_args(argv)
     opt = MissionOptions(scenario=args.scenario, planner=args.planner, fallback=args.fallback,
                          setpoint_rate=args.setpoint_rate, speed_factor=args.speed_factor,
                          timeout=args.timeout, out_dir=args.out, record=not args.no_record,
-                         mission_config=args.config, quiet=args.quiet)
-    result = run_mission(opt)
+                         mission_config=args.config, quiet=args.quiet,
+                         autopilot=args.autopilot, px4_estimator=args.px4_estimator)
+    try:
+        result = run_mission(opt)
+    except ValueError as e:
+        print(f'mission: {e}', file=sys.stderr)
+        return 2
     return 0 if result['outcome'] == 'SUCCESS' else 1
 
 

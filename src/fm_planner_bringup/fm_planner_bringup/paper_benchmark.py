@@ -28,13 +28,11 @@ Tables:
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import math
 import os
 import shlex
 import statistics
-import subprocess
 import sys
 from collections import Counter
 from dataclasses import dataclass
@@ -42,6 +40,8 @@ from pathlib import Path
 
 from fm_planner_core.metrics import Trial, summarize
 from fm_planner_core.scenarios import load_scenario, random_scenario, save_scenario
+
+from fm_planner_core.provenance import git_commit  # noqa: F401 (re-exported)
 
 from .mission import MissionOptions, run_mission
 
@@ -113,30 +113,6 @@ def load_results(path: Path) -> dict[str, dict]:
 
 
 # -- provenance: which code and model flew a row -------------------------------------------
-def git_commit(repo: Path, exclude: Path | None = None) -> str:
-    """HEAD of the git checkout holding ``repo``, with ``-dirty.<8 hex>`` (a hash of the
-    uncommitted diff of tracked files) when it has changes; ``'unknown'`` outside git.
-
-    ``exclude``: a path whose changes do not count (the benchmark's own output folder,
-    which a run rewrites). Untracked files do not count either.
-    """
-    def git(*a) -> str:
-        return subprocess.run(['git', '-C', str(repo), *a], check=True, capture_output=True,
-                              text=True).stdout.strip()
-    try:
-        sha = git('rev-parse', 'HEAD')
-        top = Path(git('rev-parse', '--show-toplevel')).resolve()
-        spec = ['--', str(top)]
-        if exclude is not None and Path(exclude).resolve().is_relative_to(top):
-            spec.append(f':(exclude){Path(exclude).resolve()}')
-        diff = git('diff', 'HEAD', '--no-ext-diff', '--binary', *spec)
-    except (OSError, subprocess.CalledProcessError):
-        return 'unknown'
-    if not diff:
-        return sha
-    return f'{sha}-dirty.{hashlib.sha256(diff.encode()).hexdigest()[:8]}'
-
-
 def shipped_model_sha256() -> str:
     """sha256 of the shipped model's weight files ('' when they are missing)."""
     from fm_planner_llm.backends.local import DEFAULT_MODEL_DIR, weights_sha256
@@ -217,12 +193,14 @@ def mission_options(cell: Cell, args, out: Path) -> MissionOptions:
     return MissionOptions(scenario=cell.scenario, planner=cell.planner,
                           fallback=args.fallback, setpoint_rate=cell.rate,
                           speed_factor=args.speed_factor, timeout=args.timeout,
-                          out_dir=str(out / 'runs'), record=args.record, quiet=True)
+                          out_dir=str(out / 'runs'), record=args.record, quiet=True,
+                          autopilot=getattr(args, 'autopilot', 'sim'))
 
 
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
     r = run_mission(mission_options(cell, args, out))
-    r.update(key=cell.key, table=cell.table, trial=cell.trial, **prov)
+    r.update(key=cell.key, table=cell.table, trial=cell.trial,
+             autopilot=getattr(args, 'autopilot', 'sim'), **prov)
     return r
 
 
@@ -426,6 +404,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="fallback planner of EVERY row, classical ones too ('' = none, as "
                     'in the paper)')
     ap.add_argument('--speed-factor', type=float, default=1.0)
+    ap.add_argument('--autopilot', choices=('sim', 'px4-sitl'), default='sim',
+                    help="'px4-sitl': fly every mission on a real PX4 SITL ($FMP_PX4_SITL)")
     ap.add_argument('--timeout', type=float, default=240.0, help='per mission [s]')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
     ap.add_argument('--out', default='docs/benchmarks/paper')

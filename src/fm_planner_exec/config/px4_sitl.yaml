@@ -1,5 +1,8 @@
-# Executor against PX4 SITL (make px4_sitl gz_x500 / sihsim_quadx): PX4 sends its
-# onboard/offboard link to UDP 14540 and listens on 14580.
+# Executor against PX4 SITL (make px4_sitl gz_x500 / sihsim_quadx, or
+# ../shared/px4-sitl/run-sih.sh -i N): PX4 sends its onboard/offboard link to UDP
+# 14540+N and listens on 14580+N; its system id is N+1. With emulated motion capture
+# (fm_planner_sim px4_vehicle --estimator mocap, the default) the executor forwards
+# mocap/pose to PX4 as VISION_POSITION_ESTIMATE, as on the QAV250 with OptiTrack.
 /**:
   ros__parameters:
     connection: "udpin:0.0.0.0:14540"
@@ -25,7 +28,20 @@
     geofence.z: [0.0, 3.0]
     max_speed: 2.0
     local_origin_enu: [0.0, 0.0, 0.0]   # map origin = PX4 home (where SITL boots)
-    mocap_forward_rate_hz: 30.0
+    mocap_forward_rate_hz: 50.0
+    # Vertical motion on PX4 SIH drifts sideways (0.5-0.7 m at a step to 1.5 m, measured):
+    # climb on a ramp, and descend under offboard control over the landing point before
+    # PX4's NAV_LAND takes the last 0.3 m.
+    climb_speed: 0.5               # [m/s]
+    takeoff_xy_tolerance: 0.3      # [m]
+    land_descent_speed: 0.4        # [m/s]
+    land_handover_height: 0.3      # [m]
+    # PX4 SIH tracks a moving setpoint with ~1 s lag and wanders 0.2-0.45 m in a hold
+    # (docs/benchmarks/px4_sitl.md): the follower's corner speeds and the safety
+    # monitor's stopping distance use the lag, and it stops further before unseen space.
+    response_time: 1.0             # [s]
+    known_margin: 0.5              # [m]
+    stop_margin: 0.5               # [m] a braking hold overshoots its point by ~0.45 m on PX4
     state_rate_hz: 10.0
     perception: camera             # README "Safety": the D435i bounds the speed by what it saw
     body_radius: 0.2               # [m] QAV250; the geofence is shrunk by it

@@ -48,6 +48,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityP
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from std_srvs.srv import Trigger
+from fm_planner_core.frames import quat_from_yaw
 from fm_planner_core.geometry import Box
 from fm_planner_msgs.msg import ExecutorState, ObstacleArray
 
@@ -65,6 +66,8 @@ from .safety_monitor import PERCEPTION_MODES, CameraFrustum, MonitorConfig, Safe
 HEARTBEAT_PERIOD = px4.HEARTBEAT_PERIOD
 
 #: The executor's parameters (ranges, choices and lengths are checked on start and change).
+_OC, _FC = OffboardConfig(), FollowerConfig()     # defaults live in the dataclasses
+
 PARAMS = (
     ParamSpec('connection', 'udpin:0.0.0.0:14540', 'pymavlink connection string (udpin:HOST:PORT '
               'for SITL, /dev/ttyTHS0 for the QAV250 TELEM2)', read_only=True),
@@ -88,6 +91,22 @@ PARAMS = (
     ParamSpec('yaw_mode', 'path', "'path' (face along the path) or 'fixed' (keep takeoff "
               "heading)", choices=('path', 'fixed')),
     ParamSpec('land_at_goal', True, 'NAV_LAND at the goal (false: hold there)'),
+    ParamSpec('climb_speed', _OC.climb_speed, 'takeoff height setpoint rise rate [m/s]',
+              0.05, 3.0, read_only=True),
+    ParamSpec('takeoff_xy_tolerance', _OC.takeoff_xy_tolerance, 'takeoff completes only '
+              'this close to the lift-off point horizontally [m]', 0.05, 2.0, read_only=True),
+    ParamSpec('land_descent_speed', _OC.land_descent_speed, 'offboard descent rate over the '
+              'landing point before NAV_LAND [m/s]', 0.05, 3.0, read_only=True),
+    ParamSpec('land_handover_height', _OC.land_handover_height, 'height above the ground '
+              'where the offboard descent hands over to NAV_LAND [m] (0: NAV_LAND at once)',
+              0.0, 5.0, read_only=True),
+    ParamSpec('new_goal_distance', _OC.new_goal_distance, 'a path whose goal is within this '
+              'of the goal of a flight that ended is a replan for it and never starts a '
+              'flight by itself [m]', 0.05, 10.0, read_only=True),
+    ParamSpec('response_time', _FC.response_time, "the vehicle's velocity response time [s] "
+              '(sets the corner speed)', 0.05, 5.0, read_only=True),
+    ParamSpec('announce_gcs', True, 'also send a GCS heartbeat (PX4 sends STATUSTEXT, e.g. '
+              'why it refused to arm, only on links where it heard a GCS)', read_only=True),
     ParamSpec('auto_start', True, 'arm and take off as soon as a valid path arrives'),
     ParamSpec('link_timeout', 2.5, 'vehicle heartbeat timeout before LINK_LOST [s] (PX4 beats at '
               '1 Hz: 2.5 s survives one lost heartbeat)', 0.5, 10.0, read_only=True),
@@ -170,7 +189,8 @@ class ExecutorNode(Node):
 
         self.link = MavlinkLink(p['connection'], p['baud'], p['target_system'],
                                 p['target_component'], p['source_system'],
-                                p['source_component'], clock=self._now, log=self._link_log)
+                                p['source_component'], clock=self._now, log=self._link_log,
+                                announce_gcs=p['announce_gcs'])
         self.link.open()
 
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -181,6 +201,9 @@ class ExecutorNode(Node):
         self.pose_pub = self.create_publisher(PoseStamped, 'vehicle/pose',
                                               qos_profile_sensor_data)
         self.state_pub = self.create_publisher(ExecutorState, 'executor/state', state_qos)
+        # What the vehicle is told (map ENU), at the pose rate: for plots and diagnosis.
+        self.setpoint_pub = self.create_publisher(PoseStamped, 'executor/setpoint',
+                                                  qos_profile_sensor_data)
 
         self._sp_group = MutuallyExclusiveCallbackGroup()
         self._io_group = MutuallyExclusiveCallbackGroup()
@@ -259,7 +282,7 @@ class ExecutorNode(Node):
                              goal_tolerance=p['goal_tolerance'], max_accel=p['max_accel'],
                              max_speed=p['max_speed'],
                              velocity_feedforward=p['velocity_feedforward'],
-                             yaw_mode=p['yaw_mode'],
+                             yaw_mode=p['yaw_mode'], response_time=p['response_time'],
                              min_corner_speed=min(0.2, p['cruise_speed']))
         # The whole body stays inside: paths and setpoints are held to the shrunk fence.
         fence = Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']),
@@ -273,7 +296,12 @@ class ExecutorNode(Node):
                               max_hold_time=p['max_hold_time'],
                               look_yaw_rate=p['look_yaw_rate'],
                               look_yaw_range=p['look_yaw_range'],
-                              ground_z=p['local_origin_enu'][2])
+                              ground_z=p['local_origin_enu'][2],
+                              climb_speed=p['climb_speed'],
+                              takeoff_xy_tolerance=p['takeoff_xy_tolerance'],
+                              land_descent_speed=p['land_descent_speed'],
+                              land_handover_height=p['land_handover_height'],
+                              new_goal_distance=p['new_goal_distance'])
 
     @staticmethod
     def _monitor_config(p: dict) -> MonitorConfig:
@@ -404,6 +432,15 @@ class ExecutorNode(Node):
         o = msg.pose.orientation
         o.w, o.x, o.y, o.z = qw, qx, qy, qz
         self.pose_pub.publish(msg)
+        with self._lock:
+            sp = self._last_out.setpoint if self._last_out is not None else None
+        if sp is not None:
+            m = PoseStamped()
+            m.header = msg.header
+            m.pose.position.x, m.pose.position.y, m.pose.position.z = sp.position
+            o = m.pose.orientation
+            o.w, o.x, o.y, o.z = quat_from_yaw(sp.yaw)
+            self.setpoint_pub.publish(m)
 
     def _on_path(self, msg: Path) -> None:
         pts = [(p.pose.position.x, p.pose.position.y, p.pose.position.z) for p in msg.poses]

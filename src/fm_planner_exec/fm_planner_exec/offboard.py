@@ -180,9 +180,21 @@ class OffboardConfig:
     new_goal_distance: float = 0.5
     ground_z: float = 0.0
     takeoff_max_vertical_speed: float = 0.2
+    #: The takeoff's height setpoint rises at this rate [m/s] (a step to the full height
+    #: lets PX4 climb at its own 1.5-3 m/s and drift sideways while it does).
+    climb_speed: float = 0.5
+    #: Takeoff is complete only this close to the lift-off point horizontally [m].
+    takeoff_xy_tolerance: float = 0.3
+    #: Landing: the vehicle first descends under offboard control, holding its landing
+    #: point, at this rate [m/s] ...
+    land_descent_speed: float = 0.4
+    #: ... to this height above the ground [m], settles, and then hands over to PX4's
+    #: NAV_LAND (whose descent does not hold the point as tightly). 0: NAV_LAND at once.
+    land_handover_height: float = 0.3
 
     def __post_init__(self):
-        for name in ('new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
+        for name in ('climb_speed', 'takeoff_xy_tolerance', 'land_descent_speed',
+                     'new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period',
                      'max_hold_time', 'look_yaw_rate', 'look_yaw_range'):
@@ -195,6 +207,8 @@ class OffboardConfig:
             raise ValueError('takeoff_altitude must be finite')
         if not math.isfinite(self.ground_z):
             raise ValueError('ground_z must be finite')
+        if not (math.isfinite(self.land_handover_height) and self.land_handover_height >= 0.0):
+            raise ValueError('land_handover_height must be finite and >= 0')
 
 
 @dataclass(frozen=True)
@@ -272,6 +286,10 @@ class OffboardController:
         self._step = ''            # sub-step inside ARMING / LANDING
         self._hold: Optional[Setpoint] = None
         self._takeoff_alt = 0.5
+        #: Takeoff ramp: (start time [s], lift-off position [m]).
+        self._climb: Optional[tuple] = None
+        #: Offboard descent: (start time [s], start position [m], handover height [m]).
+        self._lower: Optional[tuple] = None
         self._before_loss: Optional[State] = None
         self.detail_before_loss = ''
         self._logs: list[tuple[str, str]] = []
@@ -633,6 +651,9 @@ class OffboardController:
                     self._set(State.HOLDING, 'link recovered; resuming the path')
                 elif prev in _FLYING:
                     self._set(prev, 'link recovered')
+                elif prev == State.LANDING and self._step == 'lower':
+                    # Carry on down from where the vehicle is now.
+                    self._begin_landing(self._now, [], at=self._lower[1])
                 else:
                     self._set(State.HOLDING, 'link recovered; holding')
                 return
@@ -801,8 +822,17 @@ class OffboardController:
                 self._log('info', f'ground measured at arming: the estimate reads '
                                   f'{d:+.2f} m off; altitudes are relative to it')
         p = self._last_position
-        self._hold = self._hold_at((p[0], p[1], self._takeoff_alt))
+        self._climb = (now, p)
+        self._hold = self._hold_at(p)
         self._set(State.TAKEOFF, f'armed; climbing to {self._takeoff_alt:.2f} m', now)
+        return self._hold
+
+    def _climb_setpoint(self, now) -> Setpoint:
+        """The takeoff hold: above the lift-off point, height rising at ``climb_speed``."""
+        t0, p = self._climb
+        z = p[2] + self.config.climb_speed * max(0.0, now - t0)
+        z = min(z, self._takeoff_alt) if p[2] <= self._takeoff_alt else self._takeoff_alt
+        self._hold = Setpoint((p[0], p[1], z), self._yaw)
         return self._hold
 
     def _check_control(self, v, offboard) -> bool:
@@ -821,6 +851,7 @@ class OffboardController:
         c = self.config
         if self._land_requested:
             return self._begin_landing(now, commands)
+        self._climb_setpoint(now)
         if fresh_pos and self._really_up(v):
             if self.path:
                 return self._start_following(now, v)
@@ -836,7 +867,10 @@ class OffboardController:
     def _really_up(self, v) -> bool:
         """At the takeoff height above the ground measured at arming, settled, in the air."""
         c = self.config
-        if abs(self._last_position[2] - self._takeoff_alt) > c.takeoff_tolerance:
+        p, q = self._last_position, self._climb[1]
+        if abs(p[2] - self._takeoff_alt) > c.takeoff_tolerance:
+            return False
+        if math.hypot(p[0] - q[0], p[1] - q[1]) > c.takeoff_xy_tolerance:
             return False
         vel = self._last_velocity
         if vel is not None and abs(vel[2]) > c.takeoff_max_vertical_speed:
@@ -888,7 +922,7 @@ class OffboardController:
             goal = self.follower.goal
             if self.config.land_at_goal:
                 self._log('info', 'goal reached')
-                return self._begin_landing(now, commands)
+                return self._begin_landing(now, commands, at=goal)
             self._hold = self._hold_at(goal, self._yaw)
             self._set(State.HOLDING, 'goal reached; holding at the goal', now)
             return self._hold
@@ -938,18 +972,63 @@ class OffboardController:
             return self._hold
         return self._hold
 
-    def _begin_landing(self, now, commands):
+    def _begin_landing(self, now, commands, at=None):
+        """Land at ``at`` (map ENU [m]; default where the vehicle is): descend under
+        offboard control to ``land_handover_height``, then NAV_LAND."""
         self._land_requested = False
         self.follower = None
+        c = self.config
+        p = self._last_position
+        if p is None:
+            self._step = 'land'
+            self._set(State.LANDING, 'sending NAV_LAND', now)
+            self._send(cmd_land(), now, commands)
+            return self._hold
+        x, y = (at[0], at[1]) if at is not None else (p[0], p[1])
+        floor = c.ground_z + c.land_handover_height
+        if self._in_control and c.land_handover_height > 0.0 and p[2] > floor + c.takeoff_tolerance:
+            self._step = 'lower'
+            self._lower = (now, (x, y, p[2]), floor)
+            self._hold = Setpoint((x, y, p[2]), self._yaw)
+            self._set(State.LANDING, f'descending to {c.land_handover_height:.2f} m before '
+                                     'NAV_LAND', now)
+            return self._hold
+        self._hold = self._hold_at((x, y, p[2]), self._yaw)
+        return self._send_land(now, commands)
+
+    def _send_land(self, now, commands):
         self._step = 'land'
-        if self._last_position is not None:
-            self._hold = self._hold_at(self._last_position, self._yaw)
         self._set(State.LANDING, 'sending NAV_LAND', now)
         self._send(cmd_land(), now, commands)
         return self._hold
 
+    def _on_lowering(self, now, v, fresh_pos, commands):
+        """The offboard part of a landing: straight down over the landing point."""
+        if not v.armed:
+            self._in_control = False
+            self._end_flight()
+            self._set(State.LANDED, 'vehicle disarmed')
+            return None
+        if not px4.is_offboard(v.custom_mode):
+            self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} '
+                        'while landing')
+            return None
+        c = self.config
+        t0, (x, y, z0), floor = self._lower
+        z = max(floor, z0 - c.land_descent_speed * max(0.0, now - t0))
+        self._hold = Setpoint((x, y, z), self._yaw)
+        if fresh_pos and z <= floor + 1e-9:
+            p = self._last_position
+            down = p[2] <= floor + c.takeoff_tolerance
+            slow = self._speed() <= c.follower.settle_speed
+            if (down and slow) or now - t0 > (z0 - floor) / c.land_descent_speed + c.takeoff_timeout:
+                return self._send_land(now, commands)
+        return self._hold
+
     def _on_landing(self, now, v, fresh_pos, offboard, commands):
         self._path_new = False      # a path offered while landing does not relaunch
+        if self._step == 'lower':
+            return self._on_lowering(now, v, fresh_pos, commands)
         if self._step == 'land':
             if px4.is_auto_land(v.custom_mode) and self._beat_since(v, self._pending.first_sent):
                 # PX4 lands by itself now: the stream is no longer ours to send.

@@ -58,7 +58,11 @@ def test_takeoff_altitude_defaults_to_first_path_z_and_hold_at_goal():
     outs = run(ctrl, fake, 40.0, stop=lambda o: o.state == State.HOLDING)
     assert ctrl.state == State.HOLDING
     takeoff = [o for _, o in outs if o.state == State.TAKEOFF]
-    assert takeoff[0].setpoint.position[2] == pytest.approx(1.7)
+    # The height setpoint rises at climb_speed (never a step) up to the path's first z.
+    zs = [o.setpoint.position[2] for o in takeoff]
+    assert zs[-1] == pytest.approx(1.7)
+    assert all(b >= a - 1e-9 for a, b in zip(zs, zs[1:])), zs
+    assert max(b - a for a, b in zip(zs, zs[1:])) <= ctrl.config.climb_speed * 0.2, zs
     outs = run(ctrl, fake, fake.t + 3.0)
     assert all(o.setpoint is not None and not o.commands for _, o in outs)
     assert outs[-1][1].setpoint.position == pytest.approx((0.0, 2.0, 1.7))
@@ -107,7 +111,7 @@ def test_arm_accepted_but_bit_never_set_is_an_error():
 
 def test_unsupported_is_not_retried():
     fake = FakePX4()
-    ctrl = _ctrl()
+    ctrl = _ctrl(land_handover_height=0.0)      # NAV_LAND at once
     ctrl.set_path(PATH)
     run(ctrl, fake, 20.0, stop=lambda o: o.state == State.FOLLOWING)
     fake.silent.add(px4.CMD_NAV_LAND)
@@ -445,10 +449,10 @@ def test_executor_restarted_during_rtl_stays_hands_off_and_never_re_arms():
     run(first, fake, 30.0, stop=lambda o: o.state == State.FOLLOWING)
     # The executor dies: no setpoints -> PX4's offboard-loss failsafe (RTL).
     t_dead = fake.t
-    while fake.mode != RTL:
+    while fake.shown_mode != RTL:   # (the restart takes longer than PX4's next heartbeat)
         fake.advance(0.05)
     ctrl = _ctrl()                  # the restarted executor; the latched path comes again
-    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)], stamp=t_dead - 10.0)
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 8.0, 1.0)], stamp=t_dead - 1.0)
     outs = run(ctrl, fake, fake.t + 2.0)
     assert _quiet(outs) and fake.mode == RTL
     for k in range(30):             # replans for the same goal during and after RTL
@@ -503,6 +507,7 @@ def test_takeoff_waits_for_the_vehicle_to_settle_and_leave_the_ground():
     ctrl.path = [(0.0, 0.0, 0.5), (0.0, 3.0, 0.5)]
     from fm_planner_exec.offboard import Setpoint
     ctrl._hold = Setpoint((0.0, 0.0, 0.5), 0.0)
+    ctrl._climb = (0.0, (0.0, 0.0, 0.0))
 
     def at(t, z, vz, landed):
         return ctrl.step(t, VehicleSnapshot(position=(0.0, 0.0, z), position_time=t,
@@ -511,3 +516,76 @@ def test_takeoff_waits_for_the_vehicle_to_settle_and_leave_the_ground():
     assert at(0.1, 0.45, 0.6, px4.LANDED_IN_AIR).state == State.TAKEOFF      # still climbing
     assert at(0.2, 0.5, 0.0, px4.LANDED_ON_GROUND).state == State.TAKEOFF    # PX4: on ground
     assert at(0.3, 0.5, 0.05, px4.LANDED_IN_AIR).state == State.FOLLOWING
+
+
+def test_landing_descends_over_the_goal_under_offboard_then_hands_over_to_nav_land():
+    """PX4's own descent drifts sideways: the executor first descends straight down over
+    the goal itself (height falling at land_descent_speed), settles at
+    land_handover_height, and only then sends NAV_LAND."""
+    fake = FakePX4()
+    ctrl = _ctrl(land_descent_speed=0.5, land_handover_height=0.3)
+    ctrl.set_path([(0.0, 0.0, 1.5), (0.0, 2.0, 1.5)])
+    outs = run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDED)
+    assert ctrl.state == State.LANDED
+    landing = [(t, o) for t, o in outs if o.state == State.LANDING]
+    t_land = next(t for t, o in landing if any(c.command == px4.CMD_NAV_LAND
+                                               for c in o.commands))
+    lowering = [(t, o) for t, o in landing if t < t_land]
+    assert lowering, 'NAV_LAND sent without the offboard descent'
+    sps = [o.setpoint for _, o in lowering]
+    assert all(s is not None for s in sps)                     # streamed throughout
+    # Straight down over the goal, never faster than land_descent_speed, down to 0.3 m.
+    assert all(math.dist(s.position[:2], (0.0, 2.0)) < 1e-9 for s in sps)
+    zs = [s.position[2] for s in sps]
+    assert all(a - b <= 0.5 * 0.05 + 1e-9 for a, b in zip(zs, zs[1:])), zs
+    assert zs[-1] == pytest.approx(0.3)
+    # NAV_LAND only once the vehicle is down there.
+    z_at_land = min(abs(t - t_land) for t, _ in outs)
+    assert z_at_land == 0.0
+    assert fake.commands[-1] == px4.CMD_NAV_LAND
+    assert math.dist(fake.pos[:2], (0.0, 2.0)) < 0.1
+
+
+def test_takeoff_waits_until_back_over_the_lift_off_point():
+    """A vehicle pushed sideways while climbing does not start the path from there."""
+    ctrl = _ctrl(takeoff_xy_tolerance=0.3)
+    base = dict(custom_mode=OFFBOARD, armed=True, yaw=0.0, landed_state=px4.LANDED_IN_AIR)
+    ctrl.state = State.TAKEOFF
+    ctrl._takeoff_alt = 0.5
+    ctrl._in_control = True
+    ctrl.path = [(0.0, 0.0, 0.5), (0.0, 3.0, 0.5)]
+    ctrl._climb = (0.0, (0.0, 0.0, 0.0))
+
+    def at(t, x):
+        return ctrl.step(t, VehicleSnapshot(position=(x, 0.0, 0.5), position_time=t,
+                                            velocity=(0.0, 0.0, 0.0), heartbeat_time=t, **base))
+    assert at(5.0, 0.5).state == State.TAKEOFF       # at height, but 0.5 m off to the side
+    assert at(5.1, 0.2).state == State.FOLLOWING
+
+
+class _DownlinkLoss(FakePX4):
+    """Only the vehicle -> executor direction fails (``link_up`` False): PX4 still
+    receives the setpoint stream, so it keeps OFFBOARD."""
+
+    def handle(self, out):
+        up, self.link_up = self.link_up, True
+        try:
+            super().handle(out)
+        finally:
+            self.link_up = up
+
+
+def test_link_lost_during_the_offboard_descent_resumes_it():
+    fake = _DownlinkLoss()
+    ctrl = _ctrl(land_descent_speed=0.3, land_handover_height=0.3)
+    ctrl.set_path([(0.0, 0.0, 1.5), (0.0, 2.0, 1.5)])
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDING and o.setpoint is not None
+        and o.setpoint.position[2] < 1.2)
+    fake.link_up = False
+    run(ctrl, fake, fake.t + 4.0, stop=lambda o: o.state == State.LINK_LOST)
+    assert ctrl.state == State.LINK_LOST
+    fake.link_up = True
+    outs = run(ctrl, fake, fake.t + 60.0, stop=lambda o: o.state == State.LANDED)
+    assert ctrl.state == State.LANDED, _states(outs)
+    assert State.HOLDING not in _states(outs)
+    assert math.dist(fake.pos[:2], (0.0, 2.0)) < 0.1

@@ -45,14 +45,21 @@ def executor_for(sitl, params=None, rate=20.0) -> list[str]:
 
 @pytest.fixture
 def px4_flight(px4_sitl, processes, rclpy_context):
-    """Factory: PX4 SITL + executor (px4_sitl.yaml) + observer; returns (sitl, ex, obs)."""
+    """Factory: PX4 SITL + executor (px4_sitl.yaml) + observer; returns (sitl, ex, obs).
+
+    ``estimator``: 'mocap' (emulated OptiTrack, as the QAV250 flies; the default) or
+    'gps' (PX4's simulated GPS: its offboard-loss failsafe is RTL).
+    """
     made = []
 
-    def start(params=None, px4_params=None, rate=20.0):
-        sitl = px4_sitl(px4_params)
-        ex = processes.start(executor_for(sitl, params, rate), 'executor')
+    def start(params=None, px4_params=None, rate=20.0, estimator='mocap'):
         obs = Observer(rclpy_context)
         made.append(obs)
+        mocap = estimator == 'mocap'
+        sitl = px4_sitl(px4_params, wait=not mocap, mocap_node=obs.node if mocap else None)
+        ex = processes.start(executor_for(sitl, params, rate), 'executor')
+        if mocap:
+            sitl.wait_ready(120.0)
         assert wait_for(lambda: obs.state is not None, 30.0), 'no executor/state'
         assert obs.wait_for_subscriber(15.0)
         assert obs.wait_state('IDLE', 30.0), obs.state_names()
@@ -94,8 +101,9 @@ def test_px4_takeoff_follow_short_path_land(px4_flight):
     assert wait_for(lambda: not sitl.armed(), 15.0), 'PX4 still armed after LANDED'
     end = sitl.truth().position
     goal = SHORT_PATH[-1]
-    # goal_tolerance (0.5 m in px4_sitl.yaml) + what the estimate and the descent add
-    # (measured 0.55 m: the follower overshoots on PX4, issue 15 item 4).
+    # The descent holds the goal; what is left is PX4 SIH's own hold wander on mocap
+    # (0.19 m mean, 0.45 m max measured over 30 s, docs/benchmarks/px4_sitl.md) and
+    # the estimate; 0.9 m leaves margin for a loaded machine.
     assert math.dist(end[:2], goal[:2]) <= 0.9, end
     assert end[2] < 0.3, end
 
@@ -123,7 +131,8 @@ def test_px4_landing_ends_the_flight(px4_flight):
 
 def test_px4_executor_killed_then_restarted_during_and_after_rtl_never_re_arms(
         px4_flight, processes):
-    sitl, ex, obs = px4_flight(px4_params=LOW_RTL)
+    # RTL needs a global position: GPS (on mocap alone PX4 lands instead).
+    sitl, ex, obs = px4_flight(px4_params=LOW_RTL, estimator='gps')
     obs.publish_path(LONG_PATH)
     assert obs.wait_state('FOLLOWING', 90.0), obs.state_names()
     assert wait_for(lambda: sitl.truth().position[2] > 1.0, 20.0)
@@ -199,10 +208,6 @@ def _truth_at(sitl, t: float):
     return min(sitl.truth_track(), key=lambda s: abs(s.time - t))
 
 
-@pytest.mark.xfail(strict=False, reason='known, issue 15 open: on PX4 SIH the takeoff sometimes '
-                   'completes before the vehicle is really up (true z 0.09-0.20 m at FOLLOWING '
-                   'start in 4 of the last 5 runs here; 0.53-0.61 m in earlier ones): the '
-                   'takeoff check still trusts the estimate, which lags the truth')
 def test_px4_takeoff_at_half_a_metre_is_relative_to_the_ground(px4_flight):
     """At the paper's 0.5 m: FOLLOWING starts only once the vehicle is really 0.5 m up
     (PX4's ground z estimate is off by up to +-0.7 m per boot), and the path is flown at
@@ -275,9 +280,6 @@ def test_px4_pilot_mode_change_is_not_fought(px4_flight):
         gcs.close()
 
 
-@pytest.mark.xfail(strict=False, reason='known, issue 15 open: on PX4 SIH this mission fails '
-                   'about 1 run in 4 here (follower not tuned to PX4: overshoot and a landing '
-                   'error up to 0.7 m; the takeoff check can trust the lagging estimate)')
 def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_context):
     """S1 on PX4: planner (A*) with the scenario's obstacles as known obstacles, executor,
     PX4. Issue 15's criterion from PX4's ground truth: landed within 1 m of the goal, the
@@ -295,7 +297,8 @@ def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_conte
     sc = load_scenario('s1')
     b = sc.bounds
     origin = (sc.start[0], sc.start[1], 0.0)          # PX4 boots at the scenario start
-    sitl = px4_sitl(origin_enu=origin)
+    obs = Observer(rclpy_context)
+    sitl = px4_sitl(origin_enu=origin, wait=False, mocap_node=obs.node)
     processes.start(executor_for(sitl, {
         'local_origin_enu': f'[{origin[0]}, {origin[1]}, {origin[2]}]',
         'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
@@ -304,11 +307,11 @@ def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_conte
     processes.start([executable('fm_planner_server', 'planner'), '--ros-args', '--params-file',
                      planner_yaml, '-p', 'default_planner:=astar', '-p', 'planners:=[astar]'],
                     'planner')
-    obs = Observer(rclpy_context)
     reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE)
     obstacles_pub = obs.node.create_publisher(ObstacleArray, 'obstacles', reliable)
     goal_pub = obs.node.create_publisher(PoseStamped, 'goal_pose', reliable)
     try:
+        sitl.wait_ready(120.0)
         assert obs.wait_state('IDLE', 60.0), obs.state_names()
         assert wait_for(lambda: goal_pub.get_subscription_count() > 0
                         and obstacles_pub.get_subscription_count() > 0, 60.0), 'no planner'

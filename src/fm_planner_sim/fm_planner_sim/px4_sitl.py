@@ -30,6 +30,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+from fm_planner_core.frames import quat_ned_frd_to_enu_flu
 from fm_planner_core.processes import kill_group
 from typing import Optional, Sequence
 
@@ -44,6 +45,28 @@ READY_TEXT = 'Ready for takeoff'
 PX4_CUSTOM_MODE_OFFBOARD = 6 << 16
 _EARTH_RADIUS = 6378137.0   # [m], WGS-84 equatorial; flat-earth over a few metres
 
+#: PX4 parameters for flying on motion capture (external vision) instead of GPS, as the
+#: paper's QAV250 does with OptiTrack: EKF2 fuses vision position, height and yaw only
+#: (mocap-grade noise). Measured here (PX4 SIH, constant hold setpoint, 20 s): the true
+#: horizontal hold error is 0.21 m mean with these, 0.57 m with GPS + vision and
+#: 0.89 m in PX4's own AUTO.LOITER on GPS (docs/benchmarks/px4_sitl.md). Without GPS
+#: there is no global position: PX4's offboard-loss failsafe lands instead of RTL.
+MOCAP_PARAMS = {
+    'EKF2_EV_CTRL': 11,        # horizontal position + vertical position + yaw
+    'EKF2_HGT_REF': 3,         # height reference: vision
+    'EKF2_GPS_CTRL': 0,
+    'EKF2_BARO_CTRL': 0,
+    'EKF2_MAG_TYPE': 5,        # no magnetometer: heading from the mocap
+    'EKF2_EV_NOISE_MD': 1,     # use the noise parameters below, not the message's
+    'EKF2_EVP_NOISE': 0.02,    # [m]
+    'EKF2_EVA_NOISE': 0.02,    # [rad]
+    # SIH's range finder, fused as height near the ground, held the estimate 0.3-0.5 m
+    # above a vehicle still on the ground for 12 s (measured): off.
+    'EKF2_RNG_CTRL': 0,
+}
+#: MAVLink message id of HIL_STATE_QUATERNION (PX4's ground truth on the SIH link).
+_HIL_STATE_QUATERNION = 115
+
 
 def offboard_port(instance: int) -> int:
     """UDP port PX4 sends its offboard link to (the executor's ``udpin`` port)."""
@@ -53,6 +76,11 @@ def offboard_port(instance: int) -> int:
 def truth_port(instance: int) -> int:
     """UDP port PX4's SIH display link sends HEARTBEAT + HIL_STATE_QUATERNION to."""
     return 19410 + instance
+
+
+def truth_command_port(instance: int) -> int:
+    """UDP port PX4's SIH display link listens on (commands for that link)."""
+    return 19450 + instance
 
 
 def instance_ports(instance: int) -> tuple[int, ...]:
@@ -172,6 +200,8 @@ class Truth:
     time: float
     position: tuple[float, float, float]
     velocity: tuple[float, float, float]
+    #: Attitude of the FLU body in ENU, quaternion (w, x, y, z).
+    attitude: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -194,11 +224,14 @@ class Px4Sitl:
             removed by :meth:`stop`; pass a path in the test's tmp dir to keep it).
         origin_enu: map position of the vehicle's spawn point [m] (for :class:`Truth`).
         keep_workdir: leave the working directory (parameters, ulogs) after stop.
+        truth_rate_hz: ask PX4 for ground truth at this rate [Hz] (default: PX4's 25 Hz);
+            an emulated motion-capture stream needs more.
     """
 
     def __init__(self, folder: Optional[Path] = None, instance: Optional[int] = None,
                  params: Optional[dict] = None, log_path: Optional[Path] = None,
-                 origin_enu: Sequence[float] = (0.0, 0.0, 0.0), keep_workdir: bool = False):
+                 origin_enu: Sequence[float] = (0.0, 0.0, 0.0), keep_workdir: bool = False,
+                 truth_rate_hz: Optional[float] = None):
         folder = Path(folder) if folder is not None else sitl_folder()
         if folder is None:
             raise RuntimeError(unavailable_reason())
@@ -206,6 +239,8 @@ class Px4Sitl:
         self.params = dict(params or {})
         self.origin = tuple(float(v) for v in origin_enu)
         self.keep_workdir = keep_workdir
+        self.truth_rate_hz = truth_rate_hz
+        self._rate_requests = 0
         self._preferred = instance
         self._claim: Optional[_InstanceClaim] = None
         self.instance = -1
@@ -220,6 +255,7 @@ class Px4Sitl:
         self._lock = threading.Lock()
         self._geo0: Optional[tuple[float, float, float]] = None
         self._truth: list[Truth] = []
+        self._truth_listeners: list = []
         self._hb_time: Optional[float] = None
         self._hb: Optional[object] = None
         self._beats: list[Beat] = []
@@ -301,6 +337,23 @@ class Px4Sitl:
                     with self._lock:
                         self._hb_time, self._hb = now, m
                         self._beats.append(Beat(now, int(m.custom_mode), armed))
+                    self._request_truth_rate()
+
+    def _request_truth_rate(self) -> None:
+        """Ask for HIL_STATE_QUATERNION at ``truth_rate_hz`` on the truth link (UDP may
+        lose it: repeated with the first heartbeats; PX4 takes a repeat as a no-op)."""
+        if self.truth_rate_hz is None or self._rate_requests >= 10 or self._sock is None:
+            return
+        self._rate_requests += 1
+        mav = mavlink.MAVLink(None, srcSystem=255, srcComponent=190)
+        msg = mav.command_long_encode(self.system_id, 1,
+                                      mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                                      _HIL_STATE_QUATERNION, 1e6 / float(self.truth_rate_hz),
+                                      0, 0, 0, 0, 0)
+        try:
+            self._sock.sendto(msg.pack(mav), ('127.0.0.1', truth_command_port(self.instance)))
+        except OSError:
+            pass
 
     def _on_state(self, m, now: float) -> None:
         geo = (m.lat * 1e-7, m.lon * 1e-7, m.alt * 1e-3)
@@ -312,8 +365,19 @@ class Px4Sitl:
             east = math.radians(geo[1] - lon0) * _EARTH_RADIUS * math.cos(math.radians(lat0))
             up = geo[2] - alt0
             o = self.origin
-            self._truth.append(Truth(now, (o[0] + east, o[1] + north, o[2] + up),
-                                     (m.vy * 0.01, m.vx * 0.01, -m.vz * 0.01)))
+            truth = Truth(now, (o[0] + east, o[1] + north, o[2] + up),
+                          (m.vy * 0.01, m.vx * 0.01, -m.vz * 0.01),
+                          quat_ned_frd_to_enu_flu(tuple(m.attitude_quaternion)))
+            self._truth.append(truth)
+            listeners = list(self._truth_listeners)
+        for fn in listeners:
+            fn(truth)
+
+    def add_truth_listener(self, fn) -> None:
+        """Call ``fn(truth)`` for every ground-truth sample (on the receiver thread; keep
+        it short)."""
+        with self._lock:
+            self._truth_listeners.append(fn)
 
     def wait_ready(self, timeout: float = 120.0) -> None:
         """Block until PX4 logged "Ready for takeoff!" and its heartbeat arrived.

@@ -227,6 +227,47 @@ class Simulator:
         self.link.close()
 
 
+def obstacle_array_msg(boxes, frame: str, stamp):
+    """``sim/obstacles``: the scenario's true boxes as an ObstacleArray (imports ROS)."""
+    from fm_planner_msgs.msg import Obstacle, ObstacleArray
+    arr = ObstacleArray()
+    arr.header.frame_id = frame
+    arr.header.stamp = stamp
+    for b in boxes:
+        o = Obstacle(id=b.id, label=b.label, confidence=float(b.confidence))
+        o.center.x, o.center.y, o.center.z = b.center
+        o.size.x, o.size.y, o.size.z = b.size
+        arr.obstacles.append(o)
+    return arr
+
+
+def report_msg(rep: Report, frame: str, stamp):
+    """``sim/report``: a ground-truth :class:`Report` as a MissionReport (imports ROS)."""
+    from fm_planner_msgs.msg import MissionReport
+    msg = MissionReport()
+    msg.header.stamp = stamp
+    msg.header.frame_id = frame
+    msg.result = int(rep.result)
+    msg.detail = rep.detail
+    msg.elapsed = float(rep.elapsed)
+    msg.path_length = float(rep.path_length)
+    msg.min_clearance = float(rep.min_clearance)
+    msg.obstacle_id = rep.obstacle_id
+    return msg
+
+
+def pose_msg(position_enu, quat_enu, frame: str, stamp):
+    """A PoseStamped of a map ENU position [m] and FLU attitude (w, x, y, z)."""
+    from geometry_msgs.msg import PoseStamped
+    msg = PoseStamped()
+    msg.header.stamp = stamp
+    msg.header.frame_id = frame
+    p, q = msg.pose.position, msg.pose.orientation
+    p.x, p.y, p.z = (float(v) for v in position_enu)
+    q.w, q.x, q.y, q.z = (float(v) for v in quat_enu)
+    return msg
+
+
 class RosBridge:
     """Ground-truth topics (and /clock) for a :class:`Simulator`; imports rclpy lazily."""
 
@@ -238,7 +279,7 @@ class RosBridge:
         from rclpy.signals import SignalHandlerOptions
         from geometry_msgs.msg import PoseStamped
         from rosgraph_msgs.msg import Clock
-        from fm_planner_msgs.msg import MissionReport, Obstacle, ObstacleArray
+        from fm_planner_msgs.msg import MissionReport, ObstacleArray
 
         self._rclpy = rclpy
         self.sim = sim
@@ -258,20 +299,13 @@ class RosBridge:
         if publish_clock:
             self.clock_pub = self.node.create_publisher(
                 Clock, '/clock', QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
-        self._PoseStamped, self._Clock, self._Report = PoseStamped, Clock, MissionReport
+        self._Clock = Clock
         self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
                         'report': 1.0 / float(rc['report_rate_hz']),
                         'clock': 1.0 / float(rc['clock_rate_hz'])}
         self.next = {k: 0.0 for k in self.periods}
-        arr = ObstacleArray()
-        arr.header.frame_id = self.frame
-        arr.header.stamp = self._stamp()
-        for b in sim.scenario.obstacles:
-            o = Obstacle(id=b.id, label=b.label, confidence=float(b.confidence))
-            o.center.x, o.center.y, o.center.z = b.center
-            o.size.x, o.size.y, o.size.z = b.size
-            arr.obstacles.append(o)
-        self.obst_pub.publish(arr)
+        self.obst_pub.publish(obstacle_array_msg(sim.scenario.obstacles, self.frame,
+                                                 self._stamp()))
         # Only the node's own services (parameters) need spinning.
         self.spinner = BackgroundSpinner(self.node, period=0.1)
 
@@ -285,16 +319,7 @@ class RosBridge:
         return Time(sec=sec, nanosec=int((t - sec) * 1e9))
 
     def publish_report(self, rep: Report) -> None:
-        msg = self._Report()
-        msg.header.stamp = self._stamp()
-        msg.header.frame_id = self.frame
-        msg.result = int(rep.result)
-        msg.detail = rep.detail
-        msg.elapsed = float(rep.elapsed)
-        msg.path_length = float(rep.path_length)
-        msg.min_clearance = float(rep.min_clearance)
-        msg.obstacle_id = rep.obstacle_id
-        self.report_pub.publish(msg)
+        self.report_pub.publish(report_msg(rep, self.frame, self._stamp()))
 
     def _due(self, key: str) -> bool:
         """Whether ``key`` is due now; keeps the phase so rates don't drift down."""
@@ -311,14 +336,8 @@ class RosBridge:
             c.clock = self._stamp()
             self.clock_pub.publish(c)
         if self._due('pose'):
-            (x, y, z), (qw, qx, qy, qz) = self.sim.pose_enu
-            msg = self._PoseStamped()
-            msg.header.stamp = self._stamp()
-            msg.header.frame_id = self.frame
-            p, q = msg.pose.position, msg.pose.orientation
-            p.x, p.y, p.z = x, y, z
-            q.w, q.x, q.y, q.z = qw, qx, qy, qz
-            self.pose_pub.publish(msg)
+            pos, quat = self.sim.pose_enu
+            self.pose_pub.publish(pose_msg(pos, quat, self.frame, self._stamp()))
         if self._due('report'):
             self.publish_report(self.sim.truth.report)
 

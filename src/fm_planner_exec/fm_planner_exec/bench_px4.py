@@ -1,0 +1,355 @@
+"""Benchmark: fly S1 and S2 on a real PX4 SITL and on the embedded simulator, side by side.
+
+Each flight starts a fresh autopilot (PX4 SITL booted anew, from ``$FMP_PX4_SITL``, on
+emulated motion capture as the paper's QAV250 flies on OptiTrack; or the embedded
+``fm_planner_sim/vehicle``) and the executor (``config/px4_sitl.yaml`` for PX4,
+``config/sim.yaml`` for the simulator) in separate processes, publishes the visibility
+planner's path for the scenario (0.7 m clearance, the paper's 0.5 m altitude), and
+judges from the autopilot's ground truth (SIH's HIL_STATE_QUATERNION; the simulator's
+``sim/pose``) against the scenario's true boxes:
+
+* success: arrived within 0.5 m of the goal (horizontally), no body contact, LANDED;
+* body contacts: the body sphere (0.2 m) touched a box;
+* max deviation: largest true distance from the path while FOLLOWING [m];
+* min clearance: smallest true body-to-box distance after lift-off [m];
+* landing error: true horizontal distance of the touchdown point from the goal [m];
+* relaunches: after LANDED the path is published again 8 times (as a planner that keeps
+  replanning would): any re-arm or new PRE_STREAM counts;
+* achieved setpoint rate: what the executor measured it sent [Hz].
+
+Results go to ``<out dir>/results.jsonl`` as flights finish (resumable: rows of this
+commit are kept, missing flights are flown), the table to ``<out>.md`` and a plot of the
+true tracks beside it. Every row says which commit, autopilot and command made it.
+
+    bench_px4 --runs 10 --out docs/benchmarks/px4_sitl.md
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import math
+import os
+import platform
+import re
+import shlex
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Sequence
+
+from .bench_rates import _stop, plan
+
+AUTOPILOTS = ('px4-sitl', 'sim')
+#: Arrival tolerance [m], horizontal: the executors' goal_tolerance on PX4.
+ARRIVAL = 0.5
+BODY_RADIUS = 0.2
+
+
+def polyline_distance(p: Sequence[float], path: Sequence[Sequence[float]]) -> float:
+    """Smallest distance [m] from point ``p`` to the polyline ``path``."""
+    from fm_planner_core.geometry import point_segment_distance
+    if len(path) == 1:
+        return math.dist(p, path[0])
+    return min(point_segment_distance(p, a, b) for a, b in zip(path, path[1:]))
+
+
+def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
+                   states: Sequence[tuple[float, str]], path, scenario) -> dict:
+    """Judge one flight from its true track [(time [s], map ENU [m])] and the executor's
+    state changes [(time [s], name)] (pure; same clock for both)."""
+    from fm_planner_sim.ground_truth import GroundTruth, Outcome
+    judge = GroundTruth(scenario.obstacles, scenario.goal, scenario.bounds, BODY_RADIUS,
+                        ARRIVAL, 'xy', True, 0.1)
+    collided = arrived = False
+    for t, p in track:
+        rep = judge.update(t, p)
+        if rep is not None:
+            collided |= rep.result == Outcome.COLLISION
+            arrived |= rep.result == Outcome.ARRIVED
+    collided |= judge.report.result == Outcome.COLLISION
+    t_follow = next((t for t, s in states if s == 'FOLLOWING'), None)
+    t_land = next((t for t, s in states if s == 'LANDING' and t_follow is not None
+                   and t >= t_follow), None)
+    dev = [polyline_distance(p, path) for t, p in track
+           if t_follow is not None and t >= t_follow and (t_land is None or t <= t_land)]
+    end = track[-1][1] if track else None
+    return {
+        'arrived': arrived, 'contact': collided,
+        'min_clearance': judge.report.min_clearance,
+        'max_deviation': max(dev) if dev else math.nan,
+        'landing_error': (math.hypot(end[0] - scenario.goal[0], end[1] - scenario.goal[1])
+                          if end is not None else math.nan),
+        'act': (t_land - t_follow) if t_follow is not None and t_land is not None else math.nan,
+    }
+
+
+def _rate_stats(log: Path) -> float:
+    stats = re.findall(r'SETPOINT STATS[^:]*: n=(\d+) rate=([\d.]+) Hz',
+                       log.read_text(errors='replace'))
+    return float(stats[-1][1]) if stats else math.nan
+
+
+def _config(name: str) -> str:
+    from ament_index_python.packages import get_package_share_directory
+    return str(Path(get_package_share_directory('fm_planner_exec')) / 'config' / name)
+
+
+def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: float,
+        log_dir: Path, tag: str) -> dict:
+    """One flight; returns its result row (without provenance)."""
+    from fm_planner_core.scenarios import load_scenario
+    from fm_planner_ros.testing import free_udp_port, wait_for
+    from .harness import Observer, executor_command, sim_command
+    sc = load_scenario(scenario_name)
+    b = sc.bounds
+    start = (float(path[0][0]), float(path[0][1]), 0.0)
+    params = {'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
+              'geofence.y': f'[{b.ymin - 0.5}, {b.ymax + 0.5}]'}
+    obs = Observer(ctx, name=f'bench_{tag}')
+    ex_log = log_dir / f'{tag}_executor.log'
+    procs, sitl = [], None
+    row = {'autopilot': autopilot, 'scenario': scenario_name, 'rate': rate, 'state': '',
+           'detail': ''}
+    try:
+        if autopilot == 'px4-sitl':
+            from fm_planner_sim.px4_sitl import MOCAP_PARAMS, Px4Sitl
+            from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
+            sitl = Px4Sitl(params=MOCAP_PARAMS, log_path=log_dir / f'{tag}_px4.log',
+                           origin_enu=start, truth_rate_hz=100.0)
+            sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
+            sitl.start()
+            params['target_system'] = sitl.system_id
+            # PX4 boots at the path's start: its local origin in the map.
+            params['local_origin_enu'] = f'[{start[0]}, {start[1]}, 0.0]'
+            cmd = executor_command(sitl.offboard_port, rate, params, _config('px4_sitl.yaml'))
+        else:
+            sp, lp = free_udp_port(), free_udp_port()
+            sim_log = open(log_dir / f'{tag}_sim.log', 'w')
+            procs.append(subprocess.Popen(
+                sim_command(sp, lp, scenario_name), stdout=sim_log,
+                stderr=subprocess.STDOUT, start_new_session=True))
+            cmd = executor_command(sp, rate, params, _config('sim.yaml'))
+        with open(ex_log, 'w') as f:
+            procs.append(subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT,
+                                          start_new_session=True))
+        if sitl is not None:
+            sitl.wait_ready(120.0)
+        if not obs.wait_state('IDLE', 60.0) or not obs.wait_for_subscriber(15.0):
+            row['detail'] = f'executor not ready: {obs.state_names()}'
+            return row
+        t0 = time.monotonic()
+        obs.publish_path(path)
+        obs.wait_state(('LANDED', 'ERROR', 'ABORTED', 'LINK_LOST'), timeout)
+        t_end = time.monotonic()
+        st = obs.last_state
+        row['state'], row['detail'] = (st.state_name, st.detail) if st else ('', '')
+        # Relaunch check: the path comes again, as from a planner that keeps replanning.
+        if row['state'] == 'LANDED':
+            if sitl is not None:
+                wait_for(lambda: not sitl.armed(), 15.0)
+            t_after = time.monotonic()
+            for _ in range(8):
+                obs.publish_path(path)
+                time.sleep(1.0)     # the planner's replan period, not a wait for an event
+            with obs.lock:
+                after = [m.state_name for t, m in obs.states if t > t_after]
+            rearmed = sitl is not None and any(b.armed for b in sitl.beats(t_after))
+            row['relaunched'] = bool(rearmed or 'PRE_STREAM' in after or 'ARMING' in after)
+        else:
+            row['relaunched'] = False
+        with obs.lock:
+            states = [(t, m.state_name) for t, m in obs.states]
+        if sitl is not None:
+            track = [(s.time, s.position) for s in sitl.truth_track(t0) if s.time <= t_end + 3.0]
+        else:
+            with obs.lock:
+                track = [(t, p) for t, p in obs.sim_poses if t0 <= t <= t_end + 3.0]
+        row.update(flight_metrics(track, states, path, sc))
+        row['success'] = bool(row['arrived'] and not row['contact'] and row['state'] == 'LANDED')
+        row['track'] = [tuple(round(v, 3) for v in p) for _, p in track[::10]]
+    finally:
+        for p in reversed(procs):
+            _stop(p)
+        if sitl is not None:
+            sitl.stop()
+        obs.close()
+        row['achieved_rate'] = _rate_stats(ex_log) if ex_log.exists() else math.nan
+    return row
+
+
+def _cell(rows, autopilot, sc, rate):
+    return [r for r in rows if r['autopilot'] == autopilot and r['scenario'] == sc
+            and r['rate'] == rate]
+
+
+def _f(v, spec='.2f'):
+    return '—' if not isinstance(v, (int, float)) or not math.isfinite(v) else f'{v:{spec}}'
+
+
+def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) -> str:
+    lines = ['# PX4 SITL vs the embedded simulator: S1 and S2 at 0.5 m', '',
+             f"Generated by `{header['command']}` at commit `{header['commit']}` on "
+             f"{header['date']} ({platform.node()}, {os.cpu_count()} CPUs shared with other "
+             f"jobs); {header['wall_min']:.0f} min wall time for the flights in this run.", '',
+             'PX4: the real PX4 autopilot (SITL, SIH quadrotor, `main` 02e73e3), booted anew for '
+             'every flight, estimating its state from emulated motion capture (its ground '
+             'truth at 100 Hz, forwarded by the executor as VISION_POSITION_ESTIMATE, as on '
+             'the paper\'s OptiTrack-tracked QAV250; `fm_planner_sim.px4_sitl.MOCAP_PARAMS`); '
+             'executor `config/px4_sitl.yaml`. Simulator: `fm_planner_sim/vehicle` with '
+             '`config/sim.yaml`. Both fly the visibility planner\'s path (0.7 m clearance) at '
+             '0.5 m; judged from the autopilot\'s ground truth against the true boxes. '
+             'Success = arrived within 0.5 m of the goal, no body (0.2 m) contact, LANDED. '
+             'Targets (issue 15): SR 100 %, 0 contacts, max deviation <= 0.35 m, min '
+             'clearance >= 0.5 m, landing error <= 0.3 m, 0 relaunches.', '',
+             '| autopilot | scenario | rate [Hz] | SR | contacts | max deviation [m] '
+             '(median / worst) | min clearance [m] (worst) | landing error [m] (median / '
+             'worst) | relaunches | achieved rate [Hz] |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|']
+    for ap in autopilots:
+        for sc in scenarios:
+            for rate in rates:
+                c = _cell(rows, ap, sc, rate)
+                if not c:
+                    continue
+                ok = sum(bool(r.get('success')) for r in c)
+                dev = [r['max_deviation'] for r in c if math.isfinite(r.get('max_deviation', math.nan))]
+                clr = [r['min_clearance'] for r in c if math.isfinite(r.get('min_clearance', math.nan))]
+                land = [r['landing_error'] for r in c if r.get('state') == 'LANDED'
+                        and math.isfinite(r.get('landing_error', math.nan))]
+                ach = [r['achieved_rate'] for r in c if math.isfinite(r.get('achieved_rate', math.nan))]
+                lines.append(
+                    f"| {ap} | {sc.upper()} | {rate:g} | {100 * ok / len(c):.0f} % ({ok}/{len(c)}) "
+                    f"| {sum(bool(r.get('contact')) for r in c)} "
+                    f"| {_f(statistics.median(dev)) if dev else '—'} / {_f(max(dev)) if dev else '—'} "
+                    f"| {_f(min(clr)) if clr else '—'} "
+                    f"| {_f(statistics.median(land)) if land else '—'} / {_f(max(land)) if land else '—'} "
+                    f"| {sum(bool(r.get('relaunched')) for r in c)} "
+                    f"| {_f(statistics.fmean(ach), '.0f') if ach else '—'} |")
+    fails = [r for r in rows if not r.get('success')]
+    if fails:
+        lines += ['', 'Failed flights:', '']
+        lines += [f"- {r['autopilot']} {r['scenario'].upper()} {r['rate']:g} Hz: {r['state']} "
+                  f"({r['detail'][:160]}); contact {r.get('contact')}, landing error "
+                  f"{_f(r.get('landing_error', math.nan))} m" for r in fails]
+    lines += ['', f'![true tracks]({png_name})', '']
+    return '\n'.join(lines)
+
+
+def plot(rows, autopilots, scenarios, paths, png: Path) -> None:
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
+    from fm_planner_core.scenarios import load_scenario
+    fig, axes = plt.subplots(1, len(scenarios), figsize=(5 * len(scenarios), 9), squeeze=False)
+    colours = {'px4-sitl': 'tab:blue', 'sim': 'tab:orange'}
+    for ax, sc in zip(axes[0], scenarios):
+        scen = load_scenario(sc)
+        for b in scen.obstacles:
+            ax.add_patch(Rectangle((b.center[0] - b.size[0] / 2, b.center[1] - b.size[1] / 2),
+                                   b.size[0], b.size[1], color='tab:red', alpha=0.6))
+        ax.plot([p[0] for p in paths[sc]], [p[1] for p in paths[sc]], 'k--', lw=1.5,
+                label='planned', zorder=5)
+        for ap in autopilots:
+            first = True
+            for r in rows:
+                if r['autopilot'] != ap or r['scenario'] != sc or not r.get('track'):
+                    continue
+                ax.plot([p[0] for p in r['track']], [p[1] for p in r['track']],
+                        color=colours.get(ap, 'k'), lw=0.8, alpha=0.6,
+                        label=ap if first else None)
+                first = False
+        ax.plot(*scen.goal[:2], 'r*', ms=12)
+        ax.set_xlim(scen.bounds.xmin - 0.5, scen.bounds.xmax + 0.5)
+        ax.set_ylim(scen.bounds.ymin - 0.5, scen.bounds.ymax + 0.5)
+        ax.set_aspect('equal')
+        ax.grid(alpha=0.3)
+        ax.set_title(f'{sc.upper()}: true tracks, all rates')
+        ax.set_xlabel('x (east) [m]')
+        ax.set_ylabel('y (north) [m]')
+        ax.legend(loc='upper right', fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--autopilots', nargs='+', choices=AUTOPILOTS, default=list(AUTOPILOTS))
+    ap.add_argument('--scenarios', nargs='+', default=['s1', 's2'])
+    ap.add_argument('--rates', nargs='+', type=float, default=[20, 50, 200])
+    ap.add_argument('--runs', type=int, default=10, help='flights per cell')
+    ap.add_argument('--timeout', type=float, default=150.0, help='per-flight timeout [s]')
+    ap.add_argument('--out', default='docs/benchmarks/px4_sitl.md')
+    a = ap.parse_args(argv)
+    from fm_planner_sim.px4_sitl import unavailable_reason
+    if 'px4-sitl' in a.autopilots and unavailable_reason():
+        print(f'bench_px4: {unavailable_reason()}', file=sys.stderr)
+        return 2
+    os.environ.setdefault('ROS_DOMAIN_ID', str(101 + os.getpid() % 100))
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    import rclpy
+    from tqdm import tqdm
+
+    out = Path(a.out)
+    data_dir = out.with_suffix('')
+    data_dir.mkdir(parents=True, exist_ok=True)
+    log_dir = Path(tempfile.mkdtemp(prefix='bench_px4_'))     # PX4 logs: not for git
+    results = data_dir / 'results.jsonl'
+    from fm_planner_core.provenance import git_commit
+    commit = git_commit(Path(__file__).resolve().parent, exclude=out.parent)
+    command = 'bench_px4 ' + ' '.join(shlex.quote(x) for x in (argv if argv is not None
+                                                              else sys.argv[1:]))
+    rows = []
+    if results.exists():
+        rows = [json.loads(x) for x in results.read_text().splitlines() if x.strip()]
+        rows = [r for r in rows if r.get('commit') == commit]   # other commits: re-flown
+    paths = {sc: plan(sc)[0] for sc in a.scenarios}
+    done = {}
+    for r in rows:
+        k = (r['autopilot'], r['scenario'], r['rate'])
+        done[k] = done.get(k, 0) + 1
+    jobs = [(ap_, sc, rate, k) for k in range(a.runs) for ap_ in a.autopilots
+            for sc in a.scenarios for rate in a.rates
+            if done.get((ap_, sc, rate), 0) <= k]
+    ctx = rclpy.context.Context()
+    rclpy.init(context=ctx)
+    t0 = time.monotonic()
+    png = out.with_suffix('.png')
+    header = {'commit': commit, 'command': command,
+              'date': f'{datetime.datetime.now():%Y-%m-%d %H:%M}'}
+    try:
+        bar = tqdm(jobs, desc='flights', unit='flight')
+        for ap_, sc, rate, k in bar:
+            bar.set_postfix_str(f'{ap_} {sc} {rate:g} Hz #{k + 1}')
+            tag = f'{ap_}_{sc}_{rate:g}_{k}'
+            row = fly(ap_, ctx, sc, paths[sc], rate, a.timeout, log_dir, tag)
+            row.update(commit=commit, command=command, run=k,
+                       model='none (visibility planner path)',
+                       finished=f'{datetime.datetime.now():%Y-%m-%d %H:%M:%S}')
+            rows.append(row)
+            with results.open('a') as f:
+                f.write(json.dumps(row) + '\n')
+            if not row.get('success'):
+                tqdm.write(f"{tag}: FAILED ({row['state']}: {row['detail'][:120]}); "
+                           f"logs in {log_dir}")
+            header['wall_min'] = (time.monotonic() - t0) / 60.0
+            out.write_text(markdown(rows, a.autopilots, a.scenarios, a.rates, header, png.name))
+    finally:
+        rclpy.try_shutdown(context=ctx)
+    header['wall_min'] = (time.monotonic() - t0) / 60.0
+    plot(rows, a.autopilots, a.scenarios, paths, png)
+    text = markdown(rows, a.autopilots, a.scenarios, a.rates, header, png.name)
+    out.write_text(text)
+    print(text)
+    print(f'wrote {out}, {png} and {results}; per-flight logs in {log_dir}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

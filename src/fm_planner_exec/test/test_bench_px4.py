@@ -1,0 +1,48 @@
+"""bench_px4's judgement of a flight (pure): deviation, contact, landing error."""
+
+import math
+
+import pytest
+
+from fm_planner_core.scenarios import load_scenario
+from fm_planner_exec.bench_px4 import flight_metrics, polyline_distance
+
+PATH = [(0.0, 6.0, 0.5), (1.5, -1.5, 0.5), (1.5, -5.5, 0.5), (0.0, -7.0, 0.5)]
+
+
+def _along(path, step=0.05, dx=0.0):
+    out = []
+    for a, b in zip(path, path[1:]):
+        n = max(1, int(math.dist(a, b) / step))
+        out += [tuple(a[i] + (b[i] - a[i]) * k / n + (dx if i == 0 else 0.0) for i in range(3))
+                for k in range(n)]
+    return out + [path[-1]]
+
+
+def test_polyline_distance():
+    assert polyline_distance((0.0, 0.0, 1.0), [(0, 0, 0), (1, 0, 0)]) == pytest.approx(1.0)
+    assert polyline_distance((2.0, 0.0, 0.0), [(0, 0, 0), (1, 0, 0)]) == pytest.approx(1.0)
+
+
+def test_a_flight_along_the_path_arrives_without_contact_and_lands_at_the_goal():
+    sc = load_scenario('s1')
+    pts = [(0.0, 6.0, 0.0)] + _along(PATH) + [(0.05, -7.0, 0.0)]
+    track = [(0.1 * i, p) for i, p in enumerate(pts)]
+    states = [(0.0, 'TAKEOFF'), (0.15, 'FOLLOWING'), (track[-2][0], 'LANDING')]
+    m = flight_metrics(track, states, PATH, sc)
+    assert m['arrived'] and not m['contact']
+    assert m['max_deviation'] < 0.01
+    assert m['landing_error'] == pytest.approx(0.05)
+    # (the last leg passes 0.35 m from o2's corner (0.5, -6): 0.15 m body clearance)
+    assert m['min_clearance'] == pytest.approx(math.hypot(0.25, 0.25) - 0.2, abs=0.01)
+
+
+def test_a_flight_offset_from_the_path_shows_its_deviation_and_a_contact():
+    sc = load_scenario('s1')
+    # 1.2 m to the west of the path: the first leg passes through box o1 (x -0.5..0.5).
+    pts = _along(PATH, dx=-1.2)
+    track = [(0.1 * i, p) for i, p in enumerate(pts)]
+    m = flight_metrics(track, [(0.0, 'FOLLOWING')], PATH, sc)
+    assert m['contact']
+    assert m['max_deviation'] == pytest.approx(1.2, abs=0.3)
+    assert m['min_clearance'] < 0.0
