@@ -191,9 +191,15 @@ class OffboardConfig:
     #: ... to this height above the ground [m], settles, and then hands over to PX4's
     #: NAV_LAND (whose descent does not hold the point as tightly). 0: NAV_LAND at once.
     land_handover_height: float = 0.3
+    #: The vehicle counts as outside the geofence when its position is this far outside
+    #: the (body-shrunk) fence horizontally or above it [m]: it then stops following and
+    #: holds at the nearest point inside (the floor is not checked: a ground estimate
+    #: reads a little below it).
+    fence_breach_margin: float = 0.2
 
     def __post_init__(self):
         for name in ('climb_speed', 'takeoff_xy_tolerance', 'land_descent_speed',
+                     'fence_breach_margin',
                      'new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period',
@@ -408,6 +414,38 @@ class OffboardController:
         self._start_hold_reason(detail)
 
     # -- safety -------------------------------------------------------------------------
+
+    def _fence_breach(self) -> str:
+        """Why the measured position is outside the geofence ('' when inside)."""
+        p = self._last_position
+        if p is None:
+            return ''
+        f, m = self.config.geofence, self.config.fence_breach_margin
+        out = [f'{axis} {v:.2f} m outside [{lo:.2f}, {hi:.2f}]'
+               for axis, v, lo, hi in (('x', p[0], *f.x), ('y', p[1], *f.y))
+               if v < lo - m or v > hi + m]
+        if p[2] > f.z[1] + m:
+            out.append(f'z {p[2]:.2f} m above {f.z[1]:.2f}')
+        return '; '.join(out)
+
+    def _fence_hold(self, now: float) -> Optional[Setpoint]:
+        """Outside the geofence: stop, hold at the nearest point inside (a new path from
+        the planner, which starts there, resumes the flight)."""
+        why = self._fence_breach()
+        if not why:
+            return None
+        p = self._last_position
+        if not self.hold_reason.startswith('geofence'):
+            self._log('error', f'geofence breach: the vehicle is at ({p[0]:.2f}, {p[1]:.2f}, '
+                               f'{p[2]:.2f}): {why}; holding inside the fence')
+        self.follower = None
+        self._hold_stop = None
+        # 0.1 m inside: a replan starting where the vehicle then is passes validation.
+        self._hold = Setpoint(self.config.geofence.shrunk(0.1).clamp(p), self._yaw)
+        if self.state != State.HOLDING or not self.hold_reason.startswith('geofence'):
+            self._set(State.HOLDING, f'geofence breach ({why}); holding inside', now)
+            self._start_hold_reason(f'geofence breach: {why}')
+        return self._hold
 
     def _speed(self) -> float:
         v = self._last_velocity
@@ -910,6 +948,9 @@ class OffboardController:
         if not fresh_pos:
             # No new measurement: keep the last setpoint rather than extrapolate.
             return self._hold
+        sp = self._fence_hold(now)
+        if sp is not None:
+            return sp
         d = self._safety(now)
         if d is not None and d.violation:
             self._safety_stop(d)
@@ -955,6 +996,10 @@ class OffboardController:
         sp = self._hold_too_long(now, commands)
         if sp is not None:
             return sp
+        if fresh_pos:
+            sp = self._fence_hold(now)
+            if sp is not None:
+                return sp
         if self.follower is not None and self._hold_stop is not None and fresh_pos:
             # Braking hold: the carrot stops at the hold point; the monitor keeps
             # checking (the stop may only move nearer).

@@ -589,3 +589,27 @@ def test_link_lost_during_the_offboard_descent_resumes_it():
     assert ctrl.state == State.LANDED, _states(outs)
     assert State.HOLDING not in _states(outs)
     assert math.dist(fake.pos[:2], (0.0, 2.0)) < 0.1
+
+
+def test_a_vehicle_pushed_out_of_the_geofence_stops_and_holds_inside():
+    """PX4 overshoot or wind takes the vehicle past the fence: it stops following and
+    holds at the nearest point inside; a new path (from there) resumes the flight."""
+    from fm_planner_exec.safety import Geofence
+    fake = FakePX4()
+    fence = Geofence((-3.0, 3.0), (-8.0, 8.0), (0.0, 3.0))
+    ctrl = _ctrl(geofence=fence)
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 6.0, 1.0)])
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.FOLLOWING)
+    run(ctrl, fake, fake.t + 1.0)
+    fake.pos[0] = 3.5                       # pushed 0.5 m past the fence
+    outs = run(ctrl, fake, fake.t + 0.2)
+    assert ctrl.state == State.HOLDING and ctrl.hold_reason.startswith('geofence'), \
+        (ctrl.state, ctrl.hold_reason)
+    assert _logged(outs, 'geofence breach')
+    assert outs[-1][1].setpoint.position[0] == pytest.approx(2.9)     # inside, nearest
+    run(ctrl, fake, fake.t + 5.0)
+    assert fake.pos[0] <= 2.95 and ctrl.state == State.HOLDING
+    p = tuple(fake.pos[:2]) + (1.0,)
+    ctrl.set_path([p, (0.0, 6.0, 1.0)], stamp=fake.t)
+    outs = run(ctrl, fake, fake.t + 2.0)
+    assert ctrl.state == State.FOLLOWING and not ctrl.hold_reason, _states(outs)

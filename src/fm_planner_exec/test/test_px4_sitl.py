@@ -253,7 +253,8 @@ def test_px4_pilot_mode_change_is_not_fought(px4_flight):
     PX4 stays in LOITER, hovering; a replan for the same goal does not take it back."""
     from fm_planner_sim.testing import MavClient
     from fm_planner_ros.testing import free_udp_port
-    sitl, ex, obs = px4_flight()
+    # AUTO.LOITER needs a global position: on mocap alone PX4 ACKs it but stays put.
+    sitl, ex, obs = px4_flight(estimator='gps')
     obs.publish_path(LONG_PATH)
     assert obs.wait_state('FOLLOWING', 90.0), obs.state_names()
     assert wait_for(lambda: sitl.truth().position[2] > 1.0, 20.0)

@@ -81,17 +81,25 @@ class TruthPublisher:
                                                 qos_profile_sensor_data)
                           if mocap is not None else None)
         self.published = 0
+        #: Set once publishing failed (node destroyed while PX4 still sends truth).
+        self.closed = False
 
     def on_truth(self, truth: Truth) -> None:
         """Truth listener (PX4's receiver thread): mocap at the truth rate, pose throttled."""
-        stamp = self.node.get_clock().now().to_msg()
-        if self.mocap_pub is not None:
-            pos, quat = self.mocap.measure(truth)
-            self.mocap_pub.publish(pose_msg(pos, quat, self.frame, stamp))
-        if truth.time >= self._next:
-            self._next = max(self._next + self.period, truth.time)
-            self.pose_pub.publish(pose_msg(truth.position, truth.attitude, self.frame, stamp))
-            self.published += 1
+        if self.closed:
+            return
+        try:
+            stamp = self.node.get_clock().now().to_msg()
+            if self.mocap_pub is not None:
+                pos, quat = self.mocap.measure(truth)
+                self.mocap_pub.publish(pose_msg(pos, quat, self.frame, stamp))
+            if truth.time >= self._next:
+                self._next = max(self._next + self.period, truth.time)
+                self.pose_pub.publish(pose_msg(truth.position, truth.attitude, self.frame,
+                                               stamp))
+                self.published += 1
+        except Exception:   # noqa: BLE001 - the node was destroyed before PX4 stopped
+            self.closed = True
 
 
 def build_parser() -> argparse.ArgumentParser:
