@@ -63,7 +63,9 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     """Judge one flight from its true track [(time [s], map ENU [m])] and the executor's
     state changes [(time [s], name)] (pure; same clock for both)."""
     from fm_planner_sim.ground_truth import GroundTruth, Outcome
-    judge = GroundTruth(scenario.obstacles, scenario.goal, scenario.bounds, BODY_RADIUS,
+    from fm_planner_sim.px4_vehicle import judged_bounds
+    judge = GroundTruth(scenario.obstacles, scenario.goal, judged_bounds(scenario.bounds),
+                        BODY_RADIUS,
                         ARRIVAL, 'xy', True, 0.1)
     collided = arrived = False
     for t, p in track:
@@ -110,7 +112,7 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
     start = (float(path[0][0]), float(path[0][1]), 0.0)
     params = {'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
               'geofence.y': f'[{b.ymin - 0.5}, {b.ymax + 0.5}]'}
-    obs = Observer(ctx, name=f'bench_{tag}')
+    obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
     ex_log = log_dir / f'{tag}_executor.log'
     procs, sitl = [], None
     row = {'autopilot': autopilot, 'scenario': scenario_name, 'rate': rate, 'state': '',
@@ -182,9 +184,61 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
     return row
 
 
+def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
+                 estimator: str = 'mocap') -> dict:
+    """PX4's own position hold: take off to 0.5 m, hold a constant setpoint for
+    ``seconds`` [s]; true and estimated horizontal error from it [m]."""
+    from fm_planner_sim.px4_sitl import MOCAP_PARAMS, Px4Sitl
+    from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
+    from .harness import Observer, executor_command
+    obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
+    mocap = estimator == 'mocap'
+    sitl = Px4Sitl(params=MOCAP_PARAMS if mocap else {}, log_path=log_dir / f'{tag}_px4.log',
+                   truth_rate_hz=100.0)
+    if mocap:
+        sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
+    ex_log = log_dir / f'{tag}_executor.log'
+    goal = (0.0, 0.5, 0.5)
+    row = {'kind': 'hold', 'autopilot': 'px4-sitl', 'estimator': estimator,
+           'seconds': seconds}
+    ex = None
+    try:
+        sitl.start()
+        with open(ex_log, 'w') as f:
+            ex = subprocess.Popen(executor_command(
+                sitl.offboard_port, 50.0, {'target_system': sitl.system_id,
+                                           'land_at_goal': False}, _config('px4_sitl.yaml')),
+                stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
+        sitl.wait_ready(120.0)
+        if not obs.wait_state('IDLE', 60.0) or not obs.wait_for_subscriber(15.0):
+            row['detail'] = 'executor not ready'
+            return row
+        obs.publish_path([(0.0, 0.0, 0.5), goal])
+        if not obs.wait_state('HOLDING', 120.0):
+            row['detail'] = f'no hold: {obs.state_names()}'
+            return row
+        t0 = time.monotonic()
+        time.sleep(seconds)     # the measurement window itself
+        truth = [s.position for s in sitl.truth_track(t0)]
+        with obs.lock:
+            est = [p for t, p, _ in obs.vehicle_poses if t >= t0]
+        e_t = [math.hypot(p[0] - goal[0], p[1] - goal[1]) for p in truth]
+        e_e = [math.hypot(p[0] - goal[0], p[1] - goal[1]) for p in est]
+        row.update(true_mean=statistics.fmean(e_t), true_max=max(e_t),
+                   est_mean=statistics.fmean(e_e) if e_e else math.nan,
+                   z_range=[min(p[2] for p in truth) - goal[2],
+                            max(p[2] for p in truth) - goal[2]])
+    finally:
+        if ex is not None:
+            _stop(ex)
+        sitl.stop()
+        obs.close()
+    return row
+
+
 def _cell(rows, autopilot, sc, rate):
-    return [r for r in rows if r['autopilot'] == autopilot and r['scenario'] == sc
-            and r['rate'] == rate]
+    return [r for r in rows if r.get('kind', 'flight') == 'flight'
+            and r['autopilot'] == autopilot and r['scenario'] == sc and r['rate'] == rate]
 
 
 def _f(v, spec='.2f'):
@@ -230,7 +284,17 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
                     f"| {_f(statistics.median(land)) if land else '—'} / {_f(max(land)) if land else '—'} "
                     f"| {sum(bool(r.get('relaunched')) for r in c)} "
                     f"| {_f(statistics.fmean(ach), '.0f') if ach else '—'} |")
-    fails = [r for r in rows if not r.get('success')]
+    holds = [r for r in rows if r.get('kind') == 'hold' and 'true_mean' in r]
+    if holds:
+        lines += ['', "PX4's own position hold (0.5 m, constant setpoint from the executor, "
+                  'no path): horizontal error from the setpoint [m], from the truth and from '
+                  "PX4's estimate; this is the floor under every deviation above.", '',
+                  '| estimator | seconds | true mean | true max | estimate mean | true z '
+                  'error range |', '|---|---:|---:|---:|---:|---:|']
+        lines += [f"| {r['estimator']} | {r['seconds']:.0f} | {_f(r['true_mean'])} | "
+                  f"{_f(r['true_max'])} | {_f(r['est_mean'])} | {_f(r['z_range'][0])} .. "
+                  f"{_f(r['z_range'][1])} |" for r in holds]
+    fails = [r for r in rows if r.get('kind', 'flight') == 'flight' and not r.get('success')]
     if fails:
         lines += ['', 'Failed flights:', '']
         lines += [f"- {r['autopilot']} {r['scenario'].upper()} {r['rate']:g} Hz: {r['state']} "
@@ -258,7 +322,8 @@ def plot(rows, autopilots, scenarios, paths, png: Path) -> None:
         for ap in autopilots:
             first = True
             for r in rows:
-                if r['autopilot'] != ap or r['scenario'] != sc or not r.get('track'):
+                if r.get('kind', 'flight') != 'flight' or r['autopilot'] != ap \
+                        or r['scenario'] != sc or not r.get('track'):
                     continue
                 ax.plot([p[0] for p in r['track']], [p[1] for p in r['track']],
                         color=colours.get(ap, 'k'), lw=0.8, alpha=0.6,
@@ -285,6 +350,8 @@ def main(argv=None) -> int:
     ap.add_argument('--rates', nargs='+', type=float, default=[20, 50, 200])
     ap.add_argument('--runs', type=int, default=10, help='flights per cell')
     ap.add_argument('--timeout', type=float, default=150.0, help='per-flight timeout [s]')
+    ap.add_argument('--holds', type=int, default=2,
+                    help="measurements of PX4's own hold per estimator (mocap, gps)")
     ap.add_argument('--out', default='docs/benchmarks/px4_sitl.md')
     a = ap.parse_args(argv)
     from fm_planner_sim.px4_sitl import unavailable_reason
@@ -312,8 +379,11 @@ def main(argv=None) -> int:
     paths = {sc: plan(sc)[0] for sc in a.scenarios}
     done = {}
     for r in rows:
-        k = (r['autopilot'], r['scenario'], r['rate'])
+        k = (('hold', r['estimator']) if r.get('kind') == 'hold'
+             else (r['autopilot'], r['scenario'], r['rate']))
         done[k] = done.get(k, 0) + 1
+    holds = [(est, k) for k in range(a.holds) for est in ('mocap', 'gps')
+             if 'px4-sitl' in a.autopilots and done.get(('hold', est), 0) <= k]
     jobs = [(ap_, sc, rate, k) for k in range(a.runs) for ap_ in a.autopilots
             for sc in a.scenarios for rate in a.rates
             if done.get((ap_, sc, rate), 0) <= k]
@@ -324,6 +394,12 @@ def main(argv=None) -> int:
     header = {'commit': commit, 'command': command,
               'date': f'{datetime.datetime.now():%Y-%m-%d %H:%M}'}
     try:
+        for est, k in tqdm(holds, desc='PX4 hold', unit='hold'):
+            row = hold_quality(ctx, log_dir, f'hold_{est}_{k}', estimator=est)
+            row.update(commit=commit, command=command, run=k, model='none')
+            rows.append(row)
+            with results.open('a') as f:
+                f.write(json.dumps(row) + '\n')
         bar = tqdm(jobs, desc='flights', unit='flight')
         for ap_, sc, rate, k in bar:
             bar.set_postfix_str(f'{ap_} {sc} {rate:g} Hz #{k + 1}')

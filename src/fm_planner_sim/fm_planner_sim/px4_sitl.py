@@ -47,10 +47,12 @@ _EARTH_RADIUS = 6378137.0   # [m], WGS-84 equatorial; flat-earth over a few metr
 
 #: PX4 parameters for flying on motion capture (external vision) instead of GPS, as the
 #: paper's QAV250 does with OptiTrack: EKF2 fuses vision position, height and yaw only
-#: (mocap-grade noise). Measured here (PX4 SIH, constant hold setpoint, 20 s): the true
-#: horizontal hold error is 0.21 m mean with these, 0.57 m with GPS + vision and
-#: 0.89 m in PX4's own AUTO.LOITER on GPS (docs/benchmarks/px4_sitl.md). Without GPS
-#: there is no global position: PX4's offboard-loss failsafe lands instead of RTL.
+#: (mocap-grade noise), and the SIH quadrotor's horizontal position loop is stiffened.
+#: Measured here (PX4 SIH at 0.5 m, constant hold setpoint, 30 s, true horizontal hold
+#: error mean / max): 0.12 / 0.27 m with all of these, 0.19 / 0.45 m without the gains,
+#: 0.57 m mean on GPS + vision, 0.89 m in PX4's own AUTO.LOITER on GPS
+#: (docs/benchmarks/px4_sitl.md). Without GPS there is no global position: PX4's
+#: offboard-loss failsafe lands instead of RTL, and AUTO modes are refused.
 MOCAP_PARAMS = {
     'EKF2_EV_CTRL': 11,        # horizontal position + vertical position + yaw
     'EKF2_HGT_REF': 3,         # height reference: vision
@@ -63,6 +65,9 @@ MOCAP_PARAMS = {
     # SIH's range finder, fused as height near the ground, held the estimate 0.3-0.5 m
     # above a vehicle still on the ground for 12 s (measured): off.
     'EKF2_RNG_CTRL': 0,
+    'MPC_XY_P': 1.8,           # defaults 0.95, 1.8, 0.4: the SIH vehicle wandered
+    'MPC_XY_VEL_P_ACC': 3.0,
+    'MPC_XY_VEL_I_ACC': 1.0,
 }
 #: MAVLink message id of HIL_STATE_QUATERNION (PX4's ground truth on the SIH link).
 _HIL_STATE_QUATERNION = 115

@@ -42,6 +42,18 @@ from .vehicle import (default_config_path, load_config, obstacle_array_msg, pose
                       report_msg, split_ros_args)
 
 
+#: How far below its boot height PX4 SIH's true z may read on the ground [m]: after a
+#: landing it read up to 0.11 m below (measured); the floor is no wall to judge by.
+FLOOR_SLACK = 0.3
+
+
+def judged_bounds(bounds):
+    """The scenario bounds as walls for judging a PX4 flight: the floor lowered by
+    :data:`FLOOR_SLACK` (leaving x, y or the ceiling still counts)."""
+    import dataclasses
+    return dataclasses.replace(bounds, zmin=bounds.zmin - FLOOR_SLACK)
+
+
 class MocapEmulator:
     """Motion capture from ground truth: the true pose plus seeded white noise [m].
 
@@ -167,7 +179,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     obst_pub = node.create_publisher(ObstacleArray, 'sim/obstacles', latched)
     obst_pub.publish(obstacle_array_msg(scenario.obstacles, frame,
                                         node.get_clock().now().to_msg()))
-    judge = GroundTruth(scenario.obstacles, scenario.goal, scenario.bounds,
+    judge = GroundTruth(scenario.obstacles, scenario.goal, judged_bounds(scenario.bounds),
                         float(gt['vehicle_radius']), float(a.arrival_tolerance),
                         str(gt['arrival_mode']), bool(gt['bounds_are_walls']),
                         float(gt['bounds_tolerance']), timeout=float(gt['timeout']))
