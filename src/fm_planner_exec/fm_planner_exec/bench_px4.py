@@ -11,7 +11,8 @@ judges from the autopilot's ground truth (SIH's HIL_STATE_QUATERNION; the simula
 * success: arrived within 0.5 m of the goal (horizontally), no body contact, LANDED;
 * body contacts: the body sphere (0.2 m) touched a box;
 * max deviation: largest true distance from the path while FOLLOWING [m];
-* min clearance: smallest true body-to-box distance after lift-off [m];
+* min clearance: smallest true centre-to-box-surface distance after lift-off [m], as
+  the planner's clearance (0.7 m planned; the body touches a box at 0.2 m);
 * landing error: true horizontal distance of the touchdown point from the goal [m];
 * relaunches: after LANDED the path is published again 8 times (as a planner that keeps
   replanning would): any re-arm or new PRE_STREAM counts;
@@ -82,7 +83,8 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     end = track[-1][1] if track else None
     return {
         'arrived': arrived, 'contact': collided,
-        'min_clearance': judge.report.min_clearance,
+        # Centre to box surface, as the planner's clearance (0.7 m planned).
+        'min_clearance': judge.report.min_clearance + BODY_RADIUS,
         'max_deviation': max(dev) if dev else math.nan,
         'landing_error': (math.hypot(end[0] - scenario.goal[0], end[1] - scenario.goal[1])
                           if end is not None else math.nan),
@@ -259,7 +261,8 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
              '0.5 m; judged from the autopilot\'s ground truth against the true boxes. '
              'Success = arrived within 0.5 m of the goal, no body (0.2 m) contact, LANDED. '
              'Targets (issue 15): SR 100 %, 0 contacts, max deviation <= 0.35 m, min '
-             'clearance >= 0.5 m, landing error <= 0.3 m, 0 relaunches.', '',
+             'clearance (centre to box surface, as the planner\'s 0.7 m) >= 0.5 m, landing '
+             'error <= 0.3 m, 0 relaunches.', '',
              '| autopilot | scenario | rate [Hz] | SR | contacts | max deviation [m] '
              '(median / worst) | min clearance [m] (worst) | landing error [m] (median / '
              'worst) | relaunches | achieved rate [Hz] |',

@@ -33,8 +33,8 @@ def test_a_flight_along_the_path_arrives_without_contact_and_lands_at_the_goal()
     assert m['arrived'] and not m['contact']
     assert m['max_deviation'] < 0.01
     assert m['landing_error'] == pytest.approx(0.05)
-    # (the last leg passes 0.35 m from o2's corner (0.5, -6): 0.15 m body clearance)
-    assert m['min_clearance'] == pytest.approx(math.hypot(0.25, 0.25) - 0.2, abs=0.01)
+    # (the last leg passes 0.35 m from o2's corner (0.5, -6), centre to surface)
+    assert m['min_clearance'] == pytest.approx(math.hypot(0.25, 0.25), abs=0.01)
 
 
 def test_a_flight_offset_from_the_path_shows_its_deviation_and_a_contact():
@@ -45,4 +45,4 @@ def test_a_flight_offset_from_the_path_shows_its_deviation_and_a_contact():
     m = flight_metrics(track, [(0.0, 'FOLLOWING')], PATH, sc)
     assert m['contact']
     assert m['max_deviation'] == pytest.approx(1.2, abs=0.3)
-    assert m['min_clearance'] < 0.0
+    assert m['min_clearance'] < 0.2             # the body (0.2 m) is in the box
