@@ -1,5 +1,6 @@
 # FM-Planner: the two commands of the README, and the steps they are made of.
-#   make demo   run the main job (the full mission in the embedded simulator)
+#   make demo   run the main job (the full mission in the embedded simulator;
+#               AUTOPILOT=px4: on a real PX4 SITL)
 #   make test   run every test
 # Both install what is missing first (idempotent): ./.venv from requirements.txt,
 # then `colcon build` into ./install.
@@ -31,8 +32,13 @@ test: build llama
 test-unit: build
 	@$(ENV) && python -m pytest -m "not node and not e2e" $(PYTEST_ARGS)
 
+# AUTOPILOT=px4: the same mission on a real PX4 SITL (FMP_PX4_SITL, default ../shared/px4-sitl)
+AUTOPILOT ?= sim
 demo: build
-	@$(ENV) && scripts/demo.sh $(DEMO_ARGS)
+	@$(ENV) && if [ "$(AUTOPILOT)" = px4 ]; then \
+	  export FMP_PX4_SITL="$${FMP_PX4_SITL:-$(abspath $(ROOT)/../shared/px4-sitl)}"; \
+	  scripts/demo.sh --autopilot px4-sitl $(DEMO_ARGS); \
+	else scripts/demo.sh $(DEMO_ARGS); fi
 
 benchmark: build
 	@$(ENV) && python -m fm_planner_core.benchmark $(BENCH_ARGS)

@@ -103,6 +103,11 @@ PARAMS = (
     ParamSpec('new_goal_distance', _OC.new_goal_distance, 'a path whose goal is within this '
               'of the goal of a flight that ended is a replan for it and never starts a '
               'flight by itself [m]', 0.05, 10.0, read_only=True),
+    ParamSpec('ready_timeout', _OC.ready_timeout, 'a command PX4 answers TEMPORARILY_REJECTED '
+              '(not ready yet) is asked again for this long [s]', 1.0, 600.0, read_only=True),
+    ParamSpec('fence_breach_margin', _OC.fence_breach_margin, 'outside the body-shrunk '
+              'geofence by more than this the vehicle stops and holds inside [m]', 0.0, 5.0,
+              read_only=True),
     ParamSpec('response_time', _FC.response_time, "the vehicle's velocity response time [s] "
               '(sets the corner speed)', 0.05, 5.0, read_only=True),
     ParamSpec('announce_gcs', True, 'also send a GCS heartbeat (PX4 sends STATUSTEXT, e.g. '
@@ -301,7 +306,9 @@ class ExecutorNode(Node):
                               takeoff_xy_tolerance=p['takeoff_xy_tolerance'],
                               land_descent_speed=p['land_descent_speed'],
                               land_handover_height=p['land_handover_height'],
-                              new_goal_distance=p['new_goal_distance'])
+                              new_goal_distance=p['new_goal_distance'],
+                              ready_timeout=p['ready_timeout'],
+                              fence_breach_margin=p['fence_breach_margin'])
 
     @staticmethod
     def _monitor_config(p: dict) -> MonitorConfig:

@@ -196,10 +196,13 @@ class OffboardConfig:
     #: holds at the nearest point inside (the floor is not checked: a ground estimate
     #: reads a little below it).
     fence_breach_margin: float = 0.2
+    #: A command answered TEMPORARILY_REJECTED (PX4 not ready yet) is retried every
+    #: ``retry_interval`` for this long [s] before the refusal is final.
+    ready_timeout: float = 30.0
 
     def __post_init__(self):
         for name in ('climb_speed', 'takeoff_xy_tolerance', 'land_descent_speed',
-                     'fence_breach_margin',
+                     'fence_breach_margin', 'ready_timeout',
                      'new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period',
@@ -566,7 +569,12 @@ class OffboardController:
             why = self._statustext_since(v, p.sent)
             reason = (f'{p.command.label} refused: {px4.result_name(ack.result)}'
                       + (f' ("{why}")' if why else ''))
-            if ack.result == px4.RESULT_UNSUPPORTED or p.attempts >= self.config.max_attempts:
+            # "Not now" (PX4 still booting, estimator not aligned): ask again until
+            # ready_timeout rather than give up after max_attempts seconds.
+            not_yet = (ack.result == px4.RESULT_TEMPORARILY_REJECTED
+                       and now - p.first_sent < self.config.ready_timeout)
+            if ack.result == px4.RESULT_UNSUPPORTED or (
+                    p.attempts >= self.config.max_attempts and not not_yet):
                 return reason + (f' after {p.attempts} attempts' if p.attempts > 1 else '')
             if now - ack.time >= self.config.retry_interval:
                 self._log('warn', reason + '; retrying')

@@ -70,7 +70,7 @@ def test_takeoff_altitude_defaults_to_first_path_z_and_hold_at_goal():
 
 def test_offboard_refused_ends_in_error_with_vehicle_reason():
     fake = FakePX4(refuse_offboard=True)
-    ctrl = _ctrl(max_attempts=3)
+    ctrl = _ctrl(max_attempts=3, ready_timeout=1.5)
     ctrl.set_path(PATH)
     outs = run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
     assert ctrl.state == State.ERROR
@@ -84,7 +84,7 @@ def test_offboard_refused_ends_in_error_with_vehicle_reason():
 
 def test_arming_refused_reports_statustext():
     fake = FakePX4(refuse_arm=True)
-    ctrl = _ctrl(max_attempts=2)
+    ctrl = _ctrl(max_attempts=2, ready_timeout=0.5)
     ctrl.set_path(PATH)
     run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
     assert ctrl.state == State.ERROR
@@ -613,3 +613,17 @@ def test_a_vehicle_pushed_out_of_the_geofence_stops_and_holds_inside():
     ctrl.set_path([p, (0.0, 6.0, 1.0)], stamp=fake.t)
     outs = run(ctrl, fake, fake.t + 2.0)
     assert ctrl.state == State.FOLLOWING and not ctrl.hold_reason, _states(outs)
+
+
+def test_a_px4_not_ready_yet_is_asked_again_until_ready_timeout():
+    """PX4 answers ARM with TEMPORARILY_REJECTED while it boots or aligns its estimator:
+    the executor keeps asking (every retry_interval) and flies once PX4 is ready."""
+    fake = FakePX4(refuse_arm=True)
+    ctrl = _ctrl(max_attempts=3, ready_timeout=30.0)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 8.0)
+    assert ctrl.state == State.ARMING, ctrl.detail
+    assert fake.commands.count(px4.CMD_COMPONENT_ARM_DISARM) > 3
+    fake.refuse_arm = False
+    run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    assert ctrl.state == State.FOLLOWING
