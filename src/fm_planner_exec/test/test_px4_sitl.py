@@ -281,9 +281,10 @@ def test_px4_pilot_mode_change_is_not_fought(px4_flight):
         gcs.close()
 
 
-def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_context):
-    """S1 on PX4: planner (A*) with the scenario's obstacles as known obstacles, executor,
-    PX4. Issue 15's criterion from PX4's ground truth: landed within 1 m of the goal, the
+@pytest.mark.parametrize('scenario', ['s1', 's2'])
+def test_px4_mission_planner_known_obstacles(scenario, px4_sitl, processes, rclpy_context):
+    """S1 / S2 on PX4 (on emulated mocap): planner (A*) with the scenario's obstacles as
+    known obstacles, executor, PX4. Issue 15's criterion from PX4's ground truth: landed within 1 m of the goal, the
     body (0.2 m) never touched a box, and no relaunch after the landing (the planner is
     left running and replanning)."""
     from ament_index_python.packages import get_package_share_directory
@@ -295,7 +296,7 @@ def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_conte
     from fm_planner_ros.conversions import obstacles_to_msg
     from fm_planner_msgs.msg import ObstacleArray
 
-    sc = load_scenario('s1')
+    sc = load_scenario(scenario)
     b = sc.bounds
     origin = (sc.start[0], sc.start[1], 0.0)          # PX4 boots at the scenario start
     obs = Observer(rclpy_context)
@@ -343,7 +344,7 @@ def test_px4_s1_mission_planner_known_obstacles(px4_sitl, processes, rclpy_conte
         min_clear = min(touch.point_clearance(p) for p in airborne)
         end = sitl.truth().position
         landing_error = math.dist(end[:2], sc.goal[:2])
-        print(f'PX4 S1: flight {t_landed - t0:.1f} s, min truth clearance {min_clear:.2f} m, '
+        print(f'PX4 {scenario.upper()}: flight {t_landed - t0:.1f} s, min truth clearance {min_clear:.2f} m, '
               f'landing error {landing_error:.2f} m, {len(airborne)} truth samples airborne')
         assert landing_error <= 1.0, end
         assert min_clear >= 0.2, min_clear
