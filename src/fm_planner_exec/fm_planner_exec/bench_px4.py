@@ -43,7 +43,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-from .bench_rates import _stop, plan
+from .bench_rates import _stop, plan, plot_tracks
 
 AUTOPILOTS = ('px4-sitl', 'sim')
 #: Arrival tolerance [m], horizontal: the executors' goal_tolerance on PX4.
@@ -308,42 +308,14 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
 
 
 def plot(rows, autopilots, scenarios, paths, png: Path) -> None:
-    import matplotlib
-    matplotlib.use('Agg')
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Rectangle
-    from fm_planner_core.scenarios import load_scenario
-    fig, axes = plt.subplots(1, len(scenarios), figsize=(5 * len(scenarios), 9), squeeze=False)
     colours = {'px4-sitl': 'tab:blue', 'sim': 'tab:orange'}
-    for ax, sc in zip(axes[0], scenarios):
-        scen = load_scenario(sc)
-        for b in scen.obstacles:
-            ax.add_patch(Rectangle((b.center[0] - b.size[0] / 2, b.center[1] - b.size[1] / 2),
-                                   b.size[0], b.size[1], color='tab:red', alpha=0.6))
-        ax.plot([p[0] for p in paths[sc]], [p[1] for p in paths[sc]], 'k--', lw=1.5,
-                label='planned', zorder=5)
-        for ap in autopilots:
-            first = True
-            for r in rows:
-                if r.get('kind', 'flight') != 'flight' or r['autopilot'] != ap \
-                        or r['scenario'] != sc or not r.get('track'):
-                    continue
-                ax.plot([p[0] for p in r['track']], [p[1] for p in r['track']],
-                        color=colours.get(ap, 'k'), lw=0.8, alpha=0.6,
-                        label=ap if first else None)
-                first = False
-        ax.plot(*scen.goal[:2], 'r*', ms=12)
-        ax.set_xlim(scen.bounds.xmin - 0.5, scen.bounds.xmax + 0.5)
-        ax.set_ylim(scen.bounds.ymin - 0.5, scen.bounds.ymax + 0.5)
-        ax.set_aspect('equal')
-        ax.grid(alpha=0.3)
-        ax.set_title(f'{sc.upper()}: true tracks, all rates')
-        ax.set_xlabel('x (east) [m]')
-        ax.set_ylabel('y (north) [m]')
-        ax.legend(loc='upper right', fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=110)
-    plt.close(fig)
+
+    def series(sc):
+        return [(ap, colours.get(ap, 'k'),
+                 [r['track'] for r in rows if r.get('kind', 'flight') == 'flight'
+                  and r['autopilot'] == ap and r['scenario'] == sc and r.get('track')])
+                for ap in autopilots]
+    plot_tracks(png, scenarios, paths, series, 'true tracks, all rates')
 
 
 def main(argv=None) -> int:

@@ -185,45 +185,53 @@ def markdown(results, scenarios, rates, args, paths, png_name, wall) -> str:
     return '\n'.join(lines)
 
 
-def plot(results, scenarios, rates, paths, png: Path) -> None:
+def plot_tracks(png: Path, scenarios, paths: dict, series, title: str) -> None:
+    """One panel per scenario: true boxes, the planned path (``paths[sc]``), the goal and
+    the flown tracks; ``series(sc)`` gives [(label, colour, [track, ...]), ...] (tracks
+    as lists of map ENU points [m])."""
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
     from matplotlib.patches import Rectangle
     from fm_planner_core.scenarios import load_scenario
     fig, axes = plt.subplots(1, len(scenarios), figsize=(5 * len(scenarios), 9), squeeze=False)
-    cmap = plt.get_cmap('viridis')
     for ax, sc in zip(axes[0], scenarios):
         scen = load_scenario(sc)
         for b in scen.obstacles:
             ax.add_patch(Rectangle((b.center[0] - b.size[0] / 2, b.center[1] - b.size[1] / 2),
                                    b.size[0], b.size[1], color='tab:red', alpha=0.6))
-        px = [p[0] for p in paths[sc][0]]
-        py = [p[1] for p in paths[sc][0]]
-        ax.plot(px, py, 'k--', lw=1.5, label='planned', zorder=5)
-        for i, r in enumerate(rates):
-            first = True
-            for res in results:
-                if res['scenario'] != sc or res['rate'] != r or not res['track']:
-                    continue
-                tx = [p[0] for p in res['track']]
-                ty = [p[1] for p in res['track']]
-                ax.plot(tx, ty, color=cmap(i / max(1, len(rates) - 1)), lw=0.8, alpha=0.7,
-                        label=f'{r:g} Hz' if first else None)
-                first = False
+        ax.plot([p[0] for p in paths[sc]], [p[1] for p in paths[sc]], 'k--', lw=1.5,
+                label='planned', zorder=5)
+        for label, colour, tracks in series(sc):
+            for k, tr in enumerate(tracks):
+                ax.plot([p[0] for p in tr], [p[1] for p in tr], color=colour, lw=0.8,
+                        alpha=0.7, label=label if k == 0 else None)
         ax.plot(*scen.start[:2], 'go', ms=8)
         ax.plot(*scen.goal[:2], 'r*', ms=12)
         ax.set_xlim(scen.bounds.xmin - 0.5, scen.bounds.xmax + 0.5)
         ax.set_ylim(scen.bounds.ymin - 0.5, scen.bounds.ymax + 0.5)
         ax.set_aspect('equal')
         ax.grid(alpha=0.3)
-        ax.set_title(f'{sc.upper()}: flown trajectories (sim ground truth)')
+        ax.set_title(f'{sc.upper()}: {title}')
         ax.set_xlabel('x (east) [m]')
         ax.set_ylabel('y (north) [m]')
         ax.legend(loc='upper right', fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
+
+
+def plot(results, scenarios, rates, paths, png: Path) -> None:
+    import matplotlib
+    cmap = matplotlib.colormaps['viridis']
+
+    def series(sc):
+        return [(f'{r:g} Hz', cmap(i / max(1, len(rates) - 1)),
+                 [res['track'] for res in results
+                  if res['scenario'] == sc and res['rate'] == r and res['track']])
+                for i, r in enumerate(rates)]
+    plot_tracks(png, scenarios, {sc: paths[sc][0] for sc in scenarios}, series,
+                'flown trajectories (sim ground truth)')
 
 
 def main(argv=None) -> int:
