@@ -202,7 +202,7 @@ class OffboardConfig:
 
     def __post_init__(self):
         for name in ('climb_speed', 'takeoff_xy_tolerance', 'land_descent_speed',
-                     'fence_breach_margin', 'ready_timeout',
+                     'ready_timeout',
                      'new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
                      'takeoff_timeout', 'position_timeout', 'setpoint_period',
@@ -216,8 +216,10 @@ class OffboardConfig:
             raise ValueError('takeoff_altitude must be finite')
         if not math.isfinite(self.ground_z):
             raise ValueError('ground_z must be finite')
-        if not (math.isfinite(self.land_handover_height) and self.land_handover_height >= 0.0):
-            raise ValueError('land_handover_height must be finite and >= 0')
+        for name in ('land_handover_height', 'fence_breach_margin'):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0.0):
+                raise ValueError(f'{name} must be finite and >= 0, got {v}')
 
 
 @dataclass(frozen=True)

@@ -58,8 +58,9 @@ def px4_flight(px4_sitl, processes, rclpy_context):
         mocap = estimator == 'mocap'
         sitl = px4_sitl(px4_params, wait=not mocap, mocap_node=obs.node if mocap else None)
         ex = processes.start(executor_for(sitl, params, rate), 'executor')
-        if mocap:
-            sitl.wait_ready(120.0)
+        if mocap:   # PX4 gets ready once the executor forwards the mocap stream
+            sitl.wait_ready(120.0, abort=lambda: 'the executor exited'
+                            if ex.poll() is not None else '')
         assert wait_for(lambda: obs.state is not None, 30.0), 'no executor/state'
         assert obs.wait_for_subscriber(15.0)
         assert obs.wait_state('IDLE', 30.0), obs.state_names()
@@ -351,3 +352,25 @@ def test_px4_mission_planner_known_obstacles(scenario, px4_sitl, processes, rclp
     finally:
         processes.stop_all()
         obs.close()
+
+
+def test_px4_geofence_breach_stops_and_holds_inside(px4_flight):
+    """A dash at 2 m/s to a goal 0.05 m inside the (body-shrunk) fence: PX4 overshoots it.
+    With no breach margin the executor must catch the overshoot: stop following, hold
+    inside; the true position never gets more than 0.3 m past the real fence (3.5 m)."""
+    sitl, ex, obs = px4_flight({'fence_breach_margin': 0.0, 'cruise_speed': 2.0,
+                                'max_accel': 2.0, 'land_at_goal': False})
+    # geofence.x [-3.5, 3.5] shrunk by the 0.2 m body: 3.3.
+    obs.publish_path([(0.0, 0.0, 1.5), (3.25, 0.0, 1.5)])
+    assert obs.wait_state('HOLDING', 120.0), (obs.state_names(), obs.last_state)
+    t_hold = time.monotonic()
+    assert sitl.wait_beats(6, 15.0)                     # let the hold settle
+    with obs.lock:
+        details = [m.hold_reason for t, m in obs.states if m.hold_reason]
+    xs = [s.position[0] for s in sitl.truth_track()]
+    print(f'PX4 geofence dash: max true x {max(xs):.2f} m; breach held: '
+          f'{any(d.startswith("geofence") for d in details)}')
+    assert max(xs) <= 3.5 + 0.3, max(xs)
+    # Holding inside the fence at the end (the breach hold is 0.1 m inside 3.3).
+    assert _truth_at(sitl, time.monotonic()).position[0] <= 3.3 + 0.25
+    assert obs.state == 'HOLDING' and t_hold > 0

@@ -384,16 +384,23 @@ class Px4Sitl:
         with self._lock:
             self._truth_listeners.append(fn)
 
-    def wait_ready(self, timeout: float = 120.0) -> None:
+    def wait_ready(self, timeout: float = 120.0, abort=None) -> None:
         """Block until PX4 logged "Ready for takeoff!" and its heartbeat arrived.
 
+        ``abort()``, polled meanwhile, returns why waiting is pointless ('' to go on), e.g.
+        the process PX4 needs (the one forwarding its motion capture) died.
+
         Raises:
-            RuntimeError: PX4 exited, or was not ready within ``timeout`` [s].
+            RuntimeError: PX4 exited, ``abort`` said so, or PX4 was not ready within
+                ``timeout`` [s].
         """
         end = time.monotonic() + timeout
         while time.monotonic() < end:
             if self.proc is None or self.proc.poll() is not None:
                 raise RuntimeError(f'PX4 SITL exited before it was ready: {self.log_tail()}')
+            why = abort() if abort is not None else ''
+            if why:
+                raise RuntimeError(f'PX4 SITL will not get ready: {why}')
             if self.heartbeat() is not None and READY_TEXT in self.log_text():
                 return
             time.sleep(0.1)
