@@ -133,7 +133,9 @@ def test_arming_refused_is_reported_with_the_vehicle_reason(flight, processes):
     # A stream timeout shorter than the setpoint period makes the sim see no offboard
     # signal: like PX4 main it accepts OFFBOARD, then refuses ARM, and (as the executor
     # announces itself as a GCS too) says why.
-    obs, sim, ex, _ = flight(rate=20.0, sim_config='px4:\n  com_of_loss_t: 0.001\n')
+    # (ready_timeout 2 s: "not now" is asked again only that long before it is final.)
+    obs, sim, ex, _ = flight(rate=20.0, params={'ready_timeout': 2.0},
+                             sim_config='px4:\n  com_of_loss_t: 0.001\n')
     _fly_s1(obs)
     assert obs.wait_state('ERROR', 20.0), obs.state_names()
     detail = obs.last_state.detail
@@ -146,8 +148,9 @@ def test_arming_refused_is_reported_with_the_vehicle_reason(flight, processes):
 
 
 def test_offboard_refused_by_an_older_px4_is_reported_with_the_reason(flight, processes):
-    obs, sim, ex, _ = flight(rate=20.0, sim_config='px4:\n  com_of_loss_t: 0.001\n'
-                                                   '  offboard_needs_signal: true\n')
+    obs, sim, ex, _ = flight(rate=20.0, params={'ready_timeout': 2.0},
+                             sim_config='px4:\n  com_of_loss_t: 0.001\n'
+                                        '  offboard_needs_signal: true\n')
     _fly_s1(obs)
     assert obs.wait_state('ERROR', 20.0), obs.state_names()
     detail = obs.last_state.detail
