@@ -100,6 +100,10 @@ PARAMS = (
     ParamSpec('land_handover_height', _OC.land_handover_height, 'height above the ground '
               'where the offboard descent hands over to NAV_LAND [m] (0: NAV_LAND at once)',
               0.0, 5.0, read_only=True),
+    ParamSpec('land_xy_tolerance', _OC.land_xy_tolerance, 'NAV_LAND is sent once this close '
+              'to the landing point horizontally [m] ...', 0.02, 2.0, read_only=True),
+    ParamSpec('land_settle_timeout', _OC.land_settle_timeout, '... or after this long at the '
+              'handover height anyway [s]', 0.5, 120.0, read_only=True),
     ParamSpec('new_goal_distance', _OC.new_goal_distance, 'a path whose goal is within this '
               'of the goal of a flight that ended is a replan for it and never starts a '
               'flight by itself [m]', 0.05, 10.0, read_only=True),
@@ -306,6 +310,8 @@ class ExecutorNode(Node):
                               takeoff_xy_tolerance=p['takeoff_xy_tolerance'],
                               land_descent_speed=p['land_descent_speed'],
                               land_handover_height=p['land_handover_height'],
+                              land_xy_tolerance=p['land_xy_tolerance'],
+                              land_settle_timeout=p['land_settle_timeout'],
                               new_goal_distance=p['new_goal_distance'],
                               ready_timeout=p['ready_timeout'],
                               fence_breach_margin=p['fence_breach_margin'])

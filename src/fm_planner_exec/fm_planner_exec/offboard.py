@@ -191,6 +191,10 @@ class OffboardConfig:
     #: ... to this height above the ground [m], settles, and then hands over to PX4's
     #: NAV_LAND (whose descent does not hold the point as tightly). 0: NAV_LAND at once.
     land_handover_height: float = 0.3
+    #: ... once within this of the landing point horizontally [m] (PX4's NAV_LAND lands
+    #: where the vehicle is), or after ``land_settle_timeout`` [s] there anyway.
+    land_xy_tolerance: float = 0.15
+    land_settle_timeout: float = 10.0
     #: The vehicle counts as outside the geofence when its position is this far outside
     #: the (body-shrunk) fence horizontally or above it [m]: it then stops following and
     #: holds at the nearest point inside (the floor is not checked: a ground estimate
@@ -202,6 +206,7 @@ class OffboardConfig:
 
     def __post_init__(self):
         for name in ('climb_speed', 'takeoff_xy_tolerance', 'land_descent_speed',
+                     'land_xy_tolerance', 'land_settle_timeout',
                      'ready_timeout',
                      'new_goal_distance', 'takeoff_max_vertical_speed', 'link_timeout', 'pre_stream_time', 'ack_timeout', 'retry_interval',
                      'mode_confirm_timeout', 'arm_confirm_timeout', 'takeoff_tolerance',
@@ -1076,7 +1081,9 @@ class OffboardController:
             p = self._last_position
             down = p[2] <= floor + c.takeoff_tolerance
             slow = self._speed() <= c.follower.settle_speed
-            if (down and slow) or now - t0 > (z0 - floor) / c.land_descent_speed + c.takeoff_timeout:
+            near = math.hypot(p[0] - x, p[1] - y) <= c.land_xy_tolerance
+            settling = now - t0 - (z0 - floor) / c.land_descent_speed
+            if (down and slow and near) or settling > c.land_settle_timeout:
                 return self._send_land(now, commands)
         return self._hold
 

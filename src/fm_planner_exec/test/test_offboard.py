@@ -627,3 +627,30 @@ def test_a_px4_not_ready_yet_is_asked_again_until_ready_timeout():
     fake.refuse_arm = False
     run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.FOLLOWING)
     assert ctrl.state == State.FOLLOWING
+
+
+class _Gusty(FakePX4):
+    """A vehicle held 0.4 m east of wherever it is told to be (a steady push)."""
+
+    def move_offboard(self, dt):
+        super().move_offboard(dt)
+        if self.sp is not None and self.push:
+            self.pos[0] = self.sp.position[0] + 0.4
+
+    push = False
+
+
+def test_nav_land_waits_until_over_the_landing_point_or_the_settle_timeout():
+    fake = _Gusty()
+    ctrl = _ctrl(land_xy_tolerance=0.15, land_settle_timeout=3.0)
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 2.0, 1.0)])
+    run(ctrl, fake, 60.0, stop=lambda o: o.state == State.LANDING)
+    fake.push = True
+    outs = run(ctrl, fake, fake.t + 20.0,
+               stop=lambda o: any(c.command == px4.CMD_NAV_LAND for c in o.commands))
+    t_land = outs[-1][0]
+    at_floor = next(t for t, o in outs if o.setpoint is not None
+                    and o.setpoint.position[2] <= 0.3 + 1e-9)
+    # Held off while 0.4 m from the point, then sent once the settle timeout ran out.
+    assert t_land - at_floor >= 3.0 - 0.1, (at_floor, t_land)
+    assert t_land - at_floor <= 3.0 + 0.5, (at_floor, t_land)
