@@ -30,12 +30,13 @@
     local_origin_enu: [0.0, 0.0, 0.0]   # map origin = PX4 home (where SITL boots)
     mocap_forward_rate_hz: 50.0
     # Vertical motion on PX4 SIH drifts sideways (0.5-0.7 m at a step to 1.5 m, measured):
-    # climb on a ramp, and descend under offboard control over the landing point before
-    # PX4's NAV_LAND takes the last 0.3 m.
+    # climb on a ramp, and descend under offboard control over the landing point down to
+    # the ground (NAV_LAND once PX4 detects the touchdown: it disarms).
     climb_speed: 0.5               # [m/s]
     takeoff_xy_tolerance: 0.3      # [m]
     land_descent_speed: 0.4        # [m/s]
-    land_handover_height: 0.3      # [m]
+    land_handover_height: 0.3      # [m] (unused with land_mode touchdown)
+    land_mode: touchdown           # AUTO.LAND drifted 0.4-0.7 m even from 0.3 m: land ourselves
     # PX4 SIH tracks a moving setpoint with ~1 s lag and wanders 0.2-0.45 m in a hold
     # (docs/benchmarks/px4_sitl.md): the follower's corner speeds and the safety
     # monitor's stopping distance use the lag, and it stops further before unseen space.

@@ -100,6 +100,10 @@ PARAMS = (
     ParamSpec('land_handover_height', _OC.land_handover_height, 'height above the ground '
               'where the offboard descent hands over to NAV_LAND [m] (0: NAV_LAND at once)',
               0.0, 5.0, read_only=True),
+    ParamSpec('land_mode', _OC.land_mode, "'handover': offboard descent to "
+              "land_handover_height, then NAV_LAND; 'touchdown': offboard descent to the "
+              "ground, NAV_LAND once PX4 detects it", choices=('handover', 'touchdown'),
+              read_only=True),
     ParamSpec('land_xy_tolerance', _OC.land_xy_tolerance, 'NAV_LAND is sent once this close '
               'to the landing point horizontally [m] ...', 0.02, 2.0, read_only=True),
     ParamSpec('land_settle_timeout', _OC.land_settle_timeout, '... or after this long at the '
@@ -311,6 +315,7 @@ class ExecutorNode(Node):
                               land_descent_speed=p['land_descent_speed'],
                               land_handover_height=p['land_handover_height'],
                               land_xy_tolerance=p['land_xy_tolerance'],
+                              land_mode=p['land_mode'],
                               land_settle_timeout=p['land_settle_timeout'],
                               new_goal_distance=p['new_goal_distance'],
                               ready_timeout=p['ready_timeout'],

@@ -195,6 +195,12 @@ class OffboardConfig:
     #: where the vehicle is), or after ``land_settle_timeout`` [s] there anyway.
     land_xy_tolerance: float = 0.15
     land_settle_timeout: float = 10.0
+    #: 'handover' (the above) or 'touchdown': descend under offboard control all the way
+    #: to the ground over the landing point (PX4's AUTO.LAND drifted 0.4-0.7 m sideways
+    #: even from 0.3 m on SIH, measured) and send NAV_LAND once PX4's land detector
+    #: reports the vehicle on the ground (it then disarms); 'touchdown' ignores
+    #: ``land_handover_height``.
+    land_mode: str = 'handover'
     #: The vehicle counts as outside the geofence when its position is this far outside
     #: the (body-shrunk) fence horizontally or above it [m]: it then stops following and
     #: holds at the nearest point inside (the floor is not checked: a ground estimate
@@ -221,6 +227,9 @@ class OffboardConfig:
             raise ValueError('takeoff_altitude must be finite')
         if not math.isfinite(self.ground_z):
             raise ValueError('ground_z must be finite')
+        if self.land_mode not in ('handover', 'touchdown'):
+            raise ValueError(f"land_mode must be 'handover' or 'touchdown', got "
+                             f'{self.land_mode!r}')
         for name in ('land_handover_height', 'fence_breach_margin'):
             v = getattr(self, name)
             if not (math.isfinite(v) and v >= 0.0):
@@ -1045,13 +1054,18 @@ class OffboardController:
             self._send(cmd_land(), now, commands)
             return self._hold
         x, y = (at[0], at[1]) if at is not None else (p[0], p[1])
-        floor = c.ground_z + c.land_handover_height
-        if self._in_control and c.land_handover_height > 0.0 and p[2] > floor + c.takeoff_tolerance:
+        touchdown = c.land_mode == 'touchdown'
+        # Touchdown: aim below the ground so the controller keeps pushing down until PX4's
+        # land detector sees the vehicle on it.
+        floor = c.ground_z + (-0.3 if touchdown else c.land_handover_height)
+        if self._in_control and (touchdown or (c.land_handover_height > 0.0
+                                               and p[2] > floor + c.takeoff_tolerance)):
             self._step = 'lower'
             self._lower = (now, (x, y, p[2]), floor)
             self._hold = Setpoint((x, y, p[2]), self._yaw)
-            self._set(State.LANDING, f'descending to {c.land_handover_height:.2f} m before '
-                                     'NAV_LAND', now)
+            self._set(State.LANDING, 'descending to the ground under offboard control'
+                      if touchdown else f'descending to {c.land_handover_height:.2f} m '
+                      'before NAV_LAND', now)
             return self._hold
         self._hold = self._hold_at((x, y, p[2]), self._yaw)
         return self._send_land(now, commands)
@@ -1077,6 +1091,12 @@ class OffboardController:
         t0, (x, y, z0), floor = self._lower
         z = max(floor, z0 - c.land_descent_speed * max(0.0, now - t0))
         self._hold = Setpoint((x, y, z), self._yaw)
+        if c.land_mode == 'touchdown':
+            settling = now - t0 - (z0 - floor) / c.land_descent_speed
+            if v.landed_state == px4.LANDED_ON_GROUND or settling > c.land_settle_timeout:
+                # On the ground (or it never said so): PX4's landing disarms it.
+                return self._send_land(now, commands)
+            return self._hold
         if fresh_pos and z <= floor + 1e-9:
             p = self._last_position
             down = p[2] <= floor + c.takeoff_tolerance

@@ -654,3 +654,21 @@ def test_nav_land_waits_until_over_the_landing_point_or_the_settle_timeout():
     # Held off while 0.4 m from the point, then sent once the settle timeout ran out.
     assert t_land - at_floor >= 3.0 - 0.1, (at_floor, t_land)
     assert t_land - at_floor <= 3.0 + 0.5, (at_floor, t_land)
+
+
+def test_touchdown_landing_descends_to_the_ground_under_offboard_then_nav_land():
+    fake = FakePX4()
+    ctrl = _ctrl(land_mode='touchdown', land_descent_speed=0.5)
+    ctrl.set_path([(0.0, 0.0, 1.0), (0.0, 2.0, 1.0)])
+    outs = run(ctrl, fake, 60.0, stop=lambda o: any(c.command == px4.CMD_NAV_LAND
+                                                    for c in o.commands))
+    # NAV_LAND only once the vehicle is on the ground (PX4's land detector) ...
+    assert outs[-1][1].state == State.LANDING
+    assert not fake.in_air and fake.pos[2] <= 0.05
+    # ... after an offboard descent straight down over the goal, aimed below the ground.
+    lowering = [o.setpoint for t, o in outs if o.state == State.LANDING and o.setpoint]
+    assert all(math.dist(sp.position[:2], (0.0, 2.0)) < 1e-9 for sp in lowering)
+    assert min(sp.position[2] for sp in lowering) < 0.0
+    run(ctrl, fake, fake.t + 20.0, stop=lambda o: o.state == State.LANDED)
+    assert ctrl.state == State.LANDED
+    assert not fake.armed and math.dist(fake.pos[:2], (0.0, 2.0)) < 0.1

@@ -43,8 +43,8 @@ from .vehicle import (default_config_path, load_config, obstacle_array_msg, pose
 
 
 #: How far below its boot height PX4 SIH's true z may read on the ground [m]: after a
-#: landing it read up to 0.11 m below (measured); the floor is no wall to judge by.
-FLOOR_SLACK = 0.3
+#: landing it read up to 0.41 m below (measured); the floor is no wall to judge by.
+FLOOR_SLACK = 0.6
 
 
 def judged_bounds(bounds):
