@@ -538,9 +538,7 @@ class ExecutorNode(Node):
         except BadPose as e:
             self.get_logger().warning(f'mocap pose dropped: {e}', throttle_duration_sec=2.0)
             return
-        # The capture time (the mocap stamp, on this node's clock, which the link answers
-        # PX4's TIMESYNC with), never later than now: PX4 fuses the sample as of then.
-        usec = int(min(t, self._now()) * 1e6)
+        usec = int(self._now() * 1e6)
         if self.link.send_vision(usec, v.position_ned, v.rpy_ned):
             self.mocap_forwarded += 1
 

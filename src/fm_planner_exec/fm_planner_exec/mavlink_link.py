@@ -104,7 +104,6 @@ class MavlinkLink:
         self._on_statustext = on_statustext
         self.heartbeat_period = float(heartbeat_period)
         self.announce_gcs = bool(announce_gcs)
-        self.timesync_replies = 0
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
         self._ack_cv = threading.Condition(self._lock)
@@ -254,14 +253,6 @@ class MavlinkLink:
                 self._ack_cv.notify_all()
         elif mtype == 'STATUSTEXT':
             self._statustext(msg, now)
-        elif mtype == 'TIMESYNC' and int(msg.tc1) == 0:
-            # PX4 asks for our time (TIMESYNC protocol): with the answers it converges on
-            # the offset of our clock, and then takes the sample times we stamp on
-            # VISION_POSITION_ESTIMATE as times of capture; without them it stamps a
-            # sample on arrival, so one delayed by a busy CPU counts as a fresh one.
-            t_ns = int(now * 1e9)
-            self._send(lambda mav: mav.timesync_send(t_ns, int(msg.ts1)))
-            self.timesync_replies += 1
 
     def _statustext(self, msg, now: float) -> None:
         text = msg.text if isinstance(msg.text, str) else bytes(msg.text).decode('utf-8', 'replace')
@@ -370,8 +361,7 @@ class MavlinkLink:
         return ok
 
     def send_vision(self, usec: int, position_ned, rpy_ned) -> bool:
-        """VISION_POSITION_ESTIMATE: position NED [m], roll/pitch/yaw of FRD in NED [rad];
-        ``usec``: when the pose was captured, on this link's clock [us] (see TIMESYNC)."""
+        """VISION_POSITION_ESTIMATE: position NED [m], roll/pitch/yaw of FRD in NED [rad]."""
         x, y, z = (float(v) for v in position_ned)
         r, p, yw = (float(v) for v in rpy_ned)
         return self._send(lambda mav: mav.vision_position_estimate_send(

@@ -197,20 +197,3 @@ def test_bad_connection_is_a_link_error():
         MavlinkLink('/dev/does-not-exist-ttyFMP', 921600).open()
     with pytest.raises(LinkError):
         MavlinkLink('udpin:300.1.1.1:14540').open()
-
-
-def test_timesync_requests_are_answered_with_our_time(pair):
-    """PX4's TIMESYNC request (tc1 = 0) gets our clock in tc1 and its own ts1 back, so PX4
-    can take our VISION_POSITION_ESTIMATE stamps as capture times."""
-    link, veh = pair
-    veh.heartbeat(0)
-    t0 = time.monotonic()
-    veh.send(mavlink.MAVLink_timesync_message(0, 123456789))
-    assert wait_for(lambda: veh.of_type('TIMESYNC'), 3.0)
-    reply = veh.of_type('TIMESYNC')[0]
-    assert reply.ts1 == 123456789
-    assert t0 * 1e9 <= reply.tc1 <= time.monotonic() * 1e9      # the link's clock [ns]
-    veh.send(mavlink.MAVLink_timesync_message(5, 42))             # a reply: not answered
-    veh.heartbeat(0)
-    assert wait_for(lambda: link.rx_messages >= 4, 3.0)
-    assert len(veh.of_type('TIMESYNC')) == 1
