@@ -226,6 +226,7 @@ class Violation:
     segment: int         # index of the offending segment (or point for single points)
     obstacle_id: str = ''
     distance: float = float('nan')   # distance to the obstacle [m] (collision only)
+    obstacle_index: int = -1         # index into the checker's obstacles (collision only)
 
     def __str__(self) -> str:
         if self.kind == 'collision':
@@ -345,13 +346,13 @@ class CollisionChecker:
         if len(pts) == 1:
             d = self.point_distances(pts[0])
             if d.size and self._too_close(d.min()):
-                return Violation('collision', 0, self.obstacles[int(d.argmin())].id,
-                                 float(d.min()))
+                j = int(d.argmin())
+                return Violation('collision', 0, self.obstacles[j].id, float(d[j]), j)
         for i in range(len(pts) - 1):
             d = self.segment_distances(pts[i], pts[i + 1])
             if d.size and self._too_close(d.min()):
                 j = int(d.argmin())
-                return Violation('collision', i, self.obstacles[j].id, float(d[j]))
+                return Violation('collision', i, self.obstacles[j].id, float(d[j]), j)
         return None
 
     def path_free(self, path: Sequence[Point]) -> bool:

@@ -60,11 +60,11 @@ class Example:
     vertex_ids: list | None = None     # canonical (frame) indices, visibility only
     frame: DialectFrame | None = None
 
-    def dialect(self) -> tuple[str, str]:
-        """(prompt, completion) in the small model's dialect."""
+    def dialect(self, extents: bool = False) -> tuple[str, str]:
+        """(prompt, completion) in the small model's dialect (``extents``: version 2)."""
         if self.frame is None or self.vertex_ids is None:
             raise ValueError('dialect records need visibility labels')
-        return dialect_prompt(self.frame), dialect_answer(self.vertex_ids)
+        return dialect_prompt(self.frame, extents), dialect_answer(self.vertex_ids)
 
 
 def label(problem: PlanningProblem, labeler: str = 'visibility', seed: int = 0,
@@ -100,17 +100,24 @@ def label(problem: PlanningProblem, labeler: str = 'visibility', seed: int = 0,
 
 def example(seed: int, clearance: float = DEFAULT_LABEL_CLEARANCE,
             labeler: str = 'visibility', n_obstacles: Sequence[int] = (2, 8),
-            mode: str = 'surface', margin: float = 0.0) -> Example | None:
+            mode: str = 'surface', margin: float = 0.0,
+            obstacle_size: float | tuple[float, float] = 1.0,
+            mirror: bool = False) -> Example | None:
     """The labelled scenario of ``seed``, or None when it has no path.
 
     ``margin`` [m] is added to the clearance for planning only, so that labels
-    rounded for text (0.01 m) still keep ``clearance``.
+    rounded for text (0.01 m) still keep ``clearance``. ``obstacle_size``: cube edge
+    [m] or a (lo, hi) range (``random_scenario``); ``mirror``: the scenario mirrored
+    in x (:func:`mirror_x`), labelled afresh.
     """
     try:
-        sc = random_scenario(seed, n_obstacles=tuple(n_obstacles), clearance=clearance)
+        sc = random_scenario(seed, n_obstacles=tuple(n_obstacles), clearance=clearance,
+                             obstacle_size=obstacle_size)
     except RuntimeError:
         return None
     problem = sc.problem(clearance=clearance, mode=mode)
+    if mirror:
+        problem = mirror_x(problem)
     try:
         wps, ids, frame = label(problem.with_(clearance=clearance + margin), labeler, seed)
     except PlanningError:
@@ -118,6 +125,40 @@ def example(seed: int, clearance: float = DEFAULT_LABEL_CLEARANCE,
     if margin:
         frame = None if frame is None else dialect_frame(problem)
     return Example(seed, problem, wps, ids, frame)
+
+
+def mirror_x(problem: PlanningProblem) -> PlanningProblem:
+    """``problem`` mirrored in x (x -> -x): a symmetry of the task (the shortest path
+    mirrors with it), used as data augmentation (``train --stream-mirror``)."""
+    from fm_planner_core.geometry import Bounds, Box
+
+    def m(p):
+        return (-float(p[0]), float(p[1]), float(p[2]))
+    b = problem.bounds
+    bounds = None if b is None else Bounds(-b.xmax, -b.xmin, b.ymin, b.ymax, b.zmin, b.zmax)
+    boxes = tuple(Box(m(o.center), o.size, o.id, o.label, o.confidence)
+                  for o in problem.obstacles)
+    return problem.with_(start=m(problem.start), goal=m(problem.goal), bounds=bounds,
+                         obstacles=boxes)
+
+
+def wrong_answers(label_ids: Sequence[Sequence[int]], n_obstacles: int, rng) -> list[str]:
+    """Plausible wrong dialect answers near the label ``label_ids`` (for revision
+    records): the straight line, the label with one corner dropped, and the label with
+    one corner moved to another vertex of its obstacle or to a random corner."""
+    ids = [tuple(v) for v in label_ids]
+    out = [dialect_answer([])]
+    if ids:
+        k = rng.randrange(len(ids))
+        out.append(dialect_answer(ids[:k] + ids[k + 1:]))
+        i, j = ids[k]
+        out.append(dialect_answer(ids[:k] + [(i, (j + rng.choice((1, 2, 3, 4, 5, 6, 7))) % 8)]
+                                  + ids[k + 1:]))
+    if n_obstacles:
+        extra = (rng.randrange(n_obstacles), rng.randrange(8))
+        k = rng.randrange(len(ids) + 1)
+        out.append(dialect_answer(ids[:k] + [extra] + ids[k:]))
+    return out
 
 
 def examples(first_seed: int, n: int, clearance: float = DEFAULT_LABEL_CLEARANCE,
@@ -140,21 +181,60 @@ def examples(first_seed: int, n: int, clearance: float = DEFAULT_LABEL_CLEARANCE
             yield ex
 
 
-def stream_dialect(queue, first_seed: int, clearance: float,
-                   n_obstacles: Sequence[int] = (2, 8), chunk: int = 256) -> None:
-    """Worker loop: put lists of fresh dialect records on ``queue`` forever.
+def stream_records(seed: int, clearance: float, n_obstacles: Sequence[int] = (2, 8),
+                   ood_fraction: float = 0.0, ood_sizes: tuple[float, float] = (0.5, 1.2),
+                   ood_max_obstacles: int = 10, mirror: bool = False,
+                   revision_fraction: float = 0.0, extents: bool = False) -> list[dict]:
+    """The dialect records of one streamed seed (deterministic in ``seed``; [] when the
+    scenario has no path).
 
-    Used by ``train --stream`` (fresh data every epoch); seeds count up from
-    ``first_seed``.
+    With probability ``ood_fraction`` the scenario's box sizes are drawn from
+    ``ood_sizes`` [m] and its box count from ``n_obstacles[0]..ood_max_obstacles``
+    (the out-of-distribution set's shape), else ``n_obstacles`` 1 m cubes. ``mirror``
+    adds the scenario mirrored in x; with probability ``revision_fraction`` a
+    revision record follows each (a colliding :func:`wrong_answers` answer, the
+    checker's critique, the label: :func:`fm_planner_llm.critique.revision_record`).
+    """
+    import random as _random
+
+    from .critique import revision_record
+    rng = _random.Random(seed)
+    ood = rng.random() < ood_fraction
+    n_obs = (n_obstacles[0], ood_max_obstacles) if ood else tuple(n_obstacles)
+    size = tuple(ood_sizes) if ood else 1.0
+    out = []
+    for mirrored in ((False, True) if mirror else (False,)):
+        ex = example(seed, clearance, 'visibility', n_obs, obstacle_size=size, mirror=mirrored)
+        if ex is None:
+            return out
+        prompt, completion = ex.dialect(extents)
+        out.append({'prompt': prompt, 'completion': completion, 'seed': seed})
+        if rng.random() < revision_fraction:
+            wrong = wrong_answers(ex.vertex_ids, len(ex.frame.problem.obstacles), rng)
+            rng.shuffle(wrong)
+            for w in wrong:
+                rec = revision_record(ex.frame, ex.problem, prompt, w, completion)
+                if rec is not None:
+                    out.append(rec | {'seed': seed, 'revision': True})
+                    break
+    return out
+
+
+def stream_dialect(queue, first_seed: int, clearance: float, chunk: int = 64,
+                   **options) -> None:
+    """Worker loop: put ``(records, next_seed)`` of fresh dialect records on ``queue``
+    forever, ``chunk`` seeds at a time (``options``: :func:`stream_records`).
+
+    Used by ``train --stream``; seeds count up from ``first_seed``, and
+    ``next_seed`` is where a resumed stream continues.
     """
     seed = first_seed
     while True:
         recs = []
-        for ex in examples(seed, chunk, clearance, 'visibility', n_obstacles,
-                           max_seed=seed + 2 * chunk):
-            recs.append(record(ex, 'dialect'))
-            seed = ex.seed + 1
-        queue.put(recs)
+        for s in range(seed, seed + chunk):
+            recs += stream_records(s, clearance, **options)
+        seed += chunk
+        queue.put((recs, seed))
 
 
 def record(ex: Example, fmt: str) -> dict:

@@ -187,11 +187,18 @@ def lateral_offset(start: Sequence[float], goal: Sequence[float],
     return (dx * (point[1] - start[1]) - dy * (point[0] - start[0])) / n
 
 
-def dialect_prompt(frame: DialectFrame) -> str:
-    """``S sx sy G gx gy C c o0 x y d ... >`` for a framed problem.
+#: Planar box size [m] the dialect assumes when it gives no extents (the paper's cubes).
+DEFAULT_BOX_SIZE = '1.0'
+
+
+def dialect_prompt(frame: DialectFrame, extents: bool = False) -> str:
+    """``S sx sy G gx gy C c o0 x y d [w h] ... >`` for a framed problem.
 
     ``d`` is the obstacle centre's signed offset from the start-goal line
     (:func:`lateral_offset`), given so that the small model need not multiply.
+    With ``extents`` (dialect version 2, ``"extents": true`` in the model's
+    ``fmp.json``), a box whose planar size is not the 1 m default also gets its size
+    ``w h`` (x, y) [m]; 1 m cubes read as in version 1.
 
     Raises ValueError when the problem has more obstacles than the dialect has
     index tokens (:data:`~fm_planner_llm.tokenizer.MAX_OBSTACLES`).
@@ -206,6 +213,10 @@ def dialect_prompt(frame: DialectFrame) -> str:
     for i, o in enumerate(p.obstacles):
         words += [f'o{i}', format_coord(o.center[0]), format_coord(o.center[1]),
                   format_coord(lateral_offset(p.start, p.goal, o.center))]
+        if extents:
+            size = [format_coord(o.size[0]), format_coord(o.size[1])]
+            if size != [DEFAULT_BOX_SIZE] * 2:
+                words += size
     words.append('>')
     return ' '.join(words)
 

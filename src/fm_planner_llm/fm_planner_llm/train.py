@@ -212,7 +212,58 @@ def resolve_device(name: str) -> str:
 
 # -- training -------------------------------------------------------------------------
 
+def default_ckpt_dir(run_name: str) -> Path:
+    """Where the resumable state of run ``run_name`` lives (outside git):
+    ``$FMP_TRAIN_CACHE`` or ``~/.cache/fm_planner/train``, then ``<run_name>``."""
+    base = os.environ.get('FMP_TRAIN_CACHE') or Path.home() / '.cache' / 'fm_planner' / 'train'
+    return Path(base) / run_name
+
+
+#: Checkpoint file of a run directory (torch.save of the whole training state).
+CKPT_FILE = 'checkpoint.pt'
+
+
+def save_checkpoint(path: Path, state: dict) -> None:
+    """Write ``state`` atomically (a stop mid-write leaves the previous checkpoint)."""
+    import torch
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix('.tmp')
+    torch.save(state, tmp)
+    os.replace(tmp, path)
+
+
+class _StopFlag:
+    """SIGTERM/SIGINT set a flag; the loop checkpoints after the current step and ends."""
+
+    def __init__(self):
+        import signal
+        self.stop = False
+        self._old = {}
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            try:
+                self._old[sig] = signal.signal(sig, self._set)
+            except ValueError:  # not the main thread (tests): no handler, no flag
+                pass
+
+    def _set(self, signum, frame):
+        self.stop = True
+
+    def restore(self):
+        import signal
+        for sig, h in self._old.items():
+            signal.signal(sig, h)
+
+
 def train(args) -> dict:
+    """Train (or continue with ``args.resume``); returns the training log.
+
+    The state that makes a run resumable (model and optimizer state, step, elapsed
+    time, data order and position, RNG states, curves) is written to
+    ``args.ckpt_dir`` every ``args.ckpt_minutes`` and when SIGTERM/SIGINT arrives;
+    ``--resume`` continues from it exactly: the same batches in the same order, the
+    same learning rate per step (the wall-time part of the schedule counts the
+    earlier runs' time too).
+    """
     import torch
 
     torch.manual_seed(args.seed)
@@ -222,18 +273,35 @@ def train(args) -> dict:
     device = resolve_device(args.device)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    ckpt_dir = Path(args.ckpt_dir) if args.ckpt_dir else default_ckpt_dir(
+        args.run_name or out.resolve().name)
+    ckpt_path = ckpt_dir / CKPT_FILE
+    ckpt = None
+    if args.resume:
+        if not ckpt_path.is_file():
+            raise SystemExit(f'--resume: no checkpoint at {ckpt_path}')
+        ckpt = torch.load(ckpt_path, map_location='cpu', weights_only=False)
+        print(f'resuming from {ckpt_path} at step {ckpt["step"]} '
+              f'({ckpt["elapsed"] / 60:.1f} min trained)', flush=True)
 
-    records = read_jsonl(args.data, args.limit)
+    records = read_jsonl(args.data, args.limit) if args.data else []
     val_records = read_jsonl(args.val_data, 512) if args.val_data else []
 
     if args.from_scratch:
         from .tokenizer import build_tokenizer, load_tokenizer
-        tok_dir = Path(args.tokenizer) if args.tokenizer else build_tokenizer(out)
+        if ckpt is not None:
+            tok_dir = ckpt_dir / 'tokenizer'
+        else:
+            tok_dir = Path(args.tokenizer) if args.tokenizer else build_tokenizer(out)
         tok = load_tokenizer(tok_dir)
         if tok_dir != out:
             tok.save_pretrained(out)
             (out / 'tokenizer.model').write_bytes((tok_dir / 'tokenizer.model').read_bytes())
-        if args.init_model:
+        if ckpt is not None:
+            from transformers import LlamaConfig, LlamaForCausalLM
+            model = LlamaForCausalLM(LlamaConfig.from_dict(ckpt['model_config']))
+            model.load_state_dict(ckpt['model'])
+        elif args.init_model:
             model = warm_start(args.init_model, tok)
         else:
             from transformers import LlamaForCausalLM
@@ -257,9 +325,13 @@ def train(args) -> dict:
                           lora_dropout=args.lora_dropout, task_type='CAUSAL_LM',
                           target_modules=targets)
         model = get_peft_model(base, lcfg)
+        if ckpt is not None:
+            model.load_state_dict(ckpt['model'])
         mode = 'lora'
     model.to(device)
-    enc = encoder_for(records, tok)
+    if not records and not args.stream:
+        raise ValueError('no training records (give --data, or --stream)')
+    enc = encoder_for(records or [{'prompt': '', 'completion': ''}], tok)
     data = [enc.example(r) for r in records]
     val = [enc.example(r) for r in val_records]
     n_params = sum(p.numel() for p in model.parameters())
@@ -272,76 +344,127 @@ def train(args) -> dict:
     max_steps = args.max_steps or steps_per_epoch * args.epochs
     max_time = args.max_minutes * 60.0 if args.max_minutes else math.inf
     print(f'{mode}: {n_params / 1e6:.2f} M parameters ({n_train / 1e6:.3f} M trained), '
-          f'{len(data)} records, batch {bs}, up to {max_steps} steps'
+          f'{len(data)} records' + (' + stream' if args.stream else '') + f', batch {bs}, '
+          f'up to {max_steps} steps'
           + (f' / {args.max_minutes} min' if args.max_minutes else '')
-          + f', {opt_name} on {device}', flush=True)
+          + f', {opt_name} on {device}; checkpoints in {ckpt_dir}', flush=True)
 
-    stream = _start_stream(args) if args.stream else None
-    fresh: list[int] = []
+    # -- state (everything a checkpoint restores) --
+    steps, losses, val_curve = [], [], []
+    step, epoch, elapsed_before = 0, 0, 0.0
+    order: list[int] = []
+    stream_pos: list[int] | None = None   # next seed per stream worker
     streamed = 0
+    if ckpt is not None:
+        opt.load_state_dict(ckpt['optimizer'])
+        step, epoch, elapsed_before = ckpt['step'], ckpt['epoch'], ckpt['elapsed']
+        order, streamed = list(ckpt['order']), ckpt['streamed']
+        stream_pos = ckpt.get('stream_pos')
+        steps, losses, val_curve = ckpt['steps'], ckpt['losses'], ckpt['val_curve']
+        random.setstate(ckpt['py_rng'])
+        torch.set_rng_state(ckpt['torch_rng'])
+        if ckpt['n_records'] != len(data):
+            raise SystemExit(f'--resume: the run was started on {ckpt["n_records"]} '
+                             f'records, --data now gives {len(data)}')
+    elif mode == 'scratch':
+        tok.save_pretrained(ckpt_dir / 'tokenizer')
+        (ckpt_dir / 'tokenizer').mkdir(parents=True, exist_ok=True)
+        (ckpt_dir / 'tokenizer' / 'tokenizer.model').write_bytes(
+            (out / 'tokenizer.model').read_bytes())
+
+    stream = StreamReader(args, stream_pos) if args.stream else None
+
+    def checkpoint(elapsed: float) -> None:
+        save_checkpoint(ckpt_path, {
+            'model': model.state_dict(), 'optimizer': opt.state_dict(),
+            'model_config': model.config.to_dict() if mode == 'scratch' else None,
+            'step': step, 'epoch': epoch, 'elapsed': elapsed, 'order': order,
+            'streamed': streamed, 'stream_pos': stream.positions() if stream else None,
+            'n_records': len(data), 'py_rng': random.getstate(),
+            'torch_rng': torch.get_rng_state(), 'steps': steps, 'losses': losses,
+            'val_curve': val_curve,
+            'args': {k: (v if not isinstance(v, Path) else str(v))
+                     for k, v in vars(args).items()}})
 
     from tqdm import tqdm
-    steps, losses, val_curve = [], [], []
     t0 = time.monotonic()
-    step = 0
-    epoch = 0
-    order: list[int] = []
+    t_ckpt = t_log = t0
     model.train()
-    bar = tqdm(total=max_steps, unit='step', mininterval=5.0)
-    progress = 0.0
-    while progress < 1.0:
-        if stream is not None and len(fresh) < 4 * bs:  # pull only what training consumes
-            for recs in _drain(stream[0], 1):
-                fresh += range(len(data), len(data) + len(recs))
-                data += [enc.example(r) for r in recs]
-                streamed += len(recs)
-        if len(fresh) >= bs:  # unseen streamed examples first: fresh data every step
-            idx, fresh = fresh[:bs], fresh[bs:]
-        else:
-            if len(order) < bs:
-                perm = list(range(len(data)))
-                random.shuffle(perm)
-                order += perm
-                epoch += 1
-            idx, order = order[:bs], order[bs:]
-        ids, labels, mask = collate([data[i] for i in idx], tok.pad_token_id)
-        ids, labels, mask = ids.to(device), labels.to(device), mask.to(device)
-        for g in opt.param_groups:
-            g['lr'] = args.lr * lr_factor(progress, args.warmup)
-        loss = model(input_ids=ids, attention_mask=mask, labels=labels).loss
-        opt.zero_grad(set_to_none=True)
-        loss.backward()
-        if args.clip > 0:
-            torch.nn.utils.clip_grad_norm_(model.parameters(), args.clip)
-        opt.step()
-        step += 1
-        steps.append(step)
-        losses.append(float(loss.detach()))
-        bar.update(1)
-        elapsed = time.monotonic() - t0
-        progress = max(step / max_steps, elapsed / max_time)
-        if step % 50 == 0:
-            bar.set_postfix(loss=f'{sum(losses[-50:]) / 50:.4f}', epoch=epoch,
-                            min=f'{elapsed / 60:.1f}')
-        if val and (step % args.eval_every == 0 or progress >= 1.0):
-            val_curve.append((step, evaluate_loss(model, val, tok.pad_token_id, device)))
-            print(f'\nstep {step}: held-out loss {val_curve[-1][1]:.4f}', flush=True)
-            model.train()
-        if args.save_every and step % args.save_every == 0:
-            save_model(model, tok, out, mode)
-    bar.close()
-    if stream is not None:
-        for proc in stream[1]:
-            proc.terminate()
-            proc.join(5)
-    elapsed = time.monotonic() - t0
-    save_model(model, tok, out, mode)
+    bar = tqdm(total=max_steps, initial=step, unit='step', mininterval=5.0,
+               disable=not sys.stderr.isatty())
+    progress = max(step / max_steps, elapsed_before / max_time)
+    flag = _StopFlag()
+    stopped = False
+    try:
+        while progress < 1.0:
+            if stream is not None:  # every batch is fresh data, in seed order
+                batch = [enc.example(r) for r in stream.take(bs)]
+                streamed += bs
+            else:
+                if len(order) < bs:
+                    perm = list(range(len(data)))
+                    random.shuffle(perm)
+                    order += perm
+                    epoch += 1
+                idx, order = order[:bs], order[bs:]
+                batch = [data[i] for i in idx]
+            ids, labels, mask = collate(batch, tok.pad_token_id)
+            ids, labels, mask = ids.to(device), labels.to(device), mask.to(device)
+            for g in opt.param_groups:
+                g['lr'] = args.lr * lr_factor(progress, args.warmup)
+            loss = model(input_ids=ids, attention_mask=mask, labels=labels).loss
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            if args.clip > 0:
+                torch.nn.utils.clip_grad_norm_(model.parameters(), args.clip)
+            opt.step()
+            step += 1
+            steps.append(step)
+            losses.append(float(loss.detach()))
+            bar.update(1)
+            now = time.monotonic()
+            elapsed = elapsed_before + now - t0
+            progress = max(step / max_steps, elapsed / max_time)
+            evaluated = bool(val) and (step % args.eval_every == 0 or progress >= 1.0)
+            if evaluated:
+                val_curve.append((step, evaluate_loss(model, val, tok.pad_token_id, device)))
+                model.train()
+            if step % 50 == 0 or evaluated or now - t_log >= args.log_seconds:
+                k = min(50, len(losses))
+                msg = (f'step {step}/{max_steps} loss {sum(losses[-k:]) / k:.4f} '
+                       f'lr {opt.param_groups[0]["lr"]:.2e} {elapsed / 60:.1f} min'
+                       + (f' val {val_curve[-1][1]:.4f}' if evaluated else ''))
+                bar.set_postfix_str(msg, refresh=False)
+                if bar.disable and (evaluated or now - t_log >= args.log_seconds):
+                    print(time.strftime('%H:%M:%S ') + msg, flush=True)  # for log files
+                    t_log = now
+            if args.save_every and step % args.save_every == 0:
+                save_model(model, tok, out, mode, args)
+            if flag.stop or (args.stop_after and step >= args.stop_after):
+                stopped = True
+                break
+            if args.ckpt_minutes and now - t_ckpt >= 60.0 * args.ckpt_minutes:
+                checkpoint(elapsed)
+                t_ckpt = now
+    finally:
+        flag.restore()
+        bar.close()
+        if stream is not None:
+            stream.close()
+    elapsed = elapsed_before + time.monotonic() - t0
+    checkpoint(elapsed)
+    if stopped:
+        print(f'stopped by a signal at step {step}: checkpoint {ckpt_path} '
+              '(continue with --resume)', flush=True)
+    save_model(model, tok, out, mode, args)
     save_loss_curve(steps, losses, out / 'loss.png', val_curve)
-    log = {'mode': mode, 'steps': step, 'epochs': round(step * bs / max(1, len(data)), 3),
+    n_seen = step * bs
+    log = {'mode': mode, 'steps': step, 'epochs': round(n_seen / max(1, len(data)), 3),
            'records': len(data), 'streamed_records': streamed,
-           'examples_seen': step * bs, 'batch_size': bs, 'lr': args.lr,
+           'examples_seen': n_seen, 'batch_size': bs, 'lr': args.lr,
            'weight_decay': args.weight_decay, 'optimizer': opt_name, 'device': device,
-           'seed': args.seed, 'train_seconds': round(elapsed, 1),
+           'seed': args.seed, 'train_seconds': round(elapsed, 1), 'stopped': stopped,
+           'checkpoint': str(ckpt_path),
            'final_loss': sum(losses[-50:]) / max(1, len(losses[-50:])),
            'val_loss': val_curve, 'parameters': n_params, 'trained_parameters': n_train,
            'args': {k: (v if not isinstance(v, Path) else str(v)) for k, v in vars(args).items()},
@@ -388,29 +511,64 @@ def warm_start(model_dir: str | os.PathLike, tok):
     return model
 
 
-def _start_stream(args):
-    """Generator processes that feed fresh dialect records (``--stream``)."""
-    import multiprocessing as mp
-    from .dataset import stream_dialect
-    ctx = mp.get_context('spawn')
-    queue = ctx.Queue(maxsize=4)  # workers idle unless training keeps up
-    procs = []
-    for w in range(args.stream_workers):
-        proc = ctx.Process(target=stream_dialect, daemon=True,
-                           args=(queue, args.stream_seed + w * 100_000_000,
-                                 args.stream_clearance))
-        proc.start()
-        procs.append(proc)
-    return queue, procs
+class StreamReader:
+    """Fresh labelled records from generator processes, in a fixed order (``--stream``).
+
+    Worker ``w`` labels scenarios from seed ``stream_seed + w * 10**8`` on, in chunks
+    (:func:`fm_planner_llm.dataset.stream_dialect`); the reader takes the chunks round
+    robin, so the record sequence does not depend on timing: the trainer waits when the
+    generators are behind. :meth:`positions` (the next seed of every worker, the worker
+    whose chunk comes next and the records left of the current chunk) is what a
+    checkpoint keeps; a reader built from it continues the same sequence.
+    """
+
+    def __init__(self, args, state: dict | None = None):
+        import multiprocessing as mp
+        from .dataset import stream_dialect
+        w = max(1, int(args.stream_workers))
+        self.next_seed = list(state['next_seed']) if state else \
+            [args.stream_seed + k * 100_000_000 for k in range(w)]
+        self.turn = state['turn'] if state else 0
+        self.buffer: list[dict] = list(state['buffer']) if state else []
+        opts = stream_options(args)
+        ctx = mp.get_context('spawn')
+        self.queues, self.procs = [], []
+        for k in range(len(self.next_seed)):
+            q = ctx.Queue(maxsize=4)  # workers idle unless training keeps up
+            proc = ctx.Process(target=stream_dialect, daemon=True,
+                               args=(q, self.next_seed[k], args.stream_clearance),
+                               kwargs=opts)
+            proc.start()
+            self.queues.append(q)
+            self.procs.append(proc)
+
+    def take(self, n: int) -> list[dict]:
+        while len(self.buffer) < n:
+            recs, nxt = self.queues[self.turn].get()
+            self.next_seed[self.turn] = nxt
+            self.turn = (self.turn + 1) % len(self.queues)
+            self.buffer += recs
+        out, self.buffer = self.buffer[:n], self.buffer[n:]
+        return out
+
+    def positions(self) -> dict:
+        return {'next_seed': list(self.next_seed), 'turn': self.turn,
+                'buffer': list(self.buffer)}
+
+    def close(self) -> None:
+        for proc in self.procs:
+            proc.terminate()
+            proc.join(5)
 
 
-def _drain(queue, max_items: int):
-    import queue as q
-    for _ in range(max_items):
-        try:
-            yield queue.get_nowait()
-        except q.Empty:
-            return
+def stream_options(args) -> dict:
+    """The data-mix keywords of :func:`fm_planner_llm.dataset.stream_dialect`."""
+    return {'n_obstacles': (args.stream_min_obstacles, args.stream_max_obstacles),
+            'ood_fraction': args.stream_ood_fraction,
+            'ood_sizes': (args.stream_ood_min_size, args.stream_ood_max_size),
+            'ood_max_obstacles': args.stream_ood_max_obstacles,
+            'mirror': args.stream_mirror, 'revision_fraction': args.stream_revision_fraction,
+            'extents': args.stream_extents}
 
 
 def evaluate_loss(model, data, pad_id: int, device: str, bs: int = 128) -> float:
@@ -428,7 +586,7 @@ def evaluate_loss(model, data, pad_id: int, device: str, bs: int = 128) -> float
     return tot / max(1, n)
 
 
-def save_model(model, tok, out: Path, mode: str) -> None:
+def save_model(model, tok, out: Path, mode: str, args=None) -> None:
     """Model (safetensors) or PEFT adapter, tokenizer, generation config, format marker."""
     model.save_pretrained(out, safe_serialization=True)
     tok.save_pretrained(out)
@@ -437,13 +595,18 @@ def save_model(model, tok, out: Path, mode: str) -> None:
         GenerationConfig(bos_token_id=tok.bos_token_id, eos_token_id=tok.eos_token_id,
                          pad_token_id=tok.pad_token_id, max_new_tokens=40, do_sample=False
                          ).save_pretrained(out)
-        (out / FMP_FILE).write_text(json.dumps({'fmp_format': 'dialect', 'version': 1,
-                                                 'arc_segments': 1}, indent=2) + '\n')
+        fmp = {'fmp_format': 'dialect', 'version': 1, 'arc_segments': 1}
+        if args is not None and getattr(args, 'stream_extents', False):
+            fmp.update(version=2, extents=True)  # sizes of non-unit boxes in the prompt
+        if args is not None and getattr(args, 'stream_revision_fraction', 0.0) > 0:
+            fmp['critique'] = True  # trained on revision prompts (fm_planner_llm.critique)
+        (out / FMP_FILE).write_text(json.dumps(fmp, indent=2) + '\n')
 
 
 def build_argparser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    ap.add_argument('--data', nargs='+', required=True, help='training JSONL file(s)')
+    ap.add_argument('--data', nargs='+', default=[],
+                    help='training JSONL file(s) (optional with --stream)')
     ap.add_argument('--val-data', help='held-out JSONL (first 512 records) for a val loss')
     ap.add_argument('--out', required=True, help='output directory (adapter or model)')
     ap.add_argument('--model', help='local HF causal-LM directory to LoRA-fine-tune')
@@ -473,14 +636,45 @@ def build_argparser() -> argparse.ArgumentParser:
     ap.add_argument('--intermediate', type=int, default=512)
     ap.add_argument('--max-positions', type=int, default=128)
     ap.add_argument('--stream', action='store_true',
-                    help='(dialect) also generate fresh labelled scenarios while training')
+                    help='(dialect) train on fresh labelled scenarios generated while '
+                         'training (every batch new data, in seed order; --data unused)')
     ap.add_argument('--stream-seed', type=int, default=10_000_000,
                     help='first seed of streamed scenarios (disjoint from held-out seeds)')
     ap.add_argument('--stream-clearance', type=float, default=0.7)
     ap.add_argument('--stream-workers', type=int, default=1)
+    ap.add_argument('--stream-min-obstacles', type=int, default=2)
+    ap.add_argument('--stream-max-obstacles', type=int, default=8)
+    ap.add_argument('--stream-ood-fraction', type=float, default=0.0,
+                    help='share of scenarios with box sizes drawn from --stream-ood-*-size '
+                         'and up to --stream-ood-max-obstacles boxes')
+    ap.add_argument('--stream-ood-min-size', type=float, default=0.5)
+    ap.add_argument('--stream-ood-max-size', type=float, default=1.2)
+    ap.add_argument('--stream-ood-max-obstacles', type=int, default=10)
+    ap.add_argument('--stream-mirror', action='store_true',
+                    help='also emit every scenario mirrored in x (relabelled)')
+    ap.add_argument('--stream-revision-fraction', type=float, default=0.0,
+                    help='share of revision records (a colliding answer + the checker\'s '
+                         'critique -> the label; fm_planner_llm.critique)')
+    ap.add_argument('--stream-extents', action='store_true',
+                    help='prompts give the sizes of boxes that are not 1 m cubes '
+                         '(dialect version 2)')
     ap.add_argument('--limit', type=int, default=0, help='use the first N records only')
     ap.add_argument('--eval-every', type=int, default=500)
     ap.add_argument('--save-every', type=int, default=0)
+    ap.add_argument('--run-name', default='',
+                    help='checkpoint directory name (default: the name of --out)')
+    ap.add_argument('--ckpt-dir', default='',
+                    help='resumable state here (default ~/.cache/fm_planner/train/<run-name>, '
+                         'or $FMP_TRAIN_CACHE/<run-name>)')
+    ap.add_argument('--ckpt-minutes', type=float, default=5.0,
+                    help='checkpoint every N minutes (and on SIGTERM/SIGINT; 0 = end only)')
+    ap.add_argument('--stop-after', type=int, default=0,
+                    help='stop (checkpointed, resumable) after this many steps, as a '
+                         'signal would; the schedule still spans the whole run')
+    ap.add_argument('--resume', action='store_true',
+                    help='continue the run in --ckpt-dir exactly where it stopped')
+    ap.add_argument('--log-seconds', type=float, default=60.0,
+                    help='a progress line at least this often when stderr is no terminal')
     ap.add_argument('--seed', type=int, default=0)
     ap.add_argument('--threads', type=int, default=0, help='torch CPU threads (0 = default)')
     ap.add_argument('--device', default='auto', help="'cpu', 'cuda' or 'auto'")
@@ -488,10 +682,7 @@ def build_argparser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    import signal
     args = build_argparser().parse_args(argv)
-    # SIGTERM ends like Ctrl-C, so that data workers are stopped with the trainer.
-    signal.signal(signal.SIGTERM, signal.default_int_handler)
     if args.batch_size < 1 or args.lr <= 0 or args.epochs <= 0:
         raise SystemExit('--batch-size, --lr and --epochs must be positive')
     train(args)

@@ -155,3 +155,47 @@ def test_warm_start_carries_weights_over_to_a_new_tokenizer(tmp_path):
                        str(data / 'train.jsonl'), '--out', str(out), '--max-steps', '2',
                        '--batch-size', '8', '--device', 'cpu']) == 0
     assert json.loads((out / 'config.json').read_text())['vocab_size'] == len(new_tok)
+
+
+def _weights(model_dir):
+    from safetensors.torch import load_file
+    return load_file(str(model_dir / 'model.safetensors'))
+
+
+@pytest.mark.parametrize('stream', [False, True], ids=['pool', 'stream'])
+def test_resume_continues_exactly(tmp_path, stream):
+    """N steps in one run give the same weights as N/2, a stop, and --resume for the rest:
+    optimizer state, RNG, data order / stream position and the schedule are restored."""
+    data = tmp_path / 'data'
+    assert dataset.main(['--out', str(data), '--n', '40', '--heldout', '0', '--format',
+                         'dialect', '--clearance', '0.7']) == 0
+    tok_dir = tmp_path / 'tok'
+    build_tokenizer(tok_dir)
+    common = ['--from-scratch', '--tokenizer', str(tok_dir), '--batch-size', '8',
+              '--lr', '3e-3', '--hidden', '32', '--layers', '1', '--heads', '2',
+              '--intermediate', '64', '--device', 'cpu', '--threads', '1', '--seed', '3',
+              '--max-steps', '8', '--warmup', '0.2']
+    common += (['--stream', '--stream-revision-fraction', '0.5', '--stream-mirror']
+               if stream else ['--data', str(data / 'train.jsonl')])
+    one = tmp_path / 'one'
+    assert train.main(common + ['--out', str(one), '--ckpt-dir', str(tmp_path / 'c1')]) == 0
+    # the same run, stopped after 4 steps (its schedule still spans 8) and resumed
+    two = tmp_path / 'two'
+    half = common + ['--out', str(two), '--ckpt-dir', str(tmp_path / 'c2')]
+    log = train.train(train.build_argparser().parse_args(half + ['--stop-after', '4']))
+    assert log['steps'] == 4 and (tmp_path / 'c2' / train.CKPT_FILE).is_file()
+    assert train.main(half + ['--resume']) == 0
+    a, b = _weights(one), _weights(two)
+    assert a.keys() == b.keys()
+    for k in a:
+        assert torch.allclose(a[k], b[k], atol=1e-6), k
+    la = json.loads((one / 'train_log.json').read_text())
+    lb = json.loads((two / 'train_log.json').read_text())
+    assert lb['steps'] == la['steps'] == 8
+    assert lb['loss_every_10'] == pytest.approx(la['loss_every_10'], abs=1e-5)
+
+
+def test_resume_without_a_checkpoint_is_refused(tmp_path):
+    with pytest.raises(SystemExit, match='no checkpoint'):
+        train.main(['--from-scratch', '--stream', '--out', str(tmp_path / 'o'),
+                    '--ckpt-dir', str(tmp_path / 'none'), '--resume', '--max-steps', '2'])
