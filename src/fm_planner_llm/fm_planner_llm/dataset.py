@@ -45,6 +45,13 @@ HELDOUT_SEED_BASE = 0
 #: records (``dataset --heldout 512``: the first chunk of held-out seeds, 0..999). The
 #: evaluation reads seeds 100,000 on (a 500-scenario run ends below 101,000).
 EVAL_SEED_BASE = 100_000
+#: First seed of the validation scenarios used to select checkpoints (``evaluate_llm
+#: --validation``): disjoint from the evaluation seeds above (a 500-scenario run ends
+#: below 101,000), from every training seed and from the validation-loss records.
+VAL_SEED_BASE = 200_000
+#: First seed of ``evaluate_llm``'s out-of-distribution group (``--ood``: box sizes
+#: 0.5-1.2 m, 9-10 boxes), disjoint from all of the above.
+OOD_SEED_BASE = 300_000
 #: Paper: labels keep >= 1 m from the obstacles.
 DEFAULT_LABEL_CLEARANCE = 1.0
 LABELERS = ('visibility', 'rrt')

@@ -61,17 +61,23 @@ from fm_planner_core.planning import PlanningProblem, create_planner, run_planne
 from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_scenario
 
 from .constrained import DECODINGS
-from .dataset import EVAL_SEED_BASE
+from .dataset import EVAL_SEED_BASE, OOD_SEED_BASE, VAL_SEED_BASE
 
 BASELINES = ('astar', 'rrt', 'greedy')
 #: The model and its model-free baselines under the same mask.
 PLANNERS = ('llm_local', 'corner_random', 'corner_argmin')
-GROUPS = ('paper', 'heldout')
-METRICS = ('raw_valid_greedy', 'raw_valid_best_of_n', 'system_sr', 'pl_ratio_raw',
-           'pl_ratio_final', 'p50_ms', 'n')
+GROUPS = ('paper', 'heldout', 'ood')
+METRICS = ('raw_valid_greedy', 'raw_valid_best_of_n', 'raw_valid_greedy_critique',
+           'raw_valid_best_of_n_critique', 'raw_valid_by_round', 'system_sr', 'pl_ratio_raw',
+           'pl_ratio_final', 'p50_ms', 'p50_ms_first_round', 'n')
+#: The out-of-distribution group's scenarios: box edges [m] and counts.
+OOD_SIZES = (0.5, 1.2)
+OOD_OBSTACLES = (9, 10)
 
 
-def heldout_problems(n: int, clearance: float, first_seed: int = EVAL_SEED_BASE
+def heldout_problems(n: int, clearance: float, first_seed: int = EVAL_SEED_BASE,
+                     n_obstacles: tuple[int, int] = (2, 8),
+                     obstacle_size: float | tuple[float, float] = 1.0
                      ) -> list[tuple[str, PlanningProblem, float]]:
     """``n`` solvable held-out problems (name, problem, visibility path length [m])."""
     out = []
@@ -79,7 +85,8 @@ def heldout_problems(n: int, clearance: float, first_seed: int = EVAL_SEED_BASE
     seed = first_seed
     while len(out) < n:
         try:
-            sc = random_scenario(seed, n_obstacles=(2, 8), clearance=clearance)
+            sc = random_scenario(seed, n_obstacles=n_obstacles, clearance=clearance,
+                                 obstacle_size=obstacle_size)
         except RuntimeError:
             seed += 1
             continue
@@ -102,15 +109,25 @@ def summarize(rows: list[dict]) -> dict[str, Any]:
         return {k: None for k in METRICS} | {'n': 0}
     ok = [r for r in rows if r['ok']]
     raw = [r for r in rows if r['raw_valid'] and r['raw_length'] > 0]
+    greedy = [r.get('rounds_greedy') or [bool(r['greedy_raw_valid'])] for r in rows]
+    anyv = [r.get('rounds_any') or [bool(r['raw_valid'])] for r in rows]
+    depth = max(len(g) for g in greedy)
     return {
         'raw_valid_greedy': sum(bool(r['greedy_raw_valid']) for r in rows) / n,
-        'raw_valid_best_of_n': sum(bool(r['raw_valid']) for r in rows) / n,
+        # round 0 only: the critique rounds are reported separately
+        'raw_valid_best_of_n': sum(bool(a[0]) for a in anyv) / n,
+        'raw_valid_greedy_critique': sum(any(g) for g in greedy) / n,
+        'raw_valid_best_of_n_critique': sum(any(a) or bool(r['raw_valid'])
+                                            for a, r in zip(anyv, rows)) / n,
+        'raw_valid_by_round': [sum(any(g[:k + 1]) for g in greedy) / n for k in range(depth)],
         'system_sr': len(ok) / n,
         'pl_ratio_raw': _mean([r['raw_length'] / r['ref_length'] for r in raw
                                if r['ref_length'] > 0]),
         'pl_ratio_final': _mean([r['length'] / r['ref_length'] for r in ok
                                  if r['ref_length'] > 0]),
         'p50_ms': statistics.median(1000 * r['latency'] for r in rows),
+        'p50_ms_first_round': statistics.median(
+            1000 * (r.get('first_round_s') or r['latency']) for r in rows),
         'n': n,
     }
 
@@ -126,19 +143,25 @@ def _ratio(v) -> str:
 def markdown_tables(results: dict, baselines: dict) -> str:
     """The Markdown tables of ``llm_small.json``'s results."""
     head = ('| decoding | planner | scenarios | n | raw valid (greedy) | raw valid (best of n) '
-            '| system SR | PL raw / optimum | PL final / optimum | latency p50 [ms] |\n'
-            '|---|---|---|---|---|---|---|---|---|---|\n')
+            '| + critique (greedy / best of n) | system SR | PL raw / optimum '
+            '| PL final / optimum | latency p50 [ms] (first round) |\n'
+            '|---|---|---|---|---|---|---|---|---|---|---|\n')
     lines = []
     for mode, per_planner in results.items():
         for planner, per_group in per_planner.items():
             for group, s in per_group.items():
                 if not s['n']:
                     continue
+                crit = '—' if s.get('raw_valid_greedy_critique') is None else (
+                    f"{_pct(s['raw_valid_greedy_critique'])} / "
+                    f"{_pct(s['raw_valid_best_of_n_critique'])}")
+                first = s.get('p50_ms_first_round')
                 lines.append(
                     f"| {mode} | {planner} | {group} | {s['n']} "
                     f"| {_pct(s['raw_valid_greedy'])} | {_pct(s['raw_valid_best_of_n'])} "
-                    f"| {_pct(s['system_sr'])} | {_ratio(s['pl_ratio_raw'])} "
-                    f"| {_ratio(s['pl_ratio_final'])} | {s['p50_ms']:.0f} |")
+                    f"| {crit} | {_pct(s['system_sr'])} | {_ratio(s['pl_ratio_raw'])} "
+                    f"| {_ratio(s['pl_ratio_final'])} | {s['p50_ms']:.0f}"
+                    + (f" ({first:.0f})" if first is not None else '') + ' |')
     out = head + '\n'.join(lines) + '\n'
     if baselines:
         out += ('\nClassical planners (no dialect, no mask):\n\n'
@@ -175,7 +198,10 @@ def _row(planner: str, decoding: str, group: str, name: str, k: int, res, ref: f
             'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
             'raw_length': float(rep.raw_length if rep is not None and rep.raw_valid else 0.0),
             'repaired': bool(rep is not None and rep.repaired),
-            'raw_output': res.raw_output}
+            'raw_output': res.raw_output,
+            'rounds_greedy': [bool(x['greedy_raw_valid']) for x in res.info.get('rounds', ())],
+            'rounds_any': [bool(x['raw_valid']) for x in res.info.get('rounds', ())],
+            'first_round_s': res.info.get('first_round_s')}
 
 
 def _key(r: dict) -> tuple:
@@ -203,11 +229,15 @@ def run(args) -> dict:
     commit = git_commit()  # the code measured: at the start (edits during a run don't count)
     model_dir = Path(args.model or DEFAULT_MODEL_DIR)
     sha = weights_sha256(model_dir)
+    first_seed = VAL_SEED_BASE if args.validation else EVAL_SEED_BASE
     settings = {'samples': args.samples, 'temperature': args.temperature,
                 'clearance': args.clearance, 'timeout_s': args.timeout,
                 'paper': list(args.paper), 'paper_repeats': args.paper_repeats,
-                'heldout': args.random, 'heldout_first_seed': EVAL_SEED_BASE,
-                'baseline_heldout': args.baseline_random}
+                'heldout': args.random, 'heldout_first_seed': first_seed,
+                'baseline_heldout': args.baseline_random,
+                'critique_rounds': args.critique_rounds,
+                'ood': args.ood, 'ood_first_seed': OOD_SEED_BASE,
+                'ood_sizes': list(OOD_SIZES), 'ood_obstacles': list(OOD_OBSTACLES)}
     meta = {'model_sha256': sha, **settings}
     rows_path = Path(args.rows)
     rows_path.parent.mkdir(parents=True, exist_ok=True)
@@ -221,9 +251,13 @@ def run(args) -> dict:
         ref = run_planner(vis, problem, 30.0)
         for k in range(args.paper_repeats):
             problems.append(('paper', name, problem, ref.length if ref.ok else 0.0, k))
-    print(f'held-out problems: {args.random} from seed {EVAL_SEED_BASE} ...', flush=True)
-    held = heldout_problems(args.random, args.clearance) if args.random else []
+    print(f'held-out problems: {args.random} from seed {first_seed} ...', flush=True)
+    held = heldout_problems(args.random, args.clearance, first_seed) if args.random else []
     problems += [('heldout', name, p, ref, 0) for name, p, ref in held]
+    ood = heldout_problems(args.ood, args.clearance, OOD_SEED_BASE, OOD_OBSTACLES,
+                           OOD_SIZES) if args.ood else []
+    problems += [('ood', name, p, ref, 0) for name, p, ref in ood]
+    reused = reusable(args.reuse_baselines, settings) if args.reuse_baselines else {}
 
     rows: list[dict] = list(done.values())
     out_rows = open(rows_path, 'a')
@@ -232,7 +266,7 @@ def run(args) -> dict:
         for group, name, problem, ref, k in tqdm(todo, desc=f'{pid} {decoding}',
                                                  unit='query', mininterval=2.0):
             key = (pid, decoding, group, name, k)
-            if key in done:
+            if key in done or (pid, decoding, group) in reused:
                 continue
             planner.seed = k
             row = _row(pid, decoding, group, name, k, run_planner(planner, problem,
@@ -247,7 +281,7 @@ def run(args) -> dict:
             kw = dict(samples=args.samples, seed=0, decoding=dec)
             if pid == 'llm_local':
                 kw.update(model_path=args.model, temperature=args.temperature,
-                          threads=args.threads)
+                          threads=args.threads, critique_rounds=args.critique_rounds)
             planner = create_planner(pid, **kw)
             model_id = getattr(planner, 'model_id', model_id) if pid == 'llm_local' \
                 else model_id
@@ -260,12 +294,12 @@ def run(args) -> dict:
         measure(planner, base, 'none', base_todo)
     out_rows.close()
 
-    results = {dec: {pid: {g: summarize([r for r in rows if r['planner'] == pid
-                                         and r['decoding'] == dec and r['group'] == g])
-                           for g in GROUPS} for pid in args.planners}
-               for dec in args.decodings}
-    baselines = {b: {g: summarize([r for r in rows if r['planner'] == b and r['group'] == g])
-                     for g in GROUPS} for b in args.baselines}
+    results = {dec: {pid: {g: reused.get((pid, dec, g)) or summarize(
+        [r for r in rows if r['planner'] == pid and r['decoding'] == dec and r['group'] == g])
+        for g in GROUPS} for pid in args.planners} for dec in args.decodings}
+    baselines = {b: {g: reused.get((b, 'none', g)) or summarize(
+        [r for r in rows if r['planner'] == b and r['group'] == g])
+        for g in GROUPS} for b in args.baselines}
     command = 'evaluate_llm ' + ' '.join(shlex.quote(a) for a in (args.argv or []))
     doc = {'commit': commit, 'model': str(os.path.relpath(model_dir, Path.cwd())),
            'model_id': model_id, 'model_sha256': sha, 'command': command.strip(),
@@ -275,6 +309,11 @@ def run(args) -> dict:
            'settings': settings,
            'heldout_seeds': [int(n.split('_')[1]) for n, _, _ in held[:1]]
            + [int(n.split('_')[1]) for n, _, _ in held[-1:]],
+           'ood_seeds': [int(n.split('_')[1]) for n, _, _ in ood[:1]]
+           + [int(n.split('_')[1]) for n, _, _ in ood[-1:]],
+           'split': 'validation' if args.validation else 'heldout',
+           'baselines_from': ({'file': args.reuse_baselines, 'commit': reused_doc_commit(
+               args.reuse_baselines)} if reused else None),
            'metrics': {
                'raw_valid_greedy': 'first answer (greedy / first walk) collision-free '
                                    'as decoded, before any repair',
@@ -284,7 +323,15 @@ def run(args) -> dict:
                                'optimum, mean over raw-valid chosen answers',
                'pl_ratio_final': 'returned path length / visibility optimum, mean over '
                                  'successes',
-               'p50_ms': 'median run_planner wall time [ms]', 'n': 'queries'},
+               'raw_valid_greedy_critique': 'the greedy answer, or the greedy answer of a '
+                                            'critique-and-revise round, collision-free',
+               'raw_valid_best_of_n_critique': 'some answer of some round collision-free',
+               'raw_valid_by_round': 'greedy chain raw-valid after at most k critique '
+                                     'rounds, k = 0, 1, ...',
+               'p50_ms': 'median run_planner wall time [ms]',
+               'p50_ms_first_round': 'median time to the first round\'s checked answers '
+                                     '[ms] (no critique)',
+               'n': 'queries'},
            'results': results, 'classical': baselines}
     if args.out:
         out = Path(args.out)
@@ -293,6 +340,49 @@ def run(args) -> dict:
     render(doc, args.out, args.card)
     print(markdown_tables(results, baselines))
     return doc
+
+
+#: Settings that must agree for another run's model-free rows to be reused.
+REUSE_KEYS = ('samples', 'temperature', 'clearance', 'timeout_s', 'paper', 'paper_repeats',
+              'heldout', 'heldout_first_seed', 'baseline_heldout')
+
+
+def reusable(path: str, settings: dict) -> dict[tuple, dict]:
+    """Summaries of the model-free planners (corner baselines, classical) of an earlier
+    ``llm_small.json`` with the same scenarios and settings, by (planner, decoding,
+    group): they do not depend on the model, so they need not be measured again."""
+    doc = json.loads(Path(path).read_text())
+    old = doc['settings']
+    bad = [k for k in REUSE_KEYS if old.get(k) != settings.get(k)]
+    if bad:
+        raise SystemExit(f'--reuse-baselines {path}: other settings ({bad})')
+    out = {}
+    for dec, per_planner in doc['results'].items():
+        for pid, per_group in per_planner.items():
+            if pid == 'llm_local':
+                continue
+            for g, summ in per_group.items():
+                if summ.get('n'):
+                    out[(pid, dec, g)] = _complete(summ)
+    for pid, per_group in doc.get('classical', {}).items():
+        for g, summ in per_group.items():
+            if summ.get('n'):
+                out[(pid, 'none', g)] = _complete(summ)
+    return out
+
+
+def _complete(summ: dict) -> dict:
+    """An older summary with the critique metrics (model-free planners: no rounds)."""
+    s = dict(summ)
+    s.setdefault('raw_valid_greedy_critique', s.get('raw_valid_greedy'))
+    s.setdefault('raw_valid_best_of_n_critique', s.get('raw_valid_best_of_n'))
+    s.setdefault('raw_valid_by_round', [s.get('raw_valid_greedy')])
+    s.setdefault('p50_ms_first_round', s.get('p50_ms'))
+    return s
+
+
+def reused_doc_commit(path: str) -> str:
+    return json.loads(Path(path).read_text()).get('commit', 'unknown')
 
 
 #: The model card's measured block lies between these lines (``--card``).
@@ -380,6 +470,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument('--paper', nargs='*', default=list(PAPER_SCENARIOS))
     ap.add_argument('--paper-repeats', type=int, default=10)
     ap.add_argument('--random', type=int, default=500, help='held-out random scenarios')
+    ap.add_argument('--ood', type=int, default=0,
+                    help='out-of-distribution scenarios (box edges 0.5-1.2 m, 9-10 boxes, '
+                         'seeds from OOD_SEED_BASE)')
+    ap.add_argument('--validation', action='store_true',
+                    help='the random scenarios from VAL_SEED_BASE (checkpoint selection) '
+                         'instead of the held-out EVAL_SEED_BASE')
+    ap.add_argument('--critique-rounds', type=int, default=2,
+                    help="llm_local's critique_rounds (reported per round)")
+    ap.add_argument('--reuse-baselines', default='', metavar='JSON',
+                    help='take the model-free planners\' numbers from this earlier '
+                         'llm_small.json (same scenarios and settings) instead of '
+                         'measuring them again')
     ap.add_argument('--baselines', nargs='*', default=list(BASELINES),
                     help='classical planners measured beside (system SR, PL, latency)')
     ap.add_argument('--baseline-random', type=int, default=100,

@@ -58,10 +58,14 @@
       decoding: collision           # the mask (fm_planner_llm.constrained): syntax = grammar only |
                                     # collision = free unvisited corners, the model routes |
                                     # guided = + shortest-path progress, the mask routes
+      critique_rounds: 2            # critique and revise: a colliding answer's first violation
+                                    # goes back to the model (models trained on it), <= N rounds
     llm_openai:                     # any OpenAI-compatible server (config/endpoints.yaml)
       endpoint: llamacpp-fmp-small  # preset name; e.g. nim-llama-3.1-8b (NVIDIA_API_KEY)
       samples: 1
       decoding: collision           # as llm_local's, sent as a llama.cpp grammar
+      critique_rounds: 2            # colliding answers: the checker's critique as a follow-up
+                                    # user message, the model answers again, <= N rounds
       require_grammar: false        # true: fail when the server rejects the grammar
                                     # (false: unconstrained answers, decoding "none")
       record_path: ""               # JSONL record of every call ("" = off)

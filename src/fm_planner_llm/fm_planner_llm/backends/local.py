@@ -12,7 +12,11 @@ gets the paper's chat prompt and answers in JSON.
 
 Per query, ``samples`` answers are drawn in one batch (the first greedy, the others
 at ``temperature``), parsed, checked, refined, and the shortest valid one wins
-(:mod:`fm_planner_llm.sampling`). Generation stops when the deadline passes or after
+(:mod:`fm_planner_llm.sampling`). Critique and revise (:mod:`fm_planner_llm.critique`):
+when no answer of a round is collision-free, the shared checker's first violation of
+the greedy answer goes back to a model trained on revision prompts (``"critique":
+true`` in its ``fmp.json``) and it answers again, at most ``critique_rounds`` times;
+``info['rounds']`` keeps every round's raw validity (round 0 is the headline). Generation stops when the deadline passes or after
 ``max_new_tokens``; an answer past :data:`fm_planner_llm.parser.MAX_ANSWER_BYTES` is
 rejected by the parser (``TOO_LONG``), as for every backend.
 torch and transformers are imported here only, when the backend is created.
@@ -29,11 +33,12 @@ from fm_planner_core.params import ParamSpec
 from fm_planner_core.planning import (Deadline, ErrorCode, Planner, PlanningError,
                                       PlanningProblem, PlanResult)
 
+from ..critique import critique, dialect_critique, revision_prompt
 from ..constrained import (DECODING_CHOICES, DEFAULT_DECODING, MAX_CORNERS, DecodeState,
                            DialectConstraint, resolve_decoding)
 from ..parser import parse_dialect, parse_response
 from ..prompt import build_messages, dialect_frame, dialect_prompt
-from ..sampling import dialect_result, select
+from ..sampling import dialect_result, evaluate_sample, select
 from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
 
 #: The shipped model, inside the package.
@@ -69,6 +74,9 @@ class LocalLLMPlanner(Planner):
         decoding (str, default 'collision'): dialect models only, the mask's mode
             (:mod:`fm_planner_llm.constrained`): 'syntax', 'collision' or 'guided'
             ('visible' and 'grammar': deprecated names of 'guided' and 'syntax').
+        critique_rounds (int, default 2): dialect models trained on revision prompts,
+            at most this many critique-and-revise rounds when no answer is
+            collision-free (0 = off).
     """
 
     id = 'llm_local'
@@ -91,16 +99,23 @@ class LocalLLMPlanner(Planner):
                   "model chooses the route), 'guided' = collision + shortest-path progress "
                   "+ reachability (the mask routes); 'visible'/'grammar' = deprecated "
                   "aliases of guided/syntax", choices=DECODING_CHOICES),
+        ParamSpec('critique_rounds', 2, 'critique and revise: when no answer collides-free, '
+                  "the checker's first violation of the greedy answer goes back to the "
+                  'model (dialect models trained on it: "critique" in fmp.json), at most '
+                  'this many rounds (0 = off)', 0, 8),
     )
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
                  seed: int = 0, threads: int = 0, decoding: str = DEFAULT_DECODING,
-                 **params):
+                 critique_rounds: int = 2, **params):
         super().__init__(model_path=model_path, adapter_path=adapter_path, samples=samples,
                          temperature=temperature, max_new_tokens=max_new_tokens,
                          device=device, seed=seed, threads=threads, decoding=decoding,
-                         **params)
+                         critique_rounds=critique_rounds, **params)
+        if int(critique_rounds) < 0:
+            raise ValueError(f'critique_rounds must be >= 0, got {critique_rounds}')
+        self.critique_rounds = int(critique_rounds)
         self.decoding = resolve_decoding(decoding)
         if int(samples) < 1:
             raise ValueError(f'samples must be >= 1, got {samples}')
@@ -117,8 +132,12 @@ class LocalLLMPlanner(Planner):
                                 f'no model at {path} (config.json missing)')
         self.model_path = path
         fmp = path / 'fmp.json'
-        self.format = json.loads(fmp.read_text()).get('fmp_format', 'chat') \
-            if fmp.is_file() else 'chat'
+        meta = json.loads(fmp.read_text()) if fmp.is_file() else {}
+        self.format = meta.get('fmp_format', 'chat')
+        # Dialect version 2: sizes of boxes that are not 1 m cubes are in the prompt.
+        self.extents = bool(meta.get('extents', False))
+        # Critique words mean something only to a model trained on revision prompts.
+        self.revises = bool(meta.get('critique', False))
         self.max_new_tokens = int(max_new_tokens) or (4 + 2 * MAX_DIALECT_WAYPOINTS
                                                       if self.format == 'dialect' else 512)
         try:
@@ -162,25 +181,73 @@ class LocalLLMPlanner(Planner):
     def plan(self, problem: PlanningProblem, deadline: Deadline) -> PlanResult:
         t0 = time.monotonic()
         self._torch.manual_seed(self.seed)
-        if self.format == 'dialect':
-            texts = self._generate_dialect(problem, deadline)
-            parse = lambda t: parse_dialect(t, problem)  # noqa: E731
-        else:
+        if self.format != 'dialect':
             texts = self._generate_chat(problem, deadline)
             parse = lambda t: parse_response(t, problem)  # noqa: E731
-        return dialect_result(self.id, problem, texts, select(problem, texts, parse=parse),
-                              self.decoding if self.format == 'dialect' else 'free', t0,
-                              format=self.format)
-
-    def _generate_dialect(self, problem: PlanningProblem, deadline: Deadline) -> list[str]:
-        torch = self._torch
+            return dialect_result(self.id, problem, texts,
+                                  select(problem, texts, parse=parse), 'free', t0,
+                                  format=self.format)
+        parse = lambda t: parse_dialect(t, problem)  # noqa: E731
         frame = dialect_frame(problem)
+        prompt = self._prompt(frame)
+        texts = self._generate_dialect(problem, deadline, prompt)
+        rounds = self._critique_rounds(problem, frame, prompt, texts, parse, deadline, t0)
+        info = {'rounds': rounds, 'critique_rounds': len(rounds) - 1,
+                'first_round_s': rounds[0]['t']}
+        all_texts = [t for r in rounds for t in r['texts']]
+        return dialect_result(self.id, problem, all_texts,
+                              select(problem, all_texts, parse=parse), self.decoding, t0,
+                              format=self.format, **info)
+
+    def _prompt(self, frame) -> str:
         n_obs = len(frame.problem.obstacles)
         if n_obs > MAX_OBSTACLES:
             raise PlanningError(ErrorCode.NO_VALID_PATH,
                                 f'the small model plans among at most {MAX_OBSTACLES} '
                                 f'obstacles, got {n_obs}')
-        prompt = dialect_prompt(frame)
+        return dialect_prompt(frame, self.extents)
+
+    def _critique_rounds(self, problem, frame, prompt: str, texts: list[str], parse,
+                         deadline: Deadline, t0: float) -> list[dict]:
+        """Round 0 (``texts``) and the critique-and-revise rounds after it.
+
+        Each round: its answers, the greedy one's and any answer's raw validity, and
+        the time since the query began (``t0``, :func:`time.monotonic`) [s]. A round follows while no answer so far is
+        raw-valid, rounds are left, the deadline allows, the greedy answer collides
+        (the critique needs a named obstacle) and the revision prompt fits the model's
+        context.
+        """
+        checker = problem.checker()
+        rounds = []
+        while True:
+            samples = [evaluate_sample(problem, t, checker, parse, repair=False) for t in texts]
+            rounds.append({'texts': texts, 'greedy_raw_valid': bool(samples[0].raw_valid),
+                           'raw_valid': any(s.raw_valid for s in samples),
+                           't': time.monotonic() - t0})
+            if (rounds[-1]['raw_valid'] or len(rounds) > self.critique_rounds
+                    or not self.revises or deadline.expired() or not samples[0].parsed.ok):
+                return rounds
+            c = critique(problem, samples[0].parsed.waypoints, checker)
+            words = None if c is None else dialect_critique(frame, texts[0], c)
+            if words is None:
+                return rounds
+            rounds[-1]['critique'] = words
+            revised = revision_prompt(prompt, texts[0], words)
+            limit = getattr(self.model.config, 'max_position_embeddings', 0) or 10 ** 9
+            if 1 + len(revised.split()) + self.max_new_tokens > limit:
+                return rounds
+            try:
+                texts = self._generate_dialect(problem, deadline, revised)
+            except PlanningError as exc:
+                if exc.code != ErrorCode.TIMEOUT:
+                    raise
+                return rounds  # the answers so far are still checked and refined
+
+    def _generate_dialect(self, problem: PlanningProblem, deadline: Deadline,
+                          prompt: str) -> list[str]:
+        """``samples`` answers (the first greedy) to the dialect ``prompt``."""
+        torch = self._torch
+        frame = dialect_frame(problem)
         ids = [self.tok.bos_token_id] + [self._word[w] for w in prompt.split()]
         n = self.samples
         x = torch.tensor([ids] * n, device=self.device)

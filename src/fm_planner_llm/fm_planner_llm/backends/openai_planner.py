@@ -11,6 +11,12 @@ server took the grammar, ``'none'`` when it answered without one (a server that 
 the grammar with HTTP 400/422 gets the request without it: logged once as an error, or a
 failure with ``require_grammar``). The VLM planner (:mod:`.vlm_planner`) builds on this
 class.
+
+Critique and revise (:mod:`fm_planner_llm.critique`): when no answer collides-free, the
+shared checker's first violation of the first answer goes back to the model as a
+follow-up user message after its own answer (for the small model's dialect: the
+revision prompt it was trained on), and it answers again, at most ``critique_rounds``
+times; ``info['rounds']`` keeps each round's raw validity (round 0 is the headline).
 """
 
 from __future__ import annotations
@@ -86,6 +92,10 @@ OPENAI_SCHEMA: tuple[ParamSpec, ...] = (
     ParamSpec('require_grammar', False, 'small-model dialect: fail (BACKEND_UNAVAILABLE) '
               'when the server rejects the grammar, instead of using its unconstrained '
               "answer (decoding 'none', logged once as an error)"),
+    ParamSpec('critique_rounds', 2, "critique and revise: when no answer is collision-free, "
+              "the checker's first violation of the first answer goes back as a follow-up "
+              'user message and the model answers again, at most this many rounds (0 = off)',
+              0, 8),
     ParamSpec('record_path', '', "JSONL record of every call ('' = off)"),
     ParamSpec('replay_path', '', "answer from a JSONL record ('' = off)"),
 )
@@ -135,6 +145,10 @@ class OpenAIPlanner(Planner):
             raise PlanningError(ErrorCode.INVALID_REQUEST,
                                 f'samples must be in [1, 64], got {self.samples}')
         self.few_shot = int(params.get('few_shot', 0))
+        self.critique_rounds = int(params.get('critique_rounds', 2))
+        if not 0 <= self.critique_rounds <= 8:
+            raise PlanningError(ErrorCode.INVALID_REQUEST,
+                                f'critique_rounds must be in [0, 8], got {self.critique_rounds}')
         # llama.cpp's GBNF grammar restricts the small model to its dialect, as
         # llm_local's decoding mask does; servers without grammar support drop it.
         self.grammar = bool(params.get('grammar', True))
@@ -209,6 +223,38 @@ class OpenAIPlanner(Planner):
         self._add_response_format(body)
         return cfg.api, body, None
 
+    def revision_request(self, problem: PlanningProblem, body: dict, ctx: Any, answer: str,
+                         c) -> dict | None:
+        """The follow-up request after the colliding ``answer`` to ``body`` (critique
+        ``c``, :func:`fm_planner_llm.critique.critique`), or None when it cannot be said.
+
+        Chat: the earlier messages, the model's answer, then the critique as a user
+        message (:func:`~fm_planner_llm.critique.critique_message`). Completions: the
+        same appended to the prompt text. Small-model dialect (``ctx`` is its frame):
+        the revision prompt :func:`~fm_planner_llm.critique.revision_prompt`, with the
+        grammar of the first request.
+        """
+        from .. import critique as cq
+        from .. import prompt
+        new = dict(body)
+        if ctx is not None:  # the dialect
+            words = cq.dialect_critique(ctx, answer, c)
+            if words is None:
+                return None
+            text = cq.revision_prompt(prompt.dialect_prompt(ctx), answer, words)
+            if 'messages' in body:
+                new['messages'] = [{'role': 'user', 'content': text}]
+            else:
+                new['prompt'] = text
+            return new
+        msg = cq.critique_message(problem, c)
+        if 'messages' in body:
+            new['messages'] = list(body['messages']) + [
+                {'role': 'assistant', 'content': answer}, {'role': 'user', 'content': msg}]
+        else:
+            new['prompt'] = f"{body['prompt']}\n\n{answer}\n\n{msg}"
+        return new
+
     def _add_response_format(self, body: dict) -> None:
         rf = self.endpoint.response_format
         if rf == 'json_object':
@@ -248,10 +294,12 @@ class OpenAIPlanner(Planner):
         last_exc: PlanningError | None = None
         dialect = False
         decodings: list[str] = []
+        first: tuple | None = None  # (api, body, ctx) of the first request
         for i in range(self.samples):
             if i > 0 and deadline.remaining() <= self.client.deadline_reserve:
                 break
             api, body, ctx = self.build_request(problem, i)
+            first = first or (api, body, ctx)
             dialect = ctx is not None
             try:
                 call = self.client.call(api, body, deadline, keep=(
@@ -268,22 +316,17 @@ class OpenAIPlanner(Planner):
                 if texts or exc.code == ErrorCode.TIMEOUT:
                     break
                 continue
-            texts.append(call.text)
-            decodings.append(self._decoding_of(body, call))
-            info['samples'] += 1
-            info['latency_s'].append(call.latency_s)
-            info['attempts'] += len(call.attempts)
-            info['replayed'] = info['replayed'] or call.replayed
-            info['finish_reason'].append(call.finish_reason)
-            for k in ('prompt_tokens', 'completion_tokens'):
-                info['usage'][k] += int(call.usage.get(k) or 0)
+            self._count(info, call, texts, decodings, body)
         if not texts:
             assert last_exc is not None
             raise PlanningError(last_exc.code, last_exc.message, last_exc.raw_output)
+        parse = (lambda t: parser.parse_dialect(t, problem)) if dialect else None
+        info['rounds'] = self._critique_rounds(problem, first, texts, decodings, info, parse,
+                                               deadline, errors)
+        info['critique_rounds'] = len(info['rounds']) - 1
         info['latency_total_s'] = round(sum(info['latency_s']), 4)
         # One mode per plan: 'none' as soon as any answer came without the grammar.
         info['decoding'] = 'none' if 'none' in decodings else decodings[0]
-        parse = (lambda t: parser.parse_dialect(t, problem)) if dialect else None
         sel = sampling.select(self.refine_problem(problem), texts, parse=parse)
         info['raw_valid'] = [s.raw_valid for s in sel.samples]
         info['parse_format'] = [s.parsed.format for s in sel.samples]
@@ -299,6 +342,54 @@ class OpenAIPlanner(Planner):
         return PlanResult(path=list(best.refined.path),
                           waypoints=[tuple(map(float, p)) for p in best.parsed.waypoints],
                           planner_id=self.id, raw_output=best.text, info=info)
+
+    def _count(self, info: dict, call, texts: list, decodings: list, body: dict) -> None:
+        """Book one answered call into ``texts``, ``decodings`` and ``info``."""
+        texts.append(call.text)
+        decodings.append(self._decoding_of(body, call))
+        info['samples'] += 1
+        info['latency_s'].append(call.latency_s)
+        info['attempts'] += len(call.attempts)
+        info['replayed'] = info['replayed'] or call.replayed
+        info['finish_reason'].append(call.finish_reason)
+        for k in ('prompt_tokens', 'completion_tokens'):
+            info['usage'][k] += int(call.usage.get(k) or 0)
+
+    def _critique_rounds(self, problem: PlanningProblem, first: tuple, texts: list,
+                         decodings: list, info: dict, parse, deadline: Deadline,
+                         errors: list) -> list[dict]:
+        """Round 0 (the answers in ``texts``) and the critique-and-revise rounds after it
+        (their answers are appended to ``texts``); per round the first answer's and any
+        answer's raw validity. A round follows while no answer is raw-valid, rounds are
+        left, the deadline allows and the round's first answer parses."""
+        from .. import sampling
+        from ..critique import critique
+        checker = problem.checker()
+        api, body, ctx = first
+        answer = texts[0]
+        samples = [sampling.evaluate_sample(problem, t, checker, parse, repair=False)
+                   for t in texts]
+        rounds = [{'greedy_raw_valid': samples[0].raw_valid,
+                   'raw_valid': any(s.raw_valid for s in samples)}]
+        while (not any(r['raw_valid'] for r in rounds) and len(rounds) <= self.critique_rounds
+               and deadline.remaining() > self.client.deadline_reserve):
+            s0 = sampling.evaluate_sample(problem, answer, checker, parse, repair=False)
+            c = critique(problem, s0.parsed.waypoints, checker) if s0.parsed.ok else None
+            body = None if c is None else self.revision_request(problem, body, ctx, answer, c)
+            if body is None:
+                break
+            rounds[-1]['critique'] = body.get('messages', [{}])[-1].get('content') \
+                if 'messages' in body else body.get('prompt', '')
+            try:
+                call = self.client.call(api, body, deadline)
+            except PlanningError as exc:
+                errors.append(exc.message)
+                break
+            self._count(info, call, texts, decodings, body)
+            answer = call.text
+            s = sampling.evaluate_sample(problem, answer, checker, parse, repair=False)
+            rounds.append({'greedy_raw_valid': s.raw_valid, 'raw_valid': s.raw_valid})
+        return rounds
 
     def _decoding_of(self, body: dict, call) -> str:
         """How the answer to ``body`` was constrained: the decoding mode, or 'none'."""
