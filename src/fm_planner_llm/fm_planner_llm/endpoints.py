@@ -37,8 +37,9 @@ API_KINDS = ('chat', 'completions')
 RESPONSE_FORMATS = ('text', 'json_object', 'json_schema')
 #: Prompt dialects: ``paper`` = the natural-language few-shot prompt of the paper
 #: (fm_planner_llm.prompt); ``fmp`` = the compact serialization the shipped small
-#: planner model was trained on (see its model card).
-PROMPT_FORMATS = ('paper', 'fmp')
+#: planner model was trained on (see its model card); ``fmp2`` = the same with the sizes
+#: of boxes that are not 1 m cubes (dialect version 2, ``"extents": true`` in fmp.json).
+PROMPT_FORMATS = ('paper', 'fmp', 'fmp2')
 
 ENV_ENDPOINTS_FILE = 'FMP_ENDPOINTS_FILE'
 
@@ -59,7 +60,7 @@ class EndpointConfig:
         key_required: when true and the variable is unset, the endpoint is unavailable
             (hosted APIs); local servers accept any key.
         api: ``chat`` (/chat/completions) or ``completions`` (/completions, raw prompt).
-        prompt_format: ``paper`` or ``fmp`` (see :data:`PROMPT_FORMATS`).
+        prompt_format: ``paper``, ``fmp`` or ``fmp2`` (see :data:`PROMPT_FORMATS`).
         response_format: ``text``, ``json_object`` or ``json_schema``; dropped
             automatically (once, then remembered) when the server rejects it.
         vision: the model accepts image content parts (needed by ``vlm_openai``).

@@ -195,10 +195,10 @@ class OpenAIPlanner(Planner):
         from .. import prompt
         cfg = self.endpoint
         body = self.sampling_fields(sample_index)
-        if cfg.prompt_format == 'fmp':
+        if cfg.prompt_format in ('fmp', 'fmp2'):
             try:
                 frame = prompt.dialect_frame(problem)
-                text = prompt.dialect_prompt(frame)
+                text = prompt.dialect_prompt(frame, cfg.prompt_format == 'fmp2')
             except ValueError as exc:
                 raise PlanningError(ErrorCode.NO_VALID_PATH, str(exc)) from exc
             if cfg.api == 'chat':
@@ -241,7 +241,8 @@ class OpenAIPlanner(Planner):
             words = cq.dialect_critique(ctx, answer, c)
             if words is None:
                 return None
-            text = cq.revision_prompt(prompt.dialect_prompt(ctx), answer, words)
+            extents = self.endpoint.prompt_format == 'fmp2'
+            text = cq.revision_prompt(prompt.dialect_prompt(ctx, extents), answer, words)
             if 'messages' in body:
                 new['messages'] = [{'role': 'user', 'content': text}]
             else:
