@@ -175,6 +175,22 @@ def markdown_tables(results: dict, baselines: dict) -> str:
     return out
 
 
+def rounds_table(results: dict) -> str:
+    """Greedy raw validity of ``llm_local`` after at most k critique rounds."""
+    lines = []
+    for mode, per_planner in results.items():
+        for group, summ in per_planner.get('llm_local', {}).items():
+            by = summ.get('raw_valid_by_round') if summ.get('n') else None
+            if by:
+                lines.append(f"| {mode} | {group} | {summ['n']} | "
+                             + ' → '.join(_pct(v) for v in by) + ' |')
+    if not lines:
+        return ''
+    return ('Greedy raw validity of `llm_local` per critique round (round 0, after <= 1, '
+            '<= 2 rounds, ...):\n\n| decoding | scenarios | n | by round |\n'
+            '|---|---|---|---|\n' + '\n'.join(lines) + '\n')
+
+
 def git_commit() -> str:
     """HEAD of the checkout this module runs from (``+dirty`` with uncommitted changes)."""
     here = Path(__file__).resolve().parent
@@ -407,8 +423,13 @@ def render(doc: dict, out: str = '', card: str = '') -> None:
                  f"`{doc['model_sha256'][:16]}…`, {doc['date']}): {s['samples']} answers per "
                  f"query, clearance {s['clearance']} m; `paper` = {len(s['paper'])} "
                  f"scenarios x {s['paper_repeats']}, `heldout` = {s['heldout']} random "
-                 f"scenarios from seed {s['heldout_first_seed']}.\n\n"
-                 + markdown_tables(doc['results'], {}))
+                 f"scenarios from seed {s['heldout_first_seed']}"
+                 + (f", `ood` = {s['ood']} scenarios (boxes {s['ood_sizes'][0]}–"
+                    f"{s['ood_sizes'][1]} m, {s['ood_obstacles'][0]}–{s['ood_obstacles'][1]} "
+                    f"of them) from seed {s['ood_first_seed']}" if s.get('ood') else '')
+                 + (f"; critique rounds <= {s['critique_rounds']}"
+                    if s.get('critique_rounds') is not None else '') + '.\n\n'
+                 + markdown_tables(doc['results'], {}) + '\n' + rounds_table(doc['results']))
         path.write_text(head + CARD_BEGIN + block + CARD_END + tail)
 
 
@@ -426,10 +447,28 @@ def markdown_report(doc: dict) -> str:
         f"clearance {s['clearance']} m (surface), deadline {s['timeout_s']} s. "
         f"`paper`: {', '.join(s['paper'])}, {s['paper_repeats']} queries each; `heldout`: "
         f"{s['heldout']} solvable random scenarios, seeds {seeds[0] if seeds else '-'} to "
-        f"{seeds[-1] if seeds else '-'} (from `EVAL_SEED_BASE` = {s['heldout_first_seed']}: "
-        'disjoint from the training seeds and the validation-loss seeds, see '
-        '`fm_planner_llm/dataset.py`).\n\n'
+        f"{seeds[-1] if seeds else '-'} (from seed {s['heldout_first_seed']}"
+        + (' = `VAL_SEED_BASE`, the validation split' if doc.get('split') == 'validation'
+           else ' = `EVAL_SEED_BASE`') + ': '
+        'disjoint from the training seeds, the validation-loss seeds and the checkpoint-'
+        'selection seeds, see `fm_planner_llm/dataset.py`)'
+        + (f"; `ood`: {s['ood']} solvable scenarios with box edges "
+           f"{s['ood_sizes'][0]}–{s['ood_sizes'][1]} m and {s['ood_obstacles'][0]}–"
+           f"{s['ood_obstacles'][1]} boxes, seeds {doc['ood_seeds'][0]} to "
+           f"{doc['ood_seeds'][-1]} (`OOD_SEED_BASE`)" if s.get('ood') else '') + '.\n\n'
+        + (f"Critique and revise: at most {s['critique_rounds']} rounds "
+           '(`llm_local.critique_rounds`); the `+ critique` column is the greedy answer '
+           'or the greedy answer of a revision round / any answer of any round; the '
+           'other raw-validity columns are the first round only. Latency: the whole '
+           'query, in brackets the first round (to its checked answers, no critique).\n\n'
+           if s.get('critique_rounds') is not None else '')
+        + (f"The model-free planners' numbers (corner baselines, classical planners) "
+           f"are reused from an earlier run with the same scenarios and settings "
+           f"(`{doc['baselines_from']['file']}` of commit "
+           f"`{doc['baselines_from']['commit'][:12]}`); they do not depend on the model.\n\n"
+           if doc.get('baselines_from') else '')
         + markdown_tables(doc['results'], doc['classical']) + '\n'
+        + rounds_table(doc['results']) + '\n'
         'What the mask knows in each mode (`fm_planner_llm/constrained.py`):\n\n'
         '* `syntax`: the grammar only (existing obstacle indices, at most 16 corners): the '
         'model alone.\n'

@@ -10,6 +10,10 @@ first walk):
 * ``collision`` (free, unvisited corners; nothing about the goal: the route is the
   model's): the model's raw path length over the optimum, mean over raw-valid answers,
   is below 0.7x corner_random's, and at most 1.2.
+
+And a floor, so that a regression of the shipped weights fails: greedy ``syntax`` raw
+validity on the same 100 scenarios >= :data:`SYNTAX_GREEDY_FLOOR` (the value measured
+for the shipped weights minus a margin; see the model card).
 """
 
 import json
@@ -22,6 +26,11 @@ from fm_planner_llm.backends.local import DEFAULT_MODEL_DIR
 from fm_planner_llm.evaluate import heldout_problems
 
 N_SCENARIOS = 100
+#: Greedy ``syntax`` raw validity the shipped model must keep on the 100 scenarios:
+#: measured MEASURED_SYNTAX_GREEDY, minus 5 points of margin (the decoding is
+#: deterministic; the margin is for numerics across torch builds and CPUs).
+MEASURED_SYNTAX_GREEDY = None
+SYNTAX_GREEDY_FLOOR = None
 
 
 @pytest.fixture(scope='module')
@@ -45,12 +54,13 @@ def merit(model_path: str, problems) -> dict:
     out = {}
     for mode in ('syntax', 'collision'):
         model = create_planner('llm_local', model_path=model_path, samples=1, threads=1,
-                               decoding=mode)
+                               decoding=mode, critique_rounds=0)
         rand = create_planner('corner_random', samples=1, seed=0, decoding=mode)
         out[mode] = {'model': _measure(model, problems), 'random': _measure(rand, problems)}
     s, c = out['syntax'], out['collision']
     out['syntax_ok'] = s['model'][0] >= 3 * s['random'][0] and s['model'][0] > 0
     out['collision_ok'] = (c['model'][1] < 0.7 * c['random'][1] and c['model'][1] <= 1.2)
+    out['floor_ok'] = s['model'][0] >= SYNTAX_GREEDY_FLOOR
     return out
 
 
@@ -59,6 +69,7 @@ def test_the_shipped_model_beats_the_random_policy_under_the_same_mask(problems)
     m = merit('', problems)
     assert m['syntax_ok'], m
     assert m['collision_ok'], m
+    assert m['floor_ok'], (m['syntax']['model'][0], SYNTAX_GREEDY_FLOOR)
 
 
 def random_weights_model(dst) -> str:
@@ -83,3 +94,4 @@ def test_a_random_weights_model_of_the_same_shape_fails_both_criteria(problems, 
     m = merit(random_weights_model(tmp_path), problems)
     assert not m['syntax_ok'], m
     assert not m['collision_ok'], m
+    assert not m['floor_ok'], m
