@@ -85,7 +85,8 @@ def test_fault_gives_typed_error_or_fallback_and_the_next_request_is_answered(
         proxy, name, spec, deadline):
     url, ctl = proxy
     problem = load_scenario('s1').problem()
-    planner = create_planner('llm_openai', endpoint=endpoint(url))
+    # one request per plan (round trips are counted below): no critique rounds
+    planner = create_planner('llm_openai', endpoint=endpoint(url), critique_rounds=0)
     fallback = create_planner('astar')
     ctl.set(**spec)
     t0 = time.monotonic()

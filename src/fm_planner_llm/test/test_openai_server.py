@@ -38,6 +38,7 @@ def tiny_server(tmp_path_factory):
 
 
 def paper_planner(server, **kw):
+    kw.setdefault('critique_rounds', 0)  # calls are counted: one per query
     return create_planner('llm_openai', endpoint={
         'name': 'tiny', 'base_url': server.base_url, 'model': 'tiny', 'max_tokens': 48,
         'temperature': 0.0, 'timeout': 20.0, 'max_retries': 1, 'backoff_initial': 0.1}, **kw)
@@ -175,7 +176,7 @@ def test_shipped_model_plans_s1_through_the_server(shipped_server):
     model is checked below, answer by answer against transformers."""
     problem = load_scenario('s1').problem()
     planner = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
-                             base_url=shipped_server.base_url)
+                             base_url=shipped_server.base_url, critique_rounds=0)
     res = run_planner(planner, problem, 30.0)
     assert res.ok, (res.error, res.message, res.raw_output)
     assert not res.fallback_used and res.planner_id == 'llm_openai'
@@ -216,10 +217,11 @@ def test_shipped_gguf_tokenizer_matches_hugging_face(shipped_server):
 
 def test_served_gguf_answers_exactly_as_transformers(shipped_server):
     """Greedy answers of the served GGUF (llm_openai) equal those of the same model
-    run by transformers (llm_local), scenario by scenario."""
-    local = create_planner('llm_local', samples=1, decoding='syntax')
+    run by transformers (llm_local), scenario by scenario (first answers: no critique)."""
+    local = create_planner('llm_local', samples=1, decoding='syntax', critique_rounds=0)
     served = create_planner('llm_openai', endpoint='llamacpp-fmp-small',
-                            base_url=shipped_server.base_url, decoding='syntax')
+                            base_url=shipped_server.base_url, decoding='syntax',
+                            critique_rounds=0)
     problems = [load_scenario(s).problem() for s in ('s1', 's2', 'obs4', 'obs5')]
     problems += [random_scenario(i).problem() for i in range(8)]
     for p in problems:
