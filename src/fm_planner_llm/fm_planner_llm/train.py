@@ -371,13 +371,14 @@ def train(args) -> dict:
 
     # -- state (everything a checkpoint restores) --
     steps, losses, val_curve = [], [], []
-    step, epoch, elapsed_before = 0, 0, 0.0
+    step, epoch, elapsed_before, cpu_before = 0, 0, 0.0, 0.0
     order: list[int] = []
     stream_pos: list[int] | None = None   # next seed per stream worker
     streamed = 0
     if ckpt is not None:
         opt.load_state_dict(ckpt['optimizer'])
         step, epoch, elapsed_before = ckpt['step'], ckpt['epoch'], ckpt['elapsed']
+        cpu_before = ckpt.get('cpu_seconds') or 0.0
         order, streamed = list(ckpt['order']), ckpt['streamed']
         stream_pos = ckpt.get('stream_pos')
         steps, losses, val_curve = ckpt['steps'], ckpt['losses'], ckpt['val_curve']
@@ -399,6 +400,7 @@ def train(args) -> dict:
             'model': model.state_dict(), 'optimizer': opt.state_dict(),
             'model_config': model.config.to_dict() if mode == 'scratch' else None,
             'step': step, 'epoch': epoch, 'elapsed': elapsed, 'order': order,
+            'cpu_seconds': cpu_before + time.process_time() - cpu0,
             'streamed': streamed, 'stream_pos': stream.positions() if stream else None,
             'n_records': len(data), 'py_rng': random.getstate(),
             'torch_rng': torch.get_rng_state(), 'steps': steps, 'losses': losses,
@@ -408,6 +410,7 @@ def train(args) -> dict:
 
     from tqdm import tqdm
     t0 = time.monotonic()
+    cpu0 = time.process_time()  # the trainer's CPU time (stream workers not included)
     t_ckpt = t_log = t0
     model.train()
     bar = tqdm(total=max_steps, initial=step, unit='step', mininterval=5.0,
@@ -484,6 +487,7 @@ def train(args) -> dict:
            'examples_seen': n_seen, 'batch_size': bs, 'lr': args.lr,
            'weight_decay': args.weight_decay, 'optimizer': opt_name, 'device': device,
            'seed': args.seed, 'train_seconds': round(elapsed, 1), 'stopped': stopped,
+           'cpu_seconds': round(cpu_before + time.process_time() - cpu0, 1),
            'checkpoint': str(ckpt_path),
            'final_loss': sum(losses[-50:]) / max(1, len(losses[-50:])),
            'val_loss': val_curve, 'parameters': n_params, 'trained_parameters': n_train,
@@ -492,6 +496,44 @@ def train(args) -> dict:
     (out / 'train_log.json').write_text(json.dumps(log, indent=1) + '\n')
     print(f'saved {mode} model to {out} after {step} steps in {elapsed / 60:.1f} min '
           f'(loss {log["final_loss"]:.4f})', flush=True)
+    return log
+
+
+def export_checkpoint(ckpt_dir: str | os.PathLike, out: str | os.PathLike) -> dict:
+    """Write the model of a run's checkpoint as a model directory (what ``train`` writes
+    at its end: weights, tokenizer, ``fmp.json``, ``loss.png``, ``train_log.json``), e.g.
+    to evaluate or ship the state of a run that is still going or was stopped.
+    """
+    import torch
+    from transformers import LlamaConfig, LlamaForCausalLM
+
+    from .tokenizer import load_tokenizer
+    ckpt_dir, out = Path(ckpt_dir), Path(out)
+    ckpt = torch.load(ckpt_dir / CKPT_FILE, map_location='cpu', weights_only=False)
+    if ckpt.get('model_config') is None:
+        raise SystemExit(f'{ckpt_dir}: not a from-scratch run (LoRA adapters are written '
+                         'by train itself)')
+    args = argparse.Namespace(**ckpt['args'])
+    tok = load_tokenizer(ckpt_dir / 'tokenizer')
+    model = LlamaForCausalLM(LlamaConfig.from_dict(ckpt['model_config']))
+    model.load_state_dict(ckpt['model'])
+    out.mkdir(parents=True, exist_ok=True)
+    save_model(model, tok, out, 'scratch', args)
+    (out / 'tokenizer.model').write_bytes((ckpt_dir / 'tokenizer' / 'tokenizer.model')
+                                          .read_bytes())
+    save_loss_curve(ckpt['steps'], ckpt['losses'], out / 'loss.png', ckpt['val_curve'])
+    losses = ckpt['losses']
+    log = {'mode': 'scratch', 'steps': ckpt['step'], 'streamed_records': ckpt['streamed'],
+           'examples_seen': ckpt['step'] * args.batch_size, 'batch_size': args.batch_size,
+           'lr': args.lr, 'weight_decay': args.weight_decay, 'seed': args.seed,
+           'train_seconds': round(ckpt['elapsed'], 1),
+           'cpu_seconds': ckpt.get('cpu_seconds'), 'checkpoint': str(ckpt_dir / CKPT_FILE),
+           'final_loss': sum(losses[-50:]) / max(1, len(losses[-50:])),
+           'val_loss': ckpt['val_curve'],
+           'parameters': sum(p.numel() for p in model.parameters()),
+           'args': ckpt['args'], 'loss_every_10': losses[::10], 'exported_from_checkpoint': True}
+    (out / 'train_log.json').write_text(json.dumps(log, indent=1) + '\n')
+    print(f'exported step {ckpt["step"]} of {ckpt_dir} to {out}', flush=True)
     return log
 
 
@@ -702,6 +744,16 @@ def build_argparser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    if argv is None:
+        argv = sys.argv[1:]
+    if argv and argv[0] == 'export':
+        ap = argparse.ArgumentParser(prog='train export', description=export_checkpoint
+                                     .__doc__.split('\n')[0])
+        ap.add_argument('ckpt_dir', help='run directory (~/.cache/fm_planner/train/<run>)')
+        ap.add_argument('--out', required=True, help='model directory to write')
+        a = ap.parse_args(argv[1:])
+        export_checkpoint(a.ckpt_dir, a.out)
+        return 0
     args = build_argparser().parse_args(argv)
     if args.batch_size < 1 or args.lr <= 0 or args.epochs <= 0:
         raise SystemExit('--batch-size, --lr and --epochs must be positive')

@@ -193,6 +193,13 @@ def test_resume_continues_exactly(tmp_path, stream):
     lb = json.loads((two / 'train_log.json').read_text())
     assert lb['steps'] == la['steps'] == 8
     assert lb['loss_every_10'] == pytest.approx(la['loss_every_10'], abs=1e-5)
+    # the checkpoint exports as the same model directory
+    exp = tmp_path / 'exp'
+    assert train.main(['export', str(tmp_path / 'c2'), '--out', str(exp)]) == 0
+    e = _weights(exp)
+    assert all(torch.equal(e[k], b[k]) for k in b)
+    assert (json.loads((exp / 'fmp.json').read_text()).get('critique') is True) == stream
+    assert json.loads((exp / 'train_log.json').read_text())['cpu_seconds'] > 0
 
 
 def test_resume_without_a_checkpoint_is_refused(tmp_path):
