@@ -27,8 +27,9 @@ from fm_planner_llm.evaluate import heldout_problems
 
 N_SCENARIOS = 100
 #: Greedy ``syntax`` raw validity the shipped model must keep on the 100 scenarios:
-#: measured for the shipped weights (MEASURED_SYNTAX_GREEDY), minus 5 points of margin (the decoding is
-#: deterministic; the margin is for numerics across torch builds and CPUs).
+#: measured for the shipped weights (MEASURED_SYNTAX_GREEDY), minus 5 points of margin
+#: (the decoding is deterministic; the margin is for numerics across torch builds and
+#: CPUs).
 MEASURED_SYNTAX_GREEDY = 0.48
 SYNTAX_GREEDY_FLOOR = MEASURED_SYNTAX_GREEDY - 0.05
 

@@ -16,8 +16,8 @@ at ``temperature``), parsed, checked, refined, and the shortest valid one wins
 when no answer of a round is collision-free, the shared checker's first violation of
 the greedy answer goes back to a model trained on revision prompts (``"critique":
 true`` in its ``fmp.json``) and it answers again, at most ``critique_rounds`` times;
-``info['rounds']`` keeps every round's raw validity (round 0 is the headline). Generation stops when the deadline passes or after
-``max_new_tokens``; an answer past :data:`fm_planner_llm.parser.MAX_ANSWER_BYTES` is
+``info['rounds']`` keeps every round's raw validity (round 0 is the headline).
+Generation stops when the deadline passes or after ``max_new_tokens``; an answer past :data:`fm_planner_llm.parser.MAX_ANSWER_BYTES` is
 rejected by the parser (``TOO_LONG``), as for every backend.
 torch and transformers are imported here only, when the backend is created.
 """
@@ -99,10 +99,10 @@ class LocalLLMPlanner(Planner):
                   "model chooses the route), 'guided' = collision + shortest-path progress "
                   "+ reachability (the mask routes); 'visible'/'grammar' = deprecated "
                   "aliases of guided/syntax", choices=DECODING_CHOICES),
-        ParamSpec('critique_rounds', 2, 'critique and revise: when no answer collides-free, '
-                  "the checker's first violation of the greedy answer goes back to the "
-                  'model (dialect models trained on it: "critique" in fmp.json), at most '
-                  'this many rounds (0 = off)', 0, 8),
+        ParamSpec('critique_rounds', 2, 'critique and revise: when no answer is '
+                  "collision-free, the checker's first violation of the greedy answer goes "
+                  'back to the model (dialect models trained on it: "critique" in '
+                  'fmp.json), at most this many rounds (0 = off)', 0, 8),
     )
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
@@ -212,10 +212,10 @@ class LocalLLMPlanner(Planner):
         """Round 0 (``texts``) and the critique-and-revise rounds after it.
 
         Each round: its answers, the greedy one's and any answer's raw validity, and
-        the time since the query began (``t0``, :func:`time.monotonic`) [s]. A round follows while no answer so far is
-        raw-valid, rounds are left, the deadline allows, the greedy answer collides
-        (the critique needs a named obstacle) and the revision prompt fits the model's
-        context.
+        the time since the query began (``t0``, :func:`time.monotonic`) [s]. A round
+        follows while no answer so far is raw-valid, rounds are left, the deadline
+        allows, the greedy answer collides (the critique needs a named obstacle) and the
+        revision prompt fits the model's context.
         """
         checker = problem.checker()
         rounds = []

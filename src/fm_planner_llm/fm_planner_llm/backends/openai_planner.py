@@ -12,7 +12,7 @@ the grammar with HTTP 400/422 gets the request without it: logged once as an err
 failure with ``require_grammar``). The VLM planner (:mod:`.vlm_planner`) builds on this
 class.
 
-Critique and revise (:mod:`fm_planner_llm.critique`): when no answer collides-free, the
+Critique and revise (:mod:`fm_planner_llm.critique`): when no answer is collision-free, the
 shared checker's first violation of the first answer goes back to the model as a
 follow-up user message after its own answer (for the small model's dialect: the
 revision prompt it was trained on), and it answers again, at most ``critique_rounds``
