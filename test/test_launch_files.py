@@ -135,8 +135,8 @@ def test_launch_parameters_are_declared_by_the_nodes(processes, rclpy_context):
     wanted: dict[tuple, dict] = {}
     for launch in LAUNCH_FILES:
         for n in parse_launch(launch):
-            if n['executable'] == 'vehicle':
-                continue
+            if n['executable'] in ('vehicle', 'px4_vehicle'):
+                continue            # command-line flags, no ROS parameters
             key = (n['package'], n['executable'], n['name'] or n['executable'])
             entry = wanted.setdefault(key, {'files': set(), 'keys': {}})
             for pkg, fname in n['files']:
