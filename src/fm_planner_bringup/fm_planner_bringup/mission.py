@@ -83,6 +83,19 @@ class MissionOptions:
     autopilot: str = 'sim'
     #: With px4-sitl: 'mocap' (emulated OptiTrack, as the QAV250) or 'gps'.
     px4_estimator: str = 'mocap'
+    #: 'camera' (synthetic RGB-D camera + detector, as in flight) or 'ground_truth'
+    #: (the scenario's boxes from the simulator, as the paper's simulated tables gave
+    #: the planners the obstacle coordinates; no camera or detector process).
+    obstacles: str = 'camera'
+    #: Sim time in lockstep (embedded simulator only): the simulator waits for the
+    #: executor's every tick and while the planner plans, so the flight does not depend
+    #: on machine load; ``speed_factor`` is then a cap (sim time / wall time).
+    lockstep: bool = False
+
+    @property
+    def sim_time(self) -> bool:
+        """Whether the nodes run on the simulator's /clock."""
+        return self.lockstep or self.speed_factor != 1.0
 
 
 def configure_dds() -> None:
@@ -97,10 +110,13 @@ def configure_dds() -> None:
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 
 
+OBSTACLE_SOURCES = ('camera', 'ground_truth')
+
+
 def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
     """Per-run parameter values of each node (on top of the packages' and mission YAML)."""
     bounds = scenario.bounds
-    return {
+    per_node = {
         'camera': {'scenario': ''},
         # The arena: with the walls (1 m outside it) cropped away the detector also
         # reports near obstacles cut by the image's side borders.
@@ -118,13 +134,29 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
                      'geofence.z': [bounds.zmin, bounds.zmax]},
         'recorder': {'output': str(run_dir / 'mission.mcap')},
     }
+    if opt.lockstep:
+        per_node['executor']['lockstep'] = True
+    if opt.obstacles == 'ground_truth':
+        # Known obstacles, not a camera's partial view: nothing stays unseen.
+        per_node['executor']['perception'] = 'known_map'
+    return per_node
+
+
+def obstacles_topic(opt: MissionOptions) -> str:
+    """Where the planner, the executor and the runner read obstacles from."""
+    return 'sim/obstacles' if opt.obstacles == 'ground_truth' else 'obstacles'
 
 
 def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpec], dict]:
     """Process specs of the mission graph (same executables/params as the launch file)."""
+    if opt.obstacles not in OBSTACLE_SOURCES:
+        raise ValueError(f'obstacles must be one of {OBSTACLE_SOURCES}, got {opt.obstacles!r}')
+    if opt.lockstep and opt.autopilot != 'sim':
+        raise ValueError('lockstep needs the embedded simulator (PX4 SITL here flies in '
+                         'real time)')
     scenario = load_scenario(opt.scenario)
     send_port, listen_port = free_udp_port(), free_udp_port()
-    use_sim_time = opt.speed_factor != 1.0
+    use_sim_time = opt.sim_time
     mission_cfg = Path(opt.mission_config) if opt.mission_config else share_file(
         'fm_planner_bringup', 'config/sim_mission.yaml')
     # Face the goal at boot, as a pilot would place the drone, so the camera sees ahead.
@@ -147,7 +179,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             executable(*NODES['vehicle']), '--scenario', opt.scenario,
             '--send-port', str(send_port), '--listen-port', str(listen_port),
             '--speed-factor', str(opt.speed_factor), '--config', str(sim_cfg)]
-            + (['--clock'] if use_sim_time else []))
+            + (['--clock'] if use_sim_time else []) + (['--lockstep'] if opt.lockstep else []))
     run_params.write_text(yaml.safe_dump(
         {node: {'ros__parameters': {**common, **per_node.get(node, {})}}
          for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder')}))
@@ -158,7 +190,11 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder'):
         if node == 'recorder' and not opt.record:
             continue
+        if node in ('camera', 'obstacle_detector') and opt.obstacles == 'ground_truth':
+            continue
         cmd = [str(executable(*NODES[node])), '--ros-args']
+        if node in ('planner', 'executor') and opt.obstacles == 'ground_truth':
+            cmd += ['-r', f'obstacles:={obstacles_topic(opt)}']
         if configs.get(node):
             cmd += ['--params-file', str(share_file(*configs[node]))]
         if mission_cfg.is_file():
@@ -166,7 +202,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         cmd += ['--params-file', str(run_params)]
         specs.append(ProcessSpec(node, cmd))
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
-            'use_sim_time': use_sim_time}
+            'use_sim_time': use_sim_time, 'obstacles_topic': obstacles_topic(opt)}
     return specs, info
 
 
@@ -213,7 +249,7 @@ PLANNER_NODE = 'planner'
 class MissionMonitor:
     """The runner's own ROS node: sends the goal, watches the flight, collects results."""
 
-    def __init__(self, scenario, use_sim_time: bool):
+    def __init__(self, scenario, use_sim_time: bool, obstacles_topic: str = 'obstacles'):
         import rclpy
         from rclpy.node import Node
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
@@ -230,6 +266,7 @@ class MissionMonitor:
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.lock = threading.Lock()
+        self.use_sim_time = use_sim_time
         self.state = None
         self.report = None
         self.flown: list[tuple[float, float, float]] = []
@@ -239,7 +276,7 @@ class MissionMonitor:
         self.plan_reports: list[dict] = []
         self.detected: list[Box] = []
         self.obstacle_msgs = 0
-        self.obstacles_changed_at = time.monotonic()
+        self.obstacles_changed_at = self.now()
         self.goal_sent_at: float | None = None
         self.first_path_latency: float | None = None
         # (monotonic time, executor speed bound [m/s] (NaN: not following), hold reason)
@@ -260,10 +297,18 @@ class MissionMonitor:
         n.create_subscription(PlanReport, 'plan_report', self._on_plan_report, QoSProfile(
             depth=10, reliability=ReliabilityPolicy.RELIABLE,
             durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        n.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, 10)
+        # The simulator's ground truth is latched: so is the subscription then.
+        n.create_subscription(ObstacleArray, obstacles_topic, self._on_obstacles,
+                              latched if obstacles_topic == 'sim/obstacles' else 10)
         self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
         self._PoseStamped = PoseStamped
         self._spinner = BackgroundSpinner(n, context=self.ctx, period=0.1)
+
+    def now(self) -> float:
+        """The mission's time [s]: sim time on /clock when the nodes use it, else wall."""
+        if self.use_sim_time:
+            return self.node.get_clock().now().nanoseconds * 1e-9
+        return time.monotonic()
 
     def _on_state(self, msg):
         with self.lock:
@@ -275,7 +320,7 @@ class MissionMonitor:
             elif not reason.startswith('safety stop'):
                 self.end_stop()
             if hasattr(msg, 'speed_bound'):
-                self.safety.append((time.monotonic(), float(msg.speed_bound), reason))
+                self.safety.append((self.now(), float(msg.speed_bound), reason))
             self.state = msg
 
     def _on_report(self, msg):
@@ -301,9 +346,11 @@ class MissionMonitor:
         pts = [(q.pose.position.x, q.pose.position.y, q.pose.position.z) for q in msg.poses]
         with self.lock:
             self.planned.append(pts)
-            self.plan_times.append(time.monotonic())
+            self.plan_times.append(self.now())
             # From the goal the planner answered: the latest one sent before this path
             # (a resent goal replaces one the planner never saw).
+            # Wall time, even in sim time: in lockstep planning takes no sim time, and
+            # the reasoning time is what the planner cost.
             if self.goal_sent_at is not None and self.first_path_latency is None:
                 self.first_path_latency = time.monotonic() - self.goal_sent_at
 
@@ -324,7 +371,7 @@ class MissionMonitor:
         with self.lock:
             self.obstacle_msgs += 1
             if [b.id for b in boxes] != [b.id for b in self.detected]:
-                self.obstacles_changed_at = time.monotonic()
+                self.obstacles_changed_at = self.now()
             self.detected = boxes
 
     def send_goal(self):
@@ -409,18 +456,25 @@ def run_mission(opt: MissionOptions) -> dict:
     try:
         for spec in specs:
             sup.start(spec)
-        monitor = MissionMonitor(scenario, info['use_sim_time'])
-        deadline = t_start + opt.timeout
+        monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'])
+        # The mission's clock (sim time when the nodes use it): timeouts, the obstacle
+        # settle time and goal resends all count the simulated flight, not the machine.
+        deadline = monitor.now() + opt.timeout
+        # A stalled simulation must still end: a wall-clock backstop.
+        wall_deadline = t_start + opt.timeout * (3.0 if info['use_sim_time'] else 1.0)
         phase = 'waiting for the vehicle link'
         look_until = math.inf
-        last_status = last_goal = 0.0
+        last_goal = 0.0
+        last_status = 0.0
         while not stop.is_set():
             failure = sup.poll_failures()
             if failure is not None:
                 raise failure
-            now = time.monotonic()
-            if now > deadline:
-                outcome, reason = 'TIMEOUT', f'mission did not finish within {opt.timeout:.0f} s'
+            now, wall = monitor.now(), time.monotonic()
+            if now > deadline or wall > wall_deadline:
+                outcome, reason = 'TIMEOUT', (
+                    f'mission did not finish within {opt.timeout:.0f} s'
+                    + ('' if now > deadline else ' of wall time (the simulation stalled)'))
                 break
             with monitor.lock:
                 state, report = monitor.state, monitor.report
@@ -449,19 +503,22 @@ def run_mission(opt: MissionOptions) -> dict:
             if verdict is not None:
                 outcome, reason = verdict
                 break
-            if not opt.quiet and now - last_status > 0.5:
-                last_status = now
+            if not opt.quiet and wall - last_status > 0.5:
+                last_status = wall
                 # From the simulator's true pose: the executor reports a distance only
                 # while it follows a path.
                 with monitor.lock:
                     here = monitor.flown[-1] if monitor.flown else None
                 d = math.dist(here, scenario.goal) if here is not None else float('nan')
-                line = (f'  [{now - t_start:6.1f} s] {phase:<22} executor '
+                line = (f'  [{wall - t_start:6.1f} s] {phase:<22} executor '
                         f'{_state_name(state):<10} mode {getattr(state, "flight_mode", "-"):<11}'
                         f' to goal {d:5.1f} m  obstacles {n_obs}')
                 sys.stdout.write('\r' + line[:118].ljust(118) if sys.stdout.isatty()
                                  else line + '\n')
                 sys.stdout.flush()
+            # The callbacks run on the monitor's spinner: this loop only looks, 50 times
+            # a second (it used to spin flat out and cost a fifth of a core).
+            stop.wait(0.02)
         else:
             outcome, reason = 'INTERRUPTED', 'stopped by the user (Ctrl-C)'
     except ProcessFailure as exc:
@@ -473,7 +530,7 @@ def run_mission(opt: MissionOptions) -> dict:
         codes = sup.stop_all()
         for s, h in old_handlers.items():
             signal.signal(s, h)
-    result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes)
+    result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes, t_start)
     if monitor is not None:
         monitor.close()
     (run_dir / 'result.json').write_text(json.dumps(result, indent=2))
@@ -482,7 +539,8 @@ def run_mission(opt: MissionOptions) -> dict:
     return result
 
 
-def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
+def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
+               t_wall0: float | None = None) -> dict:
     report = monitor.report if monitor else None
     success = outcome == 'SUCCESS'
     act = float(report.elapsed) if report is not None else math.nan
@@ -507,6 +565,8 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes) -> dict:
     return {
         'scenario': scenario.name, 'planner': opt.planner, 'fallback': opt.fallback,
         'setpoint_rate_hz': opt.setpoint_rate, 'speed_factor': opt.speed_factor,
+        'lockstep': opt.lockstep, 'obstacles': opt.obstacles,
+        'wall_time': time.monotonic() - t_wall0 if t_wall0 is not None else None,
         'outcome': outcome, 'reason': reason, 'SR': summary.sr, 'ACT': act, 'PL': pl,
         'ESS': summary.ess,
         'reasoning_time': monitor.first_path_latency if monitor else None,
@@ -556,12 +616,19 @@ def main(argv=None) -> int:
                          '(from $FMP_PX4_SITL)')
     ap.add_argument('--px4-estimator', choices=('mocap', 'gps'), default='mocap',
                     help='with px4-sitl: what PX4 fuses (emulated OptiTrack or GPS)')
+    ap.add_argument('--obstacles', choices=OBSTACLE_SOURCES, default='camera',
+                    help="'camera': synthetic RGB-D camera + detector; 'ground_truth': the "
+                         "scenario's boxes, no camera (as the paper's simulated tables)")
+    ap.add_argument('--lockstep', action='store_true',
+                    help='sim time in lockstep with the executor and the planner: the '
+                         'result does not depend on machine load; --speed-factor caps it')
     args = ap.parse_args(argv)
     opt = MissionOptions(scenario=args.scenario, planner=args.planner, fallback=args.fallback,
                          setpoint_rate=args.setpoint_rate, speed_factor=args.speed_factor,
                          timeout=args.timeout, out_dir=args.out, record=not args.no_record,
                          mission_config=args.config, quiet=args.quiet,
-                         autopilot=args.autopilot, px4_estimator=args.px4_estimator)
+                         autopilot=args.autopilot, px4_estimator=args.px4_estimator,
+                         obstacles=args.obstacles, lockstep=args.lockstep)
     try:
         result = run_mission(opt)
     except ValueError as e:

@@ -227,14 +227,19 @@ class PlannerCore:
             published plan (and of the failed plan behind a hold) and its trigger.
         log: ``log(level, text)`` with level ``'info' | 'warning' | 'error'``.
         clock: monotonic time [s] (injectable for tests).
+        busy: called with True when the worker starts work and with False when it has
+            none left (a lockstep simulator stops its clock in between).
     """
 
     def __init__(self, config: ServerConfig, backends: BackendCache,
                  publish: Callable[[PlanResult | None, str], None],
                  log: Callable[[str, str], None] = lambda level, text: None,
                  report: Callable[[Any, str], None] = lambda report, trigger: None,
-                 clock: Callable[[], float] = time.monotonic):
+                 clock: Callable[[], float] = time.monotonic,
+                 busy: Callable[[bool], None] = lambda busy: None):
         self.config = config
+        self._busy_cb = busy
+        self._busy = False
         self.backends = backends
         self._publish = publish
         self._report = report
@@ -387,10 +392,23 @@ class PlannerCore:
                 if self._stop:
                     return
                 job = self._take()
+            self._set_busy(True)
             try:
                 job()
             except Exception as exc:  # noqa: BLE001 - log, never let the worker die
                 self._log('error', f'planner worker: {type(exc).__name__}: {exc}')
+            with self._cond:
+                idle = not self._work_ready()
+            if idle:
+                self._set_busy(False)
+
+    def _set_busy(self, busy: bool) -> None:
+        if busy != self._busy:
+            self._busy = busy
+            try:
+                self._busy_cb(busy)
+            except Exception as exc:  # noqa: BLE001 - a publisher must not stop planning
+                self._log('error', f'planner busy callback: {type(exc).__name__}: {exc}')
 
     def _work_ready(self) -> bool:
         return bool(self._requests) or (self._new_goal is not None

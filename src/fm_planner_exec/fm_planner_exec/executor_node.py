@@ -79,6 +79,10 @@ PARAMS = (
               1, 255, read_only=True),
     ParamSpec('frame_id', 'map', 'frame of accepted paths and of published poses', read_only=True),
     ParamSpec('setpoint_rate_hz', 20.0, 'setpoint stream rate [Hz]', 2.0, 250.0, read_only=True),
+    ParamSpec('lockstep', False, 'with use_sim_time and the embedded simulator in lockstep: '
+              'after every control tick tell the simulator (MAVLink SYSTEM_TIME) the sim time '
+              'of the next one, so sim time never runs past a tick this node has not made',
+              read_only=True),
     ParamSpec('takeoff_altitude', 0.0, 'takeoff altitude in the map [m]; 0 = the path\'s first z '
               '(0.5 m without a path)', 0.0, 10.0, read_only=True),
     ParamSpec('cruise_speed', 1.0, 'speed along the path [m/s]', 0.05, 5.0),
@@ -228,7 +232,12 @@ class ExecutorNode(Node):
         reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                               durability=DurabilityPolicy.VOLATILE,
                               history=HistoryPolicy.KEEP_LAST)
-        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, reliable,
+        # Obstacles are a state: transient-local receives a latched set (ground truth, a
+        # map) however late we start, and still matches the detector's volatile writer.
+        obstacles_qos = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                                   durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                                   history=HistoryPolicy.KEEP_LAST)
+        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, obstacles_qos,
                                  callback_group=self._obstacle_group)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, reliable,
                                  callback_group=self._io_group)
@@ -242,12 +251,17 @@ class ExecutorNode(Node):
                             callback_group=self._io_group)
 
         self._period = 1.0 / p['setpoint_rate_hz']
+        self._lockstep = bool(p['lockstep'])
+        if self._lockstep and not self.get_parameter('use_sim_time').value:
+            self.get_logger().warning('lockstep is on but use_sim_time is off: acks carry '
+                                      'wall-clock times the simulator cannot use')
         self._last_out = None
         self._state_dirty = True
         self._last_pose_time = None
         self._sent_times: deque = deque(maxlen=200_000)
         self._stats_logged = 0.0
-        self.create_timer(self._period, self._on_setpoint_timer, callback_group=self._sp_group)
+        self._sp_timer = self.create_timer(self._period, self._on_setpoint_timer,
+                                           callback_group=self._sp_group)
         self.create_timer(1.0 / p['state_rate_hz'], self._on_state_timer,
                           callback_group=self._io_group)
         self.create_timer(1.0 / 50.0, self._on_pose_timer, callback_group=self._io_group)
@@ -389,6 +403,12 @@ class ExecutorNode(Node):
             pos, yaw, vel = self.frame.setpoint_to_local(out.setpoint)
             if self.link.send_setpoint(pos, yaw, vel):
                 self._sent_times.append(now)
+        if self._lockstep:
+            # The tick's commands and setpoint are on the wire: let sim time run up to
+            # the next tick (rcl already scheduled it when this callback began).
+            left = self._sp_timer.time_until_next_call()
+            self.link.send_lockstep_ack(now + (left * 1e-9 if left is not None and left > 0
+                                               else self._period))
         for level, text in out.logs:
             self._link_log(level, text)
         with self._lock:

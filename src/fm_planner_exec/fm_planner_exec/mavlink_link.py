@@ -360,6 +360,18 @@ class MavlinkLink:
             self.tx_setpoints += 1
         return ok
 
+    def send_lockstep_ack(self, next_due: float) -> bool:
+        """Lockstep with the embedded simulator: SYSTEM_TIME whose ``time_boot_ms`` is
+        the sim time [s] of this node's next control tick.
+
+        Sent after the tick's commands and setpoint on the same socket, so the simulator,
+        which stops its clock there until the next ack, has them all when it advances.
+        ``time_unix_usec`` is 0 ("unknown"): PX4 would otherwise set its clock from it.
+        """
+        # Rounded up: the simulator stops at the first step at or after it.
+        ms = max(math.ceil(next_due * 1000.0 - 1e-6), 0) & 0xFFFFFFFF
+        return self._send(lambda mav: mav.system_time_send(0, ms))
+
     def send_vision(self, usec: int, position_ned, rpy_ned) -> bool:
         """VISION_POSITION_ESTIMATE: position NED [m], roll/pitch/yaw of FRD in NED [rad]."""
         x, y, z = (float(v) for v in position_ned)

@@ -8,7 +8,8 @@ latest-wins inputs and decides replans with
 group ``fm_planner.planners``).
 
 Topics (relative names):
-    sub ``obstacles`` (fm_planner_msgs/ObstacleArray, reliable): the latest set, used
+    sub ``obstacles`` (fm_planner_msgs/ObstacleArray, reliable, transient-local): the
+        latest set, used
         by ``use_latest_obstacles`` and for replanning.
     sub ``goal_pose`` (PoseStamped, reliable; RViz "2D Goal Pose"): plan from the
         latest ``vehicle/pose`` and publish ``planned_path``; replan it when newer
@@ -19,6 +20,9 @@ Topics (relative names):
     pub ``planned_path`` (nav_msgs/Path, transient-local, reliable, depth 1): every
         successful plan (service and replanner); an empty path means "no safe path:
         hold".
+    pub ``planner/busy`` (std_msgs/Bool, transient-local, reliable, depth 1): True while
+        the worker plans or assesses, False when it has nothing left; a lockstep
+        simulator (``vehicle --lockstep``) holds its clock meanwhile.
     pub ``plan_report`` (fm_planner_msgs/PlanReport, transient-local, reliable, depth
         10): who did what, with every ``planned_path`` (planner, fallback, decoding, raw
         validity of the backend's own answer, repairs, model id and weights sha256).
@@ -27,6 +31,8 @@ come, first served), in its own callback group so it never blocks the subscripti
 """
 
 from __future__ import annotations
+
+import time
 
 from fm_planner_core.planning import ErrorCode, PlanResult, available_planners
 from fm_planner_core.server import (SERVER_PARAMS, BackendCache, PlannerCore, ServerConfig,
@@ -41,6 +47,7 @@ from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from std_msgs.msg import Bool
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
@@ -53,6 +60,12 @@ REPORTS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                      history=HistoryPolicy.KEEP_LAST)
 RELIABLE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST)
+#: Obstacles are a state, not events: transient-local so that a latched set (the
+#: simulator's ground truth, a map server) arrives however late we start; a volatile
+#: publisher (the detector) still matches.
+OBSTACLES = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                       history=HistoryPolicy.KEEP_LAST)
 
 
 class PlannerServer(Node):
@@ -68,8 +81,15 @@ class PlannerServer(Node):
                                      on_change=self._on_config)
         config: ServerConfig = self.params.config
         self.backends = BackendCache(self.params.prefixed)
-        self.core = PlannerCore(config, self.backends, self._publish, self._log,
-                                self._publish_report)
+        # Latched: a simulator that starts later still learns whether planning goes on.
+        self.busy_pub = self.create_publisher(Bool, 'planner/busy', LATCHED)
+        sim_time = bool(self.get_parameter('use_sim_time').value)
+        self.core = PlannerCore(
+            config, self.backends, self._publish, self._log, self._publish_report,
+            # Replanning intervals in sim time when the simulation runs faster than life.
+            clock=self._sim_now if sim_time else time.monotonic,
+            busy=lambda b: self.busy_pub.publish(Bool(data=bool(b))))
+        self.busy_pub.publish(Bool(data=False))
         # Load models before any subscription exists: a goal that arrives while torch
         # is still importing would otherwise wait unseen.
         if config.preload_backends:
@@ -84,7 +104,7 @@ class PlannerServer(Node):
         self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
                                        callback_group=MutuallyExclusiveCallbackGroup())
         inputs = MutuallyExclusiveCallbackGroup()
-        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, RELIABLE,
+        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, OBSTACLES,
                                  callback_group=inputs)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE,
                                  callback_group=inputs)
@@ -99,6 +119,9 @@ class PlannerServer(Node):
             f'fallback {c.fallback_planner or "none"}, clearance {c.clearance:.2f} m '
             f'({c.clearance_mode}), step {c.interpolation_step:.2f} m, timeout '
             f'{c.timeout:.1f} s, frame {c.frame_id!r}')
+
+    def _sim_now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
 
     def _on_config(self, config: ServerConfig, changed: set[str]) -> None:
         self.core.set_config(config)

@@ -181,6 +181,9 @@ class MavlinkServer:
         #: (its STATUSTEXT stream); False sends them to every peer.
         self.statustext_to_gcs_only = statustext_to_gcs_only
         self.gcs_peers: set[tuple] = set()
+        #: Lockstep: the sim time [ms] of the offboard node's next tick (the
+        #: ``time_boot_ms`` of its latest SYSTEM_TIME); None until one arrives.
+        self.lockstep_due_ms: int | None = None
 
     # -- inbound ---------------------------------------------------------------------
     def _for_us(self, target_system: int, target_component: int, allow_broadcast: bool) -> bool:
@@ -220,6 +223,10 @@ class MavlinkServer:
                 m.set_mode(msg.base_mode, msg.custom_mode, now)
         elif t in ('VISION_POSITION_ESTIMATE', 'ODOMETRY'):
             m.handle_vision(now)
+        elif t == 'SYSTEM_TIME':
+            due = int(msg.time_boot_ms)
+            if self.lockstep_due_ms is None or due > self.lockstep_due_ms:
+                self.lockstep_due_ms = due
         elif t == 'HEARTBEAT' and msg.type == MAV_TYPE_GCS:
             self.gcs_peers.add(addr)
 

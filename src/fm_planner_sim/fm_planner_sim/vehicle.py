@@ -5,6 +5,14 @@ on its own clock (sim time = ``speed_factor`` x wall time since start); physics,
 timers, telemetry rates and MAVLink ``time_boot_ms`` all use it, and ``--clock``
 publishes it on ``/clock``. ``--no-ros`` makes a pure MAVLink process (rclpy is never
 imported).
+
+``--lockstep`` (as PX4 SITL's lockstep with its simulator): sim time advances only when
+the nodes that must react have reacted, so a flight does not depend on machine load.
+The executor (its ``lockstep`` parameter) ends every control tick with a SYSTEM_TIME
+naming the sim time of its next tick; the simulator runs up to that time, publishes it
+on ``/clock`` and waits for the next ack. While the planner says it is busy
+(``planner/busy``, std_msgs/Bool), the clock stands still: planning takes no sim time.
+``--speed-factor`` then caps the speed (sim time / wall time) instead of setting it.
 """
 
 from __future__ import annotations
@@ -40,7 +48,9 @@ DEFAULTS: dict = {
     'sim': {'scenario': 's1', 'start': None, 'start_yaw_deg': 0.0, 'speed_factor': 1.0,
             'physics_rate_hz': 250.0, 'estimator_bias_z': 0.0,
             'estimator_bias_z_range': None, 'position_noise_std': 0.0,
-            'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1},
+            'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1,
+            'lockstep': False, 'lockstep_timeout_s': 10.0,
+            'lockstep_planner_timeout_s': 120.0},
     'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
     'dynamics': {f.name: f.default for f in dataclasses.fields(DynamicsParams)},
@@ -163,10 +173,18 @@ class Simulator:
                                     bool(link['statustext_to_gcs_only']))
         self.t = 0.0
         self.steps = 0
+        #: The step [ns]: sim time on /clock is ``steps * dt_ns`` exactly (a float sum
+        #: could land 1 ns before the tick a node waits for).
+        self.dt_ns = int(round(self.dt * 1e9))
         self.cmd = ControlCommand(motors=False)
         self.est = self._estimate(self.quad.state)
         self.model.update(0.0, self.est)
         self._vision_logged = 0.0
+
+    @property
+    def t_ns(self) -> int:
+        """Sim time [ns], exact."""
+        return self.steps * self.dt_ns
 
     @property
     def offset(self) -> tuple[float, float, float]:
@@ -300,6 +318,13 @@ class RosBridge:
             self.clock_pub = self.node.create_publisher(
                 Clock, '/clock', QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
         self._Clock = Clock
+        #: Lockstep: whether the planner is planning (the clock stands still meanwhile).
+        self.planner_busy = False
+        self.planner_busy_since = 0.0
+        self._clock_published_ns = -1
+        if bool(sim.cfg['sim']['lockstep']):
+            from std_msgs.msg import Bool
+            self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
         self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
                         'report': 1.0 / float(rc['report_rate_hz']),
                         'clock': 1.0 / float(rc['clock_rate_hz'])}
@@ -312,11 +337,27 @@ class RosBridge:
     def log(self, line: str) -> None:
         self.node.get_logger().info(line)
 
+    def _on_busy(self, msg) -> None:
+        if msg.data and not self.planner_busy:
+            self.planner_busy_since = time.monotonic()
+        self.planner_busy = bool(msg.data)
+
     def _stamp(self):
         from builtin_interfaces.msg import Time
-        t = self.sim.t if self.use_sim_stamps else time.time()
+        if self.use_sim_stamps:
+            sec, ns = divmod(self.sim.t_ns, 1_000_000_000)
+            return Time(sec=sec, nanosec=ns)
+        t = time.time()
         sec = int(math.floor(t))
         return Time(sec=sec, nanosec=int((t - sec) * 1e9))
+
+    def publish_clock(self) -> None:
+        """/clock at the sim's current time (lockstep: where it waits for a tick)."""
+        if self.clock_pub is not None:
+            c = self._Clock()
+            c.clock = self._stamp()
+            self.clock_pub.publish(c)
+            self._clock_published_ns = self.sim.t_ns
 
     def publish_report(self, rep: Report) -> None:
         self.report_pub.publish(report_msg(rep, self.frame, self._stamp()))
@@ -329,12 +370,11 @@ class RosBridge:
         self.next[key] = nxt + period if t - nxt < period else t + period
         return True
 
-    def tick(self) -> None:
-        """Publish whatever is due at the sim's current time."""
-        if self.clock_pub is not None and self._due('clock'):
-            c = self._Clock()
-            c.clock = self._stamp()
-            self.clock_pub.publish(c)
+    def tick(self, clock: bool = True) -> None:
+        """Publish whatever is due at the sim's current time (``clock=False``: not
+        /clock, which lockstep publishes where it waits)."""
+        if clock and self.clock_pub is not None and self._due('clock'):
+            self.publish_clock()
         if self._due('pose'):
             pos, quat = self.sim.pose_enu
             self.pose_pub.publish(pose_msg(pos, quat, self.frame, self._stamp()))
@@ -377,6 +417,9 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--speed-factor', type=float, help='sim time / wall time (1.0)')
     ap.add_argument('--no-ros', action='store_true', help='pure MAVLink process, no rclpy')
     ap.add_argument('--clock', action='store_true', help='publish sim time on /clock')
+    ap.add_argument('--lockstep', action='store_true',
+                    help='advance sim time only when the executor (and the planner) have '
+                    'reacted; implies --clock; --speed-factor becomes a cap')
     ap.add_argument('--config', help='YAML config (default: the package config/sim.yaml)')
     ap.add_argument('--start', type=float, nargs=3, metavar=('X', 'Y', 'Z'),
                     help='start position, map ENU [m] (default: below the scenario start)')
@@ -408,6 +451,10 @@ def apply_flags(cfg: dict, a: argparse.Namespace) -> dict:
         if value is not None:
             cfg[section][key] = list(value) if isinstance(value, (list, tuple)) else value
     if a.clock:
+        cfg['ros']['clock'] = True
+    if getattr(a, 'lockstep', False):
+        cfg['sim']['lockstep'] = True
+    if cfg['sim']['lockstep']:
         cfg['ros']['clock'] = True
     k = float(cfg['sim']['speed_factor'])
     if not (math.isfinite(k) and 0.01 <= k <= 100.0):
@@ -451,6 +498,111 @@ def run(sim: Simulator, speed_factor: float, stop: Callable[[], bool],
         sim.log(f'sim time lagged the wall clock by {slipped:.3f} s in total (CPU load)')
 
 
+class Lockstep:
+    """When the simulator may take its next step (see the module docstring).
+
+    Pure bookkeeping, no sockets: ``sim.server.lockstep_due_ms`` (the executor's acks)
+    and ``planner_busy()`` say what the nodes need; :meth:`wait_reason` says whether the
+    next step must wait, and for whom. A node silent for longer than its timeout
+    [s, wall] is logged and not waited for until it acks again: a dead process must not
+    freeze the simulation (the mission notices the dead process itself).
+    """
+
+    def __init__(self, sim: 'Simulator', planner_busy: Callable[[], bool],
+                 executor_timeout: float, planner_timeout: float,
+                 log: Callable[[str], None]):
+        self.sim = sim
+        self.planner_busy = planner_busy
+        self.timeout = {'executor': float(executor_timeout),
+                        'planner': float(planner_timeout)}
+        self.log = log
+        self.waits = {'executor': 0.0, 'planner': 0.0}   # wall time spent waiting [s]
+        self.released = 0                                 # waits given up
+        # who -> (what it is waited for: the busy episode or the due tick, since [wall s])
+        self._waiting: dict[str, tuple] = {}
+        self._given_up: dict[str, object] = {}
+
+    def _wait(self, who: str, key, wall_now: float) -> bool:
+        if self._given_up.get(who) == key:
+            return False
+        was = self._waiting.get(who)
+        if was is None or was[0] != key:
+            self._waiting[who] = was = (key, wall_now)
+        if wall_now - was[1] > self.timeout[who]:
+            self.log(f'lockstep: no reaction from the {who} for {self.timeout[who]:.0f} s '
+                     f'(wall); sim time goes on without it until it reacts again')
+            self._given_up[who] = key
+            self.released += 1
+            return False
+        return True
+
+    def wait_reason(self, wall_now: float) -> str:
+        """'' when the next step may run, else who it waits for."""
+        if self.planner_busy():
+            if self._wait('planner', 'busy', wall_now):
+                return 'planner'
+        else:
+            self._waiting.pop('planner', None)
+            self._given_up.pop('planner', None)
+        due = self.sim.server.lockstep_due_ms
+        if due is not None and self.sim.t_ns >= due * 1_000_000:
+            if self._wait('executor', due, wall_now):
+                return 'executor'
+        return ''
+
+
+def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
+                 ros: Optional[RosBridge] = None) -> None:
+    """Step the simulator in lockstep with the executor and the planner (at most
+    ``speed_cap`` x wall time) until ``stop()`` is true."""
+    cfg = sim.cfg['sim']
+    ls = Lockstep(sim, (lambda: ros.planner_busy) if ros is not None else (lambda: False),
+                  cfg['lockstep_timeout_s'], cfg['lockstep_planner_timeout_s'], sim.log)
+    dt, max_lag = sim.dt, float(cfg['max_lag_s'])
+    fd = sim.link.fileno()
+    # Until the executor's first ack, real time: nodes still starting must not see
+    # minutes of sim time go by.
+    k = 1.0
+    wall0 = time.monotonic() - sim.t / k
+    last_clock_wall = 0.0
+    while not stop():
+        now = time.monotonic()
+        sim.receive(now)
+        who = ls.wait_reason(now)
+        if who:
+            # Publish the time the executor waits for (again every 0.2 s: /clock is
+            # best effort for its subscribers, one lost message must not stall us).
+            if ros is not None and (ros._clock_published_ns != sim.t_ns
+                                    or now - last_clock_wall > 0.2):
+                ros.publish_clock()
+                last_clock_wall = now
+            t0 = time.monotonic()
+            try:
+                select.select([fd], [], [], 0.002 if who == 'executor' else 0.01)
+            except InterruptedError:
+                pass
+            ls.waits[who] += time.monotonic() - t0
+            continue
+        if k != speed_cap and sim.server.lockstep_due_ms is not None:
+            k, wall0 = speed_cap, now - sim.t / speed_cap
+        target = (now - wall0) * k
+        if target - sim.t > max_lag:        # waited: no burst beyond the cap afterwards
+            wall0 += (target - sim.t - max_lag) / k
+            target = sim.t + max_lag
+        if sim.t + dt > target + 1e-12:     # the speed cap
+            try:
+                select.select([fd], [], [], max(wall0 + (sim.t + dt) / k - now, 0.0))
+            except InterruptedError:
+                pass
+            continue
+        sim.step()
+        if ros is not None:
+            # Before the executor's first ack the clock runs at the usual rate.
+            ros.tick(clock=sim.server.lockstep_due_ms is None)
+    sim.log(f'lockstep: waited {ls.waits["executor"]:.1f} s for the executor and '
+            f'{ls.waits["planner"]:.1f} s for the planner (wall)')
+
+
 def main(argv: Optional[list[str]] = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     ours, ros_args = split_ros_args(argv)
@@ -492,8 +644,10 @@ def main(argv: Optional[list[str]] = None) -> int:
             f'{lk["host"]}:{lk["send_port"]}, listens on {lk["bind_address"]}:'
             f'{lk["listen_port"]}; speed factor {cfg["sim"]["speed_factor"]}; '
             f'ROS {"off" if ros is None else "on"}'
-            f'{", /clock" if ros is not None and cfg["ros"]["clock"] else ""}')
-        run(sim, float(cfg['sim']['speed_factor']), lambda: stopping['flag'], ros)
+            f'{", /clock" if ros is not None and cfg["ros"]["clock"] else ""}'
+            f'{", lockstep" if cfg["sim"]["lockstep"] else ""}')
+        runner = run_lockstep if cfg['sim']['lockstep'] else run
+        runner(sim, float(cfg['sim']['speed_factor']), lambda: stopping['flag'], ros)
         log(f'shutting down at sim t={sim.t:.2f} s; rx {sim.link.rx_packets} packets '
             f'({sim.link.rx_bad} bad), setpoints accepted {sim.model.setpoints_accepted} '
             f'ignored {sim.model.setpoints_ignored}; {sim.truth.report.log_line()}')

@@ -1,0 +1,71 @@
+"""Lockstep bookkeeping (pure: no sockets, no ROS)."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+from fm_planner_sim.vehicle import Lockstep
+
+
+class FakeSim:
+    def __init__(self):
+        self.t_ns = 0
+        self.server = SimpleNamespace(lockstep_due_ms=None)
+
+
+def make(busy=lambda: False):
+    sim = FakeSim()
+    logs = []
+    return sim, Lockstep(sim, busy, executor_timeout=5.0, planner_timeout=20.0,
+                         log=logs.append), logs
+
+
+def test_runs_freely_until_the_first_ack():
+    sim, ls, _ = make()
+    sim.t_ns = 10_000_000_000
+    assert ls.wait_reason(0.0) == ''
+
+
+def test_waits_at_the_executor_tick_until_the_next_ack():
+    sim, ls, _ = make()
+    sim.server.lockstep_due_ms = 50
+    sim.t_ns = 48_000_000
+    assert ls.wait_reason(0.0) == ''            # before the tick: step on
+    sim.t_ns = 52_000_000
+    assert ls.wait_reason(0.0) == 'executor'    # at/after it: wait for the ack
+    sim.server.lockstep_due_ms = 100
+    assert ls.wait_reason(0.1) == ''
+
+
+def test_exactly_at_the_tick_waits():
+    sim, ls, _ = make()
+    sim.server.lockstep_due_ms = 52
+    sim.t_ns = 52_000_000
+    assert ls.wait_reason(0.0) == 'executor'
+
+
+def test_a_silent_executor_is_released_after_its_timeout_and_waited_for_again():
+    sim, ls, logs = make()
+    sim.server.lockstep_due_ms = 50
+    sim.t_ns = 52_000_000
+    assert ls.wait_reason(0.0) == 'executor'
+    assert ls.wait_reason(4.9) == 'executor'
+    assert ls.wait_reason(5.1) == ''
+    assert ls.released == 1 and 'executor' in logs[-1]
+    assert ls.wait_reason(6.0) == ''             # still released for that tick
+    sim.server.lockstep_due_ms = 100              # it acks again: lockstep again
+    sim.t_ns = 100_000_000
+    assert ls.wait_reason(7.0) == 'executor'
+
+
+def test_the_clock_stands_still_while_the_planner_is_busy():
+    state = {'busy': True}
+    sim, ls, logs = make(lambda: state['busy'])
+    assert ls.wait_reason(0.0) == 'planner'
+    assert ls.wait_reason(19.0) == 'planner'
+    state['busy'] = False
+    assert ls.wait_reason(19.5) == ''
+    state['busy'] = True                          # a new plan: a new 20 s budget
+    assert ls.wait_reason(30.0) == 'planner'
+    assert ls.wait_reason(50.1) == ''             # stuck planner: released, logged
+    assert 'planner' in logs[-1]

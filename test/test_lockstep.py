@@ -1,0 +1,72 @@
+"""Lockstep: the same mission gives the same flight, idle or with every core saturated.
+
+The embedded simulator advances sim time only when the executor has made its tick and
+while the planner is not planning (`vehicle --lockstep`), so machine load changes how
+long a mission takes on the wall clock, not what the vehicle does. Flown twice (the
+second time under a CPU hog on every core), a mission must give the same outcome, the
+same flight time (ACT, sim time) and the same path.
+
+Tolerances (documented in docs/benchmarks/paper.md, "Lockstep"): the path in the
+executor's hands is the same; what can differ is the moment a DDS message (a new path,
+the planner's busy flag) reaches a node relative to its tick, i.e. one setpoint period
+(50 ms at 20 Hz): ACT within 0.25 s, flown paths within 0.15 m of each other.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fm_planner_bringup.mission import MissionOptions, run_mission
+from fm_planner_bringup.safety_benchmark import CpuHog
+
+pytestmark = [pytest.mark.e2e]
+
+ACT_TOLERANCE = 0.25     # [s, sim time]
+PATH_TOLERANCE = 0.15    # [m]
+
+
+def polyline_distance(a, b) -> float:
+    """Largest distance [m] from a point of either polyline to the other polyline."""
+    def one_way(p, q):
+        p, q = np.asarray(p, float), np.asarray(q, float)
+        s0, s1 = q[:-1], q[1:]
+        d = s1 - s0
+        worst = 0.0
+        for x in p:
+            t = np.clip(np.einsum('ij,ij->i', x - s0, d) / np.maximum(
+                np.einsum('ij,ij->i', d, d), 1e-12), 0.0, 1.0)
+            worst = max(worst, float(np.min(np.linalg.norm(s0 + t[:, None] * d - x, axis=1))))
+        return worst
+    return max(one_way(a, b), one_way(b, a))
+
+
+def test_polyline_distance():
+    assert polyline_distance([(0, 0, 0), (1, 0, 0)], [(0, 0, 0), (1, 0, 0)]) == 0.0
+    assert math.isclose(polyline_distance([(0, 0, 0), (1, 0, 0)],
+                                          [(0, 0.1, 0), (1, 0.1, 0)]), 0.1)
+    # A detour shows, however short the other path's segments are.
+    assert polyline_distance([(0, 0, 0), (0.5, 0.4, 0), (1, 0, 0)],
+                             [(0, 0, 0), (1, 0, 0)]) == pytest.approx(0.4)
+
+
+def _fly(tmp_path, name: str, hog: bool) -> dict:
+    opt = MissionOptions(scenario='s1', planner='astar', fallback='', lockstep=True,
+                         obstacles='ground_truth', speed_factor=20.0, record=False,
+                         quiet=True, timeout=120.0, out_dir=str(tmp_path / name))
+    with CpuHog(hog):
+        return run_mission(opt)
+
+
+def test_same_mission_same_flight_idle_or_loaded(tmp_path):
+    idle = _fly(tmp_path, 'idle', hog=False)
+    loaded = _fly(tmp_path, 'loaded', hog=True)
+    for r in (idle, loaded):
+        assert r['outcome'] == 'SUCCESS', r['reason']
+        assert r['lockstep'] and r['obstacles'] == 'ground_truth'
+    assert abs(idle['ACT'] - loaded['ACT']) <= ACT_TOLERANCE, (idle['ACT'], loaded['ACT'])
+    assert abs(idle['PL'] - loaded['PL']) <= 2 * PATH_TOLERANCE, (idle['PL'], loaded['PL'])
+    d = polyline_distance(idle['flown'], loaded['flown'])
+    assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
