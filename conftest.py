@@ -7,9 +7,12 @@ import sys
 
 import pytest
 
-# One DDS domain per pytest process, so concurrent test runs on one machine never see
-# each other's nodes; subprocesses inherit it through the environment.
-os.environ.setdefault('ROS_DOMAIN_ID', str(1 + os.getpid() % 100))
+# One DDS domain per pytest process (claimed: no other process on this host has it), so
+# concurrent test runs and benchmarks never see each other's nodes; subprocesses
+# inherit it through the environment.
+from fm_planner_ros.runtime import ensure_ros_domain  # noqa: E402
+
+ensure_ros_domain(1, 100)
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
 os.environ.setdefault('PYTHONUNBUFFERED', '1')

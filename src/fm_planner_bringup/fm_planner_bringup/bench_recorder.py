@@ -13,6 +13,7 @@ published vs recorded, dropped, MB/s and recorder CPU are printed as a Markdown 
 
 from __future__ import annotations
 
+from fm_planner_ros.runtime import ensure_ros_domain
 import argparse
 import array
 import json
@@ -261,7 +262,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     if args.publisher:
         return run_publisher(args.duration, args.camera_rate)
-    os.environ.setdefault('ROS_DOMAIN_ID', str(100 + os.getpid() % 100))
+    ensure_ros_domain()
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     from tqdm import tqdm
     cases = [(r, c, p) for p in args.profiles for r in args.rates for c in args.compression]

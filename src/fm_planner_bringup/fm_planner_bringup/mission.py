@@ -53,6 +53,11 @@ NODE_CONFIGS = {
     'executor': ('fm_planner_exec', 'config/sim.yaml'),
     'recorder': ('fm_planner_bringup', 'config/recorder.yaml'),
 }
+#: With the vehicle still on the ground, only empty paths ("no safe path") for this long
+#: end the mission as NO_SAFE_PATH [s, mission clock] (the executor's max_hold_time
+#: default: a hold that never ends ends with its reason, not with a timeout).
+NO_PATH_FROM_START_TIMEOUT = 60.0
+
 #: Executor states (fm_planner_msgs/ExecutorState) that end a mission.
 FINAL_STATES = {'LANDED', 'HOLDING', 'ABORTED', 'LINK_LOST', 'ERROR'}
 
@@ -279,6 +284,9 @@ class MissionMonitor:
         self.obstacles_changed_at = self.now()
         self.goal_sent_at: float | None = None
         self.first_path_latency: float | None = None
+        #: Since when [mission clock s] every path received was empty (None: a real one
+        #: came last).
+        self.empty_since: float | None = None
         # (monotonic time, executor speed bound [m/s] (NaN: not following), hold reason)
         self.safety: list[tuple[float, float, str]] = []
         self.holds = 0
@@ -347,6 +355,10 @@ class MissionMonitor:
         with self.lock:
             self.planned.append(pts)
             self.plan_times.append(self.now())
+            if pts:
+                self.empty_since = None
+            elif self.empty_since is None:
+                self.empty_since = self.now()
             # From the goal the planner answered: the latest one sent before this path
             # (a resent goal replaces one the planner never saw).
             # Wall time, even in sim time: in lockstep planning takes no sim time, and
@@ -431,12 +443,41 @@ def judge_flight(state, report, flying: bool) -> tuple[str, str] | None:
     return 'FAILED', f'executor {name}: {state.detail}'
 
 
+def no_path_from_start(monitor: MissionMonitor, now: float) -> tuple[str, str] | None:
+    """NO_SAFE_PATH when the vehicle never took off and the planner has answered only
+    "no safe path" for :data:`NO_PATH_FROM_START_TIMEOUT` (it keeps retrying: the
+    mission ends with its reason instead of a timeout)."""
+    with monitor.lock:
+        since = monitor.empty_since
+        last = monitor.plan_reports[-1] if monitor.plan_reports else {}
+        n = len(monitor.planned)
+    if since is None or now - since < NO_PATH_FROM_START_TIMEOUT:
+        return None
+    why = last.get('error_msg') or 'empty path'
+    return 'NO_SAFE_PATH', (f'no safe path from the start for {now - since:.0f} s '
+                            f'({n} answers, the vehicle stayed on the ground): {why}')
+
+
+def new_run_dir(out: Path) -> Path:
+    """A fresh ``out/run_<date>_<time>[_k]`` (created here, so two missions started in
+    the same second, e.g. parallel benchmark workers, never share one: they would read
+    each other's parameter files and ports)."""
+    out.mkdir(parents=True, exist_ok=True)
+    stamp = datetime.now().strftime('%Y%m%d_%H%M%S')
+    for k in range(1, 10_000):
+        run_dir = out / (f'run_{stamp}' if k == 1 else f'run_{stamp}_{k}')
+        try:
+            run_dir.mkdir()
+            return run_dir
+        except FileExistsError:
+            continue
+    raise RuntimeError(f'no free run directory under {out}')
+
+
 def run_mission(opt: MissionOptions) -> dict:
     """Run one mission; returns the result dict (also written to result.json)."""
     configure_dds()
-    stamp = datetime.now().strftime('%Y%m%d_%H%M%S')
-    run_dir = Path(opt.out_dir) / f'run_{stamp}'
-    run_dir.mkdir(parents=True, exist_ok=True)
+    run_dir = new_run_dir(Path(opt.out_dir))
     specs, info = build_processes(opt, run_dir)
     scenario = info['scenario']
     say = (lambda *_a, **_k: None) if opt.quiet else print
@@ -500,6 +541,8 @@ def run_mission(opt: MissionOptions) -> dict:
                 last_goal = now
                 monitor.send_goal()  # a goal lost before the planner's subscription matched
             verdict = judge_flight(state, report, flying=phase == 'flying')
+            if verdict is None and phase == 'flying' and _state_name(state) == 'IDLE':
+                verdict = no_path_from_start(monitor, now)
             if verdict is not None:
                 outcome, reason = verdict
                 break

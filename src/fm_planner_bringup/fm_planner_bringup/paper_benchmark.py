@@ -34,6 +34,7 @@ import os
 import shlex
 import statistics
 import sys
+import time
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -43,6 +44,7 @@ from fm_planner_core.scenarios import load_scenario, random_scenario, save_scena
 
 from fm_planner_core.provenance import git_commit  # noqa: F401 (re-exported)
 
+from fm_planner_ros.runtime import ensure_ros_domain
 from .mission import MissionOptions, run_mission
 
 PLANNERS = ('llm_local', 'astar', 'rrt', 'greedy', 'visibility')
@@ -133,11 +135,21 @@ class StaleRows(Exception):
     """Rows of results.jsonl that this run must not reuse without being told to."""
 
 
-def _mismatch(row: dict, prov: dict, fallback: str) -> tuple[str, ...]:
-    """What differs between a flown row and this run: 'fallback', 'commit', 'model'."""
+#: How a trial was flown besides the planner (row key -> value of rows that predate it).
+#: Rows flown otherwise are never mixed into a table.
+SETTINGS = {'obstacles': 'camera', 'lockstep': False}
+
+
+def _mismatch(row: dict, prov: dict, fallback: str,
+              settings: dict | None = None) -> tuple[str, ...]:
+    """What differs between a flown row and this run: 'fallback', a :data:`SETTINGS`
+    key, 'commit', 'model'."""
     diff = []
     if row.get('fallback', '') != fallback:
         diff.append('fallback')
+    for k, v in (settings or {}).items():
+        if row.get(k, SETTINGS[k]) != v:
+            diff.append(k)
     commit = row.get('commit', 'unknown')
     if commit == 'unknown' or commit != prov['commit']:    # unknown: can't tell, so differs
         diff.append('commit')
@@ -148,7 +160,8 @@ def _mismatch(row: dict, prov: dict, fallback: str) -> tuple[str, ...]:
 
 def cells_to_fly(cells: list[Cell], results: dict[str, dict], prov: dict, fallback: str,
                  reuse_other_commits: bool = False,
-                 refly_other_commits: bool = False) -> list[Cell]:
+                 refly_other_commits: bool = False,
+                 settings: dict | None = None) -> list[Cell]:
     """The planned cells without a reusable row.
 
     A row flown with another fallback setting is never reused (the tables would mix
@@ -159,17 +172,19 @@ def cells_to_fly(cells: list[Cell], results: dict[str, dict], prov: dict, fallba
     todo, stale = [], []
     for c in cells:
         row = results.get(c.key)
-        diff = _mismatch(row, prov, fallback) if row is not None else ()
+        diff = _mismatch(row, prov, fallback, settings) if row is not None else ()
+        setting = set(diff) & ({'fallback'} | set(SETTINGS))
         if row is None or (refly_other_commits and diff):
             todo.append(c)
-        elif 'fallback' in diff or (diff and not reuse_other_commits):
+        elif setting or (diff and not reuse_other_commits):
             stale.append((row, diff))
     if stale:
         by = Counter((_short(r.get('commit', 'unknown')), _short(r.get('model_sha256', '')),
                       r.get('fallback', '') or 'none') for r, _ in stale)
         what = '; '.join(f'{n} row(s) by commit {c}, model {m}, fallback {f}'
                          for (c, m, f), n in sorted(by.items()))
-        hint = ('--refly-other-commits flies them again' if any('fallback' in d for _, d in stale)
+        hint = ('--refly-other-commits flies them again'
+                if any(set(d) & ({'fallback'} | set(SETTINGS)) for _, d in stale)
                 else '--reuse-other-commits keeps them (each table names its commits), '
                 '--refly-other-commits flies them again')
         raise StaleRows(
@@ -194,7 +209,41 @@ def mission_options(cell: Cell, args, out: Path) -> MissionOptions:
                           fallback=args.fallback, setpoint_rate=cell.rate,
                           speed_factor=args.speed_factor, timeout=args.timeout,
                           out_dir=str(out / 'runs'), record=args.record, quiet=True,
-                          autopilot=getattr(args, 'autopilot', 'sim'))
+                          autopilot=getattr(args, 'autopilot', 'sim'),
+                          obstacles=getattr(args, 'obstacles', 'camera'),
+                          lockstep=getattr(args, 'lockstep', False))
+
+
+def run_settings(args) -> dict:
+    """This run's :data:`SETTINGS` (every row must share them)."""
+    return {'obstacles': getattr(args, 'obstacles', 'camera'),
+            'lockstep': bool(getattr(args, 'lockstep', False))}
+
+
+def _worker_init() -> None:
+    # Each worker is its own graph: a domain of its own, never the parent's.
+    os.environ.pop('ROS_DOMAIN_ID', None)
+    ensure_ros_domain()
+
+
+def fly_all(cells: list[Cell], args, out: Path, prov: dict):
+    """Fly ``cells``, ``args.workers`` missions at once; yields ``(cell, result)`` as
+    each mission ends (in that order, not the cells')."""
+    if args.workers <= 1:
+        for cell in cells:
+            yield cell, fly(cell, args, out, prov)
+        return
+    import concurrent.futures as cf
+    import multiprocessing
+    with cf.ProcessPoolExecutor(args.workers, mp_context=multiprocessing.get_context('spawn'),
+                                initializer=_worker_init) as pool:
+        futures = {pool.submit(fly, c, args, out, prov): c for c in cells}
+        try:
+            for fut in cf.as_completed(futures):
+                yield futures[fut], fut.result()
+        finally:
+            for fut in futures:
+                fut.cancel()
 
 
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
@@ -252,6 +301,20 @@ def _summ(rows):
     return s, (statistics.median(rts) if rts else math.nan)
 
 
+def _settings_text(results: dict[str, dict]) -> str:
+    """How the rows were flown (obstacle source, clock), in words."""
+    seen = sorted({(r.get('obstacles', SETTINGS['obstacles']),
+                    bool(r.get('lockstep', SETTINGS['lockstep']))) for r in results.values()})
+    words = []
+    for obstacles, lockstep in seen:
+        src = ('ground-truth obstacles (the scenario\'s boxes, as the paper\'s simulated '
+               'tables gave the planners)' if obstacles == 'ground_truth'
+               else 'obstacles from the synthetic camera and the depth detector')
+        words.append(src + (', sim time in lockstep (results independent of machine load)'
+                            if lockstep else ', real time'))
+    return ('Flown with ' + '; '.join(words) + '.') if words else ''
+
+
 def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str:
     """The Markdown tables of ``results``; ``prov``: the run that writes them (header)."""
     by = {}
@@ -262,8 +325,11 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
           f'Generated by `{cmd}`'
           + (f' at commit {prov["commit"]} (shipped model sha256 '
              f'{prov["model_sha256"] or "none"})' if prov else '')
-          + f' from `{out / "results.jsonl"}` ({len(results)} trials). Obstacles come from the '
-          'synthetic camera and the depth detector. ACT is takeoff to arrival [s], PL the '
+          + f' from `{out / "results.jsonl"}` ({len(results)} trials). {_settings_text(results)}'
+          + (f' This run flew {prov["flown"]} missions in {prov["wall_time"] / 60:.1f} min '
+             f'of wall time ({prov["workers"]} at once).' if prov and 'wall_time' in prov
+             else '')
+          + ' ACT is takeoff to arrival [s], PL the '
           'flown length [m], ESS = SR[%]/ACT[s], RT the time from goal to first path [s]. '
           'plans: PlanReports of the trials (first plan and replans); raw-valid: the '
           "backend's own answer passed the collision check unrepaired; repaired: the "
@@ -406,6 +472,14 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--speed-factor', type=float, default=1.0)
     ap.add_argument('--autopilot', choices=('sim', 'px4-sitl'), default='sim',
                     help="'px4-sitl': fly every mission on a real PX4 SITL ($FMP_PX4_SITL)")
+    ap.add_argument('--obstacles', choices=('camera', 'ground_truth'), default='camera',
+                    help="'ground_truth': the scenario's boxes, no camera (the paper's "
+                    'simulated tables gave the planners the obstacle coordinates)')
+    ap.add_argument('--lockstep', action='store_true',
+                    help='sim time in lockstep with the executor and the planner: results '
+                    'do not depend on load; --speed-factor caps the speed')
+    ap.add_argument('--workers', type=int, default=1,
+                    help='missions flown at once, each in a ROS domain of its own')
     ap.add_argument('--timeout', type=float, default=240.0, help='per mission [s]')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
     ap.add_argument('--out', default='docs/benchmarks/paper')
@@ -426,7 +500,7 @@ def start_run(argv, parser: argparse.ArgumentParser, tool: str):
     """
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(argv)
-    os.environ.setdefault('ROS_DOMAIN_ID', str(100 + os.getpid() % 100))
+    ensure_ros_domain()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     res_path = out / 'results.jsonl'
@@ -442,13 +516,15 @@ def main(argv=None) -> int:
             cells = cells_to_fly(plan_cells(args.tables, args.trials, args.random,
                                             args.planners, out), results, prov,
                                  args.fallback, args.reuse_other_commits,
-                                 args.refly_other_commits)
+                                 args.refly_other_commits, run_settings(args))
         except StaleRows as exc:
             print(f'paper_benchmark: {exc}', file=sys.stderr)
             return 2
+        t0 = time.monotonic()
         with open(res_path, 'a', encoding='utf-8') as f:
-            for cell in tqdm(cells, desc='missions', unit='flight', file=sys.stderr):
-                r = fly(cell, args, out, prov)
+            bar = tqdm(total=len(cells), desc='missions', unit='flight', file=sys.stderr)
+            for cell, r in fly_all(cells, args, out, prov):
+                bar.update(1)
                 if r['outcome'] == 'INTERRUPTED':  # Ctrl-C / SIGTERM: stop, don't record
                     print('interrupted; flown trials are kept, rerun to resume',
                           file=sys.stderr)
@@ -456,6 +532,9 @@ def main(argv=None) -> int:
                 results[cell.key] = r
                 f.write(json.dumps(r) + '\n')
                 f.flush()
+            bar.close()
+        prov = {**prov, 'wall_time': time.monotonic() - t0, 'flown': len(cells),
+                'workers': args.workers}
     md = report(results, out, prov)
     (out / 'results.md').write_text(md + '\n')
     plots = plot_trials(results, out)

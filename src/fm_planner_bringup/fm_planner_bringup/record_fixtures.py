@@ -26,6 +26,7 @@ optional. Every process runs with the large-data Fast DDS profile
 
 from __future__ import annotations
 
+from fm_planner_ros.runtime import ensure_ros_domain
 import argparse
 import json
 import math
@@ -199,7 +200,7 @@ def main(argv=None) -> int:
     ap.add_argument('--only', nargs='+', choices=sorted(rg.FIXTURES), help='fixture names')
     ap.add_argument('--golden-only', action='store_true', help='keep the bags, redo goldens')
     args = ap.parse_args(argv)
-    os.environ.setdefault('ROS_DOMAIN_ID', str(150 + os.getpid() % 80))
+    ensure_ros_domain()
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import rclpy
     from tqdm import tqdm

@@ -39,3 +39,32 @@ def test_success_failure_and_collision():
     assert judge_flight(_state('FOLLOWING'), _report(MissionReport.RESULT_COLLISION),
                         True)[0] == 'COLLISION'
     assert judge_flight(_state('LANDED'), arrived, False) is None           # not flying yet
+
+
+class _Monitor:
+    """The fields of MissionMonitor that no_path_from_start reads."""
+
+    def __init__(self, empty_since, reports=(), planned=1):
+        import threading
+        self.lock = threading.Lock()
+        self.empty_since = empty_since
+        self.plan_reports = list(reports)
+        self.planned = [[]] * planned
+
+
+def test_no_safe_path_from_the_start_ends_the_mission_with_its_reason():
+    from fm_planner_bringup.mission import NO_PATH_FROM_START_TIMEOUT, no_path_from_start
+    walled = {'error_msg': 'the goal is walled off at this clearance'}
+    m = _Monitor(10.0, [walled], planned=30)
+    assert no_path_from_start(m, 10.0 + NO_PATH_FROM_START_TIMEOUT - 1.0) is None
+    outcome, why = no_path_from_start(m, 10.0 + NO_PATH_FROM_START_TIMEOUT + 1.0)
+    assert outcome == 'NO_SAFE_PATH'
+    assert 'walled off' in why and '30 answers' in why
+    # A real path came last: no verdict, however long ago the first empty one was.
+    assert no_path_from_start(_Monitor(None, [walled]), 1e6) is None
+
+
+def test_missions_started_in_the_same_second_get_their_own_run_directory(tmp_path):
+    from fm_planner_bringup.mission import new_run_dir
+    dirs = {new_run_dir(tmp_path) for _ in range(5)}
+    assert len(dirs) == 5 and all(d.is_dir() and d.parent == tmp_path for d in dirs)

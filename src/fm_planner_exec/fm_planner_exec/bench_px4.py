@@ -43,6 +43,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
+from fm_planner_ros.runtime import ensure_ros_domain
 from .bench_rates import _stop, plan, plot_tracks
 
 AUTOPILOTS = ('px4-sitl', 'sim')
@@ -333,7 +334,7 @@ def main(argv=None) -> int:
     if 'px4-sitl' in a.autopilots and unavailable_reason():
         print(f'bench_px4: {unavailable_reason()}', file=sys.stderr)
         return 2
-    os.environ.setdefault('ROS_DOMAIN_ID', str(101 + os.getpid() % 100))
+    ensure_ros_domain()
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import rclpy
     from tqdm import tqdm

@@ -13,6 +13,7 @@ flown trajectories.
 
 from __future__ import annotations
 
+from fm_planner_ros.runtime import ensure_ros_domain
 import argparse
 import datetime
 import math
@@ -245,7 +246,7 @@ def main(argv=None) -> int:
     ap.add_argument('--timeout', type=float, default=90.0, help='per-flight timeout [s]')
     ap.add_argument('--out', default='docs/benchmarks/executor_rates.md')
     a = ap.parse_args(argv)
-    os.environ.setdefault('ROS_DOMAIN_ID', str(101 + os.getpid() % 100))
+    ensure_ros_domain()
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import rclpy
     from tqdm import tqdm

@@ -2,8 +2,14 @@
 
 from __future__ import annotations
 
+import fcntl
+import os
 import socket
+import tempfile
 from pathlib import Path
+
+#: Locks of the ROS domains this process claimed (held open until it exits).
+_DOMAIN_LOCKS: dict[int, object] = {}
 
 
 def executable(pkg: str, exe: str) -> Path:
@@ -20,3 +26,40 @@ def free_udp_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(('127.0.0.1', 0))
         return s.getsockname()[1]
+
+
+def claim_ros_domain(lo: int = 101, hi: int = 232) -> int:
+    """A ROS domain id in ``[lo, hi]`` no other process on this host has claimed.
+
+    Each id is claimed with an exclusive lock on a file in the temp dir, held until this
+    process exits (a crash frees it too). Graphs that must not hear each other (two
+    benchmarks, parallel missions, tests beside a demo) each take one. A pid-derived id
+    collided: two benchmarks on one domain flew each other's paths.
+    """
+    d = Path(tempfile.gettempdir()) / 'fm_planner_ros_domains'
+    d.mkdir(exist_ok=True)
+    span = hi - lo + 1
+    start = os.getpid() % span
+    for k in range(span):
+        dom = lo + (start + k) % span
+        if dom in _DOMAIN_LOCKS:
+            continue
+        f = open(d / f'{dom}.lock', 'w')
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            continue
+        _DOMAIN_LOCKS[dom] = f
+        return dom
+    raise RuntimeError(f'every ROS domain in {lo}..{hi} is claimed by another process')
+
+
+def ensure_ros_domain(lo: int = 101, hi: int = 232) -> int:
+    """``ROS_DOMAIN_ID`` as the user set it, else a claimed one (set in the environment,
+    so every node this process starts inherits it)."""
+    if os.environ.get('ROS_DOMAIN_ID', '').strip():
+        return int(os.environ['ROS_DOMAIN_ID'])
+    dom = claim_ros_domain(lo, hi)
+    os.environ['ROS_DOMAIN_ID'] = str(dom)
+    return dom
