@@ -70,3 +70,21 @@ def test_same_mission_same_flight_idle_or_loaded(tmp_path):
     assert abs(idle['PL'] - loaded['PL']) <= 2 * PATH_TOLERANCE, (idle['PL'], loaded['PL'])
     d = polyline_distance(idle['flown'], loaded['flown'])
     assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
+
+
+def test_paper_benchmark_flies_cells_on_two_workers(tmp_path):
+    """Two missions at once, each in its own ROS domain and run directory."""
+    import json
+    from fm_planner_bringup import paper_benchmark
+    out = tmp_path / 'paper'
+    rc = paper_benchmark.main(['--lockstep', '--obstacles', 'ground_truth', '--workers', '2',
+                               '--tables', 'table1', '--trials', '1', '--random', '0',
+                               '--planners', 'visibility', '--speed-factor', '20',
+                               '--timeout', '120', '--out', str(out)])
+    assert rc == 0
+    rows = [json.loads(line) for line in (out / 'results.jsonl').read_text().splitlines()]
+    assert sorted(r['scenario'] for r in rows) == ['s1', 's2']
+    assert all(r['outcome'] == 'SUCCESS' and r['lockstep'] for r in rows), rows
+    assert len({r['plot'] for r in rows}) == 2           # two run directories
+    md = (out / 'results.md').read_text()
+    assert 'ground-truth obstacles' in md and 'min of wall time (2 at once)' in md

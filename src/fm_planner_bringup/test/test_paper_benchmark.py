@@ -159,3 +159,15 @@ def test_commit_is_marked_dirty_by_code_changes_not_by_the_output_folder(tmp_pat
     (repo / 'code.py').write_text('a = 3\n')
     assert pb.git_commit(repo, exclude=repo / 'out') not in (one, head)   # another diff
     assert pb.git_commit(tmp_path / 'elsewhere') == 'unknown'
+
+
+def test_rows_flown_with_other_obstacles_or_clock_are_never_mixed(tmp_path):
+    cells = pb.plan_cells(['table1'], 1, 0, ('astar',), tmp_path)
+    camera = {c.key: {**_flown(c), 'fallback': ''} for c in cells}      # pre-setting rows
+    lockstep = {'obstacles': 'ground_truth', 'lockstep': True}
+    # Old rows count as camera / real time: same settings, reused.
+    assert pb.cells_to_fly(cells, camera, PROV, '', settings=dict(pb.SETTINGS)) == []
+    with pytest.raises(pb.StaleRows, match='--refly-other-commits'):
+        pb.cells_to_fly(cells, camera, PROV, '', reuse_other_commits=True, settings=lockstep)
+    assert pb.cells_to_fly(cells, camera, PROV, '', refly_other_commits=True,
+                           settings=lockstep) == cells
