@@ -12,7 +12,8 @@ the tracker. Backends:
   no weights can be downloaded here), for the cost of a real model on this CPU.
 
 The ONNX models are exported on the fly with torch (skipped if torch is missing).
-Prints a Markdown table; ``--out`` also writes it to a file.
+Prints a Markdown table headed by its provenance (commit, command line, date, load:
+``eval_accuracy.provenance``); ``--out`` also writes it to a file.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from fm_planner_core.frames import quat_from_yaw
 from fm_planner_core.scenarios import load_scenario
 
 from .depth_detector import DepthConfig, DepthDetector
+from .eval_accuracy import provenance, provenance_line
 from .pipeline import Pipeline
 from .projection import CameraModel, depth_to_meters
 
@@ -143,10 +145,28 @@ def time_camera(n: int) -> list[tuple[str, float]]:
     return rows
 
 
+def markdown(rows, cam_rows, prov: dict) -> str:
+    """The page: ``rows`` = (backend, GMACs, mean [s], p95 [s]) per backend, ``cam_rows`` =
+    (scene, seconds per render), headed by ``prov`` (``eval_accuracy.provenance``, taken at
+    the end of the run: its load is the load the timings ran under)."""
+    lines = ['# Detector and camera speed', '', provenance_line(prov), '',
+             'Detector pipeline at 640×480 (16UC1 -> m, backend, 3D lifting, tracker):', '',
+             '| backend | model GMACs | mean ms / frame | p95 ms | fps |', '|---|---|---|---|---|']
+    for label, macs, mean, p95 in rows:
+        lines.append(f'| {label} | {macs} | {1000 * mean:.1f} | {1000 * p95:.1f} | '
+                     f'{1.0 / mean:.1f} |')
+    lines += ['', 'Synthetic camera render at 640×480 (colour + depth + 16UC1 conversion):', '',
+              '| scene | ms / frame | fps |', '|---|---|---|']
+    for label, t in cam_rows:
+        lines.append(f'| {label} | {1000 * t:.1f} | {1.0 / t:.1f} |')
+    return '\n'.join(lines) + '\n'
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--frames', type=int, default=30, help='timed frames per backend')
     ap.add_argument('--out', default='', help='also write the tables to this file')
+    argv = sys.argv[1:] if argv is None else list(argv)
     a = ap.parse_args(argv)
     frames = _frames()
     rows = []
@@ -167,20 +187,9 @@ def main(argv=None) -> int:
                                                                    max(5, a.frames // 3))))
     except ImportError:
         print('torch not installed: yolo_onnx rows skipped', file=sys.stderr)
-    cpu = os.cpu_count()
-    load = ', '.join(f'{v:.1f}' for v in os.getloadavg())
-    lines = [f'Detector pipeline at 640×480 (this machine: {cpu} CPU threads, load average '
-             f'{load} at the end of the run — other jobs share these cores; 16UC1 -> m, '
-             f'backend, 3D lifting, tracker):', '',
-             '| backend | model GMACs | mean ms / frame | p95 ms | fps |', '|---|---|---|---|---|']
-    for label, macs, mean, p95 in rows:
-        lines.append(f'| {label} | {macs} | {1000 * mean:.1f} | {1000 * p95:.1f} | '
-                     f'{1.0 / mean:.1f} |')
-    lines += ['', 'Synthetic camera render at 640×480 (colour + depth + 16UC1 conversion):', '',
-              '| scene | ms / frame | fps |', '|---|---|---|']
-    for label, t in time_camera(max(10, a.frames)):
-        lines.append(f'| {label} | {1000 * t:.1f} | {1.0 / t:.1f} |')
-    text = '\n'.join(lines) + '\n'
+    cam_rows = time_camera(max(10, a.frames))
+    prov = provenance('fm_planner_vision.bench_detector', argv, a.out or None)
+    text = markdown(rows, cam_rows, prov)
     print(text)
     if a.out:
         with open(a.out, 'w', encoding='utf-8') as f:
