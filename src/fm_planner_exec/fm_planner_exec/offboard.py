@@ -1076,16 +1076,24 @@ class OffboardController:
         self._send(cmd_land(), now, commands)
         return self._hold
 
-    def _on_lowering(self, now, v, fresh_pos, commands):
-        """The offboard part of a landing: straight down over the landing point."""
+    def _landing_interrupted(self, v, offboard) -> bool:
+        """While the landing is still ours (lowering, NAV_LAND not yet confirmed): a disarm
+        ends the flight as LANDED, a switch away from OFFBOARD aborts it (the pilot or a
+        failsafe took over). True when either happened (the caller then sends nothing)."""
         if not v.armed:
             self._in_control = False
             self._end_flight()
             self._set(State.LANDED, 'vehicle disarmed')
-            return None
-        if not px4.is_offboard(v.custom_mode):
+            return True
+        if not offboard:
             self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} '
                         'while landing')
+            return True
+        return False
+
+    def _on_lowering(self, now, v, fresh_pos, offboard, commands):
+        """The offboard part of a landing: straight down over the landing point."""
+        if self._landing_interrupted(v, offboard):
             return None
         c = self.config
         t0, (x, y, z0), floor = self._lower
@@ -1110,7 +1118,7 @@ class OffboardController:
     def _on_landing(self, now, v, fresh_pos, offboard, commands):
         self._path_new = False      # a path offered while landing does not relaunch
         if self._step == 'lower':
-            return self._on_lowering(now, v, fresh_pos, commands)
+            return self._on_lowering(now, v, fresh_pos, offboard, commands)
         if self._step == 'land':
             if px4.is_auto_land(v.custom_mode) and self._beat_since(v, self._pending.first_sent):
                 # PX4 lands by itself now: the stream is no longer ours to send.
@@ -1119,14 +1127,7 @@ class OffboardController:
                 self._step = 'descend'
                 self._set(State.LANDING, 'AUTO.LAND confirmed; waiting for touchdown')
                 return None
-            if not v.armed:
-                self._in_control = False
-                self._end_flight()
-                self._set(State.LANDED, 'vehicle disarmed')
-                return None
-            if not offboard:
-                self._abort(f'vehicle left OFFBOARD for {px4.mode_name(v.custom_mode)} '
-                            'while landing')
+            if self._landing_interrupted(v, offboard):
                 return None
             res = self._check_pending(v, now, commands)
             limit = self.config.mode_confirm_timeout

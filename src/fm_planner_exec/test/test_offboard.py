@@ -72,7 +72,7 @@ def test_offboard_refused_ends_in_error_with_vehicle_reason():
     fake = FakePX4(refuse_offboard=True)
     ctrl = _ctrl(max_attempts=3, ready_timeout=1.5)
     ctrl.set_path(PATH)
-    outs = run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
+    run(ctrl, fake, 20.0, stop=lambda o: o.state == State.ERROR)
     assert ctrl.state == State.ERROR
     assert 'TEMPORARILY_REJECTED' in ctrl.detail
     assert 'Offboard is currently not available' in ctrl.detail
@@ -672,3 +672,54 @@ def test_touchdown_landing_descends_to_the_ground_under_offboard_then_nav_land()
     run(ctrl, fake, fake.t + 20.0, stop=lambda o: o.state == State.LANDED)
     assert ctrl.state == State.LANDED
     assert not fake.armed and math.dist(fake.pos[:2], (0.0, 2.0)) < 0.1
+
+
+def _interrupt_landing(step, event):
+    """Fly to the goal and, while the landing is still the executor's (``step`` 'lower':
+    the offboard descent; 'land': NAV_LAND sent, never answered), let ``event`` happen:
+    'pilot' (a switch to POSCTL) or 'disarm' (a kill switch), and run until the state
+    leaves LANDING (2.5 s at most: the next heartbeat shows it). Returns (ctrl, fake, the
+    number of commands PX4 had received at the event)."""
+    if step == 'lower':
+        fake = FakePX4()
+        ctrl = _ctrl(land_descent_speed=0.3, land_handover_height=0.3)
+        reached = (lambda o: o.state == State.LANDING and o.setpoint is not None
+                   and o.setpoint.position[2] < 1.2)
+    else:
+        fake = FakePX4(silent={px4.CMD_NAV_LAND})
+        ctrl = _ctrl(land_handover_height=0.0)
+        reached = (lambda o: any(c.command == px4.CMD_NAV_LAND for c in o.commands))
+    ctrl.set_path([(0.0, 0.0, 1.5), (0.0, 2.0, 1.5)])
+    run(ctrl, fake, 60.0, stop=reached)
+    assert ctrl.state == State.LANDING and ctrl._step == step, (ctrl.state, ctrl._step)
+    if event == 'pilot':
+        fake.mode = POSCTL
+    else:
+        fake.armed = False
+    n_cmd = len(fake.commands)
+    run(ctrl, fake, fake.t + 2.5, stop=lambda o: o.state != State.LANDING)
+    return ctrl, fake, n_cmd
+
+
+@pytest.mark.parametrize('step', ['lower', 'land'])
+def test_a_pilot_taking_over_while_landing_aborts_and_stops_commanding(step):
+    ctrl, fake, n_cmd = _interrupt_landing(step, 'pilot')
+    assert ctrl.state == State.ABORTED, (ctrl.state, ctrl.detail)
+    assert 'left OFFBOARD for POSCTL while landing' in ctrl.detail
+    assert not ctrl.in_control
+    after = run(ctrl, fake, fake.t + 3.0)
+    assert all(o.setpoint is None and not o.commands for _, o in after)
+    assert len(fake.commands) == n_cmd and fake.mode == POSCTL
+
+
+@pytest.mark.parametrize('step', ['lower', 'land'])
+def test_a_disarm_while_landing_ends_the_flight_landed(step):
+    ctrl, fake, _ = _interrupt_landing(step, 'disarm')
+    assert ctrl.state == State.LANDED and ctrl.detail == 'vehicle disarmed', \
+        (ctrl.state, ctrl.detail)
+    assert not ctrl.in_control
+    # The flight is over: the same goal's path again does not start another one.
+    ctrl.set_path([(0.0, 2.0, 0.0), (0.0, 2.0, 1.5)], stamp=fake.t)
+    after = run(ctrl, fake, fake.t + 3.0)
+    assert ctrl.state == State.LANDED
+    assert all(o.setpoint is None and not o.commands for _, o in after)
