@@ -36,14 +36,13 @@ import platform
 import re
 import shlex
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 from typing import Sequence
 
-from .bench_rates import _stop, plan, plot_tracks
+from .bench_rates import FlightProcesses, executor_ready, fly_path, plan, plot_tracks
 
 AUTOPILOTS = ('px4-sitl', 'sim')
 #: Arrival tolerance [m], horizontal: the executors' goal_tolerance on PX4.
@@ -92,12 +91,6 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     }
 
 
-def _rate_stats(log: Path) -> float:
-    stats = re.findall(r'SETPOINT STATS[^:]*: n=(\d+) rate=([\d.]+) Hz',
-                       log.read_text(errors='replace'))
-    return float(stats[-1][1]) if stats else math.nan
-
-
 def _config(name: str) -> str:
     from ament_index_python.packages import get_package_share_directory
     return str(Path(get_package_share_directory('fm_planner_exec')) / 'config' / name)
@@ -107,23 +100,22 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         log_dir: Path, tag: str) -> dict:
     """One flight; returns its result row (without provenance)."""
     from fm_planner_core.scenarios import load_scenario
-    from fm_planner_ros.testing import free_udp_port, wait_for
-    from .harness import Observer, executor_command, sim_command
+    from fm_planner_ros.testing import wait_for
+    from .harness import Observer, executor_command
     sc = load_scenario(scenario_name)
     b = sc.bounds
     start = (float(path[0][0]), float(path[0][1]), 0.0)
     params = {'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
               'geofence.y': f'[{b.ymin - 0.5}, {b.ymax + 0.5}]'}
     obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
-    ex_log = log_dir / f'{tag}_executor.log'
-    procs, sitl = [], None
+    procs, sitl = FlightProcesses(log_dir, tag), None
     row = {'autopilot': autopilot, 'scenario': scenario_name, 'rate': rate, 'state': '',
            'detail': ''}
     try:
         if autopilot == 'px4-sitl':
             from fm_planner_sim.px4_sitl import MOCAP_PARAMS, Px4Sitl
             from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
-            sitl = Px4Sitl(params=MOCAP_PARAMS, log_path=log_dir / f'{tag}_px4.log',
+            sitl = Px4Sitl(params=MOCAP_PARAMS, log_path=procs.log('px4'),
                            origin_enu=start, truth_rate_hz=100.0)
             sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
             sitl.start()
@@ -132,23 +124,15 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             params['local_origin_enu'] = f'[{start[0]}, {start[1]}, 0.0]'
             cmd = executor_command(sitl.offboard_port, rate, params, _config('px4_sitl.yaml'))
         else:
-            sp, lp = free_udp_port(), free_udp_port()
-            sim_log = open(log_dir / f'{tag}_sim.log', 'w')
-            procs.append(subprocess.Popen(
-                sim_command(sp, lp, scenario_name), stdout=sim_log,
-                stderr=subprocess.STDOUT, start_new_session=True))
-            cmd = executor_command(sp, rate, params, _config('sim.yaml'))
-        with open(ex_log, 'w') as f:
-            procs.append(subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT,
-                                          start_new_session=True))
+            cmd = executor_command(procs.start_sim(scenario_name), rate, params,
+                                   _config('sim.yaml'))
+        procs.start('executor', cmd)
         if sitl is not None:
             sitl.wait_ready(120.0)
-        if not obs.wait_state('IDLE', 60.0) or not obs.wait_for_subscriber(15.0):
-            row['detail'] = f'executor not ready: {obs.state_names()}'
+        t0, why = fly_path(obs, path, timeout, ready_timeout=60.0, subscriber_timeout=15.0)
+        if why:
+            row['detail'] = why
             return row
-        t0 = time.monotonic()
-        obs.publish_path(path)
-        obs.wait_state(('LANDED', 'ERROR', 'ABORTED', 'LINK_LOST'), timeout)
         t_end = time.monotonic()
         st = obs.last_state
         row['state'], row['detail'] = (st.state_name, st.detail) if st else ('', '')
@@ -177,12 +161,11 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         row['success'] = bool(row['arrived'] and not row['contact'] and row['state'] == 'LANDED')
         row['track'] = [tuple(round(v, 3) for v in p) for _, p in track[::10]]
     finally:
-        for p in reversed(procs):
-            _stop(p)
+        procs.stop_all()
         if sitl is not None:
             sitl.stop()
         obs.close()
-        row['achieved_rate'] = _rate_stats(ex_log) if ex_log.exists() else math.nan
+        row['achieved_rate'] = procs.setpoint_stats()['achieved']
     return row
 
 
@@ -194,26 +177,24 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
     from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
     from .harness import Observer, executor_command
     obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
+    procs = FlightProcesses(log_dir, tag)
     mocap = estimator == 'mocap'
-    sitl = Px4Sitl(params=MOCAP_PARAMS if mocap else {}, log_path=log_dir / f'{tag}_px4.log',
+    sitl = Px4Sitl(params=MOCAP_PARAMS if mocap else {}, log_path=procs.log('px4'),
                    truth_rate_hz=100.0)
     if mocap:
         sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
-    ex_log = log_dir / f'{tag}_executor.log'
     goal = (0.0, 0.5, 0.5)
     row = {'kind': 'hold', 'autopilot': 'px4-sitl', 'estimator': estimator,
            'seconds': seconds}
-    ex = None
     try:
         sitl.start()
-        with open(ex_log, 'w') as f:
-            ex = subprocess.Popen(executor_command(
-                sitl.offboard_port, 50.0, {'target_system': sitl.system_id,
-                                           'land_at_goal': False}, _config('px4_sitl.yaml')),
-                stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
+        procs.start('executor', executor_command(
+            sitl.offboard_port, 50.0, {'target_system': sitl.system_id, 'land_at_goal': False},
+            _config('px4_sitl.yaml')))
         sitl.wait_ready(120.0)
-        if not obs.wait_state('IDLE', 60.0) or not obs.wait_for_subscriber(15.0):
-            row['detail'] = 'executor not ready'
+        why = executor_ready(obs, 60.0, 15.0)
+        if why:
+            row['detail'] = why
             return row
         obs.publish_path([(0.0, 0.0, 0.5), goal])
         if not obs.wait_state('HOLDING', 120.0):
@@ -231,8 +212,7 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
                    z_range=[min(p[2] for p in truth) - goal[2],
                             max(p[2] for p in truth) - goal[2]])
     finally:
-        if ex is not None:
-            _stop(ex)
+        procs.stop_all()
         sitl.stop()
         obs.close()
     return row

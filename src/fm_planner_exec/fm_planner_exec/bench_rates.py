@@ -26,6 +26,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Sequence
 
 #: The paper's speed test (Section V, Llama-3.1-8B pipeline on the Jetson), SR by rate.
 PAPER_SR = {20: '100 %', 30: '100 %', 40: '100 %', 50: '20 %', 60: '0 %'}
@@ -65,32 +66,112 @@ def _stop(p: subprocess.Popen) -> None:
             p.wait(5)
 
 
+#: The executor states a benchmark flight ends in.
+END_STATES = ('LANDED', 'ERROR', 'ABORTED', 'LINK_LOST')
+
+
+class FlightProcesses:
+    """The processes of one benchmark flight (``bench_rates``, ``bench_px4``).
+
+    Each runs in its own session (a stop reaches its children) with its output in
+    ``<log_dir>/<tag>_<name>.log``; :meth:`stop_all` (or leaving a ``with`` block) stops
+    them, last started first.
+    """
+
+    def __init__(self, log_dir: Path, tag: str):
+        self.log_dir, self.tag = Path(log_dir), tag
+        self.procs: list[subprocess.Popen] = []
+
+    def log(self, name: str) -> Path:
+        return self.log_dir / f'{self.tag}_{name}.log'
+
+    def start(self, name: str, cmd: Sequence[str]) -> subprocess.Popen:
+        # The child keeps its own copy of the log's file descriptor.
+        with open(self.log(name), 'w') as f:
+            p = subprocess.Popen(list(cmd), stdout=f, stderr=subprocess.STDOUT,
+                                 start_new_session=True)
+        self.procs.append(p)
+        return p
+
+    def start_sim(self, scenario: str, speed_factor: float = 1.0,
+                  extra: Sequence[str] = ()) -> int:
+        """Start the embedded simulator (``fm_planner_sim/vehicle``, log ``sim``);
+        returns the UDP port the executor is to send to."""
+        from fm_planner_ros.testing import free_udp_port
+        from .harness import sim_command
+        sp, lp = free_udp_port(), free_udp_port()
+        self.start('sim', sim_command(sp, lp, scenario, speed_factor, extra))
+        return sp
+
+    def setpoint_stats(self) -> dict:
+        """What the executor (log ``executor``) last logged it sent: ``achieved`` rate
+        [Hz], interval ``p50`` / ``p99`` [ms]; NaN without such a line."""
+        out = {'achieved': math.nan, 'p50': math.nan, 'p99': math.nan}
+        log = self.log('executor')
+        if not log.exists():
+            return out
+        stats = re.findall(r'SETPOINT STATS[^:]*: n=(\d+) rate=([\d.]+) Hz p50=([\d.]+) ms '
+                           r'p99=([\d.]+) ms', log.read_text(errors='replace'))
+        if stats:
+            n, r, p50, p99 = stats[-1]
+            out.update(achieved=float(r), p50=float(p50), p99=float(p99))
+        return out
+
+    def stop_all(self) -> None:
+        for p in reversed(self.procs):
+            _stop(p)
+        self.procs.clear()
+
+    def __enter__(self) -> 'FlightProcesses':
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.stop_all()
+
+
+def executor_ready(obs, timeout: float = 30.0, subscriber_timeout: float = 10.0) -> str:
+    """Wait up to ``timeout`` [s] for the executor's IDLE and ``subscriber_timeout`` [s]
+    for its path subscription; '' when ready, else why not."""
+    if not obs.wait_state('IDLE', timeout) or not obs.wait_for_subscriber(subscriber_timeout):
+        return f'executor not ready: {obs.state_names()}'
+    return ''
+
+
+def fly_path(obs, path, timeout: float, ready_timeout: float = 30.0,
+             subscriber_timeout: float = 10.0) -> tuple[float, str]:
+    """Once the executor is ready (:func:`executor_ready`), publish ``path`` and wait up
+    to ``timeout`` [s] for an end state (:data:`END_STATES`). Returns (the
+    ``time.monotonic()`` the path was sent [s], '') or (NaN, why it was not flown)."""
+    why = executor_ready(obs, ready_timeout, subscriber_timeout)
+    if why:
+        return math.nan, why
+    t0 = time.monotonic()
+    obs.publish_path(path)
+    obs.wait_state(END_STATES, timeout)
+    return t0, ''
+
+
 def fly_once(obs_factory, scenario: str, path, rate: float, speed_factor: float,
              params: dict, timeout: float, log_dir: Path, tag: str) -> dict:
-    from fm_planner_ros.testing import free_udp_port, wait_for
-    from .harness import executor_command, sim_command
-    sp, lp = free_udp_port(), free_udp_port()
-    sim_log = open(log_dir / f'{tag}_sim.log', 'w')
-    ex_log_path = log_dir / f'{tag}_executor.log'
-    ex_log = open(ex_log_path, 'w')
+    from fm_planner_ros.testing import wait_for
+    from .harness import executor_command
     extra = ['--clock'] if speed_factor != 1.0 else []
     ex_params = dict(params)
     if speed_factor != 1.0:
         ex_params['use_sim_time'] = True
-    sim = subprocess.Popen(sim_command(sp, lp, scenario, speed_factor, extra), stdout=sim_log,
-                           stderr=subprocess.STDOUT, start_new_session=True)
-    ex = subprocess.Popen(executor_command(sp, rate, ex_params), stdout=ex_log,
-                          stderr=subprocess.STDOUT, start_new_session=True)
-    obs = obs_factory()
+    procs = FlightProcesses(log_dir, tag)
     out = {'scenario': scenario, 'rate': rate, 'success': False, 'act': math.nan,
            'pl': math.nan, 'state': '', 'detail': '', 'track': [], 'p50': math.nan,
            'p99': math.nan, 'achieved': math.nan, 'collision': False}
+    obs = None
     try:
-        if not obs.wait_state('IDLE', 30.0) or not obs.wait_for_subscriber(10.0):
-            out['detail'] = f'executor not ready: {obs.state_names()}'
+        sp = procs.start_sim(scenario, speed_factor, extra)
+        procs.start('executor', executor_command(sp, rate, ex_params))
+        obs = obs_factory()
+        _, why = fly_path(obs, path, timeout)
+        if why:
+            out['detail'] = why
             return out
-        obs.publish_path(path)
-        obs.wait_state(('LANDED', 'ERROR', 'ABORTED', 'LINK_LOST'), timeout)
         wait_for(lambda: obs.report() is not None and obs.report().result != 0, 3.0)
         st = obs.last_state
         rep = obs.report()
@@ -106,16 +187,10 @@ def fly_once(obs_factory, scenario: str, path, rate: float, speed_factor: float,
         if rep is not None and rep.result == 2:
             out['detail'] = f'COLLISION: {rep.detail}'
     finally:
-        _stop(ex)
-        _stop(sim)
-        obs.close()
-        sim_log.close()
-        ex_log.close()
-    stats = re.findall(r'SETPOINT STATS[^:]*: n=(\d+) rate=([\d.]+) Hz p50=([\d.]+) ms '
-                       r'p99=([\d.]+) ms', ex_log_path.read_text(errors='replace'))
-    if stats:
-        n, r, p50, p99 = stats[-1]
-        out.update(achieved=float(r), p50=float(p50), p99=float(p99))
+        procs.stop_all()
+        if obs is not None:
+            obs.close()
+        out.update(procs.setpoint_stats())
     return out
 
 
