@@ -15,7 +15,8 @@ judges from the autopilot's ground truth (SIH's HIL_STATE_QUATERNION; the simula
   the planner's clearance (0.7 m planned; the body touches a box at 0.2 m);
 * landing error: true horizontal distance of the touchdown point from the goal [m];
 * relaunches: after LANDED the path is published again 8 times (as a planner that keeps
-  replanning would): any re-arm or new PRE_STREAM counts;
+  replanning would), once per PX4 heartbeat (on the simulator: per 10 executor state
+  messages, about 1 s): any re-arm or new PRE_STREAM counts;
 * achieved setpoint rate: what the executor measured it sent [Hz].
 
 Results go to ``<out dir>/results.jsonl`` as flights finish (resumable: rows of this
@@ -48,6 +49,11 @@ AUTOPILOTS = ('px4-sitl', 'sim')
 #: Arrival tolerance [m], horizontal: the executors' goal_tolerance on PX4.
 ARRIVAL = 0.5
 BODY_RADIUS = 0.2
+#: After LANDED the path is published again this many times, once per replan period.
+RELAUNCH_REPLANS = 8
+#: The simulator's replan period in executor state messages (state_rate_hz 10 Hz in
+#: config/sim.yaml: about 1 s, the planner's replan period).
+REPLAN_STATE_MESSAGES = 10
 
 
 def polyline_distance(p: Sequence[float], path: Sequence[Sequence[float]]) -> float:
@@ -89,6 +95,20 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
                           if end is not None else math.nan),
         'act': (t_land - t_follow) if t_follow is not None and t_land is not None else math.nan,
     }
+
+
+def _replan_period(obs, sitl, timeout: float = 10.0) -> bool:
+    """One replan period of the relaunch check, as events (a fixed sleep counts the wall
+    clock, which a loaded machine runs ahead of the autopilot's): PX4's next heartbeat
+    (1 Hz of its own time; a re-arm shows in it) or, on the simulator, the executor's
+    next :data:`REPLAN_STATE_MESSAGES` state messages. False when they did not come
+    within ``timeout`` [s]."""
+    from fm_planner_ros.testing import wait_for
+    if sitl is not None:
+        return sitl.wait_beats(1, timeout)
+    with obs.lock:
+        n = len(obs.states)
+    return wait_for(lambda: len(obs.states) >= n + REPLAN_STATE_MESSAGES, timeout)
 
 
 def _config(name: str) -> str:
@@ -141,9 +161,14 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             if sitl is not None:
                 wait_for(lambda: not sitl.armed(), 15.0)
             t_after = time.monotonic()
-            for _ in range(8):
+            for k in range(RELAUNCH_REPLANS):
                 obs.publish_path(path)
-                time.sleep(1.0)     # the planner's replan period, not a wait for an event
+                if not _replan_period(obs, sitl):
+                    row['detail'] += (f'; relaunch check cut short after {k + 1} of '
+                                      f'{RELAUNCH_REPLANS} replans: no '
+                                      + ('PX4 heartbeat' if sitl is not None
+                                         else 'executor state'))
+                    break
             with obs.lock:
                 after = [m.state_name for t, m in obs.states if t > t_after]
             rearmed = sitl is not None and any(b.armed for b in sitl.beats(t_after))
@@ -201,7 +226,10 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
             row['detail'] = f'no hold: {obs.state_names()}'
             return row
         t0 = time.monotonic()
-        time.sleep(seconds)     # the measurement window itself
+        # The measurement window in PX4's own time (its 1 Hz heartbeats), not a sleep.
+        if not sitl.wait_beats(round(seconds), 3.0 * seconds + 10.0):
+            row['detail'] = f'PX4 heartbeat lost during the hold: {sitl.log_tail(300)}'
+            return row
         truth = [s.position for s in sitl.truth_track(t0)]
         with obs.lock:
             est = [p for t, p, _ in obs.vehicle_poses if t >= t0]
