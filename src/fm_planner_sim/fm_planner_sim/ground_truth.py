@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from enum import IntEnum
-from typing import Optional, Sequence
+from typing import Any, Mapping, Optional, Sequence
 
 from fm_planner_core.geometry import Bounds, Box, CollisionChecker
 
@@ -77,6 +77,10 @@ class GroundTruth:
         timeout: TIMEOUT when not arrived this long after take-off [s] (0 = never).
     """
 
+    #: The simulator config's ``ground_truth`` keys (config/sim.yaml) and their types.
+    CONFIG_KEYS = {'vehicle_radius': float, 'arrival_tolerance': float, 'arrival_mode': str,
+                   'bounds_are_walls': bool, 'bounds_tolerance': float, 'timeout': float}
+
     def __init__(self, obstacles: Sequence[Box], goal: Optional[Sequence[float]] = None,
                  bounds: Optional[Bounds] = None, vehicle_radius: float = 0.2,
                  arrival_tolerance: float = 0.3, arrival_mode: str = 'xy',
@@ -107,6 +111,19 @@ class GroundTruth:
         self._last: Optional[tuple[float, float, float]] = None
         self._report = Report()
         self.now = 0.0
+
+    @classmethod
+    def from_config(cls, section: Mapping[str, Any], scenario,
+                    bounds: Optional[Bounds] = None, **overrides) -> 'GroundTruth':
+        """The judge of ``scenario`` (a :class:`fm_planner_core.scenarios.Scenario`: its
+        true boxes, goal and bounds) with the settings of a simulator config's
+        ``ground_truth`` ``section`` (:data:`CONFIG_KEYS`). ``bounds`` replaces the
+        scenario's; ``overrides`` (constructor keywords, e.g. ``arrival_tolerance``)
+        replace the section's values."""
+        kw = {k: conv(section[k]) for k, conv in cls.CONFIG_KEYS.items()}
+        kw.update(overrides)
+        return cls(scenario.obstacles, scenario.goal,
+                   scenario.bounds if bounds is None else bounds, **kw)
 
     @property
     def report(self) -> Report:

@@ -179,10 +179,8 @@ def main(argv: Optional[list[str]] = None) -> int:
     obst_pub = node.create_publisher(ObstacleArray, 'sim/obstacles', latched)
     obst_pub.publish(obstacle_array_msg(scenario.obstacles, frame,
                                         node.get_clock().now().to_msg()))
-    judge = GroundTruth(scenario.obstacles, scenario.goal, judged_bounds(scenario.bounds),
-                        float(gt['vehicle_radius']), float(a.arrival_tolerance),
-                        str(gt['arrival_mode']), bool(gt['bounds_are_walls']),
-                        float(gt['bounds_tolerance']), timeout=float(gt['timeout']))
+    judge = GroundTruth.from_config(gt, scenario, bounds=judged_bounds(scenario.bounds),
+                                    arrival_tolerance=float(a.arrival_tolerance))
     mocap = MocapEmulator(a.mocap_noise) if a.estimator == 'mocap' else None
     truth_pub = TruthPublisher(node, frame, a.pose_rate, mocap)
     lock = threading.Lock()

@@ -149,12 +149,7 @@ class Simulator:
         self.quad = Quadrotor(DynamicsParams.from_dict(cfg['dynamics']),
                               enu_to_ned(self.start_enu),
                               math.radians(float(sim['start_yaw_deg'])))
-        gt = cfg['ground_truth']
-        self.truth = GroundTruth(self.scenario.obstacles, self.scenario.goal,
-                                 self.scenario.bounds, float(gt['vehicle_radius']),
-                                 float(gt['arrival_tolerance']), str(gt['arrival_mode']),
-                                 bool(gt['bounds_are_walls']), float(gt['bounds_tolerance']),
-                                 timeout=float(gt['timeout']))
+        self.truth = GroundTruth.from_config(cfg['ground_truth'], self.scenario)
         link = cfg['link']
         self.link = MavlinkLink(str(link['host']), int(link['send_port']),
                                 int(link['listen_port']), str(link['bind_address']),

@@ -86,3 +86,20 @@ def test_bad_arguments():
         GroundTruth([], arrival_tolerance=0.0)
     with pytest.raises(ValueError):
         GroundTruth([], arrival_mode='z')
+
+
+def test_from_config_takes_every_key_of_the_simulators_section_and_the_overrides():
+    from fm_planner_sim.vehicle import DEFAULTS, default_config_path, load_config
+    # Every key the simulator's config has reaches the judge (none silently ignored).
+    assert set(DEFAULTS['ground_truth']) == set(GroundTruth.CONFIG_KEYS)
+    s = load_scenario('s2')
+    section = {'vehicle_radius': 0.25, 'arrival_tolerance': 0.4, 'arrival_mode': 'xyz',
+               'bounds_are_walls': False, 'bounds_tolerance': 0.2, 'timeout': 30.0}
+    gt = GroundTruth.from_config(section, s)
+    assert (gt.obstacles, gt.goal, gt.bounds) == (tuple(s.obstacles), tuple(s.goal), s.bounds)
+    assert (gt.radius, gt.tol, gt.mode, gt.walls, gt.bounds_tol, gt.timeout) == \
+        (0.25, 0.4, 'xyz', False, 0.2, 30.0)
+    low = Bounds(zmin=-0.6)
+    gt = GroundTruth.from_config(load_config(default_config_path())['ground_truth'], s,
+                                 bounds=low, arrival_tolerance=0.5)
+    assert gt.bounds == low and gt.tol == 0.5 and gt.radius == 0.2 and gt.walls
