@@ -48,7 +48,6 @@ from .bench_rates import FlightProcesses, executor_ready, fly_path, plan, plot_t
 AUTOPILOTS = ('px4-sitl', 'sim')
 #: Arrival tolerance [m], horizontal: the executors' goal_tolerance on PX4.
 ARRIVAL = 0.5
-BODY_RADIUS = 0.2
 #: After LANDED the path is published again this many times, once per replan period.
 RELAUNCH_REPLANS = 8
 #: The simulator's replan period in executor state messages (state_rate_hz 10 Hz in
@@ -67,12 +66,13 @@ def polyline_distance(p: Sequence[float], path: Sequence[Sequence[float]]) -> fl
 def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
                    states: Sequence[tuple[float, str]], path, scenario) -> dict:
     """Judge one flight from its true track [(time [s], map ENU [m])] and the executor's
-    state changes [(time [s], name)] (pure; same clock for both)."""
-    from fm_planner_sim.ground_truth import GroundTruth, Outcome
-    from fm_planner_sim.px4_vehicle import judged_bounds
-    judge = GroundTruth(scenario.obstacles, scenario.goal, judged_bounds(scenario.bounds),
-                        BODY_RADIUS,
-                        ARRIVAL, 'xy', True, 0.1)
+    state changes [(time [s], name)] (same clock for both; no I/O but reading
+    config/sim.yaml)."""
+    from fm_planner_sim.ground_truth import Outcome
+    from fm_planner_sim.px4_vehicle import px4_judge
+    from fm_planner_sim.vehicle import default_config_path, load_config
+    # px4_vehicle's judge with config/sim.yaml (body radius 0.2 m, floor lowered).
+    judge = px4_judge(scenario, load_config(default_config_path())['ground_truth'], ARRIVAL)
     collided = arrived = False
     for t, p in track:
         rep = judge.update(t, p)
@@ -89,7 +89,7 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     return {
         'arrived': arrived, 'contact': collided,
         # Centre to box surface, as the planner's clearance (0.7 m planned).
-        'min_clearance': judge.report.min_clearance + BODY_RADIUS,
+        'min_clearance': judge.report.min_clearance + judge.radius,
         'max_deviation': max(dev) if dev else math.nan,
         'landing_error': (math.hypot(end[0] - scenario.goal[0], end[1] - scenario.goal[1])
                           if end is not None else math.nan),

@@ -54,6 +54,14 @@ def judged_bounds(bounds):
     return dataclasses.replace(bounds, zmin=bounds.zmin - FLOOR_SLACK)
 
 
+def px4_judge(scenario, section, arrival_tolerance: float) -> GroundTruth:
+    """How a flight on PX4 SITL is judged (this node's ``sim/report``, ``bench_px4``):
+    the simulator config's ``ground_truth`` ``section`` against ``scenario`` with the
+    floor lowered (:func:`judged_bounds`), arrived within ``arrival_tolerance`` [m]."""
+    return GroundTruth.from_config(section, scenario, bounds=judged_bounds(scenario.bounds),
+                                   arrival_tolerance=float(arrival_tolerance))
+
+
 class MocapEmulator:
     """Motion capture from ground truth: the true pose plus seeded white noise [m].
 
@@ -179,8 +187,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     obst_pub = node.create_publisher(ObstacleArray, 'sim/obstacles', latched)
     obst_pub.publish(obstacle_array_msg(scenario.obstacles, frame,
                                         node.get_clock().now().to_msg()))
-    judge = GroundTruth.from_config(gt, scenario, bounds=judged_bounds(scenario.bounds),
-                                    arrival_tolerance=float(a.arrival_tolerance))
+    judge = px4_judge(scenario, gt, a.arrival_tolerance)
     mocap = MocapEmulator(a.mocap_noise) if a.estimator == 'mocap' else None
     truth_pub = TruthPublisher(node, frame, a.pose_rate, mocap)
     lock = threading.Lock()
