@@ -15,7 +15,8 @@ judges from the autopilot's ground truth (SIH's HIL_STATE_QUATERNION; the simula
   the planner's clearance (0.7 m planned; the body touches a box at 0.2 m);
 * landing error: true horizontal distance of the touchdown point from the goal [m];
 * relaunches: after LANDED the path is published again 8 times (as a planner that keeps
-  replanning would): any re-arm or new PRE_STREAM counts;
+  replanning would), once per PX4 heartbeat (on the simulator: per 10 executor state
+  messages, about 1 s): any re-arm or new PRE_STREAM counts;
 * achieved setpoint rate: what the executor measured it sent [Hz].
 
 Results go to ``<out dir>/results.jsonl`` as flights finish (resumable: rows of this
@@ -36,7 +37,6 @@ import platform
 import re
 import shlex
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
@@ -44,12 +44,16 @@ from pathlib import Path
 from typing import Sequence
 
 from fm_planner_ros.runtime import ensure_ros_domain
-from .bench_rates import _stop, plan, plot_tracks
+from .bench_rates import FlightProcesses, executor_ready, fly_path, plan, plot_tracks
 
 AUTOPILOTS = ('px4-sitl', 'sim')
 #: Arrival tolerance [m], horizontal: the executors' goal_tolerance on PX4.
 ARRIVAL = 0.5
-BODY_RADIUS = 0.2
+#: After LANDED the path is published again this many times, once per replan period.
+RELAUNCH_REPLANS = 8
+#: The simulator's replan period in executor state messages (state_rate_hz 10 Hz in
+#: config/sim.yaml: about 1 s, the planner's replan period).
+REPLAN_STATE_MESSAGES = 10
 
 
 def polyline_distance(p: Sequence[float], path: Sequence[Sequence[float]]) -> float:
@@ -63,12 +67,13 @@ def polyline_distance(p: Sequence[float], path: Sequence[Sequence[float]]) -> fl
 def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
                    states: Sequence[tuple[float, str]], path, scenario) -> dict:
     """Judge one flight from its true track [(time [s], map ENU [m])] and the executor's
-    state changes [(time [s], name)] (pure; same clock for both)."""
-    from fm_planner_sim.ground_truth import GroundTruth, Outcome
-    from fm_planner_sim.px4_vehicle import judged_bounds
-    judge = GroundTruth(scenario.obstacles, scenario.goal, judged_bounds(scenario.bounds),
-                        BODY_RADIUS,
-                        ARRIVAL, 'xy', True, 0.1)
+    state changes [(time [s], name)] (same clock for both; no I/O but reading
+    config/sim.yaml)."""
+    from fm_planner_sim.ground_truth import Outcome
+    from fm_planner_sim.px4_vehicle import px4_judge
+    from fm_planner_sim.vehicle import default_config_path, load_config
+    # px4_vehicle's judge with config/sim.yaml (body radius 0.2 m, floor lowered).
+    judge = px4_judge(scenario, load_config(default_config_path())['ground_truth'], ARRIVAL)
     collided = arrived = False
     for t, p in track:
         rep = judge.update(t, p)
@@ -85,7 +90,7 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     return {
         'arrived': arrived, 'contact': collided,
         # Centre to box surface, as the planner's clearance (0.7 m planned).
-        'min_clearance': judge.report.min_clearance + BODY_RADIUS,
+        'min_clearance': judge.report.min_clearance + judge.radius,
         'max_deviation': max(dev) if dev else math.nan,
         'landing_error': (math.hypot(end[0] - scenario.goal[0], end[1] - scenario.goal[1])
                           if end is not None else math.nan),
@@ -93,10 +98,18 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     }
 
 
-def _rate_stats(log: Path) -> float:
-    stats = re.findall(r'SETPOINT STATS[^:]*: n=(\d+) rate=([\d.]+) Hz',
-                       log.read_text(errors='replace'))
-    return float(stats[-1][1]) if stats else math.nan
+def _replan_period(obs, sitl, timeout: float = 10.0) -> bool:
+    """One replan period of the relaunch check, as events (a fixed sleep counts the wall
+    clock, which a loaded machine runs ahead of the autopilot's): PX4's next heartbeat
+    (1 Hz of its own time; a re-arm shows in it) or, on the simulator, the executor's
+    next :data:`REPLAN_STATE_MESSAGES` state messages. False when they did not come
+    within ``timeout`` [s]."""
+    from fm_planner_ros.testing import wait_for
+    if sitl is not None:
+        return sitl.wait_beats(1, timeout)
+    with obs.lock:
+        n = len(obs.states)
+    return wait_for(lambda: len(obs.states) >= n + REPLAN_STATE_MESSAGES, timeout)
 
 
 def _config(name: str) -> str:
@@ -108,23 +121,22 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         log_dir: Path, tag: str) -> dict:
     """One flight; returns its result row (without provenance)."""
     from fm_planner_core.scenarios import load_scenario
-    from fm_planner_ros.testing import free_udp_port, wait_for
-    from .harness import Observer, executor_command, sim_command
+    from fm_planner_ros.testing import wait_for
+    from .harness import Observer, executor_command
     sc = load_scenario(scenario_name)
     b = sc.bounds
     start = (float(path[0][0]), float(path[0][1]), 0.0)
     params = {'geofence.x': f'[{b.xmin - 0.5}, {b.xmax + 0.5}]',
               'geofence.y': f'[{b.ymin - 0.5}, {b.ymax + 0.5}]'}
     obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
-    ex_log = log_dir / f'{tag}_executor.log'
-    procs, sitl = [], None
+    procs, sitl = FlightProcesses(log_dir, tag), None
     row = {'autopilot': autopilot, 'scenario': scenario_name, 'rate': rate, 'state': '',
            'detail': ''}
     try:
         if autopilot == 'px4-sitl':
             from fm_planner_sim.px4_sitl import MOCAP_PARAMS, Px4Sitl
             from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
-            sitl = Px4Sitl(params=MOCAP_PARAMS, log_path=log_dir / f'{tag}_px4.log',
+            sitl = Px4Sitl(params=MOCAP_PARAMS, log_path=procs.log('px4'),
                            origin_enu=start, truth_rate_hz=100.0)
             sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
             sitl.start()
@@ -133,23 +145,15 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             params['local_origin_enu'] = f'[{start[0]}, {start[1]}, 0.0]'
             cmd = executor_command(sitl.offboard_port, rate, params, _config('px4_sitl.yaml'))
         else:
-            sp, lp = free_udp_port(), free_udp_port()
-            sim_log = open(log_dir / f'{tag}_sim.log', 'w')
-            procs.append(subprocess.Popen(
-                sim_command(sp, lp, scenario_name), stdout=sim_log,
-                stderr=subprocess.STDOUT, start_new_session=True))
-            cmd = executor_command(sp, rate, params, _config('sim.yaml'))
-        with open(ex_log, 'w') as f:
-            procs.append(subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT,
-                                          start_new_session=True))
+            cmd = executor_command(procs.start_sim(scenario_name), rate, params,
+                                   _config('sim.yaml'))
+        procs.start('executor', cmd)
         if sitl is not None:
             sitl.wait_ready(120.0)
-        if not obs.wait_state('IDLE', 60.0) or not obs.wait_for_subscriber(15.0):
-            row['detail'] = f'executor not ready: {obs.state_names()}'
+        t0, why = fly_path(obs, path, timeout, ready_timeout=60.0, subscriber_timeout=15.0)
+        if why:
+            row['detail'] = why
             return row
-        t0 = time.monotonic()
-        obs.publish_path(path)
-        obs.wait_state(('LANDED', 'ERROR', 'ABORTED', 'LINK_LOST'), timeout)
         t_end = time.monotonic()
         st = obs.last_state
         row['state'], row['detail'] = (st.state_name, st.detail) if st else ('', '')
@@ -158,9 +162,14 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             if sitl is not None:
                 wait_for(lambda: not sitl.armed(), 15.0)
             t_after = time.monotonic()
-            for _ in range(8):
+            for k in range(RELAUNCH_REPLANS):
                 obs.publish_path(path)
-                time.sleep(1.0)     # the planner's replan period, not a wait for an event
+                if not _replan_period(obs, sitl):
+                    row['detail'] += (f'; relaunch check cut short after {k + 1} of '
+                                      f'{RELAUNCH_REPLANS} replans: no '
+                                      + ('PX4 heartbeat' if sitl is not None
+                                         else 'executor state'))
+                    break
             with obs.lock:
                 after = [m.state_name for t, m in obs.states if t > t_after]
             rearmed = sitl is not None and any(b.armed for b in sitl.beats(t_after))
@@ -178,12 +187,11 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         row['success'] = bool(row['arrived'] and not row['contact'] and row['state'] == 'LANDED')
         row['track'] = [tuple(round(v, 3) for v in p) for _, p in track[::10]]
     finally:
-        for p in reversed(procs):
-            _stop(p)
+        procs.stop_all()
         if sitl is not None:
             sitl.stop()
         obs.close()
-        row['achieved_rate'] = _rate_stats(ex_log) if ex_log.exists() else math.nan
+        row['achieved_rate'] = procs.setpoint_stats()['achieved']
     return row
 
 
@@ -195,33 +203,34 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
     from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
     from .harness import Observer, executor_command
     obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
+    procs = FlightProcesses(log_dir, tag)
     mocap = estimator == 'mocap'
-    sitl = Px4Sitl(params=MOCAP_PARAMS if mocap else {}, log_path=log_dir / f'{tag}_px4.log',
+    sitl = Px4Sitl(params=MOCAP_PARAMS if mocap else {}, log_path=procs.log('px4'),
                    truth_rate_hz=100.0)
     if mocap:
         sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
-    ex_log = log_dir / f'{tag}_executor.log'
     goal = (0.0, 0.5, 0.5)
     row = {'kind': 'hold', 'autopilot': 'px4-sitl', 'estimator': estimator,
            'seconds': seconds}
-    ex = None
     try:
         sitl.start()
-        with open(ex_log, 'w') as f:
-            ex = subprocess.Popen(executor_command(
-                sitl.offboard_port, 50.0, {'target_system': sitl.system_id,
-                                           'land_at_goal': False}, _config('px4_sitl.yaml')),
-                stdout=f, stderr=subprocess.STDOUT, start_new_session=True)
+        procs.start('executor', executor_command(
+            sitl.offboard_port, 50.0, {'target_system': sitl.system_id, 'land_at_goal': False},
+            _config('px4_sitl.yaml')))
         sitl.wait_ready(120.0)
-        if not obs.wait_state('IDLE', 60.0) or not obs.wait_for_subscriber(15.0):
-            row['detail'] = 'executor not ready'
+        why = executor_ready(obs, 60.0, 15.0)
+        if why:
+            row['detail'] = why
             return row
         obs.publish_path([(0.0, 0.0, 0.5), goal])
         if not obs.wait_state('HOLDING', 120.0):
             row['detail'] = f'no hold: {obs.state_names()}'
             return row
         t0 = time.monotonic()
-        time.sleep(seconds)     # the measurement window itself
+        # The measurement window in PX4's own time (its 1 Hz heartbeats), not a sleep.
+        if not sitl.wait_beats(round(seconds), 3.0 * seconds + 10.0):
+            row['detail'] = f'PX4 heartbeat lost during the hold: {sitl.log_tail(300)}'
+            return row
         truth = [s.position for s in sitl.truth_track(t0)]
         with obs.lock:
             est = [p for t, p, _ in obs.vehicle_poses if t >= t0]
@@ -232,8 +241,7 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
                    z_range=[min(p[2] for p in truth) - goal[2],
                             max(p[2] for p in truth) - goal[2]])
     finally:
-        if ex is not None:
-            _stop(ex)
+        procs.stop_all()
         sitl.stop()
         obs.close()
     return row
