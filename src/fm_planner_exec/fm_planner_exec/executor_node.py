@@ -232,12 +232,7 @@ class ExecutorNode(Node):
         reliable = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                               durability=DurabilityPolicy.VOLATILE,
                               history=HistoryPolicy.KEEP_LAST)
-        # Obstacles are a state: transient-local receives a latched set (ground truth, a
-        # map) however late we start, and still matches the detector's volatile writer.
-        obstacles_qos = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
-                                   durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                                   history=HistoryPolicy.KEEP_LAST)
-        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, obstacles_qos,
+        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, reliable,
                                  callback_group=self._obstacle_group)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, reliable,
                                  callback_group=self._io_group)

@@ -8,8 +8,7 @@ latest-wins inputs and decides replans with
 group ``fm_planner.planners``).
 
 Topics (relative names):
-    sub ``obstacles`` (fm_planner_msgs/ObstacleArray, reliable, transient-local): the
-        latest set, used
+    sub ``obstacles`` (fm_planner_msgs/ObstacleArray, reliable): the latest set, used
         by ``use_latest_obstacles`` and for replanning.
     sub ``goal_pose`` (PoseStamped, reliable; RViz "2D Goal Pose"): plan from the
         latest ``vehicle/pose`` and publish ``planned_path``; replan it when newer
@@ -60,12 +59,6 @@ REPORTS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                      history=HistoryPolicy.KEEP_LAST)
 RELIABLE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST)
-#: Obstacles are a state, not events: transient-local so that a latched set (the
-#: simulator's ground truth, a map server) arrives however late we start; a volatile
-#: publisher (the detector) still matches.
-OBSTACLES = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.TRANSIENT_LOCAL,
-                       history=HistoryPolicy.KEEP_LAST)
 
 
 class PlannerServer(Node):
@@ -104,7 +97,7 @@ class PlannerServer(Node):
         self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
                                        callback_group=MutuallyExclusiveCallbackGroup())
         inputs = MutuallyExclusiveCallbackGroup()
-        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, OBSTACLES,
+        self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, RELIABLE,
                                  callback_group=inputs)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE,
                                  callback_group=inputs)

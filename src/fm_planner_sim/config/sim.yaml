@@ -22,6 +22,9 @@ sim:
   position_noise_tau: 2.0   # its time constant [s]
   seed: 0                   # --seed: drift RNG seed
   max_lag_s: 0.1            # when the CPU can't keep up, sim time slows instead of bursting
+  lockstep: false           # --lockstep: wait for the executor's ticks and the planner (README)
+  lockstep_timeout_s: 10.0  # wall time a silent executor is waited for before going on
+  lockstep_planner_timeout_s: 120.0  # same for a planner that stays busy
 
 telemetry:                  # stream rates [Hz]; 0 disables (PX4 onboard link in comments)
   heartbeat: 1.0            # 1 Hz
@@ -88,3 +91,4 @@ ros:                        # only without --no-ros
   report_rate_hz: 2.0       # sim/report (latched), also sent at once on a change
   clock_rate_hz: 250.0      # /clock with --clock
   clock: false              # --clock
+  obstacles_rate_hz: 1.0    # sim/obstacles (latched) is sent again at this rate (volatile readers)

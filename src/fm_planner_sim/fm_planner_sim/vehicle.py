@@ -57,7 +57,8 @@ DEFAULTS: dict = {
     'ground_truth': {'vehicle_radius': 0.2, 'arrival_tolerance': 0.3, 'arrival_mode': 'xy',
                      'bounds_are_walls': True, 'bounds_tolerance': 0.1, 'timeout': 0.0},
     'ros': {'node_name': 'sim_vehicle', 'frame_id': 'map', 'pose_rate_hz': 50.0,
-            'report_rate_hz': 2.0, 'clock_rate_hz': 250.0, 'clock': False},
+            'report_rate_hz': 2.0, 'clock_rate_hz': 250.0, 'clock': False,
+            'obstacles_rate_hz': 1.0},
 }
 
 
@@ -322,7 +323,11 @@ class RosBridge:
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
         self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
                         'report': 1.0 / float(rc['report_rate_hz']),
-                        'clock': 1.0 / float(rc['clock_rate_hz'])}
+                        'clock': 1.0 / float(rc['clock_rate_hz']),
+                        # Latched, and again at this rate: subscribers with volatile QoS
+                        # (the planner and executor on `obstacles`, remapped to it for
+                        # ground-truth missions) miss a message sent before they matched.
+                        'obstacles': 1.0 / float(rc['obstacles_rate_hz'])}
         self.next = {k: 0.0 for k in self.periods}
         self.obst_pub.publish(obstacle_array_msg(sim.scenario.obstacles, self.frame,
                                                  self._stamp()))
@@ -375,6 +380,9 @@ class RosBridge:
             self.pose_pub.publish(pose_msg(pos, quat, self.frame, self._stamp()))
         if self._due('report'):
             self.publish_report(self.sim.truth.report)
+        if self._due('obstacles'):
+            self.obst_pub.publish(obstacle_array_msg(self.sim.scenario.obstacles, self.frame,
+                                                     self._stamp()))
 
     def close(self) -> None:
         try:
