@@ -280,6 +280,13 @@ class _Pending:
 #: States in which the controller has the vehicle in OFFBOARD and must stream.
 _FLYING = (State.TAKEOFF, State.FOLLOWING, State.HOLDING)
 
+#: A new path that starts farther than this from the flying vehicle [m] (planned from
+#: where it was while it kept moving: braking, a slow planner) is flown from where the
+#: vehicle is: its position is prepended, so the way onto the path is checked and
+#: monitored like the rest of it. Joining the path at its nearest point instead once cut
+#: an obstacle's corner (safety benchmark, random_30022: 1 mm contact).
+JOIN_TOLERANCE = 0.3
+
 
 class OffboardController:
     """The executor's decision logic; see the module docstring."""
@@ -353,6 +360,12 @@ class OffboardController:
         """
         try:
             path = validate_path(points, self.config.geofence, frame_id, self.config.frame_id)
+            here = self._last_position
+            if self.state in (State.FOLLOWING, State.HOLDING) and here is not None \
+                    and math.dist(here, path[0]) > JOIN_TOLERANCE:
+                self._log('info', f'path starts {math.dist(here, path[0]):.2f} m from the '
+                                  'vehicle: flown from where the vehicle is')
+                path = [tuple(float(v) for v in here)] + list(path)
             threshold = None
             if self.monitor is not None:
                 threshold, why = self.monitor.check_new_path(path, self._last_position)

@@ -297,3 +297,31 @@ def test_geofence_shrunk_by_the_body_radius():
     assert f.clamp((5.0, 0.0, 0.0)) == (3.3, 0.0, 0.2)
     with pytest.raises(ValueError):
         Geofence((0.0, 0.3), (0.0, 1.0), (0.0, 1.0)).shrunk(0.2)
+
+
+# -- the way onto a new path ---------------------------------------------------------------
+
+def test_a_path_planned_from_where_the_vehicle_was_is_flown_from_where_it_is():
+    """random_30022: a replan took 2.5 s while the vehicle braked 2 m on; joining the new
+    path at its nearest point cut the corner of a box (1 mm contact). The way from the
+    vehicle onto the path is now part of the path: checked, and flown as checked."""
+    fake, mon, ctrl = _rig()
+    ctrl.set_path(LINE)
+    _fly_to(ctrl, fake, -2.0)
+    here = tuple(float(v) for v in fake.pos)
+    # A path planned from 2 m back, that dog-legs east around nothing.
+    stale = [(0.0, here[1] - 2.0, 1.0), (2.0, here[1] - 2.0, 1.0), (2.0, 8.0, 1.0)]
+    ctrl.set_path(stale)
+    assert ctrl.path[0] == pytest.approx(here) and ctrl.path[1:] == stale
+    # With a box across the way back to the planned start, the path is refused: the
+    # vehicle holds for a path from where it is.
+    box = Box((0.0, here[1] - 1.0, 1.0), (0.6, 0.4, 1.0), id='behind')
+    mon.set_obstacles(fake.t, [box])
+    with pytest.raises(PathRejected) as err:
+        ctrl.set_path(stale)
+    assert err.value.reason == RejectReason.UNSAFE and "'behind'" in str(err.value)
+    # A path that starts where the vehicle is is flown as it is.
+    mon.set_obstacles(fake.t, [])
+    fresh = [here, (2.0, here[1] + 1.0, 1.0)]
+    ctrl.set_path(fresh)
+    assert ctrl.path == [tuple(p) for p in fresh]
