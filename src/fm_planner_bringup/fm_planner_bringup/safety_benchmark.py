@@ -179,6 +179,9 @@ def main(argv=None) -> int:
             print(f'[{i + 1}/{len(trials)}] {t.condition} {Path(t.scenario).stem} ...',
                   end=' ', flush=True)
             r = fly(t, args, out, prov)
+            if r['outcome'] == 'INTERRUPTED':   # Ctrl-C / SIGTERM: stop, don't record
+                print('interrupted; flown trials are kept, rerun to resume', flush=True)
+                break
             results[t.key] = r
             with path.open('a') as f:
                 f.write(json.dumps(r) + '\n')
