@@ -246,8 +246,8 @@ class ExecutorNode(Node):
                             callback_group=self._io_group)
 
         self._period = 1.0 / p['setpoint_rate_hz']
-        self._lockstep = bool(p['lockstep'])
-        if self._lockstep and not self.get_parameter('use_sim_time').value:
+        self.lockstep = bool(p['lockstep'])
+        if self.lockstep and not self.get_parameter('use_sim_time').value:
             self.get_logger().warning('lockstep is on but use_sim_time is off: acks carry '
                                       'wall-clock times the simulator cannot use')
         self._last_out = None
@@ -398,7 +398,7 @@ class ExecutorNode(Node):
             pos, yaw, vel = self.frame.setpoint_to_local(out.setpoint)
             if self.link.send_setpoint(pos, yaw, vel):
                 self._sent_times.append(now)
-        if self._lockstep:
+        if self.lockstep:
             # The tick's commands and setpoint are on the wire: let sim time run up to
             # the next tick (rcl already scheduled it when this callback began).
             left = self._sp_timer.time_until_next_call()
@@ -614,7 +614,10 @@ class ExecutorNode(Node):
 
 
 def main(args=None):
-    return run_node(ExecutorNode, 'executor', args=args, threads=4,
+    # In lockstep every callback runs on one thread, in arrival order: deterministic,
+    # and a sim-time tick is not woken late by the multi-threaded executor.
+    return run_node(ExecutorNode, 'executor', args=args,
+                    threads=lambda node: 1 if node.lockstep else 4,
                     fatal=(ValueError, LinkError))
 
 

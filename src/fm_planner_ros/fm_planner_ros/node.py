@@ -12,7 +12,8 @@ from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
                              SingleThreadedExecutor)
 
 
-def run_node(factory: Callable[[], object], name: str, args=None, threads: int = 1,
+def run_node(factory: Callable[[], object], name: str, args=None,
+             threads: int | Callable[[object], int] = 1,
              fatal: tuple[type[BaseException], ...] = (ValueError,),
              on_exit: Callable[[object], int | None] | None = None,
              until: Callable[[object], bool] | None = None) -> int:
@@ -23,7 +24,10 @@ def run_node(factory: Callable[[], object], name: str, args=None, threads: int =
         name: the node's name, for the start-up error line.
         args: command-line arguments (``--ros-args ...``); None = ``sys.argv``.
         threads: executor threads; 1 = a single-threaded executor. Nodes whose
-            callback groups must not block each other use several.
+            callback groups must not block each other use several. A callable is asked
+            with the built node (e.g. the executor in lockstep: one thread, since
+            rclpy's multi-threaded executor wakes a sim-time timer up to tens of ms
+            late, 4.3 ms median / 63 ms p90 against 0.9 / 1.2 ms single-threaded).
         fatal: exceptions of the factory that mean "bad configuration": reported in
             one line, exit status 2 or the exception's int ``code`` (anything else
             propagates with its traceback).
@@ -44,7 +48,8 @@ def run_node(factory: Callable[[], object], name: str, args=None, threads: int =
         rclpy.try_shutdown()
         code = getattr(exc, 'code', 2)
         return code if isinstance(code, int) and code > 0 else 2
-    executor = MultiThreadedExecutor(num_threads=threads) if threads > 1 \
+    n_threads = threads(node) if callable(threads) else threads
+    executor = MultiThreadedExecutor(num_threads=n_threads) if n_threads > 1 \
         else SingleThreadedExecutor()
     executor.add_node(node)
     code = 0
