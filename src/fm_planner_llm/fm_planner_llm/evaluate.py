@@ -51,7 +51,6 @@ import os
 import platform
 import shlex
 import statistics
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -59,6 +58,7 @@ from typing import Any
 
 from fm_planner_core.planning import PlanningProblem, create_planner, run_planner
 from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_scenario
+from fm_planner_core.provenance import git_commit
 
 from .constrained import DECODINGS
 from .dataset import EVAL_SEED_BASE, OOD_SEED_BASE, VAL_SEED_BASE
@@ -191,19 +191,6 @@ def rounds_table(results: dict) -> str:
             '|---|---|---|---|\n' + '\n'.join(lines) + '\n')
 
 
-def git_commit() -> str:
-    """HEAD of the checkout this module runs from (``+dirty`` with uncommitted changes)."""
-    here = Path(__file__).resolve().parent
-    try:
-        sha = subprocess.run(['git', 'rev-parse', 'HEAD'], cwd=here, capture_output=True,
-                             text=True, check=True).stdout.strip()
-        dirty = subprocess.run(['git', 'status', '--porcelain', '--untracked-files=no'],
-                               cwd=here, capture_output=True, text=True).stdout.strip()
-        return sha + ('+dirty' if dirty else '')
-    except (OSError, subprocess.CalledProcessError):
-        return 'unknown'
-
-
 def _row(planner: str, decoding: str, group: str, name: str, k: int, res, ref: float
          ) -> dict:
     rep = res.report
@@ -242,7 +229,8 @@ def run(args) -> dict:
     from tqdm import tqdm
 
     from .backends.local import DEFAULT_MODEL_DIR, weights_sha256
-    commit = git_commit()  # the code measured: at the start (edits during a run don't count)
+    # The code measured: at the start (edits during a run don't count).
+    commit = git_commit(Path(__file__).resolve().parent)
     model_dir = Path(args.model or DEFAULT_MODEL_DIR)
     sha = weights_sha256(model_dir)
     first_seed = VAL_SEED_BASE if args.validation else EVAL_SEED_BASE
