@@ -68,3 +68,30 @@ def test_missions_started_in_the_same_second_get_their_own_run_directory(tmp_pat
     from fm_planner_bringup.mission import new_run_dir
     dirs = {new_run_dir(tmp_path) for _ in range(5)}
     assert len(dirs) == 5 and all(d.is_dir() and d.parent == tmp_path for d in dirs)
+
+
+def test_a_ground_truth_lockstep_mission_has_no_camera_and_reads_sim_obstacles(tmp_path):
+    import yaml
+    from fm_planner_bringup.mission import MissionOptions, build_processes
+    specs, info = build_processes(MissionOptions(scenario='s1', obstacles='ground_truth',
+                                                 lockstep=True, speed_factor=20.0,
+                                                 record=False), tmp_path)
+    by = {s.name: s for s in specs}
+    assert set(by) == {'vehicle', 'planner', 'executor'}
+    assert '--lockstep' in by['vehicle'].cmd and '--clock' in by['vehicle'].cmd
+    for node in ('planner', 'executor'):
+        cmd = by[node].cmd
+        assert cmd[cmd.index('-r') + 1] == 'obstacles:=sim/obstacles'
+    params = yaml.safe_load((tmp_path / 'mission_params.yaml').read_text())
+    ex = params['executor']['ros__parameters']
+    assert ex['lockstep'] is True and ex['perception'] == 'known_map' and ex['use_sim_time']
+    assert info['obstacles_topic'] == 'sim/obstacles' and info['use_sim_time']
+
+
+def test_lockstep_needs_the_embedded_simulator(tmp_path):
+    import pytest
+    from fm_planner_bringup.mission import MissionOptions, build_processes
+    with pytest.raises(ValueError, match='lockstep'):
+        build_processes(MissionOptions(lockstep=True, autopilot='px4-sitl'), tmp_path)
+    with pytest.raises(ValueError, match='obstacles'):
+        build_processes(MissionOptions(obstacles='lidar'), tmp_path)
