@@ -1,7 +1,9 @@
 """The paper's evaluation, flown end to end through the full stack in the simulator.
 
 Every trial is one complete mission (`mission.run_mission`): simulator, camera, detector,
-planner, executor and recorder as separate processes, obstacles from the camera. Results
+planner, executor and recorder as separate processes, obstacles from the camera (or
+with ``--obstacles ground_truth`` the scenario's boxes and no camera; ``--lockstep`` for
+sim time in lockstep, ``--workers N`` for parallel missions). Results
 are appended to ``results.jsonl`` as each trial ends, so an interrupted run resumes where
 it stopped; the Markdown tables (with the paper's numbers beside ours) and plots are
 regenerated from that file.
@@ -21,7 +23,7 @@ Tables:
   table1    every planner x S1/S2 (ACT, PL, SR, ESS)                          [paper Table 1]
   table2    2-5 obstacles (s1, s2, obs4, obs5) for the shipped LLM and A*     [paper Table 2]
   table3    setpoint rates 20-60 Hz and 100, 200 Hz on S1 (shipped LLM)       [paper Table 3]
-  physical  tasks T1-T3 with the vision node in the loop (ACT, RT)            [paper Table 4]
+  physical  tasks T1-T3 in the simulated room (ACT, RT)                       [paper Table 4]
   random    seeded random scenarios (2-8 obstacles), SR and ESS per planner
 """
 
@@ -291,7 +293,8 @@ def flown_by(rows) -> str:
     return (f'Flown by commit {count("commit", "unknown")}; shipped model sha256 '
             f'{count("model_sha256", "")}; fallback {count("fallback", "none", str)}'
             + (f'; plans answered by model(s) {", ".join(answered)}' if answered else '')
-            + '.')
+            + f'; obstacles {count("obstacles", SETTINGS["obstacles"], str)}; '
+            f'{count("lockstep", SETTINGS["lockstep"], lambda v: "lockstep" if v else "real time")}.')
 
 
 def _summ(rows):
@@ -377,7 +380,7 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
                       f'{f"{100 * ref:.0f} %" if ref is not None else "–"} |')
         md.append('')
     if 'physical' in by:
-        md += ['## Physical tasks T1-T3 (vision in the loop, simulated room)', '',
+        md += ['## Physical tasks T1-T3 (simulated room)', '',
                flown_by(by['physical']), '',
                '| task | n | success | ACT [s] | RT [s] |' + PLAN_COLUMNS + ' paper ACT / RT |',
                '|---|---|---|---|---|---|---|---|---|---|']
@@ -388,7 +391,7 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
                       f'{_plan_cells(rows)} {f"{ref[0]} s / {ref[1]} s" if ref else "–"} |')
         md.append('')
     if 'random' in by:
-        md += ['## Seeded random scenarios (2-8 obstacles, obstacles from the camera)', '',
+        md += ['## Seeded random scenarios (2-8 obstacles)', '',
                flown_by(by['random']), '',
                '| planner | n | SR | ACT [s] | PL [m] | ESS |' + PLAN_COLUMNS,
                '|---|---|---|---|---|---|---|---|---|---|']

@@ -85,7 +85,7 @@ def test_tables_show_plan_shares_and_who_flew_them(tmp_path):
     assert '| llm_local | s1 | 1 |' in t1 and '| 4 | 50 % | 25 % | 25 % |' in t1
     assert '| rrt | s1 | 1 |' in t1 and '| – | – | – | – |' in t1   # no reports: unknown
     assert f'commit {"c" * 10} (' in t1 and f'{"d" * 10}-dirty.0123abcd (1)' in t1
-    assert 'unknown (1)' in t1 and 'fallback none; plans answered by model(s) ababababab.' in t1
+    assert 'unknown (1)' in t1 and 'fallback none; plans answered by model(s) ababababab; obstacles camera; real time.' in t1
     t3 = md.split('## Table 3')[1].split('##')[0]
     assert f'Flown by commit {"c" * 10};' in t3 and '| 1 | 100 % | 0 % | 0 % |' in t3
     for section in md.split('\n## ')[1:]:     # every table row has the header's columns
