@@ -10,9 +10,9 @@ import pytest
 # One DDS domain per pytest process (claimed: no other process on this host has it), so
 # concurrent test runs and benchmarks never see each other's nodes; subprocesses
 # inherit it through the environment.
-from fm_planner_ros.runtime import ensure_ros_domain  # noqa: E402
+from fm_planner_ros.runtime import TEST_DOMAINS, ensure_ros_domain  # noqa: E402
 
-ensure_ros_domain(1, 100)
+ensure_ros_domain(*TEST_DOMAINS)
 os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
 os.environ.setdefault('RMW_IMPLEMENTATION', 'rmw_fastrtps_cpp')
 os.environ.setdefault('PYTHONUNBUFFERED', '1')

@@ -28,7 +28,14 @@ def free_udp_port() -> int:
         return s.getsockname()[1]
 
 
-def claim_ros_domain(lo: int = 101, hi: int = 232) -> int:
+#: Domain ids safe on Linux: above 101, Fast DDS's ports (7400 + 250 x id + ...) fall in
+#: the kernel's ephemeral range (32768-60999), where any UDP socket, e.g. a MAVLink link
+#: on a free port, can take them. Tests take 1-50, tools that start graphs 51-101.
+TEST_DOMAINS = (1, 50)
+TOOL_DOMAINS = (51, 101)
+
+
+def claim_ros_domain(lo: int = TOOL_DOMAINS[0], hi: int = TOOL_DOMAINS[1]) -> int:
     """A ROS domain id in ``[lo, hi]`` no other process on this host has claimed.
 
     Each id is claimed with an exclusive lock on a file in the temp dir, held until this
@@ -55,7 +62,7 @@ def claim_ros_domain(lo: int = 101, hi: int = 232) -> int:
     raise RuntimeError(f'every ROS domain in {lo}..{hi} is claimed by another process')
 
 
-def ensure_ros_domain(lo: int = 101, hi: int = 232) -> int:
+def ensure_ros_domain(lo: int = TOOL_DOMAINS[0], hi: int = TOOL_DOMAINS[1]) -> int:
     """``ROS_DOMAIN_ID`` as the user set it, else a claimed one (set in the environment,
     so every node this process starts inherits it)."""
     if os.environ.get('ROS_DOMAIN_ID', '').strip():
