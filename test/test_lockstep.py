@@ -6,7 +6,7 @@ long a mission takes on the wall clock, not what the vehicle does. Flown twice (
 second time under a CPU hog on every core), a mission must give the same outcome, the
 same flight time (ACT, sim time) and the same path.
 
-Tolerances (documented in docs/benchmarks/paper.md, "Lockstep"): the path in the
+Tolerances (docs/benchmarks.md, "Lockstep", and the sim README): the path in the
 executor's hands is the same; what can differ is the moment a DDS message (a new path,
 the planner's busy flag) reaches a node relative to its tick, i.e. one setpoint period
 (50 ms at 20 Hz): ACT within 0.25 s, flown paths within 0.15 m of each other.
