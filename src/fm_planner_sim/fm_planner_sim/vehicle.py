@@ -316,8 +316,7 @@ class RosBridge:
         self._Clock = Clock
         #: Lockstep: whether the planner is planning (the clock stands still meanwhile).
         self.planner_busy = False
-        self.planner_busy_since = 0.0
-        self._clock_published_ns = -1
+        self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
         if bool(sim.cfg['sim']['lockstep']):
             from std_msgs.msg import Bool
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
@@ -329,8 +328,7 @@ class RosBridge:
                         # ground-truth missions) miss a message sent before they matched.
                         'obstacles': 1.0 / float(rc['obstacles_rate_hz'])}
         self.next = {k: 0.0 for k in self.periods}
-        self.obst_pub.publish(obstacle_array_msg(sim.scenario.obstacles, self.frame,
-                                                 self._stamp()))
+        self.publish_obstacles()
         # Only the node's own services (parameters) need spinning.
         self.spinner = BackgroundSpinner(self.node, period=0.1)
 
@@ -338,8 +336,6 @@ class RosBridge:
         self.node.get_logger().info(line)
 
     def _on_busy(self, msg) -> None:
-        if msg.data and not self.planner_busy:
-            self.planner_busy_since = time.monotonic()
         self.planner_busy = bool(msg.data)
 
     def _stamp(self):
@@ -352,12 +348,25 @@ class RosBridge:
         return Time(sec=sec, nanosec=int((t - sec) * 1e9))
 
     def publish_clock(self) -> None:
-        """/clock at the sim's current time (lockstep: where it waits for a tick)."""
+        """/clock at the sim's current time."""
         if self.clock_pub is not None:
             c = self._Clock()
             c.clock = self._stamp()
             self.clock_pub.publish(c)
-            self._clock_published_ns = self.sim.t_ns
+            self._clock_published = (self.sim.t_ns, time.monotonic())
+
+    def publish_clock_while_waiting(self, wall_now: float) -> None:
+        """Lockstep: the time the simulator waits at, once, and again every 0.2 s of
+        ``wall_now`` [s] (/clock is best effort for its subscribers: one lost message
+        must not stall the simulation)."""
+        ns, wall = self._clock_published
+        if ns != self.sim.t_ns or wall_now - wall > 0.2:
+            self.publish_clock()
+
+    def publish_obstacles(self) -> None:
+        """``sim/obstacles``: the scenario's true boxes."""
+        self.obst_pub.publish(obstacle_array_msg(self.sim.scenario.obstacles, self.frame,
+                                                 self._stamp()))
 
     def publish_report(self, rep: Report) -> None:
         self.report_pub.publish(report_msg(rep, self.frame, self._stamp()))
@@ -381,8 +390,7 @@ class RosBridge:
         if self._due('report'):
             self.publish_report(self.sim.truth.report)
         if self._due('obstacles'):
-            self.obst_pub.publish(obstacle_array_msg(self.sim.scenario.obstacles, self.frame,
-                                                     self._stamp()))
+            self.publish_obstacles()
 
     def close(self) -> None:
         try:
@@ -465,6 +473,20 @@ def apply_flags(cfg: dict, a: argparse.Namespace) -> dict:
     return cfg
 
 
+def _pace(sim: Simulator, wall_now: float, wall0: float, k: float,
+          max_lag: float) -> tuple[float, float, float]:
+    """Sim time the wall clock allows at ``wall_now`` at ``k`` x wall time since
+    ``wall0`` [s]: ``(wall0, target sim time, slip)``. When the sim fell more than
+    ``max_lag`` [s] behind (CPU contention, or a lockstep wait), ``wall0`` moves on by
+    the slip: sim time slows down rather than bursting to catch up."""
+    target = (wall_now - wall0) * k
+    slip = max(target - sim.t - max_lag, 0.0)
+    if slip > 0.0:
+        wall0 += slip / k
+        target = sim.t + max_lag
+    return wall0, target, slip
+
+
 def run(sim: Simulator, speed_factor: float, stop: Callable[[], bool],
         ros: Optional[RosBridge] = None) -> None:
     """Pace the simulator against the wall clock until ``stop()`` is true."""
@@ -477,13 +499,8 @@ def run(sim: Simulator, speed_factor: float, stop: Callable[[], bool],
     while not stop():
         now = time.monotonic()
         sim.receive(now)
-        target = (now - wall0) * k
-        if target - sim.t > max_lag:
-            # Fell behind (CPU contention): slow sim time down rather than burst.
-            slip = target - sim.t - max_lag
-            wall0 += slip / k
-            slipped += slip
-            target = sim.t + max_lag
+        wall0, target, slip = _pace(sim, now, wall0, k, max_lag)
+        slipped += slip
         while sim.t + dt <= target + 1e-12:
             sim.step()
             if ros is not None:
@@ -567,18 +584,13 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
     # minutes of sim time go by.
     k = 1.0
     wall0 = time.monotonic() - sim.t / k
-    last_clock_wall = 0.0
     while not stop():
         now = time.monotonic()
         sim.receive(now)
         who = ls.wait_reason(now)
         if who:
-            # Publish the time the executor waits for (again every 0.2 s: /clock is
-            # best effort for its subscribers, one lost message must not stall us).
-            if ros is not None and (ros._clock_published_ns != sim.t_ns
-                                    or now - last_clock_wall > 0.2):
-                ros.publish_clock()
-                last_clock_wall = now
+            if ros is not None:      # the time the executor waits for
+                ros.publish_clock_while_waiting(now)
             t0 = time.monotonic()
             try:
                 select.select([fd], [], [], 0.002 if who == 'executor' else 0.01)
@@ -588,10 +600,7 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
             continue
         if k != speed_cap and sim.server.lockstep_due_ms is not None:
             k, wall0 = speed_cap, now - sim.t / speed_cap
-        target = (now - wall0) * k
-        if target - sim.t > max_lag:        # waited: no burst beyond the cap afterwards
-            wall0 += (target - sim.t - max_lag) / k
-            target = sim.t + max_lag
+        wall0, target, _ = _pace(sim, now, wall0, k, max_lag)   # no burst after a wait
         if sim.t + dt > target + 1e-12:     # the speed cap
             try:
                 select.select([fd], [], [], max(wall0 + (sim.t + dt) / k - now, 0.0))
