@@ -290,11 +290,19 @@ def flown_by(rows) -> str:
     # shipped model's unless a mission config points elsewhere).
     answered = sorted({_short(p['model_sha256']) for r in rows
                        for p in r.get('plan_reports') or [] if p.get('model_sha256')})
+    # How the models' answers were decoded: the mask decides what a "raw-valid" LLM
+    # answer owes to the model (see fm_planner_llm/constrained.py).
+    decoded = Counter(p['decoding'] for r in rows for p in r.get('plan_reports') or []
+                      if p.get('decoding') not in (None, '', 'none'))
     return (f'Flown by commit {count("commit", "unknown")}; shipped model sha256 '
             f'{count("model_sha256", "")}; fallback {count("fallback", "none", str)}'
             + (f'; plans answered by model(s) {", ".join(answered)}' if answered else '')
+            + ('; model decoding ' + ', '.join(f'{d} ({n} plans)'
+                                               for d, n in sorted(decoded.items()))
+               if decoded else '')
             + f'; obstacles {count("obstacles", SETTINGS["obstacles"], str)}; '
-            f'{count("lockstep", SETTINGS["lockstep"], lambda v: "lockstep" if v else "real time")}.')
+            + count('lockstep', SETTINGS['lockstep'],
+                    lambda v: 'lockstep' if v else 'real time') + '.')
 
 
 def _summ(rows):
@@ -336,7 +344,12 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
           'flown length [m], ESS = SR[%]/ACT[s], RT the time from goal to first path [s]. '
           'plans: PlanReports of the trials (first plan and replans); raw-valid: the '
           "backend's own answer passed the collision check unrepaired; repaired: the "
-          'refiner had to fix it; fallback: the fallback planner answered. Each table names '
+          'refiner had to fix it; fallback: the fallback planner answered. Under the '
+          "`collision` decoding (the shipped model's default) the mask admits only "
+          'collision-free segments between corners, so an LLM answer is collision-free '
+          "by the mask's doing; the route (which corners, in which order) is the "
+          "model's. docs/benchmarks/llm_small.md shows the model without the mask "
+          '(`syntax`) beside model-free baselines. Each table names '
           'the commit(s), model(s) and fallback setting that flew its rows.', '']
     if 'table1' in by:
         md += ['## Table 1: planners on S1 and S2', '', flown_by(by['table1']), '',

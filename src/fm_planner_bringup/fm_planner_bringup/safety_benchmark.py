@@ -30,7 +30,7 @@ from pathlib import Path
 from fm_planner_core.scenarios import random_scenario, save_scenario
 
 from .mission import MissionOptions, run_mission
-from .paper_benchmark import _fmt, _short, start_run
+from .paper_benchmark import PLAN_COLUMNS, _fmt, _plan_cells, _short, start_run
 
 PAPER_SCENARIOS = ('s1', 's2', 'obs4', 'obs5', 't1', 't2', 't3')
 #: condition name -> (planner delay [s], CPU hog on every core)
@@ -129,10 +129,13 @@ def report(results: dict[str, dict], prov: dict | None = None) -> str:
              f'Command: `{prov["command"]}`' if prov else '',
              f'Flown by commit(s) {", ".join(commits) or "none"}; shipped model sha256 '
              f'{", ".join(sorted({_short(r.get("model_sha256", "")) for r in rows})) or "none"}; '
-             f'planner {PLANNER}, no fallback, obstacles from the camera.', '',
+             f'planner {PLANNER}, no fallback, obstacles from the camera. plans: the PlanReports '
+             "of the trials; raw-valid: the model's own answer passed the collision check "
+             'unrepaired; repaired: the refiner fixed it; fallback: another planner '
+             'answered.', '',
              '| condition | n | collisions | SR | ACT [s] | holds | no safe path | '
-             'min body clearance [m] | longest stop after a brake [m] |',
-             '|---|---|---|---|---|---|---|---|---|']
+             'min body clearance [m] | longest stop after a brake [m] |' + PLAN_COLUMNS,
+             '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for cond in CONDITIONS:
         sel = [r for r in rows if r.get('condition') == cond]
         if not sel:
@@ -140,7 +143,8 @@ def report(results: dict[str, dict], prov: dict | None = None) -> str:
         s = summarize(sel)
         lines.append(f'| {cond} | {s["n"]} | {s["collisions"]} | {100 * s["SR"]:.0f} % | '
                      f'{_fmt(s["ACT"])} | {s["holds"]} | {s["no_safe_path"]} | '
-                     f'{_fmt(s["min_clearance"], 2)} | {_fmt(s["max_stop"], 2)} |')
+                     f'{_fmt(s["min_clearance"], 2)} | {_fmt(s["max_stop"], 2)} |'
+                     f'{_plan_cells(sel)}')
     lines += ['', 'Per trial:', '', '| condition | scenario | outcome | ACT [s] | holds | '
               'min clearance [m] | reason |', '|---|---|---|---|---|---|---|']
     for r in sorted(rows, key=lambda r: r['key']):

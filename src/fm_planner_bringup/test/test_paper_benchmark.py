@@ -171,3 +171,11 @@ def test_rows_flown_with_other_obstacles_or_clock_are_never_mixed(tmp_path):
         pb.cells_to_fly(cells, camera, PROV, '', reuse_other_commits=True, settings=lockstep)
     assert pb.cells_to_fly(cells, camera, PROV, '', refly_other_commits=True,
                            settings=lockstep) == cells
+
+
+def test_tables_name_the_decoding_of_the_models_answers():
+    rows = [{'plan_reports': [{'decoding': 'collision'}, {'decoding': 'none'}]},
+            {'plan_reports': [{'decoding': 'collision'}, {'decoding': 'syntax'}]}]
+    text = pb.flown_by(rows)
+    assert 'model decoding collision (2 plans), syntax (1 plans)' in text
+    assert 'decoding' not in pb.flown_by([{'plan_reports': [{'decoding': 'none'}]}])

@@ -39,6 +39,17 @@ def test_summary_counts_collisions_holds_and_stops():
     assert s['min_clearance'] == -0.01 and s['max_stop'] == 0.6
     text = sb.report({r['key']: r for r in rows})
     assert '| 3s | 3 | 1 | 33 % |' in text and 'r/x' in text
+    # Who planned: rows without PlanReports say so ('–'), never a share.
+    assert '| 0.60 | – | – | – | – |' in text
+
+
+def test_table_says_who_planned():
+    rows = [row('0s', 's1', 'SUCCESS'), row('0s', 's2', 'SUCCESS')]
+    rows[0]['plan_reports'] = [{'raw_valid': True}, {'raw_valid': False, 'repaired': True}]
+    rows[1]['plan_reports'] = [{'raw_valid': False, 'fallback_used': True},
+                               {'raw_valid': True}]
+    text = sb.report({r['key']: r for r in rows})
+    assert '| 4 | 50 % | 25 % | 25 % |' in text and 'raw-valid' in text
 
 
 def test_conditions_inject_delay_and_raise_the_deadline(tmp_path):
