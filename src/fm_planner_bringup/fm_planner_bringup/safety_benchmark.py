@@ -30,7 +30,7 @@ from pathlib import Path
 from fm_planner_core.scenarios import random_scenario, save_scenario
 
 from .mission import MissionOptions, run_mission
-from .paper_benchmark import PLAN_COLUMNS, _fmt, _plan_cells, _short, start_run
+from .paper_benchmark import PLAN_COLUMNS, _fmt, _plan_cells, flown_by, start_run
 
 PAPER_SCENARIOS = ('s1', 's2', 'obs4', 'obs5', 't1', 't2', 't3')
 #: condition name -> (planner delay [s], CPU hog on every core)
@@ -124,12 +124,9 @@ def summarize(rows: list[dict]) -> dict:
 
 def report(results: dict[str, dict], prov: dict | None = None) -> str:
     rows = list(results.values())
-    commits = sorted({_short(r.get('commit', 'unknown')) for r in rows})
     lines = ['# Safety whatever the timing', '',
              f'Command: `{prov["command"]}`' if prov else '',
-             f'Flown by commit(s) {", ".join(commits) or "none"}; shipped model sha256 '
-             f'{", ".join(sorted({_short(r.get("model_sha256", "")) for r in rows})) or "none"}; '
-             f'planner {PLANNER}, no fallback, obstacles from the camera. plans: the PlanReports '
+             flown_by(rows) + f' Planner {PLANNER}. plans: the PlanReports '
              "of the trials; raw-valid: the model's own answer passed the collision check "
              'unrepaired; repaired: the refiner fixed it; fallback: another planner '
              'answered.', '',
