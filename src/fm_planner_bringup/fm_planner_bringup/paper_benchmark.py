@@ -228,18 +228,22 @@ def _worker_init() -> None:
     ensure_ros_domain()
 
 
-def fly_all(cells: list[Cell], args, out: Path, prov: dict):
-    """Fly ``cells``, ``args.workers`` missions at once; yields ``(cell, result)`` as
-    each mission ends (in that order, not the cells')."""
-    if args.workers <= 1:
+def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None):
+    """Fly ``cells`` with ``fly_one(cell, args, out, prov)`` (default :func:`fly`),
+    ``workers`` (default ``args.workers``) missions at once, each worker in a ROS domain
+    of its own; yields ``(cell, result)`` as each mission ends (in that order, not the
+    cells')."""
+    fly_one = fly_one or fly
+    workers = args.workers if workers is None else workers
+    if workers <= 1:
         for cell in cells:
-            yield cell, fly(cell, args, out, prov)
+            yield cell, fly_one(cell, args, out, prov)
         return
     import concurrent.futures as cf
     import multiprocessing
-    with cf.ProcessPoolExecutor(args.workers, mp_context=multiprocessing.get_context('spawn'),
+    with cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context('spawn'),
                                 initializer=_worker_init) as pool:
-        futures = {pool.submit(fly, c, args, out, prov): c for c in cells}
+        futures = {pool.submit(fly_one, c, args, out, prov): c for c in cells}
         try:
             for fut in cf.as_completed(futures):
                 yield futures[fut], fut.result()

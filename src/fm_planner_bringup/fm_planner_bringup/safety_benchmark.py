@@ -30,7 +30,7 @@ from pathlib import Path
 from fm_planner_core.scenarios import random_scenario, save_scenario
 
 from .mission import MissionOptions, run_mission
-from .paper_benchmark import PLAN_COLUMNS, _fmt, _plan_cells, flown_by, start_run
+from .paper_benchmark import PLAN_COLUMNS, _fmt, _plan_cells, flown_by, fly_all, start_run
 
 PAPER_SCENARIOS = ('s1', 's2', 'obs4', 'obs5', 't1', 't2', 't3')
 #: condition name -> (planner delay [s], CPU hog on every core)
@@ -102,7 +102,9 @@ def mission_options(trial: Trial, args, out: Path) -> MissionOptions:
 def fly(trial: Trial, args, out: Path, prov: dict) -> dict:
     with CpuHog(CONDITIONS[trial.condition][1]):
         r = run_mission(mission_options(trial, args, out))
-    r.update(key=trial.key, condition=trial.condition, **prov)
+    # workers: how many missions shared the machine (a hog trial always flies alone).
+    r.update(key=trial.key, condition=trial.condition,
+             workers=1 if CONDITIONS[trial.condition][1] else args.workers, **prov)
     r.pop('flown', None)
     return r
 
@@ -119,7 +121,10 @@ def summarize(rows: list[dict]) -> dict:
             'holds': sum(int(r.get('holds', 0)) for r in rows),
             'no_safe_path': sum(r['outcome'] == 'NO_SAFE_PATH' for r in rows),
             'min_clearance': min(clear) if clear else math.nan,
-            'max_stop': max(stops) if stops else math.nan}
+            'max_stop': max(stops) if stops else math.nan,
+            # how many missions shared the machine (rows before --workers: 1)
+            'at_once': '/'.join(str(w) for w in sorted({int(r.get('workers', 1))
+                                                         for r in rows}))}
 
 
 def report(results: dict[str, dict], prov: dict | None = None) -> str:
@@ -131,8 +136,9 @@ def report(results: dict[str, dict], prov: dict | None = None) -> str:
              'unrepaired; repaired: the refiner fixed it; fallback: another planner '
              'answered.', '',
              '| condition | n | collisions | SR | ACT [s] | holds | no safe path | '
-             'min body clearance [m] | longest stop after a brake [m] |' + PLAN_COLUMNS,
-             '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+             'min body clearance [m] | longest stop after a brake [m] | missions at once |'
+             + PLAN_COLUMNS,
+             '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for cond in CONDITIONS:
         sel = [r for r in rows if r.get('condition') == cond]
         if not sel:
@@ -140,8 +146,8 @@ def report(results: dict[str, dict], prov: dict | None = None) -> str:
         s = summarize(sel)
         lines.append(f'| {cond} | {s["n"]} | {s["collisions"]} | {100 * s["SR"]:.0f} % | '
                      f'{_fmt(s["ACT"])} | {s["holds"]} | {s["no_safe_path"]} | '
-                     f'{_fmt(s["min_clearance"], 2)} | {_fmt(s["max_stop"], 2)} |'
-                     f'{_plan_cells(sel)}')
+                     f'{_fmt(s["min_clearance"], 2)} | {_fmt(s["max_stop"], 2)} | '
+                     f'{s["at_once"]} |{_plan_cells(sel)}')
     lines += ['', 'Per trial:', '', '| condition | scenario | outcome | ACT [s] | holds | '
               'min clearance [m] | reason |', '|---|---|---|---|---|---|---|']
     for r in sorted(rows, key=lambda r: r['key']):
@@ -161,6 +167,9 @@ def build_parser() -> argparse.ArgumentParser:
                     choices=list(CONDITIONS))
     ap.add_argument('--timeout', type=float, default=300.0, help='per mission [s]')
     ap.add_argument('--record', action='store_true', help='keep MCAP recordings')
+    ap.add_argument('--workers', type=int, default=1,
+                    help='missions flown at once (each in a ROS domain of its own; more load '
+                    'on top of the condition\'s). Hog trials always fly alone, after the rest')
     ap.add_argument('--report-only', action='store_true')
     ap.add_argument('--refly-other-commits', action='store_true',
                     help='fly again the trials that another commit flew')
@@ -176,17 +185,25 @@ def main(argv=None) -> int:
         trials = [t for t in plan_trials(args.scenarios, args.random, args.conditions, out)
                   if t.key not in results or (args.refly_other_commits
                                               and results[t.key].get('commit') != prov['commit'])]
-        for i, t in enumerate(trials):
-            print(f'[{i + 1}/{len(trials)}] {t.condition} {Path(t.scenario).stem} ...',
-                  end=' ', flush=True)
-            r = fly(t, args, out, prov)
+        # Hog trials last and alone: their hog already takes every core.
+        calm = [t for t in trials if not CONDITIONS[t.condition][1]]
+        hog = [t for t in trials if CONDITIONS[t.condition][1]]
+        done = 0
+
+        def flights():
+            yield from fly_all(calm, args, out, prov, fly_one=fly)
+            yield from fly_all(hog, args, out, prov, fly_one=fly, workers=1)
+
+        for t, r in flights():
+            done += 1
             if r['outcome'] == 'INTERRUPTED':   # Ctrl-C / SIGTERM: stop, don't record
                 print('interrupted; flown trials are kept, rerun to resume', flush=True)
                 break
             results[t.key] = r
             with path.open('a') as f:
                 f.write(json.dumps(r) + '\n')
-            print(f'{r["outcome"]} ({r["reason"][:60]})', flush=True)
+            print(f'[{done}/{len(trials)}] {t.condition} {Path(t.scenario).stem}: '
+                  f'{r["outcome"]} ({r["reason"][:60]})', flush=True)
     (out / 'results.md').write_text(report(results, prov))
     print(report(results, prov))
     collisions = sum(r['outcome'] == 'COLLISION' for r in results.values())

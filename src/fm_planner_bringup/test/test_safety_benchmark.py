@@ -40,7 +40,26 @@ def test_summary_counts_collisions_holds_and_stops():
     text = sb.report({r['key']: r for r in rows})
     assert '| 3s | 3 | 1 | 33 % |' in text and 'r/x' in text
     # Who planned: rows without PlanReports say so ('–'), never a share.
-    assert '| 0.60 | – | – | – | – |' in text
+    assert '| 0.60 | 1 | – | – | – | – |' in text
+
+
+def test_table_says_how_many_missions_shared_the_machine():
+    rows = [row('3s', 's1', 'SUCCESS'), row('3s', 's2', 'SUCCESS')]
+    rows[1]['workers'] = 2
+    assert sb.summarize(rows)['at_once'] == '1/2'
+    assert 'missions at once' in sb.report({r['key']: r for r in rows})
+
+
+def test_hog_trials_fly_alone_after_the_rest(tmp_path, monkeypatch):
+    flown = []
+
+    def fake_fly_all(trials, args, out, prov, fly_one=None, workers=None):
+        flown.append(([t.condition for t in trials], workers))
+        return iter(())
+    monkeypatch.setattr(sb, 'fly_all', fake_fly_all)
+    monkeypatch.setattr(sb, 'ensure_ros_domain', lambda: None, raising=False)
+    sb.main(['--out', str(tmp_path), '--scenarios', 's1', '--random', '0', '--workers', '2'])
+    assert flown == [(['0s', '3s', '10s'], None), (['0s+hog'], 1)]
 
 
 def test_table_says_who_planned():
