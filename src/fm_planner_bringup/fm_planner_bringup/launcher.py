@@ -16,6 +16,7 @@ params files the launch files in ``launch/`` declare). It is pure Python (no rcl
 from __future__ import annotations
 
 import ctypes
+import functools
 import os
 import signal
 import subprocess
@@ -29,9 +30,16 @@ from typing import Sequence, TextIO
 _PR_SET_PDEATHSIG = 1
 
 
-def _child_setup() -> None:
-    """Runs in the child before exec: own process group, die with the parent."""
+def _child_setup(nice: int = 0) -> None:
+    """Runs in the child before exec: own process group, die with the parent, and the
+    spec's scheduling priority where this user may set it (a negative ``nice`` needs
+    root or CAP_SYS_NICE; without it the child runs at the default priority)."""
     os.setpgrp()
+    if nice:
+        try:
+            os.nice(nice)
+        except OSError:
+            pass
     try:
         libc = ctypes.CDLL('libc.so.6', use_errno=True)
         libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
@@ -48,12 +56,14 @@ class ProcessSpec:
         cmd: argv (executable first).
         env: extra environment variables.
         required: a required process exiting ends the mission (all are, by default).
+        nice: niceness increment (negative: more CPU share under load), best effort.
     """
 
     name: str
     cmd: Sequence[str]
     env: dict[str, str] = field(default_factory=dict)
     required: bool = True
+    nice: int = 0
 
 
 @dataclass
@@ -99,7 +109,8 @@ class Supervisor:
         proc = subprocess.Popen(
             [str(c) for c in spec.cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, env={**os.environ, **spec.env},
-            preexec_fn=_child_setup, text=True, bufsize=1, errors='replace')
+            preexec_fn=functools.partial(_child_setup, spec.nice), text=True, bufsize=1,
+            errors='replace')
         run = _Running(spec, proc, log, threading.Thread(target=lambda: None))
         run.thread = threading.Thread(target=self._pump, args=(run,), daemon=True,
                                       name=f'pump-{spec.name}')

@@ -184,7 +184,9 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             executable(*NODES['vehicle']), '--scenario', opt.scenario,
             '--send-port', str(send_port), '--listen-port', str(listen_port),
             '--speed-factor', str(opt.speed_factor), '--config', str(sim_cfg)]
-            + (['--clock'] if use_sim_time else []) + (['--lockstep'] if opt.lockstep else []))
+            + (['--clock'] if use_sim_time else []) + (['--lockstep'] if opt.lockstep else [])
+            + ['--trajectory', str(run_dir / TRUTH_FILE)],
+            nice=SIM_NICE)
     run_params.write_text(yaml.safe_dump(
         {node: {'ros__parameters': {**common, **per_node.get(node, {})}}
          for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder')}))
@@ -242,6 +244,28 @@ def _px4_vehicle(opt: MissionOptions, scenario, run_dir: Path, per_node: dict) -
         '--instance', str(instance), '--estimator', opt.px4_estimator,
         '--log', str(run_dir / 'logs' / 'px4.log')])
 
+
+#: The embedded simulator's ground-truth trajectory in the run directory (written at its
+#: shutdown; the result's ``flown`` when present).
+TRUTH_FILE = 'truth_trajectory.json'
+
+
+def read_truth_trajectory(run_dir: Path) -> list[tuple[float, float, float]] | None:
+    """The simulator's true trajectory [m, map ENU] (None: none written, e.g. PX4)."""
+    try:
+        data = json.loads((run_dir / TRUTH_FILE).read_text())
+        return [tuple(float(v) for v in p) for p in data['xyz']]
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+#: Niceness of the embedded simulator: it stands in for the world and the autopilot, which
+#: never share the companion computer's CPU. At the default priority a loaded machine
+#: starved it (sim time 11.6 s behind the wall clock in one safety-benchmark mission, its
+#: heartbeat 3.1 s late: LINK_LOST), an artefact no real flight has. The nodes under test
+#: keep the default priority, so the load still falls on them. Best effort (root or
+#: CAP_SYS_NICE).
+SIM_NICE = -5
 
 #: Margin [m] of the detector's crop box around the scenario bounds: half way to the
 #: simulated walls (a crop closer to them cuts far-wall depth noise into fragments).
@@ -590,6 +614,10 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
     pl = float(report.path_length) if report is not None else (
         path_length(monitor.flown) if monitor else math.nan)
     summary = summarize([Trial(success, act, pl)])
+    # Judged by the truth (every 0.05 s of sim time); the monitor's subscription to
+    # vehicle/pose drops samples on a loaded machine and is only the fallback.
+    truth = read_truth_trajectory(run_dir)
+    flown = truth if truth is not None else (monitor.flown if monitor else [])
     plot = None
     if monitor is not None:
         from .mission_plot import plot_mission
@@ -597,7 +625,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
             monitor.end_stop()      # a stop still in progress counts as it stands
             plot = plot_mission(run_dir / 'trajectory.png', scenario.bounds,
                                 scenario.obstacles, monitor.detected, monitor.planned,
-                                monitor.flown, scenario.start, scenario.goal,
+                                flown, scenario.start, scenario.goal,
                                 DEFAULT_CLEARANCE,
                                 title=f'{scenario.name}: {outcome} ({opt.planner})')
             if monitor.safety:
@@ -619,7 +647,8 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
         'plan_reports': list(monitor.plan_reports) if monitor else [],
         'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,
-        'flown': [tuple(round(v, 3) for v in p) for p in monitor.flown[::5]] if monitor else [],
+        'flown': [tuple(round(v, 3) for v in p) for p in flown[::4 if truth else 5]],
+        'flown_source': 'simulator truth, every 0.2 s' if truth else 'vehicle/pose',
         'mcap': str(mcap) if mcap.exists() else None,
         'plot': str(plot) if plot else None,
         'exit_codes': codes,

@@ -234,6 +234,10 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
     of its own; yields ``(cell, result)`` as each mission ends (in that order, not the
     cells')."""
     fly_one = fly_one or fly
+    if getattr(args, 'ray', None) and fly_one is fly:
+        from .ray_pool import ray_fly_all
+        yield from ray_fly_all(cells, args, out, prov)
+        return
     workers = args.workers if workers is None else workers
     if workers <= 1:
         for cell in cells:
@@ -257,6 +261,11 @@ def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
     r.update(key=cell.key, table=cell.table, trial=cell.trial,
              autopilot=getattr(args, 'autopilot', 'sim'), **prov)
     return r
+
+
+def _at_once(workers) -> str:
+    """'2 at once', or where the missions ran (a Ray cluster)."""
+    return f'{workers} at once' if isinstance(workers, int) else str(workers)
 
 
 def _fmt(v, digits=1):
@@ -342,7 +351,7 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
              f'{prov["model_sha256"] or "none"})' if prov else '')
           + f' from `{out / "results.jsonl"}` ({len(results)} trials). {_settings_text(results)}'
           + (f' This run flew {prov["flown"]} missions in {prov["wall_time"] / 60:.1f} min '
-             f'of wall time ({prov["workers"]} at once).' if prov and 'wall_time' in prov
+             f'of wall time ({_at_once(prov["workers"])}).' if prov and 'wall_time' in prov
              else '')
           + ' ACT is takeoff to arrival [s], PL the '
           'flown length [m], ESS = SR[%]/ACT[s], RT the time from goal to first path [s]. '
@@ -500,6 +509,12 @@ def build_parser() -> argparse.ArgumentParser:
                     'do not depend on load; --speed-factor caps the speed')
     ap.add_argument('--workers', type=int, default=1,
                     help='missions flown at once, each in a ROS domain of its own')
+    ap.add_argument('--ray', metavar='ADDRESS', default=None,
+                    help="fly the missions as tasks on the Ray cluster at ADDRESS ('auto', "
+                    "'host:6379', 'ray://host:10001'), each in a ROS domain of its own on "
+                    'its node (see docs/benchmarks.md)')
+    ap.add_argument('--ray-cpus', type=float, default=1.0,
+                    help='CPUs Ray reserves per mission (--ray)')
     ap.add_argument('--timeout', type=float, default=240.0, help='per mission [s]')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
     ap.add_argument('--out', default='docs/benchmarks/paper')
@@ -554,7 +569,7 @@ def main(argv=None) -> int:
                 f.flush()
             bar.close()
         prov = {**prov, 'wall_time': time.monotonic() - t0, 'flown': len(cells),
-                'workers': args.workers}
+                'workers': f'on the Ray cluster {args.ray}' if args.ray else args.workers}
     md = report(results, out, prov)
     (out / 'results.md').write_text(md + '\n')
     plots = plot_trials(results, out)

@@ -385,6 +385,8 @@ class ExecutorNode(Node):
     # -- callbacks ------------------------------------------------------------------------
 
     def _on_setpoint_timer(self) -> None:
+        if self.lockstep:
+            self.link.drain()   # everything the simulator sent up to this tick's time
         now = self._now()
         vehicle = self.frame.vehicle(self.link.snapshot())
         with self._lock:

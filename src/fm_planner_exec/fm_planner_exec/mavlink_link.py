@@ -106,6 +106,8 @@ class MavlinkLink:
         self.announce_gcs = bool(announce_gcs)
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
+        # pymavlink's parser is not thread-safe: the receive thread and drain() take turns.
+        self._rx_lock = threading.Lock()
         self._ack_cv = threading.Condition(self._lock)
         self._stop = threading.Event()
         self._threads: list[threading.Thread] = []
@@ -194,19 +196,47 @@ class MavlinkLink:
             if conn is None:
                 return
             try:
-                msg = conn.recv_match(blocking=True, timeout=0.1)
+                # Wait outside the parser lock (drain() must never wait 0.1 s for it).
+                if not conn.select(0.1):
+                    continue
+                self._receive_pending(conn)
             except Exception as e:  # socket errors, serial unplugged, parser exceptions
                 self._error_once(type(e).__name__, f'MAVLink receive error: {e!r}')
                 self._stop.wait(0.05)
-                continue
-            if msg is None:
-                continue
-            try:
-                self._handle(msg)
-            except Exception as e:  # a malformed but CRC-valid message must not kill us
-                self.rx_bad += 1
-                self._error_once('handle-' + type(e).__name__,
-                                 f'could not handle {msg.get_type()}: {e!r}')
+
+    def _receive_pending(self, conn) -> int:
+        """Parse and handle every message already received (never blocks on the link)."""
+        n = 0
+        with self._rx_lock:
+            while True:
+                msg = conn.recv_match(blocking=False)
+                if msg is None:
+                    return n
+                n += 1
+                try:
+                    self._handle(msg)
+                except Exception as e:  # a malformed but CRC-valid message must not kill us
+                    self.rx_bad += 1
+                    self._error_once('handle-' + type(e).__name__,
+                                     f'could not handle {msg.get_type()}: {e!r}')
+
+    def drain(self) -> int:
+        """Handle, now, every message the vehicle has already sent; returns how many.
+
+        In lockstep the simulator sends its telemetry for time t before it publishes t on
+        ``/clock``, so a tick that drains first sees all of it, however late the receive
+        thread runs on a loaded machine (without this, a starved receive thread made a
+        lockstep flight report LINK_LOST after 2.5 s of sim time without a parsed
+        heartbeat, and fly on stale positions).
+        """
+        conn = self._conn
+        if conn is None:
+            return 0
+        try:
+            return self._receive_pending(conn)
+        except Exception as e:
+            self._error_once(type(e).__name__, f'MAVLink receive error: {e!r}')
+            return 0
 
     def _handle(self, msg) -> None:
         mtype = msg.get_type()

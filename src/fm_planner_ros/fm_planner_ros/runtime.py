@@ -62,6 +62,14 @@ def claim_ros_domain(lo: int = TOOL_DOMAINS[0], hi: int = TOOL_DOMAINS[1]) -> in
     raise RuntimeError(f'every ROS domain in {lo}..{hi} is claimed by another process')
 
 
+def release_ros_domain(dom: int) -> None:
+    """Give back a domain :func:`claim_ros_domain` returned (for processes that run many
+    jobs, one at a time, each in a domain of its own)."""
+    f = _DOMAIN_LOCKS.pop(dom, None)
+    if f is not None:
+        f.close()          # closing the file drops its flock
+
+
 def ensure_ros_domain(lo: int = TOOL_DOMAINS[0], hi: int = TOOL_DOMAINS[1]) -> int:
     """``ROS_DOMAIN_ID`` as the user set it, else a claimed one (set in the environment,
     so every node this process starts inherits it)."""

@@ -77,6 +77,8 @@ class GroundTruth:
         timeout: TIMEOUT when not arrived this long after take-off [s] (0 = never).
     """
 
+    TRACE_PERIOD = 0.05   #: [s] sim time between samples of :attr:`trace`
+
     #: The simulator config's ``ground_truth`` keys (config/sim.yaml) and their types.
     CONFIG_KEYS = {'vehicle_radius': float, 'arrival_tolerance': float, 'arrival_mode': str,
                    'bounds_are_walls': bool, 'bounds_tolerance': float, 'timeout': float}
@@ -111,6 +113,10 @@ class GroundTruth:
         self._last: Optional[tuple[float, float, float]] = None
         self._report = Report()
         self.now = 0.0
+        #: The true trajectory, one ``(t [s], x, y, z [m, map ENU])`` per
+        #: :attr:`TRACE_PERIOD` of sim time: what a judge compares flights by (an
+        #: observer's subscription drops samples under load; this never does).
+        self.trace: list[tuple[float, float, float, float]] = []
 
     @classmethod
     def from_config(cls, section: Mapping[str, Any], scenario,
@@ -142,6 +148,8 @@ class GroundTruth:
         """Take one sample at sim time ``t`` [s]; returns the report when the result changes."""
         p = (float(pos_enu[0]), float(pos_enu[1]), float(pos_enu[2]))
         self.now = t
+        if not self.trace or t - self.trace[-1][0] >= self.TRACE_PERIOD - 1e-9:
+            self.trace.append((t, *p))
         if self.takeoff_time is None and p[2] > self.liftoff_height:
             self.takeoff_time = t
             self._last = p

@@ -441,7 +441,20 @@ def build_parser() -> argparse.ArgumentParser:
                     help='constant offset added to the reported NED z [m] (0.0)')
     ap.add_argument('--seed', type=int,
                     help='seed of the estimator drift (sim.position_noise_std > 0) (0)')
+    ap.add_argument('--trajectory', metavar='FILE',
+                    help='write the true trajectory here at shutdown (JSON: t [s], xyz '
+                    '[m, map ENU], every 0.05 s of sim time)')
     return ap
+
+
+def write_trajectory(path: str, trace) -> None:
+    """The ground-truth trace as JSON ``{"t": [...], "xyz": [[x, y, z], ...]}``."""
+    import json
+    tmp = f'{path}.tmp'
+    with open(tmp, 'w', encoding='utf-8') as f:
+        json.dump({'frame': 'map', 't': [round(s[0], 4) for s in trace],
+                   'xyz': [[round(v, 4) for v in s[1:]] for s in trace]}, f)
+    os.replace(tmp, path)     # a reader never sees half a file
 
 
 #: command-line flag -> (config section, key) it overrides when given.
@@ -660,6 +673,8 @@ def main(argv: Optional[list[str]] = None) -> int:
             f'{", lockstep" if cfg["sim"]["lockstep"] else ""}')
         runner = run_lockstep if cfg['sim']['lockstep'] else run
         runner(sim, float(cfg['sim']['speed_factor']), lambda: stopping['flag'], ros)
+        if a.trajectory:
+            write_trajectory(a.trajectory, sim.truth.trace)
         log(f'shutting down at sim t={sim.t:.2f} s; rx {sim.link.rx_packets} packets '
             f'({sim.link.rx_bad} bad), setpoints accepted {sim.model.setpoints_accepted} '
             f'ignored {sim.model.setpoints_ignored}; {sim.truth.report.log_line()}')

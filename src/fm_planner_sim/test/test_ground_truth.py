@@ -103,3 +103,20 @@ def test_from_config_takes_every_key_of_the_simulators_section_and_the_overrides
     gt = GroundTruth.from_config(load_config(default_config_path())['ground_truth'], s,
                                  bounds=low, arrival_tolerance=0.5)
     assert gt.bounds == low and gt.tol == 0.5 and gt.radius == 0.2 and gt.walls
+
+
+def test_trace_samples_the_truth_every_period_and_is_written_whole(tmp_path):
+    import json
+    from fm_planner_sim.vehicle import write_trajectory
+    gt = GroundTruth([], goal=None)
+    fly_line(gt, (0.0, 0.0, 0.5), (2.0, 0.0, 0.5), dt=0.004)    # 2 s at 250 Hz
+    ts = [s[0] for s in gt.trace]
+    assert len(ts) == pytest.approx(2.0 / GroundTruth.TRACE_PERIOD + 1, abs=2)
+    assert all(GroundTruth.TRACE_PERIOD - 1e-6 <= b - a < GroundTruth.TRACE_PERIOD + 0.004 + 1e-6
+               for a, b in zip(ts, ts[1:]))
+    assert gt.trace[-1][1] == pytest.approx(2.0, abs=0.05)
+    out = tmp_path / 'truth.json'
+    write_trajectory(str(out), gt.trace)
+    data = json.loads(out.read_text())
+    assert len(data['t']) == len(data['xyz']) == len(gt.trace) and data['frame'] == 'map'
+    assert not (tmp_path / 'truth.json.tmp').exists()
