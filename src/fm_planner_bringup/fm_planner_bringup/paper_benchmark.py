@@ -245,15 +245,26 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
         return
     import concurrent.futures as cf
     import multiprocessing
-    with cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context('spawn'),
-                                initializer=_worker_init) as pool:
-        futures = {pool.submit(fly_one, c, args, out, prov): c for c in cells}
-        try:
-            for fut in cf.as_completed(futures):
-                yield futures[fut], fut.result()
-        finally:
-            for fut in futures:
-                fut.cancel()
+    pool = cf.ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context('spawn'),
+                                  initializer=_worker_init)
+    futures = {pool.submit(fly_one, c, args, out, prov): c for c in cells}
+    finished = False
+    try:
+        for fut in cf.as_completed(futures):
+            yield futures[fut], fut.result()
+        finished = True
+    finally:
+        if finished:
+            pool.shutdown(wait=True)
+        else:
+            # Ctrl-C, or the caller stopped reading (an INTERRUPTED mission): no queued
+            # mission may start. The pool queues more calls than it has workers, and
+            # cancel() cannot reach those; so the workers go (their missions' processes
+            # die with them: PR_SET_PDEATHSIG).
+            procs = list((getattr(pool, '_processes', None) or {}).values())
+            pool.shutdown(wait=False, cancel_futures=True)
+            for proc in procs:
+                proc.terminate()
 
 
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:

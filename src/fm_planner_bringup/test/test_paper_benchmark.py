@@ -179,3 +179,29 @@ def test_tables_name_the_decoding_of_the_models_answers():
     text = pb.flown_by(rows)
     assert 'model decoding collision (2 plans), syntax (1 plans)' in text
     assert 'decoding' not in pb.flown_by([{'plan_reports': [{'decoding': 'none'}]}])
+
+
+def _slow_fly(cell, args, out, prov):
+    """A stand-in mission for the pool test: cell 0 is quick, the rest would take long."""
+    import os
+    import time
+    (Path(out) / f'started_{cell}_{os.getpid()}').touch()
+    time.sleep(0.2 if cell == 0 else 60.0)
+    return {'outcome': 'INTERRUPTED'}
+
+
+def test_a_stopped_pool_starts_no_queued_mission_and_leaves_no_worker(tmp_path):
+    import argparse
+    import time
+    gen = pb.fly_all(list(range(8)), argparse.Namespace(workers=2), tmp_path, {},
+                     fly_one=_slow_fly)
+    cell, row = next(gen)                     # the caller sees INTERRUPTED and stops
+    assert cell == 0 and row['outcome'] == 'INTERRUPTED'
+    pids = {int(p.name.split('_')[-1]) for p in tmp_path.glob('started_*')}
+    gen.close()
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline and any(Path(f'/proc/{p}').exists() for p in pids):
+        time.sleep(0.1)
+    assert not any(Path(f'/proc/{p}').exists() and 'zombie' not in
+                   Path(f'/proc/{p}/status').read_text().lower() for p in pids)
+    assert len(list(tmp_path.glob('started_*'))) <= 3        # not the 8 queued
