@@ -11,12 +11,16 @@ ROOT := $(CURDIR)
 ENV := source $(ROOT)/scripts/env.sh
 PYTEST_ARGS ?=
 
-.PHONY: all setup llama build test test-unit demo benchmark clean
+.PHONY: all setup testdeps llama build test test-unit demo benchmark clean
 
 all: build
 
 setup:
 	@scripts/setup_env.sh
+
+# pytest, ray, ... (requirements-test.txt): only `make test` waits for them.
+testdeps: setup
+	@scripts/setup_env.sh --test
 
 # llama-cpp-python (compiled once, then cached): only the tests and benchmarks that serve
 # the model over HTTP need it, so the demo never waits for it.
@@ -26,10 +30,10 @@ llama: setup
 build: setup
 	@scripts/build.sh
 
-test: build llama
+test: build testdeps llama
 	@$(ENV) && python -m pytest $(PYTEST_ARGS)
 
-test-unit: build
+test-unit: build testdeps
 	@$(ENV) && python -m pytest -m "not node and not e2e" $(PYTEST_ARGS)
 
 # AUTOPILOT=px4: the same mission on a real PX4 SITL (FMP_PX4_SITL, default ../shared/px4-sitl)

@@ -2,6 +2,8 @@
 # Idempotent set-up of the development environment on a machine without /opt/ros:
 # a venv with pinned ROS 2 Jazzy wheels, colcon and the project's Python deps.
 # Re-runs are cheap: the venv is rebuilt only when requirements.txt changes.
+#   scripts/setup_env.sh          the venv for the demo (requirements.txt)
+#   scripts/setup_env.sh --test   ...plus requirements-test.txt (pytest, ray), for `make test`
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 VENV="${FMP_VENV:-$ROOT/.venv}"
@@ -9,8 +11,24 @@ PY="${PYTHON:-python3}"
 REQ="$ROOT/requirements.txt"
 STAMP="$VENV/.fmp-requirements.sha256"
 
+# The test extras, once the base venv is up to date (own stamp: re-installed only when
+# requirements-test.txt changes).
+test_extras() {
+  local req="$ROOT/requirements-test.txt" stamp="$VENV/.fmp-requirements-test.sha256" want
+  want="$(sha256sum "$req" | cut -d' ' -f1)"
+  if [[ -f "$stamp" && "$(cat "$stamp")" == "$want" ]]; then
+    return 0
+  fi
+  echo "setup_env: installing the test requirements (requirements-test.txt)..."
+  "$VENV/bin/python" -m pip install -q --progress-bar off -r "$req"
+  echo "$want" > "$stamp"
+}
+WITH_TESTS=0
+[[ "${1:-}" == "--test" ]] && WITH_TESTS=1
+
 want="$(sha256sum "$REQ" | cut -d' ' -f1)"
 if [[ -f "$STAMP" && "$(cat "$STAMP")" == "$want" && -x "$VENV/bin/python" ]]; then
+  if [[ "$WITH_TESTS" == 1 ]]; then test_extras; fi
   exit 0
 fi
 
@@ -37,4 +55,7 @@ np_inc="$("$VENV/bin/python" -c 'import numpy; print(numpy.get_include())')"
       -e "s#/opt/python/cp3[0-9]+-cp3[0-9]+/lib/python3\.[0-9]+/site-packages/numpy/_core/include#${np_inc}#g"
 
 echo "$want" > "$STAMP"
+# A rebuilt base may have replaced what the test extras installed.
+rm -f "$VENV/.fmp-requirements-test.sha256"
+if [[ "$WITH_TESTS" == 1 ]]; then test_extras; fi
 echo "setup_env: done."
