@@ -27,19 +27,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Sequence, TextIO
 
+from fm_planner_ros.runtime import set_niceness
+
 _PR_SET_PDEATHSIG = 1
 
 
-def _child_setup(nice: int = 0) -> None:
+def _child_setup(nice: int | None = None) -> None:
     """Runs in the child before exec: own process group, die with the parent, and the
-    spec's scheduling priority where this user may set it (a negative ``nice`` needs
-    root or CAP_SYS_NICE; without it the child runs at the default priority)."""
+    spec's niceness where this user may set it (a higher priority needs root or
+    CAP_SYS_NICE; without it the child keeps the parent's)."""
     os.setpgrp()
-    if nice:
-        try:
-            os.nice(nice)
-        except OSError:
-            pass
+    set_niceness(nice)
     try:
         libc = ctypes.CDLL('libc.so.6', use_errno=True)
         libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
@@ -56,14 +54,15 @@ class ProcessSpec:
         cmd: argv (executable first).
         env: extra environment variables.
         required: a required process exiting ends the mission (all are, by default).
-        nice: niceness increment (negative: more CPU share under load), best effort.
+        nice: the child's niceness (absolute; negative: more CPU under load; None: the
+            parent's), best effort.
     """
 
     name: str
     cmd: Sequence[str]
     env: dict[str, str] = field(default_factory=dict)
     required: bool = True
-    nice: int = 0
+    nice: int | None = None
 
 
 @dataclass

@@ -34,6 +34,8 @@ from fm_planner_ros.runtime import executable, free_udp_port
 from fm_planner_ros.spinner import BackgroundSpinner
 from fm_planner_core.scenarios import load_scenario
 
+from fm_planner_ros.runtime import HARDWARE_NICE, RELAY_NICE
+
 from .launcher import ProcessFailure, ProcessSpec, Supervisor
 
 #: Executable of each node: (package, executable), as `ros2 run` names them.
@@ -207,7 +209,8 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         if mission_cfg.is_file():
             cmd += ['--params-file', str(mission_cfg)]
         cmd += ['--params-file', str(run_params)]
-        specs.append(ProcessSpec(node, cmd))
+        relay = node == 'executor' and opt.autopilot == 'px4-sitl'  # PX4's mocap goes through it
+        specs.append(ProcessSpec(node, cmd, nice=RELAY_NICE if relay else None))
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
             'use_sim_time': use_sim_time, 'obstacles_topic': obstacles_topic(opt)}
     return specs, info
@@ -242,7 +245,7 @@ def _px4_vehicle(opt: MissionOptions, scenario, run_dir: Path, per_node: dict) -
     return ProcessSpec('vehicle', [
         executable('fm_planner_sim', 'px4_vehicle'), '--scenario', opt.scenario,
         '--instance', str(instance), '--estimator', opt.px4_estimator,
-        '--log', str(run_dir / 'logs' / 'px4.log')])
+        '--log', str(run_dir / 'logs' / 'px4.log')], nice=SIM_NICE)
 
 
 #: The embedded simulator's ground-truth trajectory in the run directory (written at its
@@ -259,13 +262,13 @@ def read_truth_trajectory(run_dir: Path) -> list[tuple[float, float, float]] | N
         return None
 
 
-#: Niceness of the embedded simulator: it stands in for the world and the autopilot, which
-#: never share the companion computer's CPU. At the default priority a loaded machine
-#: starved it (sim time 11.6 s behind the wall clock in one safety-benchmark mission, its
-#: heartbeat 3.1 s late: LINK_LOST), an artefact no real flight has. The nodes under test
-#: keep the default priority, so the load still falls on them. Best effort (root or
-#: CAP_SYS_NICE).
-SIM_NICE = -5
+#: The embedded simulator (world + autopilot) and px4_vehicle (PX4 SITL + emulated mocap)
+#: stand in for hardware: they run at HARDWARE_NICE (fm_planner_ros.runtime). At the
+#: default priority a loaded machine starved the simulator (sim time 11.6 s behind the wall
+#: clock in one safety-benchmark mission, its heartbeat 3.1 s late: LINK_LOST), an
+#: artefact no real flight has. The nodes under test keep the default priority, so the
+#: load still falls on them (the executor on PX4 excepted: it relays PX4's mocap).
+SIM_NICE = HARDWARE_NICE
 
 #: Margin [m] of the detector's crop box around the scenario bounds: half way to the
 #: simulated walls (a crop closer to them cuts far-wall depth noise into fragments).

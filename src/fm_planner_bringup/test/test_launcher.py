@@ -8,7 +8,7 @@ from fm_planner_bringup.launcher import ProcessSpec, Supervisor
 PRINT_NICE = 'import os; print("nice", os.nice(0), flush=True)'
 
 
-def _child_nice(tmp_path, nice: int) -> int:
+def _child_nice(tmp_path, nice) -> int:
     sup = Supervisor(tmp_path / f'logs{nice}', echo=None)
     proc = sup.start(ProcessSpec('child', [sys.executable, '-c', PRINT_NICE], nice=nice))
     proc.wait(timeout=60)
@@ -19,8 +19,7 @@ def _child_nice(tmp_path, nice: int) -> int:
 
 def test_spec_niceness_reaches_the_child(tmp_path):
     base = os.nice(0)
-    assert _child_nice(tmp_path, 0) == base
-    assert _child_nice(tmp_path, 3) == min(base + 3, 19)
+    assert _child_nice(tmp_path, None) == base
+    assert _child_nice(tmp_path, 15) == 15
     # Higher priority only where allowed (root here and in CI); never an error otherwise.
-    got = _child_nice(tmp_path, -5)
-    assert got == (max(base - 5, -20) if os.geteuid() == 0 else base)
+    assert _child_nice(tmp_path, -5) == (-5 if os.geteuid() == 0 else base)

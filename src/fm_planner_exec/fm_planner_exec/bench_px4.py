@@ -43,7 +43,7 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-from fm_planner_ros.runtime import ensure_ros_domain
+from fm_planner_ros.runtime import HARDWARE_NICE, RELAY_NICE, ensure_ros_domain, set_niceness
 from .bench_rates import FlightProcesses, executor_ready, fly_path, plan, plot_tracks
 
 AUTOPILOTS = ('px4-sitl', 'sim')
@@ -147,7 +147,9 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         else:
             cmd = executor_command(procs.start_sim(scenario_name), rate, params,
                                    _config('sim.yaml'))
-        procs.start('executor', cmd)
+        # On PX4 the executor relays its only position source (mocap): flight-critical.
+        # On the simulator it does not, and flies at the default priority.
+        procs.start('executor', cmd, nice=RELAY_NICE if sitl is not None else 0)
         if sitl is not None:
             sitl.wait_ready(120.0)
         t0, why = fly_path(obs, path, timeout, ready_timeout=60.0, subscriber_timeout=15.0)
@@ -343,6 +345,9 @@ def main(argv=None) -> int:
         print(f'bench_px4: {unavailable_reason()}', file=sys.stderr)
         return 2
     ensure_ros_domain()
+    # This process is the world around the vehicle: it emulates the motion capture PX4
+    # flies on and judges from PX4's ground truth (hardware stand-ins: HARDWARE_NICE).
+    set_niceness(HARDWARE_NICE)
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import rclpy
     from tqdm import tqdm

@@ -13,9 +13,9 @@ flown trajectories.
 
 from __future__ import annotations
 
-from fm_planner_ros.runtime import ensure_ros_domain
 import argparse
 import datetime
+import functools
 import math
 import os
 import platform
@@ -28,6 +28,8 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Sequence
+
+from fm_planner_ros.runtime import HARDWARE_NICE, ensure_ros_domain, set_niceness
 
 #: The paper's speed test (Section V, Llama-3.1-8B pipeline on the Jetson), SR by rate.
 PAPER_SR = {20: '100 %', 30: '100 %', 40: '100 %', 50: '20 %', 60: '0 %'}
@@ -86,11 +88,15 @@ class FlightProcesses:
     def log(self, name: str) -> Path:
         return self.log_dir / f'{self.tag}_{name}.log'
 
-    def start(self, name: str, cmd: Sequence[str]) -> subprocess.Popen:
+    def start(self, name: str, cmd: Sequence[str], nice: int | None = None) -> subprocess.Popen:
+        """Start ``cmd`` as ``name``; ``nice``: its niceness (best effort, see
+        ``fm_planner_ros.runtime.set_niceness``; None: this process's)."""
         # The child keeps its own copy of the log's file descriptor.
         with open(self.log(name), 'w') as f:
             p = subprocess.Popen(list(cmd), stdout=f, stderr=subprocess.STDOUT,
-                                 start_new_session=True)
+                                 start_new_session=True,
+                                 preexec_fn=None if nice is None else
+                                 functools.partial(set_niceness, nice))
         self.procs.append(p)
         return p
 
@@ -101,7 +107,7 @@ class FlightProcesses:
         from fm_planner_ros.testing import free_udp_port
         from .harness import sim_command
         sp, lp = free_udp_port(), free_udp_port()
-        self.start('sim', sim_command(sp, lp, scenario, speed_factor, extra))
+        self.start('sim', sim_command(sp, lp, scenario, speed_factor, extra), nice=HARDWARE_NICE)
         return sp
 
     def setpoint_stats(self) -> dict:

@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 import statistics
 import threading
+import collections
 import time
 from collections import deque
 
@@ -124,6 +125,9 @@ PARAMS = (
               '(sets the corner speed)', 0.05, 5.0, read_only=True),
     ParamSpec('announce_gcs', True, 'also send a GCS heartbeat (PX4 sends STATUSTEXT, e.g. '
               'why it refused to arm, only on links where it heard a GCS)', read_only=True),
+    ParamSpec('timesync_rate_hz', 0.0, "rate [Hz] the vehicle is asked to send TIMESYNC "
+              'requests at (answered always; PX4 then maps the capture times of forwarded '
+              'mocap poses onto its clock; 0: do not ask)', 0.0, 200.0, read_only=True),
     ParamSpec('auto_start', True, 'arm and take off as soon as a valid path arrives'),
     ParamSpec('link_timeout', 2.5, 'vehicle heartbeat timeout before LINK_LOST [s] (PX4 beats at '
               '1 Hz: 2.5 s survives one lost heartbeat)', 0.5, 10.0, read_only=True),
@@ -207,7 +211,8 @@ class ExecutorNode(Node):
         self.link = MavlinkLink(p['connection'], p['baud'], p['target_system'],
                                 p['target_component'], p['source_system'],
                                 p['source_component'], clock=self._now, log=self._link_log,
-                                announce_gcs=p['announce_gcs'])
+                                announce_gcs=p['announce_gcs'],
+                                timesync_rate_hz=p['timesync_rate_hz'])
         self.link.open()
 
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -238,6 +243,10 @@ class ExecutorNode(Node):
                                  callback_group=self._io_group)
         self._mocap = Downsampler(p['mocap_forward_rate_hz'])
         self.mocap_forwarded = 0
+        #: (age at forwarding [s], wall gap since the previous forward [s]) per mocap pose:
+        #: the position source PX4 fuses, so its latency and stalls are logged at exit.
+        self._mocap_timing: collections.deque = collections.deque(maxlen=20000)
+        self._mocap_last_wall: float | None = None
         self.create_subscription(PoseStamped, 'mocap/pose', self._on_mocap,
                                  qos_profile_sensor_data, callback_group=self._mocap_group)
         self.create_service(Trigger, 'executor/start', self._on_start,
@@ -555,9 +564,16 @@ class ExecutorNode(Node):
         except BadPose as e:
             self.get_logger().warning(f'mocap pose dropped: {e}', throttle_duration_sec=2.0)
             return
-        usec = int(self._now() * 1e6)
+        now = self._now()
+        # The capture time, not the send time: with time sync PX4 fuses the pose at the
+        # moment it was measured, however long it took through DDS and this process.
+        usec = self.link.stamp_usec(age=now - t)
         if self.link.send_vision(usec, v.position_ned, v.rpy_ned):
             self.mocap_forwarded += 1
+            wall = time.monotonic()
+            gap = 0.0 if self._mocap_last_wall is None else wall - self._mocap_last_wall
+            self._mocap_last_wall = wall
+            self._mocap_timing.append((now - t, gap))
 
     def _on_start(self, request, response):
         with self._lock:
@@ -611,8 +627,27 @@ class ExecutorNode(Node):
             print(f"[executor] SETPOINT STATS (final): n={s['n']} rate={s['rate']:.2f} Hz "
                   f"p50={s['p50'] * 1e3:.2f} ms p99={s['p99'] * 1e3:.2f} ms "
                   f"max={s['max'] * 1e3:.2f} ms", flush=True)
+        m = mocap_stats(self._mocap_timing)
+        if m:
+            print(f"[executor] MOCAP STATS (final): {m}; TIMESYNC answered "
+                  f"{self.link.timesync_replies}", flush=True)
         self.link.close()
         return super().destroy_node()
+
+
+def mocap_stats(timing) -> str:
+    """'n=.. age p50/p99/max .. ms, gap p99/max .. ms' of (age, gap) pairs [s] ('' if
+    fewer than 3)."""
+    if len(timing) < 3:
+        return ''
+    ages = sorted(a for a, _ in timing)
+    gaps = sorted(g for _, g in timing)
+
+    def q(d, f):
+        return d[min(len(d) - 1, int(round(f * (len(d) - 1))))] * 1e3
+    return (f'n={len(ages)} age p50={q(ages, 0.5):.1f} p99={q(ages, 0.99):.1f} '
+            f'max={ages[-1] * 1e3:.1f} ms, gap p99={q(gaps, 0.99):.1f} '
+            f'max={gaps[-1] * 1e3:.1f} ms')
 
 
 def main(args=None):

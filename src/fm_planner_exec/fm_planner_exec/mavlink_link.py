@@ -38,6 +38,8 @@ MAV_AUTOPILOT_INVALID = 8
 MAV_STATE_ACTIVE = 4
 MAV_TYPE_GCS = 6
 MAV_COMP_ID_MISSIONPLANNER = 190
+CMD_SET_MESSAGE_INTERVAL = 511
+MSG_ID_TIMESYNC = 111
 
 
 class LinkError(RuntimeError):
@@ -85,6 +87,8 @@ class MavlinkLink:
         log: ``log(level, text)`` for link events.
         on_statustext: called with each complete STATUSTEXT from the vehicle.
         heartbeat_period: own heartbeat period [s, wall].
+        timesync_rate_hz: > 0: ask the vehicle (SET_MESSAGE_INTERVAL) to send its TIMESYNC
+            requests at this rate [Hz]; they are answered at any rate.
     """
 
     def __init__(self, connection: str, baud: int = 921600, target_system: int = 1,
@@ -92,7 +96,8 @@ class MavlinkLink:
                  source_component: int = 191, clock: Callable[[], float] = time.monotonic,
                  log: Callable[[str, str], None] | None = None,
                  on_statustext: Callable[[StatusText], None] | None = None,
-                 heartbeat_period: float = 1.0, announce_gcs: bool = True):
+                 heartbeat_period: float = 1.0, announce_gcs: bool = True,
+                 timesync_rate_hz: float = 0.0):
         self.connection = connection
         self.baud = int(baud)
         self.target_system = int(target_system)
@@ -104,6 +109,7 @@ class MavlinkLink:
         self._on_statustext = on_statustext
         self.heartbeat_period = float(heartbeat_period)
         self.announce_gcs = bool(announce_gcs)
+        self.timesync_rate_hz = float(timesync_rate_hz)
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
         # pymavlink's parser is not thread-safe: the receive thread and drain() take turns.
@@ -133,6 +139,8 @@ class MavlinkLink:
         self.rx_foreign = 0
         self.tx_setpoints = 0
         self.tx_errors = 0
+        self.timesync_replies = 0
+        self._interval_requests = 0
 
     # -- lifecycle ----------------------------------------------------------------------
 
@@ -283,6 +291,19 @@ class MavlinkLink:
                 self._ack_cv.notify_all()
         elif mtype == 'STATUSTEXT':
             self._statustext(msg, now)
+        elif mtype == 'TIMESYNC' and int(msg.tc1) == 0:
+            # PX4's request: answer with our time, so PX4 learns the offset of our clock
+            # and maps the timestamps we send (VISION_POSITION_ESTIMATE.usec) onto its
+            # own. Until its filter has converged PX4 stamps our messages on arrival.
+            ts1 = int(msg.ts1)
+            if self._send(lambda mav: mav.timesync_send(time.monotonic_ns(), ts1)):
+                self.timesync_replies += 1
+        if mtype == 'HEARTBEAT' and self.timesync_rate_hz > 0 and self._interval_requests < 3:
+            # PX4 asks for time sync at 10 Hz and trusts it after 500 good answers (50 s):
+            # ask it to ask faster (UDP may lose one: three times, with the first beats).
+            self._interval_requests += 1
+            self.send_command(CMD_SET_MESSAGE_INTERVAL,
+                              (MSG_ID_TIMESYNC, 1e6 / self.timesync_rate_hz, 0, 0, 0, 0, 0))
 
     def _statustext(self, msg, now: float) -> None:
         text = msg.text if isinstance(msg.text, str) else bytes(msg.text).decode('utf-8', 'replace')
@@ -401,6 +422,12 @@ class MavlinkLink:
         # Rounded up: the simulator stops at the first step at or after it.
         ms = max(math.ceil(next_due * 1000.0 - 1e-6), 0) & 0xFFFFFFFF
         return self._send(lambda mav: mav.system_time_send(0, ms))
+
+    @staticmethod
+    def stamp_usec(age: float = 0.0) -> int:
+        """A timestamp [us] in the time base of our TIMESYNC answers (this host's
+        monotonic clock) for a sample taken ``age`` [s] ago."""
+        return time.monotonic_ns() // 1000 - int(round(max(age, 0.0) * 1e6))
 
     def send_vision(self, usec: int, position_ned, rpy_ned) -> bool:
         """VISION_POSITION_ESTIMATE: position NED [m], roll/pitch/yaw of FRD in NED [rad]."""

@@ -612,7 +612,11 @@ class OffboardController:
                 commands.append(p.command)
             return 'waiting'
         if now - p.sent >= self.config.ack_timeout:
-            if p.attempts >= self.config.max_attempts:
+            # A lost answer to a retry after "not now" is still "not now" (a loaded PX4
+            # SITL's ACK came late: the executor gave up 3 s into a 30 s ready_timeout).
+            not_yet = (p.last_result == px4.RESULT_TEMPORARILY_REJECTED
+                       and now - p.first_sent < self.config.ready_timeout)
+            if p.attempts >= self.config.max_attempts and not not_yet:
                 last = (f' (last answer {px4.result_name(p.last_result)})'
                         if p.last_result is not None else '')
                 why = self._statustext_since(v, p.first_sent)

@@ -197,3 +197,32 @@ def test_bad_connection_is_a_link_error():
         MavlinkLink('/dev/does-not-exist-ttyFMP', 921600).open()
     with pytest.raises(LinkError):
         MavlinkLink('udpin:300.1.1.1:14540').open()
+
+
+def test_timesync_requests_are_answered_in_the_vision_stamp_base():
+    """PX4's time sync: a TIMESYNC request (tc1 = 0) gets our monotonic time [ns] in tc1
+    and its ts1 back; vision stamps use the same clock, minus the sample's age; with
+    timesync_rate_hz the vehicle is asked for faster requests on its first heartbeats."""
+    port = free_udp_port()
+    link = MavlinkLink(f'udpin:127.0.0.1:{port}', heartbeat_period=0.2,
+                       timesync_rate_hz=50.0).open()
+    veh = Vehicle(port)
+    try:
+        veh.heartbeat(0)
+        t0 = time.monotonic_ns()
+        veh.send(mavlink.MAVLink_timesync_message(0, 123456789))
+        assert wait_for(lambda: veh.of_type('TIMESYNC'), 3.0)
+        reply = veh.of_type('TIMESYNC')[0]
+        assert reply.ts1 == 123456789 and t0 <= reply.tc1 <= time.monotonic_ns()
+        assert link.timesync_replies == 1
+        veh.send(mavlink.MAVLink_timesync_message(5, 1))      # a reply, not a request
+        veh.heartbeat(0)
+        assert wait_for(lambda: len(veh.of_type('COMMAND_LONG')) >= 2, 3.0)
+        req = [c for c in veh.of_type('COMMAND_LONG') if c.command == 511]
+        assert req and req[0].param1 == 111 and req[0].param2 == pytest.approx(20000.0)
+        assert link.timesync_replies == 1
+        now_us = time.monotonic_ns() // 1000
+        assert abs(link.stamp_usec(age=0.25) - (now_us - 250000)) < 5000
+    finally:
+        link.close()
+        veh.close()

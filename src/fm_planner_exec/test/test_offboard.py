@@ -629,6 +629,35 @@ def test_a_px4_not_ready_yet_is_asked_again_until_ready_timeout():
     assert ctrl.state == State.FOLLOWING
 
 
+def test_not_ready_then_silent_is_still_asked_until_ready_timeout():
+    """A refusal 'not now', then retries whose ACKs are lost: still 'not now' until
+    ready_timeout (not an error after max_attempts), and flown once PX4 answers."""
+    fake = FakePX4(refuse_arm=True)
+    ctrl = _ctrl(max_attempts=3, ready_timeout=30.0)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 30.0, stop=lambda o: px4.CMD_COMPONENT_ARM_DISARM in fake.commands)
+    run(ctrl, fake, fake.t + 0.5)
+    fake.silent.add(px4.CMD_COMPONENT_ARM_DISARM)       # its answers get lost from here
+    run(ctrl, fake, fake.t + 8.0)
+    assert ctrl.state == State.ARMING, ctrl.detail
+    assert fake.commands.count(px4.CMD_COMPONENT_ARM_DISARM) > 3
+    fake.silent.clear()
+    fake.refuse_arm = False
+    run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.FOLLOWING)
+    assert ctrl.state == State.FOLLOWING
+
+
+def test_not_ready_then_silent_ends_after_ready_timeout():
+    fake = FakePX4(refuse_arm=True)
+    ctrl = _ctrl(max_attempts=3, ready_timeout=4.0)
+    ctrl.set_path(PATH)
+    run(ctrl, fake, 30.0, stop=lambda o: px4.CMD_COMPONENT_ARM_DISARM in fake.commands)
+    run(ctrl, fake, fake.t + 0.5)
+    fake.silent.add(px4.CMD_COMPONENT_ARM_DISARM)
+    run(ctrl, fake, fake.t + 30.0, stop=lambda o: o.state == State.ERROR)
+    assert ctrl.state == State.ERROR and 'TEMPORARILY_REJECTED' in ctrl.detail
+
+
 class _Gusty(FakePX4):
     """A vehicle held 0.4 m east of wherever it is told to be (a steady push)."""
 

@@ -35,6 +35,30 @@ TEST_DOMAINS = (1, 50)
 TOOL_DOMAINS = (51, 101)
 
 
+#: Niceness of the processes that stand in for hardware outside the companion computer
+#: (the world and autopilot simulators, PX4 SITL, the emulated motion capture): on a real
+#: vehicle they never share the companion's CPU, so a loaded test machine must not starve
+#: them either (measured: the embedded simulator's heartbeat 3.1 s late; PX4's mocap
+#: stream stalled up to 2.1 s).
+HARDWARE_NICE = -10
+#: Niceness of the executor where it relays the autopilot's position source (PX4 on
+#: motion capture: the pose goes through it), as a flight-critical process on a companion
+#: computer is run (chrt/nice); the nodes that do heavy work keep the default.
+RELAY_NICE = -5
+
+
+def set_niceness(niceness: int | None) -> int:
+    """Give this process the niceness ``niceness`` (absolute, -20..19; None: leave it)
+    where allowed: a lower (higher-priority) value than the current one needs root or
+    CAP_SYS_NICE, without it the niceness stays. Returns the niceness afterwards."""
+    if niceness is not None:
+        try:
+            os.setpriority(os.PRIO_PROCESS, 0, int(niceness))
+        except OSError:
+            pass
+    return os.getpriority(os.PRIO_PROCESS, 0)
+
+
 def claim_ros_domain(lo: int = TOOL_DOMAINS[0], hi: int = TOOL_DOMAINS[1]) -> int:
     """A ROS domain id in ``[lo, hi]`` no other process on this host has claimed.
 
