@@ -32,12 +32,12 @@ from fm_planner_ros.runtime import set_niceness
 _PR_SET_PDEATHSIG = 1
 
 
-def _child_setup(nice: int | None = None) -> None:
+def _child_setup(nice: int | None = None, rt_priority: int = 0) -> None:
     """Runs in the child before exec: own process group, die with the parent, and the
     spec's niceness where this user may set it (a higher priority needs root or
     CAP_SYS_NICE; without it the child keeps the parent's)."""
     os.setpgrp()
-    set_niceness(nice)
+    set_niceness(nice, rt_priority)
     try:
         libc = ctypes.CDLL('libc.so.6', use_errno=True)
         libc.prctl(_PR_SET_PDEATHSIG, signal.SIGTERM)
@@ -56,6 +56,7 @@ class ProcessSpec:
         required: a required process exiting ends the mission (all are, by default).
         nice: the child's niceness (absolute; negative: more CPU under load; None: the
             parent's), best effort.
+        rt_priority: > 0: real-time (SCHED_RR) at this priority, best effort.
     """
 
     name: str
@@ -63,6 +64,7 @@ class ProcessSpec:
     env: dict[str, str] = field(default_factory=dict)
     required: bool = True
     nice: int | None = None
+    rt_priority: int = 0
 
 
 @dataclass
@@ -108,7 +110,7 @@ class Supervisor:
         proc = subprocess.Popen(
             [str(c) for c in spec.cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, env={**os.environ, **spec.env},
-            preexec_fn=functools.partial(_child_setup, spec.nice), text=True, bufsize=1,
+            preexec_fn=functools.partial(_child_setup, spec.nice, spec.rt_priority), text=True, bufsize=1,
             errors='replace')
         run = _Running(spec, proc, log, threading.Thread(target=lambda: None))
         run.thread = threading.Thread(target=self._pump, args=(run,), daemon=True,

@@ -34,7 +34,7 @@ from fm_planner_ros.runtime import executable, free_udp_port
 from fm_planner_ros.spinner import BackgroundSpinner
 from fm_planner_core.scenarios import load_scenario
 
-from fm_planner_ros.runtime import HARDWARE_NICE, RELAY_NICE
+from fm_planner_ros.runtime import HARDWARE_NICE, HARDWARE_RT, RELAY_NICE, RELAY_RT
 
 from .launcher import ProcessFailure, ProcessSpec, Supervisor
 
@@ -210,7 +210,8 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             cmd += ['--params-file', str(mission_cfg)]
         cmd += ['--params-file', str(run_params)]
         relay = node == 'executor' and opt.autopilot == 'px4-sitl'  # PX4's mocap goes through it
-        specs.append(ProcessSpec(node, cmd, nice=RELAY_NICE if relay else None))
+        specs.append(ProcessSpec(node, cmd, nice=RELAY_NICE if relay else None,
+                                 rt_priority=RELAY_RT if relay else 0))
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
             'use_sim_time': use_sim_time, 'obstacles_topic': obstacles_topic(opt)}
     return specs, info
@@ -245,7 +246,7 @@ def _px4_vehicle(opt: MissionOptions, scenario, run_dir: Path, per_node: dict) -
     return ProcessSpec('vehicle', [
         executable('fm_planner_sim', 'px4_vehicle'), '--scenario', opt.scenario,
         '--instance', str(instance), '--estimator', opt.px4_estimator,
-        '--log', str(run_dir / 'logs' / 'px4.log')], nice=SIM_NICE)
+        '--log', str(run_dir / 'logs' / 'px4.log')], nice=SIM_NICE, rt_priority=HARDWARE_RT)
 
 
 #: The embedded simulator's ground-truth trajectory in the run directory (written at its
@@ -267,7 +268,8 @@ def read_truth_trajectory(run_dir: Path) -> list[tuple[float, float, float]] | N
 #: default priority a loaded machine starved the simulator (sim time 11.6 s behind the wall
 #: clock in one safety-benchmark mission, its heartbeat 3.1 s late: LINK_LOST), an
 #: artefact no real flight has. The nodes under test keep the default priority, so the
-#: load still falls on them (the executor on PX4 excepted: it relays PX4's mocap).
+#: load still falls on them (the executor on PX4 excepted: it relays PX4's mocap). PX4
+#: and its mocap also get a real-time priority (HARDWARE_RT; measurements in runtime.py).
 SIM_NICE = HARDWARE_NICE
 
 #: Margin [m] of the detector's crop box around the scenario bounds: half way to the

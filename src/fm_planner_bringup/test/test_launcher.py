@@ -5,16 +5,23 @@ import sys
 
 from fm_planner_bringup.launcher import ProcessSpec, Supervisor
 
-PRINT_NICE = 'import os; print("nice", os.nice(0), flush=True)'
+PRINT_NICE = ('import os; print("nice", os.nice(0), "policy", os.sched_getscheduler(0), '
+              'flush=True)')
+
+
+def _child(tmp_path, nice, rt=0) -> tuple[int, int]:
+    """(niceness, scheduling policy) of a child started with ``nice`` / ``rt``."""
+    sup = Supervisor(tmp_path / f'logs{nice}_{rt}', echo=None)
+    proc = sup.start(ProcessSpec('child', [sys.executable, '-c', PRINT_NICE], nice=nice,
+                                 rt_priority=rt))
+    proc.wait(timeout=60)
+    sup.stop_all()
+    words = (tmp_path / f'logs{nice}_{rt}' / 'child.log').read_text().split()
+    return int(words[words.index('nice') + 1]), int(words[words.index('policy') + 1])
 
 
 def _child_nice(tmp_path, nice) -> int:
-    sup = Supervisor(tmp_path / f'logs{nice}', echo=None)
-    proc = sup.start(ProcessSpec('child', [sys.executable, '-c', PRINT_NICE], nice=nice))
-    proc.wait(timeout=60)
-    sup.stop_all()
-    text = (tmp_path / f'logs{nice}' / 'child.log').read_text()
-    return int(text.split('nice')[-1].split()[0])
+    return _child(tmp_path, nice)[0]
 
 
 def test_spec_niceness_reaches_the_child(tmp_path):
@@ -23,3 +30,12 @@ def test_spec_niceness_reaches_the_child(tmp_path):
     assert _child_nice(tmp_path, 15) == 15
     # Higher priority only where allowed (root here and in CI); never an error otherwise.
     assert _child_nice(tmp_path, -5) == (-5 if os.geteuid() == 0 else base)
+
+
+def test_real_time_priority_where_allowed_and_normal_otherwise(tmp_path):
+    root = os.geteuid() == 0
+    nice, policy = _child(tmp_path, -10, rt=10)
+    assert policy == (os.SCHED_RR if root else os.sched_getscheduler(0))
+    assert nice == (-10 if root else os.nice(0))
+    # A child with a niceness but no real-time priority is a normal process.
+    assert _child(tmp_path, 0)[1] == os.SCHED_OTHER

@@ -43,7 +43,8 @@ import time
 from pathlib import Path
 from typing import Sequence
 
-from fm_planner_ros.runtime import HARDWARE_NICE, RELAY_NICE, ensure_ros_domain, set_niceness
+from fm_planner_ros.runtime import (HARDWARE_NICE, HARDWARE_RT, RELAY_NICE, RELAY_RT,
+                                    ensure_ros_domain, set_niceness)
 from .bench_rates import FlightProcesses, executor_ready, fly_path, plan, plot_tracks
 
 AUTOPILOTS = ('px4-sitl', 'sim')
@@ -149,7 +150,10 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
                                    _config('sim.yaml'))
         # On PX4 the executor relays its only position source (mocap): flight-critical.
         # On the simulator it does not, and flies at the default priority.
-        procs.start('executor', cmd, nice=RELAY_NICE if sitl is not None else 0)
+        if sitl is not None:
+            procs.start('executor', cmd, nice=RELAY_NICE, rt_priority=RELAY_RT)
+        else:
+            procs.start('executor', cmd, nice=0)
         if sitl is not None:
             sitl.wait_ready(120.0)
         t0, why = fly_path(obs, path, timeout, ready_timeout=60.0, subscriber_timeout=15.0)
@@ -218,7 +222,7 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
         sitl.start()
         procs.start('executor', executor_command(
             sitl.offboard_port, 50.0, {'target_system': sitl.system_id, 'land_at_goal': False},
-            _config('px4_sitl.yaml')))
+            _config('px4_sitl.yaml')), nice=RELAY_NICE, rt_priority=RELAY_RT)
         sitl.wait_ready(120.0)
         why = executor_ready(obs, 60.0, 15.0)
         if why:
@@ -347,7 +351,7 @@ def main(argv=None) -> int:
     ensure_ros_domain()
     # This process is the world around the vehicle: it emulates the motion capture PX4
     # flies on and judges from PX4's ground truth (hardware stand-ins: HARDWARE_NICE).
-    set_niceness(HARDWARE_NICE)
+    set_niceness(HARDWARE_NICE, HARDWARE_RT)
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import rclpy
     from tqdm import tqdm

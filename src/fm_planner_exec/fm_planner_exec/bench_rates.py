@@ -88,15 +88,17 @@ class FlightProcesses:
     def log(self, name: str) -> Path:
         return self.log_dir / f'{self.tag}_{name}.log'
 
-    def start(self, name: str, cmd: Sequence[str], nice: int | None = None) -> subprocess.Popen:
-        """Start ``cmd`` as ``name``; ``nice``: its niceness (best effort, see
-        ``fm_planner_ros.runtime.set_niceness``; None: this process's)."""
+    def start(self, name: str, cmd: Sequence[str], nice: int | None = None,
+              rt_priority: int = 0) -> subprocess.Popen:
+        """Start ``cmd`` as ``name``; ``nice``, ``rt_priority``: its niceness and
+        real-time priority (best effort, ``fm_planner_ros.runtime.set_niceness``; None:
+        this process's)."""
         # The child keeps its own copy of the log's file descriptor.
         with open(self.log(name), 'w') as f:
             p = subprocess.Popen(list(cmd), stdout=f, stderr=subprocess.STDOUT,
                                  start_new_session=True,
-                                 preexec_fn=None if nice is None else
-                                 functools.partial(set_niceness, nice))
+                                 preexec_fn=None if nice is None and not rt_priority else
+                                 functools.partial(set_niceness, nice, rt_priority))
         self.procs.append(p)
         return p
 

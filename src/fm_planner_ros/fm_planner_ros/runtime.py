@@ -45,17 +45,35 @@ HARDWARE_NICE = -10
 #: motion capture: the pose goes through it), as a flight-critical process on a companion
 #: computer is run (chrt/nice); the nodes that do heavy work keep the default.
 RELAY_NICE = -5
+#: Real-time (SCHED_RR) priorities of PX4 SITL with its mocap and judge (HARDWARE_RT) and
+#: of the executor relaying that mocap (RELAY_RT). Niceness alone was not enough on a
+#: machine at load average 20-25 (2 cores): setpoints at 27 Hz of 50 (p99 interval 466
+#: ms), mocap gaps up to 2.9 s, path deviation 1.3-1.7 m; with these, under the same
+#: load: 49 Hz (p99 37-48 ms), gaps <= 0.26 s, deviation 0.29 m (3 flights each, S1).
+HARDWARE_RT = 10
+RELAY_RT = 5
 
 
-def set_niceness(niceness: int | None) -> int:
+def set_niceness(niceness: int | None, rt_priority: int = 0) -> int:
     """Give this process the niceness ``niceness`` (absolute, -20..19; None: leave it)
-    where allowed: a lower (higher-priority) value than the current one needs root or
-    CAP_SYS_NICE, without it the niceness stays. Returns the niceness afterwards."""
+    and, with ``rt_priority`` > 0, the round-robin real-time policy at that priority
+    (SCHED_RR: it runs before every normal process; Linux's RT throttling still leaves
+    the others 5 % of each core; with 0 and a niceness, the normal policy). Best effort: a higher priority than the current one
+    needs root or CAP_SYS_NICE, without it the process keeps its own. Returns the
+    niceness afterwards."""
     if niceness is not None:
         try:
             os.setpriority(os.PRIO_PROCESS, 0, int(niceness))
         except OSError:
             pass
+    try:
+        if rt_priority > 0:
+            os.sched_setscheduler(0, os.SCHED_RR, os.sched_param(int(rt_priority)))
+        elif niceness is not None and os.sched_getscheduler(0) != os.SCHED_OTHER:
+            # A normal process at that niceness, even when started by a real-time one.
+            os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))
+    except (OSError, AttributeError):
+        pass
     return os.getpriority(os.PRIO_PROCESS, 0)
 
 

@@ -32,7 +32,7 @@ from pathlib import Path
 
 from fm_planner_core.frames import quat_ned_frd_to_enu_flu
 from fm_planner_core.processes import kill_group
-from fm_planner_ros.runtime import HARDWARE_NICE, set_niceness
+from fm_planner_ros.runtime import HARDWARE_NICE, HARDWARE_RT, set_niceness
 from typing import Optional, Sequence
 
 os.environ.setdefault('MAVLINK20', '1')
@@ -119,7 +119,7 @@ def _stop_with_parent() -> None:
     """(In the child, before exec) SIGTERM when the starting process dies, so a killed
     test run leaves no PX4 behind: run-sih.sh's trap then stops PX4 itself. PX4 stands in
     for the flight controller's own hardware: HARDWARE_NICE, where allowed."""
-    set_niceness(HARDWARE_NICE)
+    set_niceness(HARDWARE_NICE, HARDWARE_RT)
     try:
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
