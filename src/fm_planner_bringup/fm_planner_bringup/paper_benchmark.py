@@ -265,6 +265,14 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
             pool.shutdown(wait=False, cancel_futures=True)
             for proc in procs:
                 proc.terminate()
+            # A worker whose mission caught SIGTERM (run_mission stops cleanly on it) may
+            # take long to stop, or start a queued call meanwhile: a grace, then SIGKILL.
+            deadline = time.monotonic() + 5.0
+            for proc in procs:
+                proc.join(max(deadline - time.monotonic(), 0.0))
+                if proc.is_alive():
+                    proc.kill()
+                    proc.join(5.0)
 
 
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:

@@ -184,7 +184,10 @@ def test_tables_name_the_decoding_of_the_models_answers():
 def _slow_fly(cell, args, out, prov):
     """A stand-in mission for the pool test: cell 0 is quick, the rest would take long."""
     import os
+    import signal
     import time
+    if cell:
+        signal.signal(signal.SIGTERM, signal.SIG_IGN)   # as a mission stopping slowly
     (Path(out) / f'started_{cell}_{os.getpid()}').touch()
     time.sleep(0.2 if cell == 0 else 60.0)
     return {'outcome': 'INTERRUPTED'}
