@@ -32,7 +32,6 @@ from pathlib import Path
 
 from fm_planner_core.frames import quat_ned_frd_to_enu_flu
 from fm_planner_core.processes import kill_group
-from fm_planner_ros.runtime import HARDWARE_NICE, HARDWARE_RT, set_niceness
 from typing import Optional, Sequence
 
 os.environ.setdefault('MAVLINK20', '1')
@@ -117,9 +116,10 @@ def unavailable_reason() -> str:
 
 def _stop_with_parent() -> None:
     """(In the child, before exec) SIGTERM when the starting process dies, so a killed
-    test run leaves no PX4 behind: run-sih.sh's trap then stops PX4 itself. PX4 stands in
-    for the flight controller's own hardware: HARDWARE_NICE, where allowed."""
-    set_niceness(HARDWARE_NICE, HARDWARE_RT)
+    test run leaves no PX4 behind: run-sih.sh's trap then stops PX4 itself. PX4 inherits
+    the starting process's priority: px4_vehicle and bench_px4, which also relay its mocap,
+    run real-time (HARDWARE_RT); a test that relays the mocap at normal priority starts a
+    normal PX4 (a real-time PX4 took the CPU from that relay)."""
     try:
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
