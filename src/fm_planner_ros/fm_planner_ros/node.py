@@ -8,6 +8,7 @@ import sys
 from typing import Callable
 
 import rclpy
+from rclpy._rclpy_pybind11 import RCLError
 from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
                              SingleThreadedExecutor)
 
@@ -61,6 +62,12 @@ def run_node(factory: Callable[[], object], name: str, args=None,
                 executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RCLError:
+        # A SIGINT can shut the context down while spin() builds its next wait set; rclpy
+        # then raises this instead of ExternalShutdownException. A clean stop all the same
+        # (it gave the executor exit code 1 in two tests of a loaded full run).
+        if rclpy.ok():
+            raise
     finally:
         executor.shutdown(timeout_sec=1.0)
         if on_exit is not None:
