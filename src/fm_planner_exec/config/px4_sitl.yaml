@@ -29,9 +29,10 @@
     max_speed: 2.0
     local_origin_enu: [0.0, 0.0, 0.0]   # map origin = PX4 home (where SITL boots)
     mocap_forward_rate_hz: 50.0
-    # PX4 asks for time sync at 10 Hz and trusts it after 500 answers: at 50 Hz it maps the
-    # forwarded poses' capture times onto its clock ~10 s after boot instead of ~50 s.
-    timesync_rate_hz: 50.0
+    # PX4's own TIMESYNC rate (answered always). Asking it for 50 Hz gave ~185 answers/s and,
+    # with the executor at normal priority (the tests), setpoints fell to 7.7 Hz: PX4 then
+    # trusts the capture-time stamps only ~50 s after boot (500 answers).
+    timesync_rate_hz: 0.0
     # Vertical motion on PX4 SIH drifts sideways (0.5-0.7 m at a step to 1.5 m, measured):
     # climb on a ramp, and descend under offboard control over the landing point down to
     # the ground (NAV_LAND once PX4 detects the touchdown: it disarms).
