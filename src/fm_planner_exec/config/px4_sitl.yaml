@@ -33,6 +33,9 @@
     # with the executor at normal priority (the tests), setpoints fell to 7.7 Hz: PX4 then
     # trusts the capture-time stamps only ~50 s after boot (500 answers).
     timesync_rate_hz: 0.0
+    # Answering PX4's TIMESYNC (so it fuses mocap at its capture time) is off until its
+    # effect on PX4 SITL is measured on its own (docs/benchmarks/px4_sitl_load).
+    timesync: false
     # Vertical motion on PX4 SIH drifts sideways (0.5-0.7 m at a step to 1.5 m, measured):
     # climb on a ramp, and descend under offboard control over the landing point down to
     # the ground (NAV_LAND once PX4 detects the touchdown: it disarms).

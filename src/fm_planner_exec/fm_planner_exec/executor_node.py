@@ -125,6 +125,9 @@ PARAMS = (
               '(sets the corner speed)', 0.05, 5.0, read_only=True),
     ParamSpec('announce_gcs', True, 'also send a GCS heartbeat (PX4 sends STATUSTEXT, e.g. '
               'why it refused to arm, only on links where it heard a GCS)', read_only=True),
+    ParamSpec('timesync', False, "answer the vehicle's TIMESYNC requests, so PX4 fuses "
+              'forwarded mocap poses at their capture time (off: PX4 stamps them on arrival; '
+              'its effect on PX4 SITL is not measured yet)', read_only=True),
     ParamSpec('timesync_rate_hz', 0.0, "rate [Hz] the vehicle is asked to send TIMESYNC "
               'requests at (answered always; PX4 then maps the capture times of forwarded '
               'mocap poses onto its clock; 0: do not ask)', 0.0, 200.0, read_only=True),
@@ -212,7 +215,8 @@ class ExecutorNode(Node):
                                 p['target_component'], p['source_system'],
                                 p['source_component'], clock=self._now, log=self._link_log,
                                 announce_gcs=p['announce_gcs'],
-                                timesync_rate_hz=p['timesync_rate_hz'])
+                                timesync_rate_hz=p['timesync_rate_hz'],
+                                answer_timesync=p['timesync'])
         self.link.open()
 
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,

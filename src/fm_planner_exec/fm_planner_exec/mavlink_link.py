@@ -87,8 +87,10 @@ class MavlinkLink:
         log: ``log(level, text)`` for link events.
         on_statustext: called with each complete STATUSTEXT from the vehicle.
         heartbeat_period: own heartbeat period [s, wall].
-        timesync_rate_hz: > 0: ask the vehicle (SET_MESSAGE_INTERVAL) to send its TIMESYNC
-            requests at this rate [Hz]; they are answered at any rate.
+        answer_timesync: answer the vehicle's TIMESYNC requests (PX4 then maps the stamps
+            we send onto its clock, see :meth:`stamp_usec`).
+        timesync_rate_hz: > 0 (with ``answer_timesync``): ask the vehicle
+            (SET_MESSAGE_INTERVAL) to send its TIMESYNC requests at this rate [Hz].
     """
 
     def __init__(self, connection: str, baud: int = 921600, target_system: int = 1,
@@ -97,7 +99,7 @@ class MavlinkLink:
                  log: Callable[[str, str], None] | None = None,
                  on_statustext: Callable[[StatusText], None] | None = None,
                  heartbeat_period: float = 1.0, announce_gcs: bool = True,
-                 timesync_rate_hz: float = 0.0):
+                 timesync_rate_hz: float = 0.0, answer_timesync: bool = False):
         self.connection = connection
         self.baud = int(baud)
         self.target_system = int(target_system)
@@ -110,6 +112,7 @@ class MavlinkLink:
         self.heartbeat_period = float(heartbeat_period)
         self.announce_gcs = bool(announce_gcs)
         self.timesync_rate_hz = float(timesync_rate_hz)
+        self.answer_timesync = bool(answer_timesync)
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
         # pymavlink's parser is not thread-safe: the receive thread and drain() take turns.
@@ -291,14 +294,15 @@ class MavlinkLink:
                 self._ack_cv.notify_all()
         elif mtype == 'STATUSTEXT':
             self._statustext(msg, now)
-        elif mtype == 'TIMESYNC' and int(msg.tc1) == 0:
+        elif mtype == 'TIMESYNC' and int(msg.tc1) == 0 and self.answer_timesync:
             # PX4's request: answer with our time, so PX4 learns the offset of our clock
             # and maps the timestamps we send (VISION_POSITION_ESTIMATE.usec) onto its
             # own. Until its filter has converged PX4 stamps our messages on arrival.
             ts1 = int(msg.ts1)
             if self._send(lambda mav: mav.timesync_send(time.monotonic_ns(), ts1)):
                 self.timesync_replies += 1
-        if mtype == 'HEARTBEAT' and self.timesync_rate_hz > 0 and self._interval_requests < 3:
+        if (mtype == 'HEARTBEAT' and self.answer_timesync and self.timesync_rate_hz > 0
+                and self._interval_requests < 3):
             # PX4 asks for time sync at 10 Hz and trusts it after 500 good answers (50 s):
             # ask it to ask faster (UDP may lose one: three times, with the first beats).
             self._interval_requests += 1

@@ -205,7 +205,7 @@ def test_timesync_requests_are_answered_in_the_vision_stamp_base():
     timesync_rate_hz the vehicle is asked for faster requests on its first heartbeats."""
     port = free_udp_port()
     link = MavlinkLink(f'udpin:127.0.0.1:{port}', heartbeat_period=0.2,
-                       timesync_rate_hz=50.0).open()
+                       timesync_rate_hz=50.0, answer_timesync=True).open()
     veh = Vehicle(port)
     try:
         veh.heartbeat(0)
