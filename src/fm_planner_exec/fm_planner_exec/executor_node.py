@@ -129,8 +129,8 @@ PARAMS = (
               'forwarded mocap poses at their capture time (off: PX4 stamps them on arrival; '
               'its effect on PX4 SITL is not measured yet)', read_only=True),
     ParamSpec('timesync_rate_hz', 0.0, "rate [Hz] the vehicle is asked to send TIMESYNC "
-              'requests at (answered always; PX4 then maps the capture times of forwarded '
-              'mocap poses onto its clock; 0: do not ask)', 0.0, 200.0, read_only=True),
+              'requests at (with timesync on; 0: do not ask, PX4 keeps its own rate)',
+              0.0, 200.0, read_only=True),
     ParamSpec('auto_start', True, 'arm and take off as soon as a valid path arrives'),
     ParamSpec('link_timeout', 2.5, 'vehicle heartbeat timeout before LINK_LOST [s] (PX4 beats at '
               '1 Hz: 2.5 s survives one lost heartbeat)', 0.5, 10.0, read_only=True),
@@ -606,11 +606,9 @@ class ExecutorNode(Node):
         if len(t) < 3:
             return {'n': len(t)}
         d = sorted(b - a for a, b in zip(t, t[1:]))
-
-        def q(f):
-            return d[min(len(d) - 1, int(round(f * (len(d) - 1))))]
         return {'n': len(t), 'rate': (len(t) - 1) / (t[-1] - t[0]) if t[-1] > t[0] else math.nan,
-                'mean': statistics.fmean(d), 'p50': q(0.5), 'p99': q(0.99), 'max': d[-1]}
+                'mean': statistics.fmean(d), 'p50': _quantile(d, 0.5),
+                'p99': _quantile(d, 0.99), 'max': d[-1]}
 
     def log_setpoint_stats(self, level: str = 'info') -> None:
         s = self.setpoint_stats()
@@ -639,19 +637,21 @@ class ExecutorNode(Node):
         return super().destroy_node()
 
 
+def _quantile(d, f: float):
+    """The ``f`` quantile of the sorted, non-empty ``d`` (nearest rank)."""
+    return d[min(len(d) - 1, int(round(f * (len(d) - 1))))]
+
+
 def mocap_stats(timing) -> str:
     """'n=.. age p50/p99/max .. ms, gap p99/max .. ms' of (age, gap) pairs [s] ('' if
     fewer than 3)."""
     if len(timing) < 3:
         return ''
-    ages = sorted(a for a, _ in timing)
-    gaps = sorted(g for _, g in timing)
-
-    def q(d, f):
-        return d[min(len(d) - 1, int(round(f * (len(d) - 1))))] * 1e3
-    return (f'n={len(ages)} age p50={q(ages, 0.5):.1f} p99={q(ages, 0.99):.1f} '
-            f'max={ages[-1] * 1e3:.1f} ms, gap p99={q(gaps, 0.99):.1f} '
-            f'max={gaps[-1] * 1e3:.1f} ms')
+    ages = sorted(a * 1e3 for a, _ in timing)
+    gaps = sorted(g * 1e3 for _, g in timing)
+    return (f'n={len(ages)} age p50={_quantile(ages, 0.5):.1f} '
+            f'p99={_quantile(ages, 0.99):.1f} max={ages[-1]:.1f} ms, '
+            f'gap p99={_quantile(gaps, 0.99):.1f} max={gaps[-1]:.1f} ms')
 
 
 def main(args=None):
