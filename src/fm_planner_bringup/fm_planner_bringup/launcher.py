@@ -110,8 +110,8 @@ class Supervisor:
         proc = subprocess.Popen(
             [str(c) for c in spec.cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, env={**os.environ, **spec.env},
-            preexec_fn=functools.partial(_child_setup, spec.nice, spec.rt_priority), text=True, bufsize=1,
-            errors='replace')
+            preexec_fn=functools.partial(_child_setup, spec.nice, spec.rt_priority),
+            text=True, bufsize=1, errors='replace')
         run = _Running(spec, proc, log, threading.Thread(target=lambda: None))
         run.thread = threading.Thread(target=self._pump, args=(run,), daemon=True,
                                       name=f'pump-{spec.name}')

@@ -58,9 +58,9 @@ def set_niceness(niceness: int | None, rt_priority: int = 0) -> int:
     """Give this process the niceness ``niceness`` (absolute, -20..19; None: leave it)
     and, with ``rt_priority`` > 0, the round-robin real-time policy at that priority
     (SCHED_RR: it runs before every normal process; Linux's RT throttling still leaves
-    the others 5 % of each core; with 0 and a niceness, the normal policy). Best effort: a higher priority than the current one
-    needs root or CAP_SYS_NICE, without it the process keeps its own. Returns the
-    niceness afterwards."""
+    the others 5 % of each core; with 0 and a niceness, the normal policy). Best effort:
+    a higher priority than the current one needs root or CAP_SYS_NICE, without it the
+    process keeps its own. Returns the niceness afterwards."""
     if niceness is not None:
         try:
             os.setpriority(os.PRIO_PROCESS, 0, int(niceness))
