@@ -188,14 +188,12 @@ def main(argv=None) -> int:
         # Hog trials last and alone: their hog already takes every core.
         calm = [t for t in trials if not CONDITIONS[t.condition][1]]
         hog = [t for t in trials if CONDITIONS[t.condition][1]]
-        done = 0
 
         def flights():
             yield from fly_all(calm, args, out, prov, fly_one=fly)
             yield from fly_all(hog, args, out, prov, fly_one=fly, workers=1)
 
-        for t, r in flights():
-            done += 1
+        for done, (t, r) in enumerate(flights(), 1):
             if r['outcome'] == 'INTERRUPTED':   # Ctrl-C / SIGTERM: stop, don't record
                 print('interrupted; flown trials are kept, rerun to resume', flush=True)
                 break
