@@ -1,6 +1,15 @@
-"""Fixtures shared by the llama.cpp server tests (test_openai_server, test_fault_server)."""
+"""Fixtures shared by this package's tests: a private training cache for every test; the
+llama.cpp server for test_openai_server and test_fault_server."""
 
 import pytest
+
+
+@pytest.fixture(autouse=True)
+def _private_train_cache(tmp_path, monkeypatch):
+    """Training tests keep their resumable state in their own directory: the default
+    (``~/.cache/fm_planner/train/<out name>``) is the user's, where a test run called
+    ``small`` would otherwise be resumed by a real ``train --out .../small``."""
+    monkeypatch.setenv('FMP_TRAIN_CACHE', str(tmp_path / 'train-cache'))
 
 
 @pytest.fixture(scope='module')
