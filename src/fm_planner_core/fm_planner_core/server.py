@@ -77,6 +77,13 @@ SERVER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec('preload_backends', True, 'create the default and fallback backends at '
               'start-up (model loading takes seconds: not on the first query)',
               read_only=True),
+    ParamSpec('replan_on_hold_after', 1.0, 'the executor holding with a safety reason '
+              '(a stop or a rejected path) while this server believes its last path is '
+              'being flown: replan after the hold has lasted this long [s], and again after '
+              'as long each time (0 = never). The two ends check paths with their own '
+              'inputs (obstacles a moment apart, the join from where the vehicle is now): '
+              'without this a hold the planner does not see lasts until max_hold_time',
+              0.0, 60.0),
     ParamSpec('plan_at_goal_altitude', True, 'goal_pose/replans: plan from the vehicle x, y '
               'at the goal altitude (the paper flies at a fixed altitude; the executor '
               'climbs there first)'),
@@ -105,6 +112,7 @@ class ServerConfig:
     escape_distance: float
     preload_backends: bool
     plan_at_goal_altitude: bool
+    replan_on_hold_after: float
 
     @classmethod
     def from_values(cls, v: dict[str, Any]) -> 'ServerConfig':
@@ -255,6 +263,8 @@ class PlannerCore:
         self._assessed_version = 0
         self._executor_state = ''
         self._flying_seen = False
+        self._hold_reason = ''         # the executor's safety hold ('' = none)
+        self._hold_since: float | None = None   # since when that hold is seen [s]
         self._due_at = math.inf        # when a deferred replan becomes due [s]
         self._last_deferred = ''       # reason of the deferral last logged (log it once)
         self._stop = False
@@ -304,11 +314,18 @@ class PlannerCore:
             self._log('warning', 'goal_pose: no vehicle/pose received yet; planning as soon '
                       'as one arrives')
 
-    def on_executor_state(self, state_name: str) -> None:
+    def on_executor_state(self, state_name: str, hold_reason: str = '') -> None:
+        """The executor's state name and, while it holds, why (ExecutorState.hold_reason)."""
         with self._cond:
             self._executor_state = state_name
             if state_name in FLYING_STATES and self.policy.goal is not None:
                 self._flying_seen = True
+            reason = hold_reason if state_name == 'HOLDING' else ''
+            if not reason:
+                self._hold_since = None
+            elif self._hold_since is None or reason != self._hold_reason:
+                self._hold_since = self._clock()
+            self._hold_reason = reason
             self._cond.notify_all()
 
     def request(self, start: Point, goal: Point, obstacles: Sequence[Box] | None,
@@ -414,15 +431,30 @@ class PlannerCore:
         return bool(self._requests) or (self._new_goal is not None
                                         and self._vehicle is not None) \
             or self._obstacles_version != self._assessed_version \
-            or self._due() or self._goal_ended()
+            or self._due() or self._goal_ended() or self._hold_due()
 
     def _due(self) -> bool:
         return bool(self.policy.pending) and self.policy.goal is not None \
             and self._clock() >= self._due_at
 
+    def _hold_due_at(self) -> float:
+        """When the executor's hold makes a replan due [s] (inf: it does not): the hold
+        has lasted replan_on_hold_after, this server has a path it believes is flown (its
+        own HOLD, an empty path, is already retried), and no replan is pending."""
+        after = self.config.replan_on_hold_after
+        if after <= 0.0 or self._hold_since is None or self.policy.goal is None \
+                or not self.policy.path or self.policy.pending:
+            return math.inf
+        return max(self._hold_since + after,
+                   self.policy.last_replan + self.config.replan_min_interval)
+
+    def _hold_due(self) -> bool:
+        return self._clock() >= self._hold_due_at()
+
     def _wait_time(self) -> float:
-        if self.policy.pending:
-            return min(0.5, max(0.005, self._due_at - self._clock()))
+        due = min(self._due_at if self.policy.pending else math.inf, self._hold_due_at())
+        if math.isfinite(due):
+            return min(0.5, max(0.005, due - self._clock()))
         return 0.5
 
     def _goal_ended(self) -> bool:
@@ -443,6 +475,11 @@ class PlannerCore:
         vehicle = self._vehicle
         obstacles = list(self._obstacles or [])
         version = self._obstacles_version
+        if self._new_goal is None and self._hold_due():
+            # Seen again only after another replan_on_hold_after: one replan per period.
+            reason, self._hold_since = self._hold_reason, self._clock()
+            self._assessed_version = version
+            return lambda: self._replan_for_hold(vehicle, obstacles, version, config, reason)
         if self._new_goal is not None and vehicle is not None:
             goal, self._new_goal = self._new_goal, None
             self._flying_seen = False
@@ -491,6 +528,19 @@ class PlannerCore:
             self._log('info', f'replanning: {d.reason}')
             self._plan_and_publish(vehicle, obstacles, version, config, 'replan', replan=True)
 
+    def _replan_for_hold(self, vehicle, obstacles, version: int, config: ServerConfig,
+                         reason: str) -> None:
+        if self.policy.goal is None or vehicle is None:
+            return
+        if config.plan_at_goal_altitude:
+            vehicle = (vehicle[0], vehicle[1], self.policy.goal[2])
+        status = self.policy.goal_status(vehicle)
+        if status is not None:
+            self._end_goal(status.reason)
+            return
+        self._log('info', f'replanning: the executor holds ({reason})')
+        self._plan_and_publish(vehicle, obstacles, version, config, 'replan', replan=True)
+
     def _was_deferred(self, d: Decision) -> bool:
         seen = self._last_deferred == d.reason
         self._last_deferred = d.reason
@@ -530,12 +580,20 @@ class PlannerCore:
         if self.policy.pending:   # a failed plan: retry after replan_min_interval
             self._due_at = self.policy.last_replan + config.replan_min_interval
         if res.ok:
+            with self._cond:
+                # A hold reported from now on is a hold for this path, not the last one.
+                self._hold_since = None if self._hold_since is None else self._clock()
             self._publish(res, why)
             self._send_report(res, why)
         elif decision.action == Action.HOLD:
             self._log('error', f'replan failed ({res.error.name}: {res.message}); publishing '
                       'an empty path: the vehicle holds')
             self._publish(None, why)
+            self._send_report(res, why)
+        elif replan:
+            # A retry that failed again: no new empty path (the vehicle already holds),
+            # but its report, so every attempt (a timeout, "no route") is attributed.
+            self._log('warning', f'replan failed again ({res.error.name}: {res.message})')
             self._send_report(res, why)
 
     def _send_report(self, res: PlanResult, trigger: str) -> None:

@@ -151,6 +151,61 @@ def test_failed_replan_publishes_hold_and_flight_end_stops_replanning():
         core.stop()
 
 
+def test_a_safety_hold_the_planner_does_not_see_makes_it_replan():
+    """The executor rejects or stops for a path the planner still believes clear (its check
+    ran on obstacles a moment older, or on the join from where the vehicle is now): the
+    hold alone makes the planner replan, once per replan_on_hold_after, not never."""
+    core, pub, logs = core_with(config(replan_on_hold_after=0.3))
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([])
+        core.on_goal((0.0, 6.0, 0.5))
+        assert pub.wait(1)
+        core.on_executor_state('FOLLOWING')
+        core.on_executor_state('HOLDING', 'path rejected: UNSAFE: unsafe against the latest '
+                                          'obstacles')
+        assert pub.wait(2, timeout=10.0)
+        res, why = pub.items[1]
+        assert res is not None and res.ok and why == 'replan'
+        assert any('the executor holds (path rejected' in t for _, t in logs)
+        # Still holding for the same reason: one more replan per period, not a storm.
+        assert pub.wait(3, timeout=10.0)
+        t3 = time.monotonic()
+        core.on_executor_state('FOLLOWING')
+        n = len(pub.items)
+        assert not pub.wait(n + 1, timeout=1.0)
+        assert time.monotonic() - t3 >= 0.9
+    finally:
+        core.stop()
+
+
+def test_a_hold_is_not_a_replan_trigger_when_disabled_or_brief():
+    core, pub, _ = core_with(config(replan_on_hold_after=0.0))
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([])
+        core.on_goal((0.0, 6.0, 0.5))
+        assert pub.wait(1)
+        core.on_executor_state('HOLDING', 'safety stop: the path passes 0.30 m from o1')
+        assert not pub.wait(2, timeout=1.5)
+    finally:
+        core.stop()
+    core, pub, _ = core_with(config(replan_on_hold_after=1.0))
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([])
+        core.on_goal((0.0, 6.0, 0.5))
+        assert pub.wait(1)
+        # A hold shorter than replan_on_hold_after (the executor accepted a path again),
+        # and a hold without a safety reason (goal reached, land disabled): no replan.
+        core.on_executor_state('HOLDING', 'safety stop: the path passes 0.30 m from o1')
+        core.on_executor_state('FOLLOWING')
+        core.on_executor_state('HOLDING', '')
+        assert not pub.wait(2, timeout=2.0)
+    finally:
+        core.stop()
+
+
 def test_service_requests_are_answered_in_order():
     core, _, _ = core_with(config())
     try:

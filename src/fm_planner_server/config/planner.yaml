@@ -23,6 +23,7 @@
     plan_at_goal_altitude: true     # goal_pose: plan at the goal altitude (paper: fixed altitude)
     replan_tolerance: 0.1           # [m] replan only when the path passes closer than clearance - this
     min_replan_clearance: 0.35      # [m] a vehicle already inside a late obstacle's margin replans with what it has
+    replan_on_hold_after: 1.0       # [s] the executor holds (safety stop, path rejected) this long: replan
     escape_distance: 2.0            # [m] ... but first backs out (at most this far) to full clearance
     preload_backends: true          # load default + fallback backends (models) at start-up
 

@@ -15,7 +15,9 @@ Topics (relative names):
         obstacles invalidate the rest of the path.
     sub ``vehicle/pose`` (PoseStamped, sensor-data QoS).
     sub ``executor/state`` (fm_planner_msgs/ExecutorState): a flight that ended
-        (LANDED, ABORTED, LINK_LOST, ERROR) ends replanning for its goal.
+        (LANDED, ABORTED, LINK_LOST, ERROR) ends replanning for its goal; a safety hold
+        (HOLDING with a hold_reason) that lasts ``replan_on_hold_after`` while this
+        server believes its path is flown makes it replan.
     pub ``planned_path`` (nav_msgs/Path, transient-local, reliable, depth 1): every
         successful plan (service and replanner); an empty path means "no safe path:
         hold".
@@ -162,7 +164,7 @@ class PlannerServer(Node):
             self.core.on_pose(pose_to_point(msg))
 
     def _on_executor_state(self, msg: ExecutorState) -> None:
-        self.core.on_executor_state(msg.state_name)
+        self.core.on_executor_state(msg.state_name, msg.hold_reason)
 
     # -- service ----------------------------------------------------------------------------
     def _on_plan_path(self, request: PlanPath.Request, response: PlanPath.Response):
