@@ -102,9 +102,10 @@ def mission_options(trial: Trial, args, out: Path) -> MissionOptions:
 def fly(trial: Trial, args, out: Path, prov: dict) -> dict:
     with CpuHog(CONDITIONS[trial.condition][1]):
         r = run_mission(mission_options(trial, args, out))
-    # workers: how many missions shared the machine (a hog trial always flies alone).
+    # workers: how many missions shared the machine (hog trials: --hog-workers).
+    hog = CONDITIONS[trial.condition][1]
     r.update(key=trial.key, condition=trial.condition,
-             workers=1 if CONDITIONS[trial.condition][1] else args.workers, **prov)
+             workers=getattr(args, 'hog_workers', 1) if hog else args.workers, **prov)
     r.pop('flown', None)
     return r
 
@@ -169,7 +170,12 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--record', action='store_true', help='keep MCAP recordings')
     ap.add_argument('--workers', type=int, default=1,
                     help='missions flown at once (each in a ROS domain of its own; more load '
-                    'on top of the condition\'s). Hog trials always fly alone, after the rest')
+                    'on top of the condition\'s). Hog trials fly after the rest, --hog-workers '
+                    'at once')
+    ap.add_argument('--hog-workers', type=int, default=1,
+                    help='hog trials flown at once (default 1: alone). Each brings its own '
+                    'hog on every core, so more than one only adds load: every core is '
+                    'saturated either way')
     ap.add_argument('--report-only', action='store_true')
     ap.add_argument('--refly-other-commits', action='store_true',
                     help='fly again the trials that another commit flew')
@@ -185,13 +191,13 @@ def main(argv=None) -> int:
         trials = [t for t in plan_trials(args.scenarios, args.random, args.conditions, out)
                   if t.key not in results or (args.refly_other_commits
                                               and results[t.key].get('commit') != prov['commit'])]
-        # Hog trials last and alone: their hog already takes every core.
+        # Hog trials last (alone unless --hog-workers): their hog already takes every core.
         calm = [t for t in trials if not CONDITIONS[t.condition][1]]
         hog = [t for t in trials if CONDITIONS[t.condition][1]]
 
         def flights():
             yield from fly_all(calm, args, out, prov, fly_one=fly)
-            yield from fly_all(hog, args, out, prov, fly_one=fly, workers=1)
+            yield from fly_all(hog, args, out, prov, fly_one=fly, workers=args.hog_workers)
 
         for done, (t, r) in enumerate(flights(), 1):
             if r['outcome'] == 'INTERRUPTED':   # Ctrl-C / SIGTERM: stop, don't record

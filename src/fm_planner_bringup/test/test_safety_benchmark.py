@@ -60,6 +60,10 @@ def test_hog_trials_fly_alone_after_the_rest(tmp_path, monkeypatch):
     monkeypatch.setattr(sb, 'ensure_ros_domain', lambda: None, raising=False)
     sb.main(['--out', str(tmp_path), '--scenarios', 's1', '--random', '0', '--workers', '2'])
     assert flown == [(['0s', '3s', '10s'], None), (['0s+hog'], 1)]
+    flown.clear()
+    sb.main(['--out', str(tmp_path), '--scenarios', 's1', '--random', '0', '--workers', '2',
+             '--hog-workers', '2'])
+    assert flown == [(['0s', '3s', '10s'], None), (['0s+hog'], 2)]
 
 
 def test_table_says_who_planned():
