@@ -542,9 +542,14 @@ def run_mission(opt: MissionOptions) -> dict:
                 raise failure
             now, wall = monitor.now(), time.monotonic()
             if now > deadline or wall > wall_deadline:
+                # Only in sim time can the wall backstop be what ran out first: there it
+                # means the simulation stalled. In real time both count the same clock.
+                stalled = info['use_sim_time'] and now <= deadline
                 outcome, reason = 'TIMEOUT', (
                     f'mission did not finish within {opt.timeout:.0f} s'
-                    + ('' if now > deadline else ' of wall time (the simulation stalled)'))
+                    + (' of sim time' if info['use_sim_time'] and not stalled else '')
+                    + (f' ({wall - t_start:.0f} s of wall time: the simulation stalled)'
+                       if stalled else ''))
                 break
             with monitor.lock:
                 state, report = monitor.state, monitor.report

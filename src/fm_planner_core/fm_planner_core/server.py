@@ -480,6 +480,12 @@ class PlannerCore:
             reason, self._hold_since = self._hold_reason, self._clock()
             self._assessed_version = version
             return lambda: self._replan_for_hold(vehicle, obstacles, version, config, reason)
+        if self._new_goal is not None and self._new_goal == self.policy.goal:
+            # The goal being pursued, resent (a mission that cannot tell whether its
+            # first one arrived resends until a path comes): nothing new. Starting it
+            # afresh would reset a failed goal's retry, so a planner slower than the
+            # resend period would never retry, never hold, never say "no safe path".
+            self._new_goal = None
         if self._new_goal is not None and vehicle is not None:
             goal, self._new_goal = self._new_goal, None
             self._flying_seen = False

@@ -403,6 +403,31 @@ def test_a_resent_goal_does_not_discard_a_slow_plan():
         core.stop()
 
 
+def test_a_goal_without_a_path_ends_in_a_hold_although_it_is_resent_faster_than_planned():
+    """A walled-off goal, a planner slower than the mission's resend period: the resends
+    must not restart the goal each time (its retry never came, nothing was ever published
+    and the mission waited for its timeout: random_30000 at 10 s latency)."""
+    core, pub, logs = core_with(config(replan_min_interval=0.1), delays={'visibility': 0.5})
+    stop = threading.Event()
+
+    def resend():
+        while not stop.is_set():
+            core.on_goal((0.0, 6.0, 0.5))
+            stop.wait(0.2)
+
+    t = threading.Thread(target=resend, daemon=True)
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([Box((0.0, 0.0, 0.5), (6.0, 1.0, 1.0), id='wall')])
+        t.start()
+        assert pub.wait(1, timeout=10.0)
+        assert pub.items[0][0] is None        # "no safe path": an empty path
+    finally:
+        stop.set()
+        t.join(2.0)
+        core.stop()
+
+
 def test_a_failed_first_plan_is_retried():
     core, pub, logs = core_with(config(replan_min_interval=0.2))
     try:
