@@ -480,11 +480,13 @@ class PlannerCore:
             reason, self._hold_since = self._hold_reason, self._clock()
             self._assessed_version = version
             return lambda: self._replan_for_hold(vehicle, obstacles, version, config, reason)
-        if self._new_goal is not None and self._new_goal == self.policy.goal:
-            # The goal being pursued, resent (a mission that cannot tell whether its
-            # first one arrived resends until a path comes): nothing new. Starting it
-            # afresh would reset a failed goal's retry, so a planner slower than the
-            # resend period would never retry, never hold, never say "no safe path".
+        if self._new_goal is not None and self._new_goal == self.policy.goal \
+                and self.policy.pending and not self.policy.path:
+            # A goal with no path yet, resent while its retry is pending (a mission that
+            # cannot tell whether its goal arrived resends until a path comes): the retry
+            # serves it. Starting the goal afresh would reset the retry, so a planner
+            # slower than the resend period would never retry, never hold, never say "no
+            # safe path". (A goal resent while it has a path still means: plan again.)
             self._new_goal = None
         if self._new_goal is not None and vehicle is not None:
             goal, self._new_goal = self._new_goal, None

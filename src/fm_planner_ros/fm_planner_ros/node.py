@@ -4,7 +4,9 @@
 from __future__ import annotations
 
 import logging
+import os
 import sys
+import threading
 from typing import Callable
 
 import rclpy
@@ -17,7 +19,8 @@ def run_node(factory: Callable[[], object], name: str, args=None,
              threads: int | Callable[[object], int] = 1,
              fatal: tuple[type[BaseException], ...] = (ValueError,),
              on_exit: Callable[[object], int | None] | None = None,
-             until: Callable[[object], bool] | None = None) -> int:
+             until: Callable[[object], bool] | None = None,
+             abandon_busy_threads: bool = False) -> int:
     """Initialise rclpy, build the node, spin until Ctrl-C / shutdown, clean up.
 
     Args:
@@ -36,6 +39,12 @@ def run_node(factory: Callable[[], object], name: str, args=None,
             (e.g. the recorder closes its file and prints its summary); an int it
             returns is the exit status.
         until: spin only until ``until(node)`` is true (e.g. a replay finished).
+        abandon_busy_threads: after the clean-up, threads still running (a planner query
+            abandoned at its deadline or at shutdown, computing inside torch) are left
+            behind: the process exits at once (``os._exit``, buffers flushed). The
+            interpreter's finalisation would stop them inside a C call, which aborted the
+            planner (SIGABRT) when a mission ended while it planned. Only for processes
+            (the node's console script), never in-process.
 
     Returns:
         The process exit status (0 after a clean shutdown).
@@ -74,6 +83,14 @@ def run_node(factory: Callable[[], object], name: str, args=None,
             code = on_exit(node) or 0
         node.destroy_node()
         rclpy.try_shutdown()
+    busy = [t.name for t in threading.enumerate()
+            if t is not threading.main_thread() and t.is_alive()]
+    if abandon_busy_threads and busy:
+        print(f'{name}: exiting with busy threads left behind: {", ".join(busy)}',
+              file=sys.stderr, flush=True)
+        logging.shutdown()
+        sys.stdout.flush()
+        os._exit(code)
     return code
 
 

@@ -213,7 +213,8 @@ class PlannerServer(Node):
 
 
 def main(args=None) -> int:
-    return run_node(PlannerServer, 'planner', args=args, threads=3)
+    # An abandoned backend query may still be computing when the node stops.
+    return run_node(PlannerServer, 'planner', args=args, threads=3, abandon_busy_threads=True)
 
 
 if __name__ == '__main__':

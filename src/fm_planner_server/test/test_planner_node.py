@@ -433,3 +433,29 @@ def test_goal_before_first_vehicle_pose_is_kept(processes, rclpy_context):
         assert p[0] == pytest.approx((0.0, 6.0, 0.5)) and p[-1] == pytest.approx((0.0, -7.0, 0.5))
     finally:
         cl.close()
+
+
+@pytest.mark.node
+def test_stopping_while_a_query_runs_exits_cleanly(processes, rclpy_context):
+    """SIGINT while a backend is still planning (a mission that ended mid-plan): the node
+    stops with status 0 and says it left the query behind (before, the interpreter's
+    finalisation stopped a torch query mid-call: SIGABRT in 6 safety missions)."""
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'default_planner:=visibility',
+                            '-p', 'visibility.delay:=60.0', '-p', 'timeout:=120.0'],
+                           'planner')
+    cl = Client(rclpy_context)
+    try:
+        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
+        from std_msgs.msg import Bool
+        busy = []
+        cl.node.create_subscription(Bool, 'planner/busy', lambda m: busy.append(m.data),
+                                    LATCHED)
+        future = cl.plan.call_async(_request('s1')[0])
+        assert cl.spin_until(lambda: busy and busy[-1], 30.0), processes.log(proc)
+        assert not future.done()
+        log = FsPath(processes.log_dir) / 'planner.log'
+        assert processes.stop(proc, timeout=20.0) == 0, processes.log(proc)
+        assert 'busy threads left behind' in log.read_text(errors='replace')
+    finally:
+        cl.close()
