@@ -136,6 +136,22 @@ class Supervisor:
     def names(self) -> list[str]:
         return [r.spec.name for r in self._running]
 
+    def cpu_seconds(self) -> dict[str, float]:
+        """CPU time [s] (user + system, all threads, and its waited-for children) each
+        process still running has used so far; call it before :meth:`stop_all`. Read from
+        ``/proc``: empty where there is none."""
+        out: dict[str, float] = {}
+        tick = os.sysconf('SC_CLK_TCK') if hasattr(os, 'sysconf') else 100
+        for r in self._running:
+            try:
+                stat = Path(f'/proc/{r.proc.pid}/stat').read_text()
+            except OSError:
+                continue
+            # Fields after the command name (which may hold spaces), from field 3 on.
+            f = stat[stat.rindex(')') + 2:].split()
+            out[r.spec.name] = round(sum(int(v) for v in f[11:15]) / tick, 3)
+        return out
+
     def poll_failures(self) -> ProcessFailure | None:
         """The first required process that has exited, if any."""
         if self._stopping:

@@ -522,7 +522,7 @@ def run_mission(opt: MissionOptions) -> dict:
                     for s in (signal.SIGINT, signal.SIGTERM)}
     monitor = None
     outcome, reason = 'ERROR', ''
-    t_start = time.monotonic()
+    t_start, cpu0 = time.monotonic(), time.process_time()
     try:
         for spec in specs:
             sup.start(spec)
@@ -604,10 +604,13 @@ def run_mission(opt: MissionOptions) -> dict:
     finally:
         if not opt.quiet and sys.stdout.isatty():
             sys.stdout.write('\n')
+        # Where the machine's time went (issue: faster than real time): per process.
+        cpu = {**sup.cpu_seconds(), 'mission': round(time.process_time() - cpu0, 3)}
         codes = sup.stop_all()
         for s, h in old_handlers.items():
             signal.signal(s, h)
     result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes, t_start)
+    result['cpu_seconds'] = cpu
     if monitor is not None:
         monitor.close()
     (run_dir / 'result.json').write_text(json.dumps(result, indent=2))

@@ -39,3 +39,26 @@ def test_real_time_priority_where_allowed_and_normal_otherwise(tmp_path):
     assert nice == (-10 if root else os.nice(0))
     # A child with a niceness but no real-time priority is a normal process.
     assert _child(tmp_path, 0)[1] == os.SCHED_OTHER
+
+
+def test_cpu_seconds_per_process(tmp_path):
+    """Each running child's CPU time: a busy one has used about as much as it ran, an
+    idle one next to nothing (the mission rows' ``cpu_seconds``)."""
+    import pytest
+    if not os.path.isdir('/proc/self'):
+        pytest.skip('no /proc here')
+    sup = Supervisor(tmp_path / 'logs', echo=None)
+    code = ('import time, sys; t = time.process_time(); print("go", flush=True)\n'
+            'while time.process_time() - t < 0.5: pass\n'
+            'print("done", flush=True); time.sleep(60)')
+    sup.start(ProcessSpec('busy', [sys.executable, '-c', code]))
+    sup.start(ProcessSpec('idle', [sys.executable, '-c', 'import time; time.sleep(60)']))
+    log = tmp_path / 'logs' / 'busy.log'
+    import time
+    end = time.monotonic() + 60
+    while time.monotonic() < end and 'done' not in (log.read_text() if log.exists() else ''):
+        time.sleep(0.05)
+    cpu = sup.cpu_seconds()
+    sup.stop_all()
+    assert 0.45 <= cpu['busy'] < 5.0, cpu
+    assert cpu['idle'] < 0.4, cpu
