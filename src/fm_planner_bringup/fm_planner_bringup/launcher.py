@@ -86,6 +86,27 @@ class ProcessFailure(RuntimeError):
         super().__init__(f'process {name!r} exited with code {returncode}')
 
 
+#: Set to a directory to run every Python child under cProfile (its main thread):
+#: ``<dir>/<name>.prof`` is written when the child exits normally (a development aid:
+#: where a lockstep mission's CPU goes).
+PROFILE_ENV = 'FMP_PROFILE_DIR'
+
+
+def _profiled(name: str, cmd: list[str]) -> list[str]:
+    out = os.environ.get(PROFILE_ENV)
+    if not out or not cmd:
+        return cmd
+    try:
+        with open(cmd[0], 'rb') as f:
+            python = b'python' in f.readline()
+    except OSError:
+        return cmd
+    if not python:
+        return cmd
+    Path(out).mkdir(parents=True, exist_ok=True)
+    return [sys.executable, '-m', 'cProfile', '-o', str(Path(out) / f'{name}.prof')] + cmd
+
+
 class Supervisor:
     """Starts, watches and stops a set of processes.
 
@@ -108,7 +129,7 @@ class Supervisor:
     def start(self, spec: ProcessSpec) -> subprocess.Popen:
         log = open(self.log_dir / f'{spec.name}.log', 'w', encoding='utf-8')
         proc = subprocess.Popen(
-            [str(c) for c in spec.cmd], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+            _profiled(spec.name, [str(c) for c in spec.cmd]), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
             stdin=subprocess.DEVNULL, env={**os.environ, **spec.env},
             preexec_fn=functools.partial(_child_setup, spec.nice, spec.rt_priority),
             text=True, bufsize=1, errors='replace')

@@ -62,3 +62,16 @@ def test_cpu_seconds_per_process(tmp_path):
     sup.stop_all()
     assert 0.45 <= cpu['busy'] < 5.0, cpu
     assert cpu['idle'] < 0.4, cpu
+
+
+def test_profile_dir_runs_python_children_under_cprofile(tmp_path, monkeypatch):
+    script = tmp_path / 'child.py'
+    script.write_text(f'#!{sys.executable}\nprint("hello", flush=True)\n')
+    script.chmod(0o755)
+    monkeypatch.setenv('FMP_PROFILE_DIR', str(tmp_path / 'prof'))
+    sup = Supervisor(tmp_path / 'logs', echo=None)
+    sup.start(ProcessSpec('child', [str(script)])).wait(timeout=60)
+    sup.stop_all()
+    import pstats
+    assert pstats.Stats(str(tmp_path / 'prof' / 'child.prof')).total_calls > 0
+    assert 'hello' in (tmp_path / 'logs' / 'child.log').read_text()
