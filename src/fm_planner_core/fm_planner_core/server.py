@@ -598,10 +598,12 @@ class PlannerCore:
                       'an empty path: the vehicle holds')
             self._publish(None, why)
             self._send_report(res, why)
-        elif replan:
-            # A retry that failed again: no new empty path (the vehicle already holds),
-            # but its report, so every attempt (a timeout, "no route") is attributed.
-            self._log('warning', f'replan failed again ({res.error.name}: {res.message})')
+        else:
+            # A failed first plan (retried) or a retry that failed again: no empty path
+            # (nothing to hold for yet, or the vehicle already holds), but its report, so
+            # every attempt (a timeout, "no route") is attributed.
+            self._log('warning', f'{why} failed ({res.error.name}: {res.message}); '
+                      'retrying')
             self._send_report(res, why)
 
     def _send_report(self, res: PlanResult, trigger: str) -> None:

@@ -428,6 +428,32 @@ def test_a_goal_without_a_path_ends_in_a_hold_although_it_is_resent_faster_than_
         core.stop()
 
 
+def test_every_failed_attempt_is_reported():
+    """Attribution counts every plan: a failed first plan for a goal (retried, nothing
+    published) and each failed retry have their PlanReport, not only the first hold."""
+    reports = []
+    got = threading.Condition()
+
+    def report(rep, trigger):
+        with got:
+            reports.append((rep, trigger))
+            got.notify_all()
+    cache = BackendCache(lambda pid: {'delay': 0.0})
+    core = PlannerCore(config(replan_min_interval=0.05), cache, Published(),
+                       report=report)
+    core.start()
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles([Box((0.0, 0.0, 0.5), (6.0, 1.0, 1.0), id='wall')])
+        core.on_goal((0.0, 6.0, 0.5))
+        with got:
+            assert got.wait_for(lambda: len(reports) >= 3, 20.0)
+        assert reports[0][1] == 'goal_pose' and reports[1][1] == 'replan'
+        assert all(rep.error != ErrorCode.NONE for rep, _ in reports[:3])
+    finally:
+        core.stop()
+
+
 def test_a_failed_first_plan_is_retried():
     core, pub, logs = core_with(config(replan_min_interval=0.2))
     try:
