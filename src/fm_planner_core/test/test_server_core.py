@@ -35,6 +35,14 @@ class Published:
             return self.cond.wait_for(lambda: len(self.items) >= n, timeout)
 
 
+def first_path(core, pub, obstacles=()):
+    """The usual start: vehicle at S1's start, ``obstacles``, the goal; waits for a path."""
+    core.on_pose((0.0, -6.0, 0.5))
+    core.on_obstacles(list(obstacles))
+    core.on_goal((0.0, 6.0, 0.5))
+    assert pub.wait(1)
+
+
 def core_with(cfg, delays=None):
     delays = delays or {}
     cache = BackendCache(lambda pid: {'delay': delays.get(pid, 0.0)})
@@ -129,10 +137,7 @@ def test_obstacles_seen_while_planning_block_publication():
 def test_failed_replan_publishes_hold_and_flight_end_stops_replanning():
     core, pub, logs = core_with(config(escape_distance=0.0, min_replan_clearance=5.0))
     try:
-        core.on_pose((0.0, -6.0, 0.5))
-        core.on_obstacles([])
-        core.on_goal((0.0, 6.0, 0.5))
-        assert pub.wait(1)
+        first_path(core, pub)
         core.on_executor_state('FOLLOWING')
         # A box swallowing the vehicle: no escape, no reduced plan -> hold (None).
         core.on_obstacles([Box((0.0, -6.0, 0.5), (1.0, 1.0, 1.0), id='on_top')])
@@ -157,10 +162,7 @@ def test_a_safety_hold_the_planner_does_not_see_makes_it_replan():
     hold alone makes the planner replan, once per replan_on_hold_after, not never."""
     core, pub, logs = core_with(config(replan_on_hold_after=0.3))
     try:
-        core.on_pose((0.0, -6.0, 0.5))
-        core.on_obstacles([])
-        core.on_goal((0.0, 6.0, 0.5))
-        assert pub.wait(1)
+        first_path(core, pub)
         core.on_executor_state('FOLLOWING')
         core.on_executor_state('HOLDING', 'path rejected: UNSAFE: unsafe against the latest '
                                           'obstacles')
@@ -182,20 +184,14 @@ def test_a_safety_hold_the_planner_does_not_see_makes_it_replan():
 def test_a_hold_is_not_a_replan_trigger_when_disabled_or_brief():
     core, pub, _ = core_with(config(replan_on_hold_after=0.0))
     try:
-        core.on_pose((0.0, -6.0, 0.5))
-        core.on_obstacles([])
-        core.on_goal((0.0, 6.0, 0.5))
-        assert pub.wait(1)
+        first_path(core, pub)
         core.on_executor_state('HOLDING', 'safety stop: the path passes 0.30 m from o1')
         assert not pub.wait(2, timeout=1.5)
     finally:
         core.stop()
     core, pub, _ = core_with(config(replan_on_hold_after=1.0))
     try:
-        core.on_pose((0.0, -6.0, 0.5))
-        core.on_obstacles([])
-        core.on_goal((0.0, 6.0, 0.5))
-        assert pub.wait(1)
+        first_path(core, pub)
         # A hold shorter than replan_on_hold_after (the executor accepted a path again),
         # and a hold without a safety reason (goal reached, land disabled): no replan.
         core.on_executor_state('HOLDING', 'safety stop: the path passes 0.30 m from o1')
