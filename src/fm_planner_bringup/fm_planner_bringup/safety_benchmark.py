@@ -121,6 +121,9 @@ def summarize(rows: list[dict]) -> dict:
             'ACT': statistics.mean(r['ACT'] for r in ok) if ok else math.nan,
             'holds': sum(int(r.get('holds', 0)) for r in rows),
             'no_safe_path': sum(r['outcome'] == 'NO_SAFE_PATH' for r in rows),
+            # ended otherwise: FAILED (e.g. a failsafe took over), TIMEOUT, ERROR
+            'other': sum(r['outcome'] not in ('SUCCESS', 'NO_SAFE_PATH', 'COLLISION')
+                         for r in rows),
             'min_clearance': min(clear) if clear else math.nan,
             'max_stop': max(stops) if stops else math.nan,
             # how many missions shared the machine (rows before --workers: 1)
@@ -136,20 +139,21 @@ def report(results: dict[str, dict], prov: dict | None = None) -> str:
              "of the trials; raw-valid: the model's own answer passed the collision check "
              'unrepaired; repaired: the refiner fixed it; fallback: another planner '
              'answered.', '',
-             '| condition | n | collisions | SR | ACT [s] | holds | no safe path | '
+             '| condition | n | collisions | SR | ACT [s] | holds | no safe path | other endings | '
              'min body clearance [m] | longest stop after a brake [m] | missions at once |'
              + PLAN_COLUMNS,
-             '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+             '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for cond in CONDITIONS:
         sel = [r for r in rows if r.get('condition') == cond]
         if not sel:
             continue
         s = summarize(sel)
         lines.append(f'| {cond} | {s["n"]} | {s["collisions"]} | {100 * s["SR"]:.0f} % | '
-                     f'{_fmt(s["ACT"])} | {s["holds"]} | {s["no_safe_path"]} | '
+                     f'{_fmt(s["ACT"])} | {s["holds"]} | {s["no_safe_path"]} | {s["other"]} | '
                      f'{_fmt(s["min_clearance"], 2)} | {_fmt(s["max_stop"], 2)} | '
                      f'{s["at_once"]} |{_plan_cells(sel)}')
-    lines += ['', 'Per trial:', '', '| condition | scenario | outcome | ACT [s] | holds | '
+    lines += ['', '![outcomes and minimum body clearance per condition](summary.png)',
+              '', 'Per trial:', '', '| condition | scenario | outcome | ACT [s] | holds | '
               'min clearance [m] | reason |', '|---|---|---|---|---|---|---|']
     for r in sorted(rows, key=lambda r: r['key']):
         lines.append(f'| {r["condition"]} | {r["scenario"]} | {r["outcome"]} | '
@@ -157,6 +161,43 @@ def report(results: dict[str, dict], prov: dict | None = None) -> str:
                      f'{_fmt(r.get("min_clearance"), 2)} | '
                      f'{str(r.get("reason", "")).replace("|", "/")[:80]} |')
     return '\n'.join(lines) + '\n'
+
+
+def plot_summary(path: Path, results: dict[str, dict]) -> None:
+    """``summary.png``: outcomes per condition (stacked bars) and every mission's minimum
+    body clearance (0 = contact), one column of dots per condition."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    rows = list(results.values())
+    conds = [c for c in CONDITIONS if any(r.get('condition') == c for r in rows)]
+    kinds = ('SUCCESS', 'NO_SAFE_PATH', 'COLLISION', 'other')
+    colours = {'SUCCESS': '#4c9a2a', 'NO_SAFE_PATH': '#e0a030', 'COLLISION': '#c0302a',
+               'other': '#888888'}
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+    bottom = [0] * len(conds)
+    for k in kinds:
+        n = [sum((r['outcome'] if r['outcome'] in kinds else 'other') == k
+                 for r in rows if r.get('condition') == c) for c in conds]
+        ax1.bar(conds, n, bottom=bottom, color=colours[k], label=k.lower().replace('_', ' '))
+        bottom = [b + v for b, v in zip(bottom, n)]
+    ax1.set_ylabel('missions')
+    ax1.set_title('outcome per condition')
+    ax1.legend(fontsize=8)
+    for i, c in enumerate(conds):
+        v = [r['min_clearance'] for r in rows if r.get('condition') == c
+             and r.get('min_clearance') is not None and math.isfinite(r['min_clearance'])]
+        ax2.scatter([i + 0.08 * ((k % 7) - 3) for k in range(len(v))], v, s=10,
+                    color='#3060a0')
+    ax2.axhline(0.0, color='#c0302a', lw=1, label='contact')
+    ax2.axhline(0.5, color='#888888', lw=0.8, ls='--', label='planned 0.7 m - body 0.2 m')
+    ax2.set_xticks(range(len(conds)), conds)
+    ax2.set_ylabel('minimum body clearance [m]')
+    ax2.set_title('closest approach to a true box, per mission')
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -209,6 +250,8 @@ def main(argv=None) -> int:
             print(f'[{done}/{len(trials)}] {t.condition} {Path(t.scenario).stem}: '
                   f'{r["outcome"]} ({r["reason"][:60]})', flush=True)
     (out / 'results.md').write_text(report(results, prov))
+    if results:
+        plot_summary(out / 'summary.png', results)
     print(report(results, prov))
     collisions = sum(r['outcome'] == 'COLLISION' for r in results.values())
     return 1 if collisions else 0

@@ -81,3 +81,13 @@ def test_conditions_inject_delay_and_raise_the_deadline(tmp_path):
     opt = sb.mission_options(sb.Trial('s1', '10s'), A(), tmp_path)
     assert opt.extra_params['planner'] == {'llm_local.delay': 10.0, 'timeout': 20.0}
     assert opt.fallback == ''
+
+
+def test_other_endings_are_counted_and_plotted(tmp_path):
+    rows = [row('10s', 's1', 'SUCCESS'), row('10s', 's2', 'FAILED'),
+            row('10s', 'obs4', 'NO_SAFE_PATH'), row('0s', 's1', 'TIMEOUT')]
+    s = sb.summarize(rows[:3])
+    assert (s['no_safe_path'], s['other'], s['collisions']) == (1, 1, 0)
+    assert 'other endings' in sb.report({r['key']: r for r in rows})
+    sb.plot_summary(tmp_path / 'summary.png', {r['key']: r for r in rows})
+    assert (tmp_path / 'summary.png').read_bytes()[:8] == b'\x89PNG\r\n\x1a\n'
