@@ -16,6 +16,7 @@ from pathlib import Path
 
 import pytest
 
+from fm_planner_ros.runtime import RELAY_NICE, RELAY_RT
 from fm_planner_ros.testing import wait_for
 from fm_planner_exec import px4
 from fm_planner_exec.harness import Observer, executor_command
@@ -57,7 +58,11 @@ def px4_flight(px4_sitl, processes, rclpy_context):
         made.append(obs)
         mocap = estimator == 'mocap'
         sitl = px4_sitl(px4_params, wait=not mocap, mocap_node=obs.node if mocap else None)
-        ex = processes.start(executor_for(sitl, params, rate), 'executor')
+        # The executor relays PX4's only position source (mocap): it runs at the relay
+        # priority, as the mission and the vehicle run it (starved at normal priority on
+        # a busy machine, its setpoints fell to 11 Hz and PX4 failed safe while arming).
+        ex = processes.start(executor_for(sitl, params, rate), 'executor',
+                             nice=RELAY_NICE, rt_priority=RELAY_RT)
         if mocap:   # PX4 gets ready once the executor forwards the mocap stream
             sitl.wait_ready(120.0, abort=lambda: 'the executor exited'
                             if ex.poll() is not None else '')

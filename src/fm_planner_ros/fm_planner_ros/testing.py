@@ -6,6 +6,7 @@ Not used at run time; lives here so tests in any package can import it.
 
 from __future__ import annotations
 
+import functools
 import os
 import signal
 import subprocess
@@ -23,11 +24,19 @@ class Processes:
         self.log_dir = log_dir
         self.procs: list[tuple[subprocess.Popen, Path]] = []
 
-    def start(self, args, name: str, env: dict | None = None) -> subprocess.Popen:
+    def start(self, args, name: str, env: dict | None = None, nice: int | None = None,
+              rt_priority: int = 0) -> subprocess.Popen:
+        """Start ``args``; ``nice`` / ``rt_priority`` as :func:`runtime.set_niceness`
+        (best effort: e.g. the executor relaying PX4's mocap, as on the vehicle)."""
         log = self.log_dir / f'{name}.log'
         f = open(log, 'w')
+        setup = None
+        if nice is not None or rt_priority:
+            from fm_planner_ros.runtime import set_niceness
+            setup = functools.partial(set_niceness, nice, rt_priority)
         p = subprocess.Popen([str(a) for a in args], stdout=f, stderr=subprocess.STDOUT,
-                             env={**os.environ, **(env or {})}, start_new_session=True)
+                             env={**os.environ, **(env or {})}, start_new_session=True,
+                             preexec_fn=setup)
         self.procs.append((p, log))
         return p
 
