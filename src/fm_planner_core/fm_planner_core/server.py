@@ -519,11 +519,7 @@ class PlannerCore:
     def _assess(self, vehicle, obstacles, version: int, config: ServerConfig) -> None:
         if self.policy.goal is None or not config.replan_on_obstacles:
             return
-        if vehicle is not None and config.plan_at_goal_altitude:
-            # Plans fly at the goal's altitude and the executor climbs there first; on
-            # the ground PX4's z estimate may read below the floor (-0.6 m seen), which
-            # must not look like a path leaving the workspace.
-            vehicle = (vehicle[0], vehicle[1], self.policy.goal[2])
+        vehicle = self._planning_start(vehicle, config)
         d = self.policy.assess(vehicle, obstacles)
         if d.action == Action.REPLAN_LATER:
             self._due_at = d.due
@@ -536,12 +532,20 @@ class PlannerCore:
             self._log('info', f'replanning: {d.reason}')
             self._plan_and_publish(vehicle, obstacles, version, config, 'replan', replan=True)
 
+    def _planning_start(self, vehicle, config: ServerConfig):
+        """Where replans start: the vehicle, at the goal's altitude with
+        plan_at_goal_altitude (plans fly there and the executor climbs there first; on the
+        ground PX4's z estimate may read below the floor, -0.6 m seen, which must not
+        look like a path leaving the workspace)."""
+        if vehicle is not None and config.plan_at_goal_altitude:
+            return (vehicle[0], vehicle[1], self.policy.goal[2])
+        return vehicle
+
     def _replan_for_hold(self, vehicle, obstacles, version: int, config: ServerConfig,
                          reason: str) -> None:
         if self.policy.goal is None or vehicle is None:
             return
-        if config.plan_at_goal_altitude:
-            vehicle = (vehicle[0], vehicle[1], self.policy.goal[2])
+        vehicle = self._planning_start(vehicle, config)
         status = self.policy.goal_status(vehicle)
         if status is not None:
             self._end_goal(status.reason)
@@ -592,19 +596,17 @@ class PlannerCore:
                 # A hold reported from now on is a hold for this path, not the last one.
                 self._hold_since = None if self._hold_since is None else self._clock()
             self._publish(res, why)
-            self._send_report(res, why)
         elif decision.action == Action.HOLD:
             self._log('error', f'replan failed ({res.error.name}: {res.message}); publishing '
                       'an empty path: the vehicle holds')
             self._publish(None, why)
-            self._send_report(res, why)
         else:
             # A failed first plan (retried) or a retry that failed again: no empty path
-            # (nothing to hold for yet, or the vehicle already holds), but its report, so
-            # every attempt (a timeout, "no route") is attributed.
+            # (nothing to hold for yet, or the vehicle already holds).
             self._log('warning', f'{why} failed ({res.error.name}: {res.message}); '
                       'retrying')
-            self._send_report(res, why)
+        # Every attempt has its report (a timeout, "no route" too): attribution counts all.
+        self._send_report(res, why)
 
     def _send_report(self, res: PlanResult, trigger: str) -> None:
         if res.report is not None:
