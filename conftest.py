@@ -77,9 +77,16 @@ def px4_sitl(tmp_path, request):
             from fm_planner_sim.px4_sitl import MOCAP_PARAMS
             from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
             params = {**MOCAP_PARAMS, **params}
+        # With mocap, this test process relays PX4's only position source (its truth
+        # thread publishes the mocap): PX4 and that thread run at the hardware priority,
+        # as the mission runs them (a normal PX4 and relay starved on a loaded CI machine
+        # and PX4 failed safe right after arming).
+        from fm_planner_ros.runtime import HARDWARE_NICE, HARDWARE_RT
         sitl = Px4Sitl(params=params, log_path=tmp_path / f'px4-{len(made)}.log',
                        origin_enu=origin_enu,
-                       truth_rate_hz=100.0 if mocap_node is not None else None)
+                       truth_rate_hz=100.0 if mocap_node is not None else None,
+                       priority=(HARDWARE_NICE, HARDWARE_RT) if mocap_node is not None
+                       else None)
         if mocap_node is not None:
             sitl.add_truth_listener(TruthPublisher(mocap_node, mocap=MocapEmulator()).on_truth)
         made.append(sitl)
@@ -96,5 +103,6 @@ def px4_sitl(tmp_path, request):
     if getattr(request.node, 'rep_call', None) is not None and request.node.rep_call.failed:
         for sitl in made:
             if sitl.log_path is not None and sitl.log_path.exists():
-                sys.stderr.write(f'\n----- {sitl.log_path.name} (instance {sitl.instance}) -----\n'
+                sys.stderr.write(f'\n----- {sitl.log_path.name} (instance {sitl.instance}, '
+                                 f'truth thread {sitl.rx_scheduling or "not started"}) -----\n'
                                  + sitl.log_path.read_text(errors='replace')[-4000:])

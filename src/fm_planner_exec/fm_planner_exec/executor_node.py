@@ -41,6 +41,7 @@ from collections import deque
 from fm_planner_core.params import ParamSpec
 from fm_planner_ros.node import run_node
 from fm_planner_ros.params import NodeParameters
+from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
@@ -278,7 +279,8 @@ class ExecutorNode(Node):
             f"{p['cruise_speed']} m/s, lookahead {p['lookahead']} m, "
             f"{'land' if p['land_at_goal'] else 'hold'} at goal, geofence x{p['geofence.x']} "
             f"y{p['geofence.y']} z{p['geofence.z']} (shrunk by body_radius "
-            f"{p['body_radius']} m), perception {p['perception']}")
+            f"{p['body_radius']} m), perception {p['perception']}, scheduling "
+            f"{scheduling()}")
 
     # -- parameters -----------------------------------------------------------------------
 

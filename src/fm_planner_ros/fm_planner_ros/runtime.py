@@ -77,6 +77,20 @@ def set_niceness(niceness: int | None, rt_priority: int = 0) -> int:
     return os.getpriority(os.PRIO_PROCESS, 0)
 
 
+def scheduling() -> str:
+    """The calling thread's scheduling in words ("SCHED_RR 5", "nice -10"), for logs: a
+    machine without CAP_SYS_NICE silently keeps the default, and a starved relay then
+    reads as a bug of its own."""
+    try:
+        policy = os.sched_getscheduler(0)
+        if policy in (os.SCHED_RR, os.SCHED_FIFO):
+            name = 'SCHED_RR' if policy == os.SCHED_RR else 'SCHED_FIFO'
+            return f'{name} {os.sched_getparam(0).sched_priority}'
+    except (OSError, AttributeError):
+        pass
+    return f'nice {os.getpriority(os.PRIO_PROCESS, 0)}'
+
+
 def claim_ros_domain(lo: int = TOOL_DOMAINS[0], hi: int = TOOL_DOMAINS[1]) -> int:
     """A ROS domain id in ``[lo, hi]`` no other process on this host has claimed.
 

@@ -27,3 +27,27 @@ def test_domains_stay_below_the_ephemeral_port_range():
     for lo, hi in (TEST_DOMAINS, TOOL_DOMAINS):
         assert 0 < lo <= hi <= 101
     assert TEST_DOMAINS[1] < TOOL_DOMAINS[0]
+
+
+
+def test_scheduling_names_the_thread_policy():
+    """``scheduling()`` says what a thread really got (a machine without CAP_SYS_NICE
+    keeps the default silently): threads that ask for nothing and for SCHED_RR 3."""
+    import os
+    import threading
+    from fm_planner_ros.runtime import scheduling, set_niceness
+    got = {}
+
+    def body(rt):
+        set_niceness(None, rt)
+        got[rt] = (scheduling(), os.sched_getscheduler(0) == os.SCHED_RR)
+
+    for rt in (0, 3):
+        t = threading.Thread(target=body, args=(rt,))
+        t.start()
+        t.join()
+    assert got[0][0].startswith('nice '), got
+    # Real time where the machine grants it, else the default, and said either way.
+    assert got[3][0] == ('SCHED_RR 3' if got[3][1] else got[0][0]), got
+    # The caller's own thread is untouched (the policy is per thread on Linux).
+    assert scheduling().startswith('nice '), scheduling()

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import ctypes
 import fcntl
+import functools
 import math
 import os
 import shutil
@@ -32,6 +33,7 @@ from pathlib import Path
 
 from fm_planner_core.frames import quat_ned_frd_to_enu_flu
 from fm_planner_core.processes import kill_group
+from fm_planner_ros.runtime import scheduling, set_niceness
 from typing import Optional, Sequence
 
 os.environ.setdefault('MAVLINK20', '1')
@@ -114,16 +116,17 @@ def unavailable_reason() -> str:
     return ''
 
 
-def _stop_with_parent() -> None:
+def _stop_with_parent(priority: Optional[tuple] = None) -> None:
     """(In the child, before exec) SIGTERM when the starting process dies, so a killed
-    test run leaves no PX4 behind: run-sih.sh's trap then stops PX4 itself. PX4 inherits
-    the starting process's priority: px4_vehicle and bench_px4, which also relay its mocap,
-    run real-time (HARDWARE_RT); a test that relays the mocap at normal priority starts a
-    normal PX4 (a real-time PX4 took the CPU from that relay)."""
+    test run leaves no PX4 behind: run-sih.sh's trap then stops PX4 itself. With
+    ``priority`` (niceness, rt_priority) PX4 runs at it; else it inherits the starting
+    thread's priority."""
     try:
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
         pass
+    if priority is not None:
+        set_niceness(*priority)
 
 
 def _port_free(port: int) -> bool:
@@ -234,12 +237,19 @@ class Px4Sitl:
         keep_workdir: leave the working directory (parameters, ulogs) after stop.
         truth_rate_hz: ask PX4 for ground truth at this rate [Hz] (default: PX4's 25 Hz);
             an emulated motion-capture stream needs more.
+        priority: (niceness, rt_priority) of PX4 and of the truth receiver thread (which
+            calls the truth listeners: an emulated mocap relay is one), as
+            :func:`fm_planner_ros.runtime.set_niceness` (best effort); None: both keep the
+            starting thread's. A process that relays PX4's mocap from a thread of its own
+            at normal priority (a test) passes HARDWARE_NICE/HARDWARE_RT, as the mission
+            runs PX4: on a loaded CI machine a normal PX4 and relay starved (mocap gaps
+            0.47 s, setpoints at 9 Hz) and PX4 failed safe right after arming.
     """
 
     def __init__(self, folder: Optional[Path] = None, instance: Optional[int] = None,
                  params: Optional[dict] = None, log_path: Optional[Path] = None,
                  origin_enu: Sequence[float] = (0.0, 0.0, 0.0), keep_workdir: bool = False,
-                 truth_rate_hz: Optional[float] = None):
+                 truth_rate_hz: Optional[float] = None, priority: Optional[tuple] = None):
         folder = Path(folder) if folder is not None else sitl_folder()
         if folder is None:
             raise RuntimeError(unavailable_reason())
@@ -248,6 +258,9 @@ class Px4Sitl:
         self.origin = tuple(float(v) for v in origin_enu)
         self.keep_workdir = keep_workdir
         self.truth_rate_hz = truth_rate_hz
+        self.priority = tuple(priority) if priority is not None else None
+        #: The truth receiver thread's scheduling in words, once it runs.
+        self.rx_scheduling = ''
         self._rate_requests = 0
         self._preferred = instance
         self._claim: Optional[_InstanceClaim] = None
@@ -312,7 +325,8 @@ class Px4Sitl:
             self.proc = subprocess.Popen(args, stdout=self._log_file, stderr=subprocess.STDOUT,
                                          stdin=subprocess.DEVNULL, cwd=str(self.base),
                                          start_new_session=True,
-                                         preexec_fn=_stop_with_parent)
+                                         preexec_fn=functools.partial(
+                                             _stop_with_parent, self.priority))
         except BaseException:
             self.stop()
             raise
@@ -328,6 +342,9 @@ class Px4Sitl:
         self._rx.start()
 
     def _rx_loop(self) -> None:
+        if self.priority is not None:
+            set_niceness(*self.priority)     # this thread only (Linux: per thread)
+        self.rx_scheduling = scheduling()
         parser = mavlink.MAVLink(None)
         parser.robust_parsing = True
         while not self._stop_rx.is_set():
