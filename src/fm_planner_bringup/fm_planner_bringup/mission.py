@@ -130,7 +130,11 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
         'obstacle_detector': {'roi': [bounds.xmin - ROI_MARGIN, bounds.xmax + ROI_MARGIN,
                                       bounds.ymin - ROI_MARGIN, bounds.ymax + ROI_MARGIN,
                                       bounds.zmin, bounds.zmax]},
+        # Only the backends this mission uses: loading the LM (torch and its weights)
+        # for an A* mission cost its planner 2-3 of its 3-5 CPU seconds.
         'planner': {'default_planner': opt.planner, 'fallback_planner': opt.fallback,
+                    'planners': list(dict.fromkeys(p for p in (opt.planner, opt.fallback)
+                                                   if p)),
                     'bounds.x': [bounds.xmin, bounds.xmax],
                     'bounds.y': [bounds.ymin, bounds.ymax],
                     'bounds.z': [bounds.zmin, bounds.zmax]},

@@ -124,6 +124,11 @@ PARAMS = (
               read_only=True),
     ParamSpec('response_time', _FC.response_time, "the vehicle's velocity response time [s] "
               '(sets the corner speed)', 0.05, 5.0, read_only=True),
+    ParamSpec('corner_tolerance', _FC.corner_tolerance, 'how far the vehicle may leave the '
+              'path at a corner [m]; with response_time it sets the corner speed', 0.01, 2.0,
+              read_only=True),
+    ParamSpec('min_corner_speed', _FC.min_corner_speed, 'lowest speed through a sharp corner '
+              '[m/s] (capped by cruise_speed)', 0.02, 5.0, read_only=True),
     ParamSpec('announce_gcs', True, 'also send a GCS heartbeat (PX4 sends STATUSTEXT, e.g. '
               'why it refused to arm, only on links where it heard a GCS)', read_only=True),
     ParamSpec('timesync', False, "answer the vehicle's TIMESYNC requests, so PX4 fuses "
@@ -301,10 +306,7 @@ class ExecutorNode(Node):
                     return f'geofence.{axis} must be [lo, hi]'
             Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']), tuple(p['geofence.z']))
             LocalFrame(p['local_origin_enu'])
-            FollowerConfig(cruise_speed=p['cruise_speed'], lookahead=p['lookahead'],
-                           goal_tolerance=p['goal_tolerance'], max_accel=p['max_accel'],
-                           max_speed=p['max_speed'], yaw_mode=p['yaw_mode'],
-                           min_corner_speed=min(0.2, p['cruise_speed']))
+            ExecutorNode._follower_config(p)
             ExecutorNode._monitor_config(p)
             Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']),
                      tuple(p['geofence.z'])).shrunk(p['body_radius'])
@@ -314,13 +316,18 @@ class ExecutorNode(Node):
             return 'connection must not be empty'
         return ''
 
+    @staticmethod
+    def _follower_config(p: dict) -> FollowerConfig:
+        return FollowerConfig(cruise_speed=p['cruise_speed'], lookahead=p['lookahead'],
+                              goal_tolerance=p['goal_tolerance'], max_accel=p['max_accel'],
+                              max_speed=p['max_speed'],
+                              velocity_feedforward=p['velocity_feedforward'],
+                              yaw_mode=p['yaw_mode'], response_time=p['response_time'],
+                              corner_tolerance=p['corner_tolerance'],
+                              min_corner_speed=min(p['min_corner_speed'], p['cruise_speed']))
+
     def _make_config(self, p: dict) -> OffboardConfig:
-        fol = FollowerConfig(cruise_speed=p['cruise_speed'], lookahead=p['lookahead'],
-                             goal_tolerance=p['goal_tolerance'], max_accel=p['max_accel'],
-                             max_speed=p['max_speed'],
-                             velocity_feedforward=p['velocity_feedforward'],
-                             yaw_mode=p['yaw_mode'], response_time=p['response_time'],
-                             min_corner_speed=min(0.2, p['cruise_speed']))
+        fol = self._follower_config(p)
         # The whole body stays inside: paths and setpoints are held to the shrunk fence.
         fence = Geofence(tuple(p['geofence.x']), tuple(p['geofence.y']),
                          tuple(p['geofence.z'])).shrunk(p['body_radius'])

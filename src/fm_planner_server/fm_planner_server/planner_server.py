@@ -33,6 +33,7 @@ come, first served), in its own callback group so it never blocks the subscripti
 
 from __future__ import annotations
 
+import concurrent.futures
 import time
 
 from fm_planner_core.planning import ErrorCode, PlanResult, available_planners
@@ -50,6 +51,7 @@ from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from std_msgs.msg import Bool
 from rclpy.node import Node
+from rclpy.task import Future as RclFuture
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 
@@ -167,7 +169,23 @@ class PlannerServer(Node):
         self.core.on_executor_state(msg.state_name, msg.hold_reason)
 
     # -- service ----------------------------------------------------------------------------
-    def _on_plan_path(self, request: PlanPath.Request, response: PlanPath.Response):
+    def _answer(self, pending: concurrent.futures.Future) -> RclFuture:
+        """The core's answer as an rclpy future the service callback awaits: the node
+        spins single-threaded (rclpy's multi-threaded executor cost this node 4 of its 6
+        CPU seconds in a lockstep mission, waking for every /clock and pose), and a
+        waiting coroutine leaves the inputs flowing meanwhile."""
+        fut = RclFuture(executor=self.executor)
+        fut.add_done_callback(lambda _f: None)   # set_result then wakes the executor
+
+        def done(cf: concurrent.futures.Future) -> None:     # on the core's thread
+            try:
+                fut.set_result(cf.result())
+            except BaseException as exc:  # noqa: BLE001 - handed to the awaiting callback
+                fut.set_exception(exc)
+        pending.add_done_callback(done)
+        return fut
+
+    async def _on_plan_path(self, request: PlanPath.Request, response: PlanPath.Response):
         config = self.core.config
         stamp = self.get_clock().now().to_msg()
         try:
@@ -186,8 +204,9 @@ class PlannerServer(Node):
             self.get_logger().warning(f'plan_path: planner={res.planner_id} '
                                       f'code=INVALID_REQUEST ({exc})')
         else:
-            res = self.core.request(pose_to_point(request.start), pose_to_point(request.goal),
-                                    obstacles, request.planner_id).result()
+            res = await self._answer(self.core.request(
+                pose_to_point(request.start), pose_to_point(request.goal), obstacles,
+                request.planner_id))
         response.error_code = int(res.error)
         response.error_msg = res.message
         response.planner_used = res.planner_id
@@ -213,8 +232,10 @@ class PlannerServer(Node):
 
 
 def main(args=None) -> int:
-    # An abandoned backend query may still be computing when the node stops.
-    return run_node(PlannerServer, 'planner', args=args, threads=3, abandon_busy_threads=True)
+    # Single-threaded: every callback is quick (plans run on the core's thread; the
+    # service awaits them). An abandoned backend query may still be computing when the
+    # node stops.
+    return run_node(PlannerServer, 'planner', args=args, threads=1, abandon_busy_threads=True)
 
 
 if __name__ == '__main__':

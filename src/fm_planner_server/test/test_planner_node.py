@@ -459,3 +459,32 @@ def test_stopping_while_a_query_runs_exits_cleanly(processes, rclpy_context):
         assert 'busy threads left behind' in log.read_text(errors='replace')
     finally:
         cl.close()
+
+
+def test_node_stays_responsive_while_a_service_query_plans(processes, rclpy_context):
+    """The node spins single-threaded and the service awaits the core's answer: while a
+    slow query plans, the node still answers (a parameter change here), and the query's
+    answer arrives afterwards. A blocking service callback would hold the parameter call
+    until the plan ended."""
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'default_planner:=visibility',
+                            '-p', 'visibility.delay:=10.0', '-p', 'timeout:=120.0'],
+                           'planner')
+    cl = Client(rclpy_context)
+    try:
+        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
+        from std_msgs.msg import Bool
+        busy = []
+        cl.node.create_subscription(Bool, 'planner/busy', lambda m: busy.append(m.data),
+                                    LATCHED)
+        slow = cl.plan.call_async(_request('s1')[0])
+        assert cl.spin_until(lambda: busy and busy[-1], 30.0), processes.log(proc)
+        # Answered while the query sleeps its 10 s: the node is not stuck in the service.
+        assert cl.set_param('replan_min_interval', 2.0).successful
+        assert not slow.done(), 'the slow query should still be planning'
+        assert cl.spin_until(slow.done, 60.0), processes.log(proc)
+        r = slow.result()
+        assert r.error_code == 0 and r.planner_used == 'visibility', r.error_msg
+        assert proc.poll() is None
+    finally:
+        cl.close()
