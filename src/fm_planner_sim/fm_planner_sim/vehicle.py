@@ -606,7 +606,9 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                 ros.publish_clock_while_waiting(now)
             t0 = time.monotonic()
             try:
-                select.select([fd], [], [], 0.002 if who == 'executor' else 0.01)
+                # The executor's ack arrives on the link (select wakes for it at once);
+                # the planner's busy flag comes from a ROS thread: poll for that one.
+                select.select([fd], [], [], 0.05 if who == 'executor' else 0.01)
             except InterruptedError:
                 pass
             ls.waits[who] += time.monotonic() - t0
