@@ -325,3 +325,25 @@ def test_a_path_planned_from_where_the_vehicle_was_is_flown_from_where_it_is():
     fresh = [here, (2.0, here[1] + 1.0, 1.0)]
     ctrl.set_path(fresh)
     assert ctrl.path == [tuple(p) for p in fresh]
+
+
+def test_segment_memo_gives_the_checker_answers_and_follows_new_obstacles():
+    """The monitor memoises exact segment distances per obstacle set: the same answers
+    as without, kept when the same set arrives again, dropped when the set changes (a
+    stale memo would hide a new obstacle on the path)."""
+    cfg = MonitorConfig(perception='known_map')
+    path = [(0.0, 0.0, 0.5), (0.0, 4.0, 0.5), (3.0, 4.0, 0.5)]
+    far = [Box((1.5, 2.0, 0.5), (1.0, 1.0, 1.0))]       # 1 m from the first leg
+    mon, fresh = SafetyMonitor(cfg), SafetyMonitor(cfg)
+    mon.set_obstacles(0.0, far)
+    assert mon.first_violation(path, 0.7) is None
+    filled = dict(mon._seg_memo)
+    assert filled, 'nothing memoised'
+    mon.set_obstacles(0.1, list(far))              # the same set again: memo kept
+    assert mon._seg_memo == filled
+    blocking = far + [Box((0.0, 2.0, 0.5), (1.0, 1.0, 1.0), id='new')]
+    mon.set_obstacles(0.2, blocking)
+    fresh.set_obstacles(0.2, blocking)
+    hit, want = mon.first_violation(path, 0.7), fresh.first_violation(path, 0.7)
+    assert hit is not None and hit[2] == 'new', hit
+    assert hit == want
