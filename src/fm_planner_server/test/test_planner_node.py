@@ -435,24 +435,30 @@ def test_goal_before_first_vehicle_pose_is_kept(processes, rclpy_context):
         cl.close()
 
 
+def _slow_query(processes, context, delay: float):
+    """A planner whose visibility backend answers after ``delay`` [s], and one plan_path
+    call sent to it, once the planner says it is busy: (process, client, call future)."""
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
+                            '--params-file', CONFIG, '-p', 'default_planner:=visibility',
+                            '-p', f'visibility.delay:={delay}', '-p', 'timeout:=120.0'],
+                           'planner')
+    cl = Client(context)
+    assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
+    from std_msgs.msg import Bool
+    busy = []
+    cl.node.create_subscription(Bool, 'planner/busy', lambda m: busy.append(m.data), LATCHED)
+    future = cl.plan.call_async(_request('s1')[0])
+    assert cl.spin_until(lambda: busy and busy[-1], 30.0), processes.log(proc)
+    return proc, cl, future
+
+
 @pytest.mark.node
 def test_stopping_while_a_query_runs_exits_cleanly(processes, rclpy_context):
     """SIGINT while a backend is still planning (a mission that ended mid-plan): the node
     stops with status 0 and says it left the query behind (before, the interpreter's
     finalisation stopped a torch query mid-call: SIGABRT in 6 safety missions)."""
-    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
-                            '--params-file', CONFIG, '-p', 'default_planner:=visibility',
-                            '-p', 'visibility.delay:=60.0', '-p', 'timeout:=120.0'],
-                           'planner')
-    cl = Client(rclpy_context)
+    proc, cl, future = _slow_query(processes, rclpy_context, 60.0)
     try:
-        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
-        from std_msgs.msg import Bool
-        busy = []
-        cl.node.create_subscription(Bool, 'planner/busy', lambda m: busy.append(m.data),
-                                    LATCHED)
-        future = cl.plan.call_async(_request('s1')[0])
-        assert cl.spin_until(lambda: busy and busy[-1], 30.0), processes.log(proc)
         assert not future.done()
         log = FsPath(processes.log_dir) / 'planner.log'
         assert processes.stop(proc, timeout=20.0) == 0, processes.log(proc)
@@ -461,24 +467,14 @@ def test_stopping_while_a_query_runs_exits_cleanly(processes, rclpy_context):
         cl.close()
 
 
+@pytest.mark.node
 def test_node_stays_responsive_while_a_service_query_plans(processes, rclpy_context):
     """The node spins single-threaded and the service awaits the core's answer: while a
     slow query plans, the node still answers (a parameter change here), and the query's
     answer arrives afterwards. A blocking service callback would hold the parameter call
     until the plan ended."""
-    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
-                            '--params-file', CONFIG, '-p', 'default_planner:=visibility',
-                            '-p', 'visibility.delay:=10.0', '-p', 'timeout:=120.0'],
-                           'planner')
-    cl = Client(rclpy_context)
+    proc, cl, slow = _slow_query(processes, rclpy_context, 10.0)
     try:
-        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
-        from std_msgs.msg import Bool
-        busy = []
-        cl.node.create_subscription(Bool, 'planner/busy', lambda m: busy.append(m.data),
-                                    LATCHED)
-        slow = cl.plan.call_async(_request('s1')[0])
-        assert cl.spin_until(lambda: busy and busy[-1], 30.0), processes.log(proc)
         # Answered while the query sleeps its 10 s: the node is not stuck in the service.
         assert cl.set_param('replan_min_interval', 2.0).successful
         assert not slow.done(), 'the slow query should still be planning'
