@@ -85,6 +85,9 @@ PARAMS = (
               'after every control tick tell the simulator (MAVLink SYSTEM_TIME) the sim time '
               'of the next one, so sim time never runs past a tick this node has not made',
               read_only=True),
+    ParamSpec('spin_threads', 0, 'threads spinning the node: 0 = one in lockstep (callbacks in '
+              'arrival order, deterministic), else 4 (the setpoint timer in a callback group of '
+              'its own)', 0, 16, read_only=True),
     ParamSpec('takeoff_altitude', 0.0, 'takeoff altitude in the map [m]; 0 = the path\'s first z '
               '(0.5 m without a path)', 0.0, 10.0, read_only=True),
     ParamSpec('cruise_speed', 1.0, 'speed along the path [m/s]', 0.05, 5.0),
@@ -266,6 +269,8 @@ class ExecutorNode(Node):
 
         self._period = 1.0 / p['setpoint_rate_hz']
         self.lockstep = bool(p['lockstep'])
+        #: Threads :func:`main` spins this node with.
+        self.spin_threads = int(p['spin_threads']) or (1 if self.lockstep else 4)
         if self.lockstep and not self.get_parameter('use_sim_time').value:
             self.get_logger().warning('lockstep is on but use_sim_time is off: acks carry '
                                       'wall-clock times the simulator cannot use')
@@ -667,7 +672,7 @@ def main(args=None):
     # In lockstep every callback runs on one thread, in arrival order: deterministic,
     # and a sim-time tick is not woken late by the multi-threaded executor.
     return run_node(ExecutorNode, 'executor', args=args,
-                    threads=lambda node: 1 if node.lockstep else 4,
+                    threads=lambda node: node.spin_threads,
                     fatal=(ValueError, LinkError))
 
 
