@@ -201,6 +201,10 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
     return row
 
 
+#: PX4 heartbeats (1 Hz) between reaching HOLDING and the hold measurement window.
+HOLD_SETTLE_BEATS = 5
+
+
 def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
                  estimator: str = 'mocap') -> dict:
     """PX4's own position hold: take off to 0.5 m, hold a constant setpoint for
@@ -231,6 +235,12 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
         obs.publish_path([(0.0, 0.0, 0.5), goal])
         if not obs.wait_state('HOLDING', 120.0):
             row['detail'] = f'no hold: {obs.state_names()}'
+            return row
+        # HOLDING begins within goal_tolerance (0.5 m) of the point: let the vehicle
+        # settle on it first (HOLD_SETTLE_BEATS heartbeats), so the window is the hold's
+        # wander and not the approach.
+        if not sitl.wait_beats(HOLD_SETTLE_BEATS, 3.0 * HOLD_SETTLE_BEATS + 10.0):
+            row['detail'] = f'PX4 heartbeat lost before the hold: {sitl.log_tail(300)}'
             return row
         t0 = time.monotonic()
         # The measurement window in PX4's own time (its 1 Hz heartbeats), not a sleep.
