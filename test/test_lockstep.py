@@ -18,6 +18,7 @@ import math
 
 import numpy as np
 import pytest
+from pathlib import Path
 
 from fm_planner_bringup.mission import MissionOptions, run_mission
 from fm_planner_bringup.safety_benchmark import CpuHog
@@ -52,20 +53,24 @@ def test_polyline_distance():
                              [(0, 0, 0), (1, 0, 0)]) == pytest.approx(0.4)
 
 
-def _fly(tmp_path, name: str, hog: bool) -> dict:
+def _fly(tmp_path, name: str, hog: bool, plots: bool = True) -> dict:
     opt = MissionOptions(scenario='s1', planner='astar', fallback='', lockstep=True,
                          obstacles='ground_truth', speed_factor=20.0, record=False,
-                         quiet=True, timeout=120.0, out_dir=str(tmp_path / name))
+                         quiet=True, timeout=120.0, out_dir=str(tmp_path / name),
+                         plots=plots)
     with CpuHog(hog):
         return run_mission(opt)
 
 
 def test_same_mission_same_flight_idle_or_loaded(tmp_path):
     idle = _fly(tmp_path, 'idle', hog=False)
-    loaded = _fly(tmp_path, 'loaded', hog=True)
+    loaded = _fly(tmp_path, 'loaded', hog=True, plots=False)
     for r in (idle, loaded):
         assert r['outcome'] == 'SUCCESS', r['reason']
         assert r['lockstep'] and r['obstacles'] == 'ground_truth'
+    # Plots are optional (benchmarks leave them out); the result is the same without.
+    assert Path(idle['plot']).is_file() and loaded['plot'] is None
+    assert not list((tmp_path / 'loaded').rglob('*.png'))
     assert abs(idle['ACT'] - loaded['ACT']) <= ACT_TOLERANCE, (idle['ACT'], loaded['ACT'])
     assert abs(idle['PL'] - loaded['PL']) <= 2 * PATH_TOLERANCE, (idle['PL'], loaded['PL'])
     d = polyline_distance(idle['flown'], loaded['flown'])

@@ -98,6 +98,9 @@ class MissionOptions:
     #: executor's every tick and while the planner plans, so the flight does not depend
     #: on machine load; ``speed_factor`` is then a cap (sim time / wall time).
     lockstep: bool = False
+    #: Draw trajectory.png and speed_bound.png in the run directory (about 0.8 CPU-s a
+    #: mission, a tenth of a lockstep mission's CPU: benchmarks may leave them out).
+    plots: bool = True
 
     @property
     def sim_time(self) -> bool:
@@ -637,9 +640,11 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
     flown = truth if truth is not None else (monitor.flown if monitor else [])
     plot = None
     if monitor is not None:
-        from .mission_plot import plot_mission
         with monitor.lock:
             monitor.end_stop()      # a stop still in progress counts as it stands
+    if monitor is not None and opt.plots:
+        from .mission_plot import plot_mission
+        with monitor.lock:
             plot = plot_mission(run_dir / 'trajectory.png', scenario.bounds,
                                 scenario.obstacles, monitor.detected, monitor.planned,
                                 flown, scenario.start, scenario.goal,
@@ -698,6 +703,8 @@ def main(argv=None) -> int:
     ap.add_argument('--timeout', type=float, default=300.0, help='mission time limit [s]')
     ap.add_argument('--out', default='out/mission', help='output directory')
     ap.add_argument('--no-record', action='store_true', help='do not start the recorder')
+    ap.add_argument('--no-plots', action='store_true',
+                    help='no trajectory / speed-bound plots in the run directory')
     ap.add_argument('--config', default='', help='mission params file (ROS params YAML)')
     ap.add_argument('--quiet', action='store_true')
     ap.add_argument('--autopilot', choices=AUTOPILOTS, default='sim',
@@ -717,7 +724,8 @@ def main(argv=None) -> int:
                          timeout=args.timeout, out_dir=args.out, record=not args.no_record,
                          mission_config=args.config, quiet=args.quiet,
                          autopilot=args.autopilot, px4_estimator=args.px4_estimator,
-                         obstacles=args.obstacles, lockstep=args.lockstep)
+                         obstacles=args.obstacles, lockstep=args.lockstep,
+                         plots=not args.no_plots)
     try:
         result = run_mission(opt)
     except ValueError as e:

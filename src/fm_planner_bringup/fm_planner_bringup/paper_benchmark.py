@@ -213,7 +213,8 @@ def mission_options(cell: Cell, args, out: Path) -> MissionOptions:
                           out_dir=str(out / 'runs'), record=args.record, quiet=True,
                           autopilot=getattr(args, 'autopilot', 'sim'),
                           obstacles=getattr(args, 'obstacles', 'camera'),
-                          lockstep=getattr(args, 'lockstep', False))
+                          lockstep=getattr(args, 'lockstep', False),
+                          plots=not getattr(args, 'no_plots', False))
 
 
 def run_settings(args) -> dict:
@@ -536,6 +537,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help='CPUs Ray reserves per mission (--ray)')
     ap.add_argument('--timeout', type=float, default=240.0, help='per mission [s]')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
+    ap.add_argument('--no-plots', action='store_true',
+                    help="no per-mission trajectory plots (about 0.8 CPU-s a mission)")
     ap.add_argument('--out', default='docs/benchmarks/paper')
     ap.add_argument('--report-only', action='store_true')
     ap.add_argument('--reuse-other-commits', action='store_true',
