@@ -24,9 +24,11 @@ Topics (relative names):
         (fm_planner_msgs/ExecutorState, reliable; 10 Hz and on every change).
 Services: ``executor/start``, ``executor/land`` (std_srvs/Trigger).
 
-The setpoint stream runs on its own timer in its own callback group under a
-MultiThreadedExecutor; path handling, state publishing and mocap forwarding run in
-other groups, and MAVLink I/O in the link's threads, so nothing can stall the stream.
+The setpoint stream runs on its own timer in its own callback group; path handling,
+state publishing and mocap forwarding run in other groups, and MAVLink I/O in the link's
+threads. The node spins on one thread by default (``spin_threads``): every callback is
+short, and rclpy's multi-threaded executor cost more than it gave (on PX4 SITL at 200 Hz:
+67.5 Hz sent with 4 threads, 199.9 Hz with one).
 """
 
 from __future__ import annotations
@@ -85,9 +87,10 @@ PARAMS = (
               'after every control tick tell the simulator (MAVLink SYSTEM_TIME) the sim time '
               'of the next one, so sim time never runs past a tick this node has not made',
               read_only=True),
-    ParamSpec('spin_threads', 0, 'threads spinning the node: 0 = one in lockstep (callbacks in '
-              'arrival order, deterministic), else 4 (the setpoint timer in a callback group of '
-              'its own)', 0, 16, read_only=True),
+    ParamSpec('spin_threads', 1, 'threads spinning the node (lockstep: always 1, callbacks in '
+              'arrival order, deterministic). 1 by default: on PX4 SITL at 200 Hz one thread '
+              'sent 199.9 Hz (p99 interval 6.8 ms), four 67.5 Hz (rclpy\'s multi-threaded '
+              'executor spends the GIL on its own bookkeeping)', 1, 16, read_only=True),
     ParamSpec('takeoff_altitude', 0.0, 'takeoff altitude in the map [m]; 0 = the path\'s first z '
               '(0.5 m without a path)', 0.0, 10.0, read_only=True),
     ParamSpec('cruise_speed', 1.0, 'speed along the path [m/s]', 0.05, 5.0),
@@ -270,7 +273,7 @@ class ExecutorNode(Node):
         self._period = 1.0 / p['setpoint_rate_hz']
         self.lockstep = bool(p['lockstep'])
         #: Threads :func:`main` spins this node with.
-        self.spin_threads = int(p['spin_threads']) or (1 if self.lockstep else 4)
+        self.spin_threads = 1 if self.lockstep else int(p['spin_threads'])
         if self.lockstep and not self.get_parameter('use_sim_time').value:
             self.get_logger().warning('lockstep is on but use_sim_time is off: acks carry '
                                       'wall-clock times the simulator cannot use')
