@@ -99,6 +99,29 @@ def flight_metrics(track: Sequence[tuple[float, Sequence[float]]],
     }
 
 
+def estimate_error(estimates: Sequence[tuple], truth: Sequence, min_height: float = 0.3
+                   ) -> dict:
+    """How far the autopilot's own position estimate (the executor's ``vehicle/pose``,
+    [(monotonic time [s], map ENU [m], ...)]) was from the truth at the same moment
+    (:class:`fm_planner_sim.px4_sitl.Truth` samples, nearest in time), horizontally, while
+    airborne above ``min_height`` [m]: mean and max [m] (NaN without samples). Tells a
+    vehicle that misjudges where it is from one that knows and does not get there."""
+    import bisect
+    times = [s.time for s in truth]
+    errs = []
+    for t, p, *_ in estimates:
+        i = bisect.bisect_left(times, t)
+        if not times or i >= len(times):
+            continue
+        if i > 0 and t - times[i - 1] < times[i] - t:
+            i -= 1
+        q = truth[i].position
+        if q[2] > min_height:
+            errs.append(math.hypot(p[0] - q[0], p[1] - q[1]))
+    return {'estimate_error_mean': statistics.fmean(errs) if errs else math.nan,
+            'estimate_error_max': max(errs) if errs else math.nan}
+
+
 def _replan_period(obs, sitl, timeout: float = 10.0) -> bool:
     """One replan period of the relaunch check, as events (a fixed sleep counts the wall
     clock, which a loaded machine runs ahead of the autopilot's): PX4's next heartbeat
@@ -119,8 +142,10 @@ def _config(name: str) -> str:
 
 
 def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: float,
-        log_dir: Path, tag: str) -> dict:
-    """One flight; returns its result row (without provenance)."""
+        log_dir: Path, tag: str, executor_params: dict | None = None,
+        px4_params: dict | None = None) -> dict:
+    """One flight; returns its result row (without provenance). ``executor_params`` /
+    ``px4_params``: extra executor parameters and PX4 parameters at boot (variants)."""
     from fm_planner_core.scenarios import load_scenario
     from fm_planner_ros.testing import wait_for
     from .harness import Observer, executor_command
@@ -137,17 +162,19 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         if autopilot == 'px4-sitl':
             from fm_planner_sim.px4_sitl import MOCAP_PARAMS, Px4Sitl
             from fm_planner_sim.px4_vehicle import MocapEmulator, TruthPublisher
-            sitl = Px4Sitl(params=MOCAP_PARAMS, log_path=procs.log('px4'),
-                           origin_enu=start, truth_rate_hz=100.0)
+            sitl = Px4Sitl(params={**MOCAP_PARAMS, **(px4_params or {})},
+                           log_path=procs.log('px4'), origin_enu=start, truth_rate_hz=100.0)
             sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
             sitl.start()
             params['target_system'] = sitl.system_id
             # PX4 boots at the path's start: its local origin in the map.
             params['local_origin_enu'] = f'[{start[0]}, {start[1]}, 0.0]'
-            cmd = executor_command(sitl.offboard_port, rate, params, _config('px4_sitl.yaml'))
+            cmd = executor_command(sitl.offboard_port, rate,
+                                   {**params, **(executor_params or {})},
+                                   _config('px4_sitl.yaml'))
         else:
-            cmd = executor_command(procs.start_sim(scenario_name), rate, params,
-                                   _config('sim.yaml'))
+            cmd = executor_command(procs.start_sim(scenario_name), rate,
+                                   {**params, **(executor_params or {})}, _config('sim.yaml'))
         # On PX4 the executor relays its only position source (mocap): flight-critical.
         # On the simulator it does not, and flies at the default priority.
         if sitl is not None:
@@ -190,6 +217,10 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             with obs.lock:
                 track = [(t, p) for t, p in obs.sim_poses if t0 <= t <= t_end + 3.0]
         row.update(flight_metrics(track, states, path, sc))
+        if sitl is not None:
+            with obs.lock:
+                est = list(obs.vehicle_poses)
+            row.update(estimate_error(est, sitl.truth_track(t0)))
         row['success'] = bool(row['arrived'] and not row['contact'] and row['state'] == 'LANDED')
         row['track'] = [tuple(round(v, 3) for v in p) for _, p in track[::10]]
     finally:
@@ -205,8 +236,23 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
 HOLD_SETTLE_BEATS = 5
 
 
+#: The variant of rows written before variants existed: no extra parameters.
+NO_VARIANT = {'executor': {}, 'px4': {}}
+
+
+def _assignments(items: Sequence[str]) -> dict:
+    """``['NAME=VALUE', ...]`` as a dict of strings (ValueError on a malformed one)."""
+    out = {}
+    for item in items:
+        name, sep, value = item.partition('=')
+        if not sep or not name.strip():
+            raise ValueError(f'expected NAME=VALUE, got {item!r}')
+        out[name.strip()] = value.strip()
+    return out
+
+
 def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
-                 estimator: str = 'mocap') -> dict:
+                 estimator: str = 'mocap', px4_params: dict | None = None) -> dict:
     """PX4's own position hold: take off to 0.5 m, hold a constant setpoint for
     ``seconds`` [s]; true and estimated horizontal error from it [m]."""
     from fm_planner_sim.px4_sitl import MOCAP_PARAMS, Px4Sitl
@@ -215,8 +261,8 @@ def hold_quality(ctx, log_dir: Path, tag: str, seconds: float = 30.0,
     obs = Observer(ctx, name='bench_' + re.sub(r'\W', '_', tag))
     procs = FlightProcesses(log_dir, tag)
     mocap = estimator == 'mocap'
-    sitl = Px4Sitl(params=MOCAP_PARAMS if mocap else {}, log_path=procs.log('px4'),
-                   truth_rate_hz=100.0)
+    sitl = Px4Sitl(params={**(MOCAP_PARAMS if mocap else {}), **(px4_params or {})},
+                   log_path=procs.log('px4'), truth_rate_hz=100.0)
     if mocap:
         sitl.add_truth_listener(TruthPublisher(obs.node, mocap=MocapEmulator()).on_truth)
     goal = (0.0, 0.5, 0.5)
@@ -287,11 +333,15 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
              'Success = arrived within 0.5 m of the goal, no body (0.2 m) contact, LANDED. '
              'Targets (issue 15): SR 100 %, 0 contacts, max deviation <= 0.35 m, min '
              'clearance (centre to box surface, as the planner\'s 0.7 m) >= 0.5 m, landing '
-             'error <= 0.3 m, 0 relaunches.', '',
+             'error <= 0.3 m, 0 relaunches. Estimate error: PX4\'s own position estimate '
+             'against its ground truth, horizontal, airborne (— for rows flown before it was '
+             'recorded).', ''] + ([f"Variant: executor {header['variant']['executor']}, PX4 "
+                                  f"{header['variant']['px4']}.", '']
+                                 if header.get('variant', NO_VARIANT) != NO_VARIANT else []) + [
              '| autopilot | scenario | rate [Hz] | SR | contacts | max deviation [m] '
              '(median / worst) | min clearance [m] (worst) | landing error [m] (median / '
-             'worst) | relaunches | achieved rate [Hz] |',
-             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|']
+             'worst) | relaunches | achieved rate [Hz] | estimate error [m] (mean / max) |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
     for ap in autopilots:
         for sc in scenarios:
             for rate in rates:
@@ -304,6 +354,7 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
                 land = [r['landing_error'] for r in c if r.get('state') == 'LANDED'
                         and math.isfinite(r.get('landing_error', math.nan))]
                 ach = [r['achieved_rate'] for r in c if math.isfinite(r.get('achieved_rate', math.nan))]
+                est = [r for r in c if math.isfinite(r.get('estimate_error_mean', math.nan))]
                 lines.append(
                     f"| {ap} | {sc.upper()} | {rate:g} | {100 * ok / len(c):.0f} % ({ok}/{len(c)}) "
                     f"| {sum(bool(r.get('contact')) for r in c)} "
@@ -311,7 +362,9 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
                     f"| {_f(min(clr)) if clr else '—'} "
                     f"| {_f(statistics.median(land)) if land else '—'} / {_f(max(land)) if land else '—'} "
                     f"| {sum(bool(r.get('relaunched')) for r in c)} "
-                    f"| {_f(statistics.fmean(ach), '.0f') if ach else '—'} |")
+                    f"| {_f(statistics.fmean(ach), '.0f') if ach else '—'} "
+                    f"| {_f(statistics.fmean(r['estimate_error_mean'] for r in est)) if est else '—'}"
+                    f" / {_f(max(r['estimate_error_max'] for r in est)) if est else '—'} |")
     holds = [r for r in rows if r.get('kind') == 'hold' and 'true_mean' in r]
     if holds:
         lines += ['', "PX4's own position hold (0.5 m, constant setpoint from the executor, "
@@ -352,8 +405,18 @@ def main(argv=None) -> int:
     ap.add_argument('--timeout', type=float, default=150.0, help='per-flight timeout [s]')
     ap.add_argument('--holds', type=int, default=2,
                     help="measurements of PX4's own hold per estimator (mocap, gps)")
+    ap.add_argument('--executor-param', action='append', default=[], metavar='NAME=VALUE',
+                    help='extra executor parameter for every flight (a variant; repeatable)')
+    ap.add_argument('--px4-param', action='append', default=[], metavar='NAME=VALUE',
+                    help='extra PX4 parameter at boot for every PX4 flight and hold '
+                    '(a variant; repeatable)')
     ap.add_argument('--out', default='docs/benchmarks/px4_sitl.md')
     a = ap.parse_args(argv)
+    try:
+        variant = {'executor': _assignments(a.executor_param),
+                   'px4': _assignments(a.px4_param)}
+    except ValueError as e:
+        ap.error(str(e))
     from fm_planner_sim.px4_sitl import unavailable_reason
     if 'px4-sitl' in a.autopilots and unavailable_reason():
         print(f'bench_px4: {unavailable_reason()}', file=sys.stderr)
@@ -378,7 +441,9 @@ def main(argv=None) -> int:
     rows = []
     if results.exists():
         rows = [json.loads(x) for x in results.read_text().splitlines() if x.strip()]
-        rows = [r for r in rows if r.get('commit') == commit]   # other commits: re-flown
+        # Rows of other commits or other variants are not this table's: flown anew.
+        rows = [r for r in rows if r.get('commit') == commit
+                and r.get('variant', NO_VARIANT) == variant]
     paths = {sc: plan(sc)[0] for sc in a.scenarios}
     done = {}
     for r in rows:
@@ -394,12 +459,13 @@ def main(argv=None) -> int:
     rclpy.init(context=ctx)
     t0 = time.monotonic()
     png = out.with_suffix('.png')
-    header = {'commit': commit, 'command': command,
+    header = {'commit': commit, 'command': command, 'variant': variant,
               'date': f'{datetime.datetime.now():%Y-%m-%d %H:%M}'}
     try:
         for est, k in tqdm(holds, desc='PX4 hold', unit='hold'):
-            row = hold_quality(ctx, log_dir, f'hold_{est}_{k}', estimator=est)
-            row.update(commit=commit, command=command, run=k, model='none')
+            row = hold_quality(ctx, log_dir, f'hold_{est}_{k}', estimator=est,
+                               px4_params=variant['px4'])
+            row.update(commit=commit, command=command, run=k, model='none', variant=variant)
             rows.append(row)
             with results.open('a') as f:
                 f.write(json.dumps(row) + '\n')
@@ -407,8 +473,9 @@ def main(argv=None) -> int:
         for ap_, sc, rate, k in bar:
             bar.set_postfix_str(f'{ap_} {sc} {rate:g} Hz #{k + 1}')
             tag = f'{ap_}_{sc}_{rate:g}_{k}'
-            row = fly(ap_, ctx, sc, paths[sc], rate, a.timeout, log_dir, tag)
-            row.update(commit=commit, command=command, run=k,
+            row = fly(ap_, ctx, sc, paths[sc], rate, a.timeout, log_dir, tag,
+                      variant['executor'], variant['px4'])
+            row.update(commit=commit, command=command, run=k, variant=variant,
                        model='none (visibility planner path)',
                        finished=f'{datetime.datetime.now():%Y-%m-%d %H:%M:%S}')
             rows.append(row)

@@ -46,3 +46,24 @@ def test_a_flight_offset_from_the_path_shows_its_deviation_and_a_contact():
     assert m['contact']
     assert m['max_deviation'] == pytest.approx(1.2, abs=0.3)
     assert m['min_clearance'] < 0.2             # the body (0.2 m) is in the box
+
+
+def test_estimate_error_pairs_each_estimate_with_the_nearest_truth_while_airborne():
+    from fm_planner_exec.bench_px4 import estimate_error
+    from fm_planner_sim.px4_sitl import Truth
+    truth = [Truth(t * 0.1, (t * 0.1, 0.0, 0.0 if t < 5 else 1.0), (0, 0, 0), (1, 0, 0, 0))
+             for t in range(20)]
+    # On the ground (t < 0.5 s) errors do not count; airborne ones are 0.1 and 0.3 m.
+    est = [(0.2, (5.0, 0.0, 0.0)), (0.71, (0.7, 0.1, 1.0)), (1.49, (1.5, -0.3, 1.0))]
+    e = estimate_error(est, truth)
+    assert e['estimate_error_mean'] == pytest.approx(0.2)
+    assert e['estimate_error_max'] == pytest.approx(0.3)
+    assert math.isnan(estimate_error([], truth)['estimate_error_mean'])
+
+
+def test_variant_assignments_are_parsed_or_refused():
+    from fm_planner_exec.bench_px4 import _assignments
+    assert _assignments(['spin_threads=4', ' timesync = true']) == {
+        'spin_threads': '4', 'timesync': 'true'}
+    with pytest.raises(ValueError):
+        _assignments(['spin_threads'])

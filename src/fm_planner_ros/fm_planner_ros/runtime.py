@@ -21,11 +21,22 @@ def executable(pkg: str, exe: str) -> Path:
     return path
 
 
+#: Ports :func:`free_udp_port` handed out in this process (never handed out twice).
+_HANDED_OUT: set[int] = set()
+
+
 def free_udp_port() -> int:
-    """A UDP port on 127.0.0.1 that is free right now (for a MAVLink link)."""
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        s.bind(('127.0.0.1', 0))
-        return s.getsockname()[1]
+    """A UDP port on 127.0.0.1 that is free right now (for a MAVLink link), and not one
+    this process was given before: the kernel may pick the port it just freed again, and
+    two calls for one link's send and listen ports then collided (EADDRINUSE in a full
+    test run)."""
+    while True:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            s.bind(('127.0.0.1', 0))
+            port = s.getsockname()[1]
+        if port not in _HANDED_OUT:
+            _HANDED_OUT.add(port)
+            return port
 
 
 #: Domain ids safe on Linux: above 101, Fast DDS's ports (7400 + 250 x id + ...) fall in

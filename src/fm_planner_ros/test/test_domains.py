@@ -51,3 +51,11 @@ def test_scheduling_names_the_thread_policy():
     assert got[3][0] == ('SCHED_RR 3' if got[3][1] else got[0][0]), got
     # The caller's own thread is untouched (the policy is per thread on Linux).
     assert scheduling().startswith('nice '), scheduling()
+
+
+def test_free_udp_ports_are_never_handed_out_twice():
+    """Send and listen ports of one link come from two calls: they must differ even when
+    the kernel offers the port it just freed again."""
+    from fm_planner_ros.runtime import free_udp_port
+    ports = [free_udp_port() for _ in range(200)]
+    assert len(set(ports)) == len(ports)
