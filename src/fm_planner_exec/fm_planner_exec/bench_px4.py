@@ -169,12 +169,11 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             params['target_system'] = sitl.system_id
             # PX4 boots at the path's start: its local origin in the map.
             params['local_origin_enu'] = f'[{start[0]}, {start[1]}, 0.0]'
-            cmd = executor_command(sitl.offboard_port, rate,
-                                   {**params, **(executor_params or {})},
-                                   _config('px4_sitl.yaml'))
+            port, config = sitl.offboard_port, 'px4_sitl.yaml'
         else:
-            cmd = executor_command(procs.start_sim(scenario_name), rate,
-                                   {**params, **(executor_params or {})}, _config('sim.yaml'))
+            port, config = procs.start_sim(scenario_name), 'sim.yaml'
+        cmd = executor_command(port, rate, {**params, **(executor_params or {})},
+                               _config(config))
         # On PX4 the executor relays its only position source (mocap): flight-critical.
         # On the simulator it does not, and flies at the default priority.
         if sitl is not None:
