@@ -100,6 +100,9 @@ class PlannerServer(Node):
         self.report_pub = self.create_publisher(PlanReport, 'plan_report', REPORTS)
         self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
                                        callback_group=MutuallyExclusiveCallbackGroup())
+        # Needed on one thread too: rclpy holds a callback's group until its coroutine
+        # returns, so the awaiting plan_path (its own group) must not share one with the
+        # inputs or the parameter services (the node's default group).
         inputs = MutuallyExclusiveCallbackGroup()
         self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, RELIABLE,
                                  callback_group=inputs)
