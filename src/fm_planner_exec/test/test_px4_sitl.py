@@ -330,9 +330,15 @@ def test_px4_mission_planner_known_obstacles(scenario, px4_sitl, processes, rclp
         goal.pose.position.x, goal.pose.position.y, goal.pose.position.z = sc.goal
         goal.pose.orientation.w = 1.0
         goal_pub.publish(goal)
-        t0 = time.monotonic()
+        t0 = last_goal = time.monotonic()
         while obs.state != 'LANDED' and time.monotonic() - t0 < 240.0:
             obstacles_pub.publish(obstacles_to_msg(sc.obstacles))   # as a detector would
+            if obs.state == 'IDLE' and time.monotonic() - last_goal > 5.0:
+                # A goal sent before the planner's reader matched our writer is lost (our
+                # subscription count is no proof of that; CI lost one): send it again, as
+                # the mission does.
+                goal_pub.publish(goal)
+                last_goal = time.monotonic()
             assert sitl.wait_beats(1, 10.0), 'PX4 heartbeat lost'
             assert obs.state not in ('ABORTED', 'ERROR'), obs.state_names()
         assert obs.state == 'LANDED', (obs.state_names(), obs.last_state)
