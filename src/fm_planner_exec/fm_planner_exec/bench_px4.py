@@ -122,6 +122,42 @@ def estimate_error(estimates: Sequence[tuple], truth: Sequence, min_height: floa
             'estimate_error_max': max(errs) if errs else math.nan}
 
 
+def estimate_lag(estimates: Sequence[tuple], truth: Sequence, min_height: float = 0.3,
+                 max_lag: float = 0.5, step: float = 0.01) -> float:
+    """How late the autopilot's position estimate (``vehicle/pose`` samples, as in
+    :func:`estimate_error`) follows the truth [s]: the delay in ``0..max_lag`` that, applied
+    to the truth (interpolated linearly), leaves the smallest horizontal RMS difference,
+    airborne samples only. It includes the telemetry's way to ROS (tens of ms); PX4's own
+    estimator lagged 0.2-0.35 s with EKF2's default output predictor on SIH (see
+    ``fm_planner_sim.px4_sitl.MOCAP_PARAMS``). NaN with too few samples."""
+    import bisect
+    times = [s.time for s in truth]
+    if len(times) < 2:
+        return math.nan
+
+    def truth_at(t):
+        i = bisect.bisect_left(times, t)
+        if i <= 0 or i >= len(times):
+            return None
+        a, b = truth[i - 1], truth[i]
+        w = (t - a.time) / (b.time - a.time) if b.time > a.time else 0.0
+        return tuple(pa + w * (pb - pa) for pa, pb in zip(a.position, b.position))
+
+    best, best_lag = math.inf, math.nan
+    for k in range(int(round(max_lag / step)) + 1):
+        lag = k * step
+        sq, n = 0.0, 0
+        for t, p, *_ in estimates:
+            q = truth_at(t - lag)
+            if q is None or q[2] <= min_height:
+                continue
+            sq += (p[0] - q[0]) ** 2 + (p[1] - q[1]) ** 2
+            n += 1
+        if n >= 10 and sq / n < best:
+            best, best_lag = sq / n, lag
+    return best_lag
+
+
 def _replan_period(obs, sitl, timeout: float = 10.0) -> bool:
     """One replan period of the relaunch check, as events (a fixed sleep counts the wall
     clock, which a loaded machine runs ahead of the autopilot's): PX4's next heartbeat
@@ -220,6 +256,7 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
             with obs.lock:
                 est = list(obs.vehicle_poses)
             row.update(estimate_error(est, sitl.truth_track(t0)))
+            row['estimate_lag'] = estimate_lag(est, sitl.truth_track(t0))
         row['success'] = bool(row['arrived'] and not row['contact'] and row['state'] == 'LANDED')
         row['track'] = [tuple(round(v, 3) for v in p) for _, p in track[::10]]
     finally:
@@ -334,13 +371,15 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
              'clearance (centre to box surface, as the planner\'s 0.7 m) >= 0.5 m, landing '
              'error <= 0.3 m, 0 relaunches. Estimate error: PX4\'s own position estimate '
              'against its ground truth, horizontal, airborne (— for rows flown before it was '
-             'recorded).', ''] + ([f"Variant: executor {header['variant']['executor']}, PX4 "
+             'recorded); estimate lag: the delay of the truth that best matches that estimate, '
+             'including the telemetry\'s way to ROS.', ''] + ([f"Variant: executor {header['variant']['executor']}, PX4 "
                                   f"{header['variant']['px4']}.", '']
                                  if header.get('variant', NO_VARIANT) != NO_VARIANT else []) + [
              '| autopilot | scenario | rate [Hz] | SR | contacts | max deviation [m] '
              '(median / worst) | min clearance [m] (worst) | landing error [m] (median / '
-             'worst) | relaunches | achieved rate [Hz] | estimate error [m] (mean / max) |',
-             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
+             'worst) | relaunches | achieved rate [Hz] | estimate error [m] (mean / max) | '
+             'estimate lag [s] (median) |',
+             '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|']
     for ap in autopilots:
         for sc in scenarios:
             for rate in rates:
@@ -354,6 +393,8 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
                         and math.isfinite(r.get('landing_error', math.nan))]
                 ach = [r['achieved_rate'] for r in c if math.isfinite(r.get('achieved_rate', math.nan))]
                 est = [r for r in c if math.isfinite(r.get('estimate_error_mean', math.nan))]
+                lag = [r['estimate_lag'] for r in c
+                       if math.isfinite(r.get('estimate_lag', math.nan))]
                 lines.append(
                     f"| {ap} | {sc.upper()} | {rate:g} | {100 * ok / len(c):.0f} % ({ok}/{len(c)}) "
                     f"| {sum(bool(r.get('contact')) for r in c)} "
@@ -363,7 +404,8 @@ def markdown(rows, autopilots, scenarios, rates, header: dict, png_name: str) ->
                     f"| {sum(bool(r.get('relaunched')) for r in c)} "
                     f"| {_f(statistics.fmean(ach), '.0f') if ach else '—'} "
                     f"| {_f(statistics.fmean(r['estimate_error_mean'] for r in est)) if est else '—'}"
-                    f" / {_f(max(r['estimate_error_max'] for r in est)) if est else '—'} |")
+                    f" / {_f(max(r['estimate_error_max'] for r in est)) if est else '—'} "
+                    f"| {_f(statistics.median(lag)) if lag else '—'} |")
     holds = [r for r in rows if r.get('kind') == 'hold' and 'true_mean' in r]
     if holds:
         lines += ['', "PX4's own position hold (0.5 m, constant setpoint from the executor, "

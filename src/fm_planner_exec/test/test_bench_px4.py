@@ -61,6 +61,21 @@ def test_estimate_error_pairs_each_estimate_with_the_nearest_truth_while_airborn
     assert math.isnan(estimate_error([], truth)['estimate_error_mean'])
 
 
+def test_estimate_lag_finds_the_delay_of_a_late_estimate():
+    from fm_planner_exec.bench_px4 import estimate_lag
+    from fm_planner_sim.px4_sitl import Truth
+
+    def pos(t):     # a wandering vehicle at 0.5 m
+        return (0.3 * math.sin(0.8 * t), 0.2 * math.cos(1.3 * t), 0.5)
+    truth = [Truth(0.01 * k, pos(0.01 * k), (0, 0, 0), (1, 0, 0, 0)) for k in range(1000)]
+    for delay in (0.0, 0.12, 0.3):
+        est = [(t, pos(t - delay)) for t in (0.6 + 0.033 * k for k in range(250))]
+        assert estimate_lag(est, truth) == pytest.approx(delay, abs=0.011)
+    # On the ground nothing counts.
+    ground = [Truth(s.time, (s.position[0], s.position[1], 0.0), (0, 0, 0)) for s in truth]
+    assert math.isnan(estimate_lag([(1.0, (0, 0, 0))] * 20, ground))
+
+
 def test_variant_assignments_are_parsed_or_refused():
     from fm_planner_exec.bench_px4 import _assignments
     assert _assignments(['spin_threads=4', ' timesync = true']) == {

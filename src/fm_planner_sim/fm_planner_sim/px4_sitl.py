@@ -48,13 +48,21 @@ PX4_CUSTOM_MODE_OFFBOARD = 6 << 16
 _EARTH_RADIUS = 6378137.0   # [m], WGS-84 equatorial; flat-earth over a few metres
 
 #: PX4 parameters for flying on motion capture (external vision) instead of GPS, as the
-#: paper's QAV250 does with OptiTrack: EKF2 fuses vision position, height and yaw only
-#: (mocap-grade noise), and the SIH quadrotor's horizontal position loop is stiffened.
-#: Measured here (PX4 SIH at 0.5 m, constant hold setpoint, 30 s, true horizontal hold
-#: error mean / max): 0.12 / 0.27 m with all of these, 0.19 / 0.45 m without the gains,
-#: 0.57 m mean on GPS + vision, 0.89 m in PX4's own AUTO.LOITER on GPS
-#: (docs/benchmarks/px4_sitl.md). Without GPS there is no global position: PX4's
-#: offboard-loss failsafe lands instead of RTL, and AUTO modes are refused.
+#: paper's QAV250 does with OptiTrack: EKF2 fuses vision position, height and yaw only,
+#: at mocap-grade noise, and follows it closely; the SIH quadrotor's horizontal position
+#: loop is stiffened. Without GPS there is no global position: PX4's offboard-loss
+#: failsafe lands instead of RTL, and AUTO modes are refused.
+#:
+#: Why the EKF settings (measured 2026-12-22 on an idle machine, PX4 SIH at 0.5 m, constant
+#: hold setpoint, 30 s; PX4's own ulog, ``vehicle_local_position`` against
+#: ``vehicle_local_position_groundtruth``): with EKF2's defaults beside the vision noise
+#: the estimate *lagged* the truth by 0.20 s (east), 0.21 s (north) and 0.35 s (height)
+#: while the vision samples reaching EKF2 were 3 mm and 0 ms from the truth. SIH's IMU is
+#: noisy (1.2 m/s^2 standard deviation at hover), so the filter leaned on the vision through
+#: its 0.25 s output-predictor time constants, and the position loop, acting on a position
+#: 0.2 s old, swung the vehicle slowly (0.12 Hz, +-0.28 m). Tighter output predictor (0.1 s,
+#: PX4's minimum), the accelerometer trusted less, the mocap's real noise: lag 0.06-0.17 s,
+#: true hold error mean / max 0.13 / 0.30 m -> 0.06 / 0.19 m (docs/benchmarks/px4_sitl.md).
 MOCAP_PARAMS = {
     'EKF2_EV_CTRL': 11,        # horizontal position + vertical position + yaw
     'EKF2_HGT_REF': 3,         # height reference: vision
@@ -62,8 +70,11 @@ MOCAP_PARAMS = {
     'EKF2_BARO_CTRL': 0,
     'EKF2_MAG_TYPE': 5,        # no magnetometer: heading from the mocap
     'EKF2_EV_NOISE_MD': 1,     # use the noise parameters below, not the message's
-    'EKF2_EVP_NOISE': 0.02,    # [m]
+    'EKF2_EVP_NOISE': 0.01,    # [m] PX4's minimum; OptiTrack is sub-millimetre
     'EKF2_EVA_NOISE': 0.02,    # [rad]
+    'EKF2_TAU_POS': 0.1,       # [s] output predictor (default 0.25): see above
+    'EKF2_TAU_VEL': 0.1,       # [s]
+    'EKF2_ACC_NOISE': 1.0,     # [m/s^2] (default 0.35): SIH's accelerometer is noisier
     # SIH's range finder, fused as height near the ground, held the estimate 0.3-0.5 m
     # above a vehicle still on the ground for 12 s (measured): off.
     'EKF2_RNG_CTRL': 0,
