@@ -53,13 +53,16 @@ def test_polyline_distance():
                              [(0, 0, 0), (1, 0, 0)]) == pytest.approx(0.4)
 
 
+def _options(tmp_path, name: str, plots: bool = True, scenario: str = 's1'):
+    return MissionOptions(scenario=scenario, planner='astar', fallback='', lockstep=True,
+                          obstacles='ground_truth', speed_factor=20.0, record=False,
+                          quiet=True, timeout=120.0, out_dir=str(tmp_path / name),
+                          plots=plots)
+
+
 def _fly(tmp_path, name: str, hog: bool, plots: bool = True) -> dict:
-    opt = MissionOptions(scenario='s1', planner='astar', fallback='', lockstep=True,
-                         obstacles='ground_truth', speed_factor=20.0, record=False,
-                         quiet=True, timeout=120.0, out_dir=str(tmp_path / name),
-                         plots=plots)
     with CpuHog(hog):
-        return run_mission(opt)
+        return run_mission(_options(tmp_path, name, plots))
 
 
 def test_same_mission_same_flight_idle_or_loaded(tmp_path):
@@ -77,6 +80,34 @@ def test_same_mission_same_flight_idle_or_loaded(tmp_path):
     assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
 
 
+def test_a_kept_planner_flies_the_next_mission_as_a_fresh_one_would(tmp_path):
+    """A benchmark worker keeps its planner process (an LM loads once) and resets it
+    between missions: the mission after another one, in another scenario, flies as with
+    a planner started for it, and never sees the last mission's path."""
+    from fm_planner_bringup.kept_planner import KeptPlanner
+    fresh = run_mission(_options(tmp_path, 'fresh', plots=False))
+    kept = KeptPlanner(tmp_path / 'kept_planner')
+    try:
+        before = run_mission(_options(tmp_path, 'before', False, 's2'), kept_planner=kept)
+        after = run_mission(_options(tmp_path, 'after', plots=False), kept_planner=kept)
+    finally:
+        kept.stop()
+    for r in (fresh, before, after):
+        assert r['outcome'] == 'SUCCESS', r['reason']
+    assert fresh['planner_process'] == 'fresh'
+    assert after['planner_process'].startswith('kept: mission 2 of planner process 1'), \
+        after['planner_process']
+    assert kept.starts == 1
+    # The last mission's S2 path never reached this one (latched paths start afresh).
+    assert after['plans_received'] == fresh['plans_received'] == 1
+    assert abs(after['ACT'] - fresh['ACT']) <= ACT_TOLERANCE, (after['ACT'], fresh['ACT'])
+    d = polyline_distance(after['flown'], fresh['flown'])
+    assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
+    # Its own part of the kept planner's log is in its run directory.
+    log = next((tmp_path / 'after').rglob('logs/planner.log')).read_text()
+    assert 'reset: goal, obstacles' in log and 'planner ready' not in log
+
+
 def test_paper_benchmark_flies_cells_on_two_workers(tmp_path):
     """Two missions at once, each in its own ROS domain and run directory."""
     import json
@@ -91,5 +122,8 @@ def test_paper_benchmark_flies_cells_on_two_workers(tmp_path):
     assert sorted(r['scenario'] for r in rows) == ['s1', 's2']
     assert all(r['outcome'] == 'SUCCESS' and r['lockstep'] for r in rows), rows
     assert len({r['plot'] for r in rows}) == 2           # two run directories
+    # Each worker keeps its planner process (default): the first mission started it.
+    assert all(r['planner_process'].startswith('kept: mission 1 of planner process 1')
+               for r in rows), [r['planner_process'] for r in rows]
     md = (out / 'results.md').read_text()
     assert 'ground-truth obstacles' in md and 'min of wall time (2 at once)' in md

@@ -11,6 +11,7 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
   <exec_depend>fm_planner_msgs</exec_depend>
   <exec_depend>fm_planner_core</exec_depend>
   <exec_depend>fm_planner_ros</exec_depend>

@@ -36,6 +36,7 @@ from fm_planner_core.scenarios import load_scenario
 
 from fm_planner_ros.runtime import HARDWARE_NICE, HARDWARE_RT, RELAY_NICE, RELAY_RT
 
+from .kept_planner import KeptPlannerError
 from .launcher import ProcessFailure, ProcessSpec, Supervisor
 
 #: Executable of each node: (package, executable), as `ros2 run` names them.
@@ -220,7 +221,9 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         specs.append(ProcessSpec(node, cmd, nice=RELAY_NICE if relay else None,
                                  rt_priority=RELAY_RT if relay else 0))
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
-            'use_sim_time': use_sim_time, 'obstacles_topic': obstacles_topic(opt)}
+            'use_sim_time': use_sim_time, 'obstacles_topic': obstacles_topic(opt),
+            'run_params': run_params,
+            'planner_params': {**common, **per_node.get('planner', {})}}
     return specs, info
 
 
@@ -510,11 +513,37 @@ def new_run_dir(out: Path) -> Path:
     raise RuntimeError(f'no free run directory under {out}')
 
 
-def run_mission(opt: MissionOptions) -> dict:
-    """Run one mission; returns the result dict (also written to result.json)."""
+def _kept_planner_spec(specs: list[ProcessSpec], info: dict):
+    """The planner's spec without the per-mission params file (the kept process's
+    identity) and the per-mission planner parameters (set through its service), or
+    (None, {}) when the mission has no planner process."""
+    for spec in specs:
+        if spec.name == 'planner':
+            cmd = [str(c) for c in spec.cmd]
+            run_params = ['--params-file', str(info['run_params'])]
+            if cmd[-2:] == run_params:
+                cmd = cmd[:-2]
+            params = dict(info['planner_params'])
+            # use_sim_time cannot change under a running node: part of its identity.
+            cmd += ['-p', f"use_sim_time:={'true' if params.pop('use_sim_time') else 'false'}"]
+            return ProcessSpec(spec.name, cmd, dict(spec.env), spec.required, spec.nice,
+                               spec.rt_priority), params
+    return None, {}
+
+
+def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
+    """Run one mission; returns the result dict (also written to result.json).
+
+    ``kept_planner`` (a :class:`~fm_planner_bringup.kept_planner.KeptPlanner`): fly with
+    that planner process, started if needed and reset for this mission, instead of a new
+    one (a benchmark worker's; the result's ``planner_process`` says which)."""
     configure_dds()
     run_dir = new_run_dir(Path(opt.out_dir))
     specs, info = build_processes(opt, run_dir)
+    kept_spec, kept_params = (_kept_planner_spec(specs, info) if kept_planner is not None
+                              else (None, {}))
+    if kept_spec is not None:
+        specs = [s for s in specs if s.name != 'planner']
     scenario = info['scenario']
     say = (lambda *_a, **_k: None) if opt.quiet else print
     say(f'FM-Planner mission: scenario {scenario.name} ({scenario.description}), planner '
@@ -530,10 +559,20 @@ def run_mission(opt: MissionOptions) -> dict:
     monitor = None
     outcome, reason = 'ERROR', ''
     t_start, cpu0 = time.monotonic(), time.process_time()
+    planner_process, kept_cpu0, kept_log0 = 'fresh', 0.0, 0
     try:
+        if kept_spec is not None:
+            # Before any other node exists: the new executor (and this runner) must never
+            # see the last mission's latched path (the reset gives the planner new writers).
+            started = kept_planner.ensure(kept_spec, info['run_params'], kept_params)
+            kept_cpu0 = 0.0 if started else kept_planner.cpu_seconds()
+            kept_log0 = 0 if started else kept_planner.log_size()
+            kept_planner.prepare(kept_params, timeout=120.0)
+            planner_process = (f'kept: mission {kept_planner.missions} of planner process '
+                               f'{kept_planner.starts} of this worker')
+        monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'])
         for spec in specs:
             sup.start(spec)
-        monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'])
         # The mission's clock (sim time when the nodes use it): timeouts, the obstacle
         # settle time and goal resends all count the simulated flight, not the machine.
         deadline = monitor.now() + opt.timeout
@@ -544,7 +583,8 @@ def run_mission(opt: MissionOptions) -> dict:
         last_goal = 0.0
         last_status = 0.0
         while not stop.is_set():
-            failure = sup.poll_failures()
+            failure = sup.poll_failures() or (kept_planner.failure() if kept_spec is not None
+                                              else None)
             if failure is not None:
                 raise failure
             now, wall = monitor.now(), time.monotonic()
@@ -608,16 +648,22 @@ def run_mission(opt: MissionOptions) -> dict:
     except ProcessFailure as exc:
         outcome = 'ERROR'
         reason = f'{exc}; last output:\n    ' + '\n    '.join(exc.tail[-15:])
+    except KeptPlannerError as exc:
+        outcome, reason = 'ERROR', str(exc)
     finally:
         if not opt.quiet and sys.stdout.isatty():
             sys.stdout.write('\n')
         # Where the machine's time went (issue: faster than real time): per process.
         cpu = {**sup.cpu_seconds(), 'mission': round(time.process_time() - cpu0, 3)}
+        if kept_spec is not None:
+            cpu['planner'] = round(kept_planner.cpu_seconds() - kept_cpu0, 3)
+            (run_dir / 'logs' / 'planner.log').write_text(kept_planner.log_since(kept_log0))
         codes = sup.stop_all()
         for s, h in old_handlers.items():
             signal.signal(s, h)
     result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes, t_start)
     result['cpu_seconds'] = cpu
+    result['planner_process'] = planner_process
     if monitor is not None:
         monitor.close()
     (run_dir / 'result.json').write_text(json.dumps(result, indent=2))

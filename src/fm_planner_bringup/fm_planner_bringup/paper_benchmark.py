@@ -30,6 +30,7 @@ Tables:
 from __future__ import annotations
 
 import argparse
+import atexit
 import json
 import math
 import os
@@ -47,6 +48,7 @@ from fm_planner_core.scenarios import load_scenario, random_scenario, save_scena
 from fm_planner_core.provenance import git_commit  # noqa: F401 (re-exported)
 
 from fm_planner_ros.runtime import ensure_ros_domain
+from .kept_planner import KeptPlanner
 from .mission import MissionOptions, run_mission
 
 PLANNERS = ('llm_local', 'astar', 'rrt', 'greedy', 'visibility')
@@ -241,8 +243,11 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
         return
     workers = args.workers if workers is None else workers
     if workers <= 1:
-        for cell in cells:
-            yield cell, fly_one(cell, args, out, prov)
+        try:
+            for cell in cells:
+                yield cell, fly_one(cell, args, out, prov)
+        finally:
+            _stop_kept_planner()
         return
     import concurrent.futures as cf
     import multiprocessing
@@ -276,8 +281,29 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
                     proc.join(5.0)
 
 
+#: This process's kept planner (one per worker process; see :mod:`.kept_planner`).
+_KEPT: KeptPlanner | None = None
+
+
+def _kept_planner(args, out: Path) -> KeptPlanner | None:
+    global _KEPT
+    if getattr(args, 'fresh_planner', False):
+        return None
+    if _KEPT is None:
+        _KEPT = KeptPlanner(out / 'runs' / 'kept_planner' / f'worker_{os.getpid()}')
+        atexit.register(_stop_kept_planner)   # a pool worker's, when the pool ends
+    return _KEPT
+
+
+def _stop_kept_planner() -> None:
+    global _KEPT
+    if _KEPT is not None:
+        _KEPT.stop()
+        _KEPT = None
+
+
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
-    r = run_mission(mission_options(cell, args, out))
+    r = run_mission(mission_options(cell, args, out), kept_planner=_kept_planner(args, out))
     r.update(key=cell.key, table=cell.table, trial=cell.trial,
              autopilot=getattr(args, 'autopilot', 'sim'), **prov)
     return r
@@ -536,6 +562,9 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--ray-cpus', type=float, default=1.0,
                     help='CPUs Ray reserves per mission (--ray)')
     ap.add_argument('--timeout', type=float, default=240.0, help='per mission [s]')
+    ap.add_argument('--fresh-planner', action='store_true',
+                    help='start the planner anew for every mission (default: one planner '
+                    'process per worker, reset between missions: an LM loads once)')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
     ap.add_argument('--no-plots', action='store_true',
                     help="no per-mission trajectory plots (about 0.8 CPU-s a mission)")

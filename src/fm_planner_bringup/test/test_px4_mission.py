@@ -46,10 +46,6 @@ def test_px4_needs_real_time(tmp_path):
 @pytest.mark.px4
 @pytest.mark.e2e
 @pytest.mark.slow
-@pytest.mark.xfail(strict=False, reason='known, issue 15 open: passed 5 of 6 runs here; the '
-                   'sixth, with a benchmark flying a second PX4 beside it on the 2 cores, '
-                   'left the path by ~1.2 m after a replan and touched box o2 by 1 cm '
-                   '(PX4 ground truth); cause not yet found')
 def test_px4_s1_mission_with_camera_and_detector(tmp_path):
     _need_px4()
     r = run_mission(MissionOptions(scenario='s1', planner='astar', autopilot='px4-sitl',

@@ -256,6 +256,8 @@ class PlannerCore:
         self.policy = ReplanPolicy(config.replan_config(), clock)
         self._cond = threading.Condition()
         self._requests: list[_Request] = []
+        self._resets: list[concurrent.futures.Future] = []
+        self._await_obstacles = False   # since a reset: goals wait for an obstacle set
         self._new_goal: Point | None = None
         self._vehicle: Point | None = None
         self._obstacles: list[Box] | None = None
@@ -308,11 +310,15 @@ class PlannerCore:
         with self._cond:
             self._new_goal = tuple(goal)
             waiting = self._vehicle is None
+            blind = self._await_obstacles and self._obstacles is None
             self._cond.notify_all()
         if waiting:
             # Nodes start together: keep the goal and plan on the first vehicle pose.
             self._log('warning', 'goal_pose: no vehicle/pose received yet; planning as soon '
                       'as one arrives')
+        if blind:
+            self._log('warning', 'goal_pose: no obstacles received since the reset; planning '
+                      'as soon as they arrive')
 
     def on_executor_state(self, state_name: str, hold_reason: str = '') -> None:
         """The executor's state name and, while it holds, why (ExecutorState.hold_reason)."""
@@ -338,6 +344,36 @@ class PlannerCore:
                                            planner_id, fut))
             self._cond.notify_all()
         return fut
+
+    def reset(self) -> concurrent.futures.Future:
+        """Start afresh, as a newly started server would, keeping the loaded backends: a
+        benchmark flies its next trial with the same process (an LM takes seconds to
+        load). Forgets the goal, the obstacles, the vehicle pose, the executor's state and
+        the replanning memory (the node also replaces its latched outputs); until an
+        obstacle set arrives, a goal waits (never planned in an empty map). Runs on the
+        worker between two jobs, so no plan of before the reset is published after it;
+        the future's result is a one-line summary."""
+        fut: concurrent.futures.Future = concurrent.futures.Future()
+        with self._cond:
+            self._resets.append(fut)
+            self._cond.notify_all()
+        return fut
+
+    def _reset(self, futures: list[concurrent.futures.Future]) -> None:
+        with self._cond:
+            self._new_goal = self._vehicle = self._obstacles = None
+            self._await_obstacles = True
+            self._assessed_version = self._obstacles_version
+            self._executor_state, self._flying_seen = '', False
+            self._hold_reason, self._hold_since = '', None
+            self._due_at, self._last_deferred = math.inf, ''
+            self.policy = ReplanPolicy(self.config.replan_config(), self._clock)
+        text = (f'reset: goal, obstacles, vehicle pose and replanning state cleared; '
+                f'{self.backends.loads} backend load(s) so far kept')
+        self._log('info', text)
+        for fut in futures:
+            if fut.set_running_or_notify_cancel():
+                fut.set_result(text)
 
     # -- planning ----------------------------------------------------------------------------
     def plan(self, start, goal, obstacles, planner_id: str, config: ServerConfig,
@@ -428,10 +464,17 @@ class PlannerCore:
                 self._log('error', f'planner busy callback: {type(exc).__name__}: {exc}')
 
     def _work_ready(self) -> bool:
-        return bool(self._requests) or (self._new_goal is not None
-                                        and self._vehicle is not None) \
+        return bool(self._requests) or bool(self._resets) or self._goal_ready() \
             or self._obstacles_version != self._assessed_version \
             or self._due() or self._goal_ended() or self._hold_due()
+
+    def _goal_ready(self) -> bool:
+        """A new goal can be planned: the vehicle pose is known and, after a reset, an
+        obstacle set has arrived (a new trial's world: planning it from an empty map
+        because the obstacles' publisher was discovered a moment after the goal's would
+        send a path the executor must refuse)."""
+        return self._new_goal is not None and self._vehicle is not None \
+            and not (self._await_obstacles and self._obstacles is None)
 
     def _due(self) -> bool:
         return bool(self.policy.pending) and self.policy.goal is not None \
@@ -464,6 +507,9 @@ class PlannerCore:
     def _take(self) -> Callable[[], None]:
         """The next job (called with the condition held): snapshots its inputs."""
         config = self.config
+        if self._resets:
+            futures, self._resets = self._resets, []
+            return lambda: self._reset(futures)
         if self._requests:
             req = self._requests.pop(0)
             obstacles = req.obstacles if req.obstacles is not None else (self._obstacles or [])
@@ -488,7 +534,7 @@ class PlannerCore:
             # slower than the resend period would never retry, never hold, never say "no
             # safe path". (A goal resent while it has a path still means: plan again.)
             self._new_goal = None
-        if self._new_goal is not None and vehicle is not None:
+        if self._goal_ready():
             goal, self._new_goal = self._new_goal, None
             self._flying_seen = False
             self._assessed_version = version

@@ -5,7 +5,7 @@ import time
 
 import pytest
 
-from fm_planner_core.geometry import Box
+from fm_planner_core.geometry import Box, CollisionChecker
 from fm_planner_core.planning import (ErrorCode, Planner, PlanResult, PlanningProblem,
                                       create_planner, run_planner)
 from fm_planner_core.params import defaults
@@ -464,5 +464,50 @@ def test_a_failed_first_plan_is_retried():
         core.on_obstacles([])                    # the wall was a detection error
         assert pub.wait(1, timeout=10.0)
         assert pub.items[0][0] is not None and pub.items[0][0].ok
+    finally:
+        core.stop()
+
+
+def test_reset_forgets_goal_pose_and_flight_and_keeps_the_backends():
+    """A benchmark's next trial in the same planner process starts as in a new one."""
+    core, pub, logs = core_with(config())
+    try:
+        first_path(core, pub)
+        core.on_executor_state('FOLLOWING')
+        loads = core.backends.loads
+        assert 'reset' in core.reset().result(10.0)
+        # The old goal is gone: obstacles across its path make no replan (the second
+        # reset is served after they were assessed: jobs run one at a time, in order).
+        core.on_obstacles([Box((0.0, 0.0, 0.5), id='wall')])
+        core.reset().result(10.0)
+        assert len(pub.items) == 1
+        # The vehicle pose and the obstacles are gone too: a goal waits for the next
+        # trial's first pose and obstacle set (never planned blind: it would cross the box).
+        core.on_goal((0.0, 6.0, 0.5))
+        assert any('no vehicle/pose' in t for _, t in logs)
+        assert any('no obstacles received since the reset' in t for _, t in logs)
+        core.on_pose((0.0, -6.0, 0.5))
+        # A blind plan would be published within milliseconds: none may come.
+        assert not pub.wait(2, timeout=1.0)
+        box = Box((0.0, 0.0, 0.5), id='box')
+        core.on_obstacles([box])
+        assert pub.wait(2)
+        res, why = pub.items[1]
+        assert why == 'goal_pose' and res.ok and res.path[0] == (0.0, -6.0, 0.5)
+        assert CollisionChecker([box], None, 0.5).path_free(res.path)
+        assert core.backends.loads == loads             # nothing loaded again
+    finally:
+        core.stop()
+
+
+def test_reset_is_served_after_the_plan_in_progress_never_before_its_publication():
+    core, pub, _ = core_with(config(), delays={'visibility': 0.5})
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_goal((0.0, 6.0, 0.5))
+        with core._cond:        # the worker has taken the goal and is planning it
+            assert core._cond.wait_for(lambda: core._new_goal is None, 5.0)
+        core.reset().result(10.0)
+        assert [why for _, why in pub.items] == ['goal_pose']     # published before
     finally:
         core.stop()

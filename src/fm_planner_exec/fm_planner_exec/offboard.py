@@ -374,7 +374,11 @@ class OffboardController:
                                        'obstacles: ' + why)
         except PathRejected as e:
             # The planner's latest word is unusable: drop the old path too and hold.
-            self._log('error', f'path rejected, holding: {e}')
+            if e.reason == RejectReason.EMPTY and self.state not in (State.FOLLOWING,
+                                                                     State.HOLDING):
+                self._log('info', 'empty path (the planner has none): nothing to fly')
+            else:
+                self._log('error', f'path rejected, holding: {e}')
             self.path = None
             self._path_new = False
             if self.state == State.FOLLOWING:

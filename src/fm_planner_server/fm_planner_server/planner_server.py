@@ -29,11 +29,15 @@ Topics (relative names):
         validity of the backend's own answer, repairs, model id and weights sha256).
 Service ``plan_path`` (fm_planner_msgs/srv/PlanPath): answered by the worker (first
 come, first served), in its own callback group so it never blocks the subscriptions.
+Service ``~/reset`` (std_srvs/Trigger): start afresh for a new trial, keeping the loaded
+backends (:meth:`fm_planner_core.server.PlannerCore.reset`; a benchmark keeps one planner
+process per worker, so an LM loads once); answered once the worker has done it.
 """
 
 from __future__ import annotations
 
 import concurrent.futures
+import threading
 import time
 
 from fm_planner_core.planning import ErrorCode, PlanResult, available_planners
@@ -50,6 +54,7 @@ from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from std_msgs.msg import Bool
+from std_srvs.srv import Trigger
 from rclpy.node import Node
 from rclpy.task import Future as RclFuture
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
@@ -96,10 +101,12 @@ class PlannerServer(Node):
                     self.backends.get(pid)
                 except Exception as exc:  # noqa: BLE001 - reported again on every query
                     self.get_logger().error(f'backend {pid!r} unavailable: {exc}')
-        self.path_pub = self.create_publisher(Path, 'planned_path', LATCHED)
-        self.report_pub = self.create_publisher(PlanReport, 'plan_report', REPORTS)
+        self._pub_lock = threading.Lock()   # the worker publishes; a reset replaces them
+        self._make_outputs()
         self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
                                        callback_group=MutuallyExclusiveCallbackGroup())
+        self.reset_srv = self.create_service(Trigger, '~/reset', self._on_reset,
+                                             callback_group=MutuallyExclusiveCallbackGroup())
         # Needed on one thread too: rclpy holds a callback's group until its coroutine
         # returns, so the awaiting plan_path (its own group) must not share one with the
         # inputs or the parameter services (the node's default group).
@@ -119,6 +126,10 @@ class PlannerServer(Node):
             f'fallback {c.fallback_planner or "none"}, clearance {c.clearance:.2f} m '
             f'({c.clearance_mode}), step {c.interpolation_step:.2f} m, timeout '
             f'{c.timeout:.1f} s, frame {c.frame_id!r}')
+
+    def _make_outputs(self) -> None:
+        self.path_pub = self.create_publisher(Path, 'planned_path', LATCHED)
+        self.report_pub = self.create_publisher(PlanReport, 'plan_report', REPORTS)
 
     def _sim_now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
@@ -140,13 +151,15 @@ class PlannerServer(Node):
     def _publish(self, res: PlanResult | None, why: str) -> Path:
         msg = path_to_msg(res.path if res is not None else [], self.core.config.frame_id,
                           self.get_clock().now().to_msg())
-        self.path_pub.publish(msg)
+        with self._pub_lock:
+            self.path_pub.publish(msg)
         return msg
 
     def _publish_report(self, report, trigger: str) -> PlanReport:
         msg = report_to_msg(report, trigger, self.core.config.frame_id,
                             self.get_clock().now().to_msg())
-        self.report_pub.publish(msg)
+        with self._pub_lock:
+            self.report_pub.publish(msg)
         return msg
 
     # -- inputs: convert and hand over (never plan here) ----------------------------------
@@ -188,6 +201,19 @@ class PlannerServer(Node):
         pending.add_done_callback(done)
         return fut
 
+    async def _on_reset(self, request: Trigger.Request, response: Trigger.Response):
+        text = await self._answer(self.core.reset())
+        # New writers: the latched path and reports of the last trial must not reach the
+        # next trial's executor (it would fly the old path) or its mission runner.
+        with self._pub_lock:
+            old = (self.path_pub, self.report_pub)
+            self._make_outputs()
+        for pub in old:
+            self.destroy_publisher(pub)
+        response.success, response.message = True, text + '; planned_path and plan_report ' \
+            'start without history'
+        return response
+
     async def _on_plan_path(self, request: PlanPath.Request, response: PlanPath.Response):
         config = self.core.config
         stamp = self.get_clock().now().to_msg()
@@ -221,7 +247,8 @@ class PlannerServer(Node):
             response.report = report_to_msg(res.report, 'plan_path', config.frame_id, stamp)
         if res.ok:
             response.path = self._publish(res, 'plan_path')
-            self.report_pub.publish(response.report)
+            with self._pub_lock:
+                self.report_pub.publish(response.report)
             response.path_length = float(res.length)
         else:
             response.path = path_to_msg([], config.frame_id, stamp)

@@ -484,3 +484,42 @@ def test_node_stays_responsive_while_a_service_query_plans(processes, rclpy_cont
         assert proc.poll() is None
     finally:
         cl.close()
+
+
+@pytest.mark.node
+def test_reset_gives_the_next_trial_a_planner_without_the_last_trials_path(
+        processes, rclpy_context):
+    """``~/reset`` (a benchmark keeps one planner per worker): the next trial's executor,
+    a late joiner of the latched ``planned_path``, must never get the last trial's path,
+    or it would fly it in the next scenario."""
+    from std_srvs.srv import Trigger
+    proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
+        processes, rclpy_context, 'default_planner:=visibility')
+    try:
+        goal = point_to_pose((0.0, -7.0, 0.5), 'map')
+
+        def plan_from(start, got):
+            pose_pub.publish(point_to_pose(start, 'map'))
+            for _ in range(5):      # a goal sent before the planner's reader matched is lost
+                goal_pub.publish(goal)
+                if cl.spin_until(lambda: got, 3.0):
+                    return path_from_msg(got[0])
+            raise AssertionError(processes.log(proc))
+
+        obs_pub.publish(obstacles_to_msg([Box((0.0, -1.5, 0.5), id='o1')]))
+        assert plan_from((0.0, 6.0, 0.5), paths)[0] == pytest.approx((0.0, 6.0, 0.5))
+        reset = cl.node.create_client(Trigger, 'planner/reset')
+        r = cl.call(reset, Trigger.Request())
+        assert r.success and 'cleared' in r.message, r.message
+        late = []
+        sub = cl.node.create_subscription(Path, 'planned_path', late.append, LATCHED)
+        assert cl.spin_until(lambda: sub.get_publisher_count() > 0, 15.0)
+        # Matched: a latched sample would come now (within milliseconds); none may.
+        assert not cl.spin_until(lambda: late, 2.0), 'the last trial\'s path was latched'
+        # The first path the late joiner gets is the new trial's, from the new start (a
+        # reset planner plans a goal only once it has the new trial's obstacles).
+        obs_pub.publish(obstacles_to_msg([Box((0.0, -1.5, 0.5), id='o1')]))
+        assert plan_from((1.0, 6.0, 0.5), late)[0] == pytest.approx((1.0, 6.0, 0.5))
+        assert proc.poll() is None
+    finally:
+        cl.close()
