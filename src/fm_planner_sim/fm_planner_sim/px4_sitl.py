@@ -78,7 +78,9 @@ MOCAP_PARAMS = {
     # SIH's range finder, fused as height near the ground, held the estimate 0.3-0.5 m
     # above a vehicle still on the ground for 12 s (measured): off.
     'EKF2_RNG_CTRL': 0,
-    'MPC_XY_P': 1.8,           # defaults 0.95, 1.8, 0.4: the SIH vehicle wandered
+    # PX4's defaults 0.95, 1.8, 0.4 held 0.13 / 0.34 m (mean / max) with the EKF settings
+    # above, these 0.07 / 0.20 m (same 30 s hold, measured 2026-12-22).
+    'MPC_XY_P': 1.8,
     'MPC_XY_VEL_P_ACC': 3.0,
     'MPC_XY_VEL_I_ACC': 1.0,
 }
