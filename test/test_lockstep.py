@@ -98,14 +98,18 @@ def test_a_kept_planner_flies_the_next_mission_as_a_fresh_one_would(tmp_path):
     assert after['planner_process'].startswith('kept: mission 2 of planner process 1'), \
         after['planner_process']
     assert kept.starts == 1
-    # The last mission's S2 path never reached this one (latched paths start afresh).
-    assert after['plans_received'] == fresh['plans_received'] == 1
     assert abs(after['ACT'] - fresh['ACT']) <= ACT_TOLERANCE, (after['ACT'], fresh['ACT'])
     d = polyline_distance(after['flown'], fresh['flown'])
     assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
     # Its own part of the kept planner's log is in its run directory.
     log = next((tmp_path / 'after').rglob('logs/planner.log')).read_text()
     assert 'reset: goal, obstacles' in log and 'planner ready' not in log
+    # The last mission's S2 path never reached this one (latched paths start afresh):
+    # the runner got exactly the paths the planner published in this mission (a goal
+    # resent on a loaded machine may give two).
+    published = sum('code=NONE' in line and ('goal_pose:' in line or 'replan:' in line)
+                    for line in log.splitlines())
+    assert after['plans_received'] == published >= 1, (after['plans_received'], log)
 
 
 def test_paper_benchmark_flies_cells_on_two_workers(tmp_path):
