@@ -253,22 +253,12 @@ class PlannerCore:
         self._report = report
         self._log = log
         self._clock = clock
-        self.policy = ReplanPolicy(config.replan_config(), clock)
         self._cond = threading.Condition()
         self._requests: list[_Request] = []
         self._resets: list[concurrent.futures.Future] = []
         self._await_obstacles = False   # since a reset: goals wait for an obstacle set
-        self._new_goal: Point | None = None
-        self._vehicle: Point | None = None
-        self._obstacles: list[Box] | None = None
         self._obstacles_version = 0
-        self._assessed_version = 0
-        self._executor_state = ''
-        self._flying_seen = False
-        self._hold_reason = ''         # the executor's safety hold ('' = none)
-        self._hold_since: float | None = None   # since when that hold is seen [s]
-        self._due_at = math.inf        # when a deferred replan becomes due [s]
-        self._last_deferred = ''       # reason of the deferral last logged (log it once)
+        self._forget_trial()
         self._stop = False
         self._thread = threading.Thread(target=self._run, name='planner-worker', daemon=True)
 
@@ -359,15 +349,25 @@ class PlannerCore:
             self._cond.notify_all()
         return fut
 
+    def _forget_trial(self) -> None:
+        """The state of one trial (goal, world, flight, replanning), as at start-up: set
+        by the constructor and by a reset alike, so a reset forgets all of it."""
+        self.policy = ReplanPolicy(self.config.replan_config(), self._clock)
+        self._new_goal: Point | None = None
+        self._vehicle: Point | None = None
+        self._obstacles: list[Box] | None = None
+        self._assessed_version = self._obstacles_version
+        self._executor_state = ''
+        self._flying_seen = False
+        self._hold_reason = ''         # the executor's safety hold ('' = none)
+        self._hold_since: float | None = None   # since when that hold is seen [s]
+        self._due_at = math.inf        # when a deferred replan becomes due [s]
+        self._last_deferred = ''       # reason of the deferral last logged (log it once)
+
     def _reset(self, futures: list[concurrent.futures.Future]) -> None:
         with self._cond:
-            self._new_goal = self._vehicle = self._obstacles = None
+            self._forget_trial()
             self._await_obstacles = True
-            self._assessed_version = self._obstacles_version
-            self._executor_state, self._flying_seen = '', False
-            self._hold_reason, self._hold_since = '', None
-            self._due_at, self._last_deferred = math.inf, ''
-            self.policy = ReplanPolicy(self.config.replan_config(), self._clock)
         text = (f'reset: goal, obstacles, vehicle pose and replanning state cleared; '
                 f'{self.backends.loads} backend load(s) so far kept')
         self._log('info', text)

@@ -255,8 +255,8 @@ def fly(autopilot: str, ctx, scenario_name: str, path, rate: float, timeout: flo
         if sitl is not None:
             with obs.lock:
                 est = list(obs.vehicle_poses)
-            row.update(estimate_error(est, sitl.truth_track(t0)))
-            row['estimate_lag'] = estimate_lag(est, sitl.truth_track(t0))
+            truth = sitl.truth_track(t0)
+            row.update(estimate_error(est, truth), estimate_lag=estimate_lag(est, truth))
         row['success'] = bool(row['arrived'] and not row['contact'] and row['state'] == 'LANDED')
         row['track'] = [tuple(round(v, 3) for v in p) for _, p in track[::10]]
     finally:
