@@ -86,9 +86,10 @@ class ProcessFailure(RuntimeError):
         super().__init__(f'process {name!r} exited with code {returncode}')
 
 
-#: Set to a directory to run every Python child under cProfile (its main thread):
-#: ``<dir>/<name>.prof`` is written when the child exits normally (a development aid:
-#: where a lockstep mission's CPU goes).
+#: Set to a directory to run every Python child under cProfile, timed by its main
+#: thread's CPU time (``fm_planner_bringup.cpu_profile``): ``<dir>/<name>.prof`` is
+#: written when the child exits or is stopped (a development aid: where a lockstep
+#: mission's CPU goes).
 PROFILE_ENV = 'FMP_PROFILE_DIR'
 
 
@@ -104,7 +105,8 @@ def _profiled(name: str, cmd: list[str]) -> list[str]:
     if not python:
         return cmd
     Path(out).mkdir(parents=True, exist_ok=True)
-    return [sys.executable, '-m', 'cProfile', '-o', str(Path(out) / f'{name}.prof')] + cmd
+    return [sys.executable, '-m', 'fm_planner_bringup.cpu_profile',
+            str(Path(out) / f'{name}.prof')] + cmd
 
 
 class Supervisor:

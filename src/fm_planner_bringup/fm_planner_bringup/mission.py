@@ -30,6 +30,7 @@ import yaml
 from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
+from fm_planner_ros.node import QOS_EVENTS_ENV
 from fm_planner_ros.runtime import executable, free_udp_port
 from fm_planner_ros.spinner import BackgroundSpinner
 from fm_planner_core.scenarios import load_scenario
@@ -122,6 +123,8 @@ def configure_dds() -> None:
 
 
 OBSTACLE_SOURCES = ('camera', 'ground_truth')
+#: vehicle/pose and sim/pose [Hz] in a lockstep mission without a camera (else 50).
+LOCKSTEP_POSE_RATE_HZ = 10.0
 
 
 def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
@@ -151,6 +154,8 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
     }
     if opt.lockstep:
         per_node['executor']['lockstep'] = True
+        if opt.obstacles == 'ground_truth':
+            per_node['executor']['pose_rate_hz'] = LOCKSTEP_POSE_RATE_HZ
     if opt.obstacles == 'ground_truth':
         # Known obstacles, not a camera's partial view: nothing stays unseen.
         per_node['executor']['perception'] = 'known_map'
@@ -177,9 +182,17 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     # Face the goal at boot, as a pilot would place the drone, so the camera sees ahead.
     dx, dy = (scenario.goal[0] - scenario.start[0], scenario.goal[1] - scenario.start[1])
     sim_cfg = run_dir / 'sim_vehicle.yaml'
-    sim_cfg.write_text(yaml.safe_dump({'sim': {
-        'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}))
+    sim_yaml = {'sim': {'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}
+    if opt.lockstep and opt.obstacles == 'ground_truth':
+        # No camera to render from the poses: only the runner's safety-stop distances
+        # and the planner's replanning start read them, and each message costs every
+        # reader a wake (the flown path is the simulator's own trace).
+        sim_yaml['ros'] = {'pose_rate_hz': LOCKSTEP_POSE_RATE_HZ}
+    sim_cfg.write_text(yaml.safe_dump(sim_yaml))
     common = {'use_sim_time': use_sim_time}
+    # Lockstep processes wake for every control tick: no default QoS event handlers in
+    # their wait sets (fm_planner_ros.node.QOS_EVENTS_ENV).
+    lean_env = {QOS_EVENTS_ENV: '0'} if opt.lockstep else {}
     per_node = mission_overrides(opt, scenario, send_port, run_dir)
     for node, params in opt.extra_params.items():
         per_node.setdefault(node, {}).update(params)
@@ -196,7 +209,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             '--speed-factor', str(opt.speed_factor), '--config', str(sim_cfg)]
             + (['--clock'] if use_sim_time else []) + (['--lockstep'] if opt.lockstep else [])
             + ['--trajectory', str(run_dir / TRUTH_FILE)],
-            nice=SIM_NICE)
+            env=dict(lean_env), nice=SIM_NICE)
     run_params.write_text(yaml.safe_dump(
         {node: {'ros__parameters': {**common, **per_node.get(node, {})}}
          for node in ('camera', 'obstacle_detector', 'planner', 'executor', 'recorder')}))
@@ -218,7 +231,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             cmd += ['--params-file', str(mission_cfg)]
         cmd += ['--params-file', str(run_params)]
         relay = node == 'executor' and opt.autopilot == 'px4-sitl'  # PX4's mocap goes through it
-        specs.append(ProcessSpec(node, cmd, nice=RELAY_NICE if relay else None,
+        specs.append(ProcessSpec(node, cmd, dict(lean_env), nice=RELAY_NICE if relay else None,
                                  rt_priority=RELAY_RT if relay else 0))
     info = {'scenario': scenario, 'send_port': send_port, 'listen_port': listen_port,
             'use_sim_time': use_sim_time, 'obstacles_topic': obstacles_topic(opt),
@@ -293,9 +306,10 @@ PLANNER_NODE = 'planner'
 class MissionMonitor:
     """The runner's own ROS node: sends the goal, watches the flight, collects results."""
 
-    def __init__(self, scenario, use_sim_time: bool, obstacles_topic: str = 'obstacles'):
+    def __init__(self, scenario, use_sim_time: bool, obstacles_topic: str = 'obstacles',
+                 qos_event_warnings: bool = True):
         import rclpy
-        from rclpy.node import Node
+        from fm_planner_ros.node import FmpNode
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
                                qos_profile_sensor_data)
         from geometry_msgs.msg import PoseStamped
@@ -305,8 +319,9 @@ class MissionMonitor:
         self.scenario = scenario
         self.ctx = rclpy.context.Context()
         rclpy.init(context=self.ctx)
-        self.node = Node('mission', context=self.ctx, parameter_overrides=[
-            rclpy.parameter.Parameter('use_sim_time', value=use_sim_time)])
+        self.node = FmpNode('mission', context=self.ctx, qos_event_warnings=qos_event_warnings,
+                            parameter_overrides=[rclpy.parameter.Parameter(
+                                'use_sim_time', value=use_sim_time)])
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.lock = threading.Lock()
@@ -570,7 +585,8 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
             kept_planner.prepare(kept_params, timeout=120.0)
             planner_process = (f'kept: mission {kept_planner.missions} of planner process '
                                f'{kept_planner.starts} of this worker')
-        monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'])
+        monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'],
+                                 qos_event_warnings=not opt.lockstep)
         for spec in specs:
             sup.start(spec)
         # The mission's clock (sim time when the nodes use it): timeouts, the obstacle

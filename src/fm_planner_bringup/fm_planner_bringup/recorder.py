@@ -25,9 +25,8 @@ from pathlib import Path
 from typing import Dict, List, Optional
 
 from fm_planner_core.params import ParamSpec
-from fm_planner_ros.node import run_node
+from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
-from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 
 from fm_planner_bringup.mcap_qos import QosSpec
@@ -117,7 +116,7 @@ class TopicFilter:
         return topic in self.topics or bool(self.include and self.include.search(topic))
 
 
-class Recorder(Node):
+class Recorder(FmpNode):
     """Records topics to MCAP; see the module docstring."""
 
     def __init__(self, **kwargs):

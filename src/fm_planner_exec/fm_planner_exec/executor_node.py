@@ -41,11 +41,10 @@ import time
 from collections import deque
 
 from fm_planner_core.params import ParamSpec
-from fm_planner_ros.node import run_node
+from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 
@@ -160,6 +159,8 @@ PARAMS = (
               30.0, 50.0, read_only=True),
     ParamSpec('state_rate_hz', 10.0, 'executor/state publication rate [Hz]',
               1.0, 50.0, read_only=True),
+    ParamSpec('pose_rate_hz', 50.0, 'vehicle/pose and executor/setpoint publication rate '
+              '[Hz] (at most one per new position estimate)', 1.0, 200.0, read_only=True),
     # -- safety (fm_planner_exec/safety_monitor.py, README "Safety") --------------------
     ParamSpec('perception', 'camera',
               "where obstacles come from: 'camera' (the detector: the speed "
@@ -207,7 +208,7 @@ PARAMS = (
 )
 
 
-class ExecutorNode(Node):
+class ExecutorNode(FmpNode):
     def __init__(self, **kwargs):
         super().__init__('executor', **kwargs)
         self.params = NodeParameters(self, PARAMS, validator=self._validated,
@@ -286,7 +287,8 @@ class ExecutorNode(Node):
                                            callback_group=self._sp_group)
         self.create_timer(1.0 / p['state_rate_hz'], self._on_state_timer,
                           callback_group=self._io_group)
-        self.create_timer(1.0 / 50.0, self._on_pose_timer, callback_group=self._io_group)
+        self.create_timer(1.0 / p['pose_rate_hz'], self._on_pose_timer,
+                          callback_group=self._io_group)
         self.get_logger().info(
             f"executor up: {p['connection']} at {p['setpoint_rate_hz']:.0f} Hz, cruise "
             f"{p['cruise_speed']} m/s, lookahead {p['lookahead']} m, "

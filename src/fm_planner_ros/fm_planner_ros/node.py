@@ -1,5 +1,6 @@
-"""``run_node()``: the one spin/shutdown block of every node's ``main()``, and
-``forward_python_logging()``: the pure-Python packages' log records in a node's log."""
+"""``run_node()``: the one spin/shutdown block of every node's ``main()``,
+``forward_python_logging()``: the pure-Python packages' log records in a node's log, and
+``FmpNode``: the node base class (QoS event warnings that a lockstep run can turn off)."""
 
 from __future__ import annotations
 
@@ -11,8 +12,47 @@ from typing import Callable
 
 import rclpy
 from rclpy._rclpy_pybind11 import RCLError
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
                              SingleThreadedExecutor)
+from rclpy.node import Node
+
+#: Set to ``0`` to create publishers and subscriptions without rclpy's default QoS event
+#: handlers (the "incompatible QoS / type" warnings). Each handler is a waitable that
+#: every wake of the executor adds to its wait set: they were 40 % of the CPU a node
+#: spends per message (0.54 -> 0.33 ms, a node with 5 subscriptions and 5 publishers).
+#: Lockstep missions set it for their processes: they wake for every /clock tick, on a
+#: topology whose QoS the tests fix. Anything else keeps the warnings.
+QOS_EVENTS_ENV = 'FMP_QOS_EVENT_WARNINGS'
+
+
+def qos_events_from_env() -> bool:
+    """Whether new publishers and subscriptions get rclpy's default QoS event handlers."""
+    return os.environ.get(QOS_EVENTS_ENV, '1') != '0'
+
+
+class FmpNode(Node):
+    """An rclpy node whose publishers and subscriptions skip rclpy's default QoS event
+    handlers when :data:`QOS_EVENTS_ENV` is ``0`` (callbacks passed explicitly stay).
+    The choice is made per process, once, when the node is built: it covers the
+    entities rclpy creates itself too (``/parameter_events``, the sim-time ``/clock``
+    subscription). ``qos_event_warnings`` (None: the environment's) decides for this node
+    alone (a process that builds nodes of several runs, e.g. the mission runner)."""
+
+    def __init__(self, node_name: str, *, qos_event_warnings: bool | None = None, **kwargs):
+        self._fmp_qos_events = (qos_events_from_env() if qos_event_warnings is None
+                                else bool(qos_event_warnings))
+        super().__init__(node_name, **kwargs)
+
+    def create_publisher(self, *args, event_callbacks=None, **kwargs):
+        if event_callbacks is None and not self._fmp_qos_events:
+            event_callbacks = PublisherEventCallbacks(use_default_callbacks=False)
+        return super().create_publisher(*args, event_callbacks=event_callbacks, **kwargs)
+
+    def create_subscription(self, *args, event_callbacks=None, **kwargs):
+        if event_callbacks is None and not self._fmp_qos_events:
+            event_callbacks = SubscriptionEventCallbacks(use_default_callbacks=False)
+        return super().create_subscription(*args, event_callbacks=event_callbacks, **kwargs)
 
 
 def run_node(factory: Callable[[], object], name: str, args=None,

@@ -48,14 +48,13 @@ from fm_planner_msgs.srv import PlanPath
 from fm_planner_msgs.msg import PlanReport
 from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_from_msg,
                                         path_to_msg, pose_to_point, report_to_msg)
-from fm_planner_ros.node import forward_python_logging, run_node
+from fm_planner_ros.node import FmpNode, forward_python_logging, run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
-from rclpy.node import Node
 from rclpy.task import Future as RclFuture
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
@@ -70,7 +69,7 @@ RELIABLE = QoSProfile(depth=5, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE, history=HistoryPolicy.KEEP_LAST)
 
 
-class PlannerServer(Node):
+class PlannerServer(FmpNode):
     """See the module docstring."""
 
     def __init__(self, **kwargs):

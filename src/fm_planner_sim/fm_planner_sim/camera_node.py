@@ -26,11 +26,10 @@ import threading
 
 from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
-from fm_planner_ros.node import run_node
+from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 from sensor_msgs.msg import CameraInfo, Image
@@ -90,7 +89,7 @@ PARAMS = (
 )
 
 
-class CameraNode(Node):
+class CameraNode(FmpNode):
     """Renders and publishes one RGB-D frame per timer tick from the newest pose."""
 
     def __init__(self, scenario: str | None = None, **kwargs):

@@ -300,7 +300,8 @@ class RosBridge:
         rc = sim.cfg['ros']
         rclpy.init(args=['vehicle', '--ros-args', *ros_args] if ros_args else None,
                    signal_handler_options=SignalHandlerOptions.NO)
-        self.node = rclpy.create_node(str(rc['node_name']))
+        from fm_planner_ros.node import FmpNode
+        self.node = FmpNode(str(rc['node_name']))
         self.frame = str(rc['frame_id'])
         self.use_sim_stamps = publish_clock
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -317,9 +318,14 @@ class RosBridge:
         #: Lockstep: whether the planner is planning (the clock stands still meanwhile).
         self.planner_busy = False
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
+        #: Lockstep: whether a goal was sent (until then the sim runs at real time).
+        self.goal_seen = False
         if bool(sim.cfg['sim']['lockstep']):
             from std_msgs.msg import Bool
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
+            self.node.create_subscription(
+                PoseStamped, 'goal_pose', self._on_goal,
+                QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
                         'report': 1.0 / float(rc['report_rate_hz']),
                         'clock': 1.0 / float(rc['clock_rate_hz']),
@@ -337,6 +343,9 @@ class RosBridge:
 
     def _on_busy(self, msg) -> None:
         self.planner_busy = bool(msg.data)
+
+    def _on_goal(self, _msg) -> None:
+        self.goal_seen = True
 
     def _stamp(self):
         from builtin_interfaces.msg import Time
@@ -593,8 +602,12 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                   cfg['lockstep_timeout_s'], cfg['lockstep_planner_timeout_s'], sim.log)
     dt, max_lag = sim.dt, float(cfg['max_lag_s'])
     fd = sim.link.fileno()
-    # Until the executor's first ack, real time: nodes still starting must not see
-    # minutes of sim time go by.
+    # Real time until the executor's first ack and, with ROS, until a goal is out (or a
+    # path planned through the service is flown: setpoints stream): nodes
+    # still starting and a mission runner still discovering them must not see minutes of
+    # sim time go by, and an idle vehicle ticking at the speed cap cost every process CPU
+    # (34 to 92 s of sim time, 2x the ticks, in the same S1 mission, depending on how
+    # long the runner took to send its goal).
     k = 1.0
     wall0 = time.monotonic() - sim.t / k
     while not stop():
@@ -613,7 +626,8 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                 pass
             ls.waits[who] += time.monotonic() - t0
             continue
-        if k != speed_cap and sim.server.lockstep_due_ms is not None:
+        if (k != speed_cap and sim.server.lockstep_due_ms is not None
+                and (ros is None or ros.goal_seen or sim.model.setpoints_accepted)):
             k, wall0 = speed_cap, now - sim.t / speed_cap
         wall0, target, _ = _pace(sim, now, wall0, k, max_lag)   # no burst after a wait
         if sim.t + dt > target + 1e-12:     # the speed cap

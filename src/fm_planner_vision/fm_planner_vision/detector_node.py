@@ -19,11 +19,10 @@ import time
 import numpy as np
 from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
-from fm_planner_ros.node import run_node
+from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.node import Node
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 from rclpy.time import Time
@@ -128,7 +127,7 @@ def stamp_s(stamp) -> float:
     return Time.from_msg(stamp).nanoseconds * 1e-9
 
 
-class ObstacleDetectorNode(Node):
+class ObstacleDetectorNode(FmpNode):
     """Thin ROS adapter around :class:`~.pipeline.Pipeline`."""
 
     def __init__(self, **kwargs):
