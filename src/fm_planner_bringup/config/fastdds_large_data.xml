@@ -8,6 +8,13 @@
   makes the sender drop samples. This profile gives every participant a 32 MiB segment (~20 RGB-D frame pairs), a
   deep port queue and large UDP socket buffers. Use it for EVERY process of a run (camera,
   detector, recorder, ...): FASTRTPS_DEFAULT_PROFILES_FILE=<this file>.
+
+  Participants announce themselves every 0.25 s instead of Fast DDS's 3 s: a participant
+  does not answer a newcomer's announcements, so a process started after its initial
+  burst (5 x 0.1 s) was found by the newcomer only at its next periodic announcement.
+  Measured: a subscriber started 0.7-1.5 s after a publisher got its first sample 2.4-3.2 s
+  after starting (0.4-0.6 s with this profile); a lockstep executor waited that long for
+  the simulator's /clock, half the wall time of a mission.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -27,6 +34,14 @@
     </transport_descriptors>
     <participant profile_name="fmp_large_data" is_default_profile="true">
       <rtps>
+        <builtin>
+          <discovery_config>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>250000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
+        </builtin>
         <userTransports>
           <transport_id>fmp_shm</transport_id>
           <transport_id>fmp_udp</transport_id>

@@ -287,8 +287,15 @@ class PlannerCore:
                     self._cond.notify_all()
 
     def on_obstacles(self, boxes: Sequence[Box]) -> None:
+        boxes = list(boxes)
         with self._cond:
-            self._obstacles = list(boxes)
+            if boxes == self._obstacles:
+                # The same set again (a latched map re-sent for late joiners, 1 Hz from
+                # the simulator) is no news: nothing to assess. Each assessment is a busy
+                # episode that holds a lockstep clock for a DDS round trip (2.0 s of a
+                # 5 s RRT flight waited for this planner).
+                return
+            self._obstacles = boxes
             self._obstacles_version += 1
             self._cond.notify_all()
 

@@ -511,3 +511,33 @@ def test_reset_is_served_after_the_plan_in_progress_never_before_its_publication
         assert [why for _, why in pub.items] == ['goal_pose']     # published before
     finally:
         core.stop()
+
+
+def test_the_same_obstacle_set_again_is_no_work_and_a_changed_one_is():
+    """A latched map re-sent (the simulator's 1 Hz ground truth) starts no assessment:
+    each would be a busy episode holding a lockstep clock; a changed set still does."""
+    episodes = []
+    cache = BackendCache(lambda pid: {'delay': 0.0})
+    pub = Published()
+    core = PlannerCore(config(), cache, pub, lambda lvl, text: None,
+                       busy=lambda b: b and episodes.append(time.monotonic()))
+    core.start()
+    try:
+        boxes = [Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a')]
+        first_path(core, pub, boxes)
+        deadline = time.monotonic() + 20.0
+        while core._busy and time.monotonic() < deadline:
+            time.sleep(0.01)
+        before = len(episodes)
+        for _ in range(5):
+            core.on_obstacles([Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a')])
+        assert core._obstacles_version == 1
+        # A changed set is assessed (one more busy episode, on the worker).
+        core.on_obstacles([Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a'),
+                           Box((-2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='b')])
+        while len(episodes) == before and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert len(episodes) == before + 1
+        assert core._obstacles_version == 2
+    finally:
+        core.stop()

@@ -602,12 +602,13 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                   cfg['lockstep_timeout_s'], cfg['lockstep_planner_timeout_s'], sim.log)
     dt, max_lag = sim.dt, float(cfg['max_lag_s'])
     fd = sim.link.fileno()
-    # Real time until the executor's first ack and, with ROS, until a goal is out (or a
-    # path planned through the service is flown: setpoints stream): nodes
-    # still starting and a mission runner still discovering them must not see minutes of
-    # sim time go by, and an idle vehicle ticking at the speed cap cost every process CPU
-    # (34 to 92 s of sim time, 2x the ticks, in the same S1 mission, depending on how
-    # long the runner took to send its goal).
+    # Real time until the executor's first ack (nodes still starting must not see
+    # minutes of sim time go by) and, with ROS, while the vehicle is ready and idle: its
+    # estimator is up but no goal is out yet (nor a path planned through the service
+    # flown: setpoints stream). A mission runner still discovering the nodes, ticked
+    # through at the speed cap, cost every process CPU (34 to 92 s of sim time, 2x the
+    # ticks, in the same S1 mission, depending on how long the runner took to send its
+    # goal); the estimator's start-up, at real time, cost 3 s of wall time a mission.
     k = 1.0
     wall0 = time.monotonic() - sim.t / k
     while not stop():
@@ -626,9 +627,11 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                 pass
             ls.waits[who] += time.monotonic() - t0
             continue
-        if (k != speed_cap and sim.server.lockstep_due_ms is not None
-                and (ros is None or ros.goal_seen or sim.model.setpoints_accepted)):
-            k, wall0 = speed_cap, now - sim.t / speed_cap
+        want = speed_cap if (sim.server.lockstep_due_ms is not None and (
+            ros is None or ros.goal_seen or sim.model.setpoints_accepted
+            or not sim.model.position_valid)) else 1.0
+        if want != k:
+            k, wall0 = want, now - sim.t / want
         wall0, target, _ = _pace(sim, now, wall0, k, max_lag)   # no burst after a wait
         if sim.t + dt > target + 1e-12:     # the speed cap
             try:
