@@ -121,9 +121,12 @@ class Bounds:
     def contains(self, p: Point, tol: float = 1e-9, margin: float = 0.0) -> bool:
         """Whether point ``p`` lies at least ``margin`` [m] inside every face
         (inclusive, ``tol`` [m])."""
-        q = np.asarray(p, dtype=float)
-        return bool(np.all(q >= self.lo + (margin - tol))
-                    and np.all(q <= self.hi - (margin - tol)))
+        # Plain floats: the simulator's judge asks once per physics step, and numpy's
+        # per-call overhead was 12 % of a lockstep simulator's CPU.
+        x, y, z = (float(v) for v in p)
+        m = margin - tol
+        return (self.xmin + m <= x <= self.xmax - m and self.ymin + m <= y <= self.ymax - m
+                and self.zmin + m <= z <= self.zmax - m)
 
     def margin(self, p: Point) -> float:
         """How far [m] ``p`` lies inside the nearest face (negative outside)."""
@@ -276,8 +279,26 @@ class CollisionChecker:
             c = np.array([o.center for o in self.obstacles]).reshape(-1, 3)
             self._lo = c
             self._hi = c
+        self._bounds_f = [(tuple(map(float, lo)), tuple(map(float, hi)))
+                          for lo, hi in zip(self._lo, self._hi)]
 
     # -- distances ---------------------------------------------------------------
+    def nearest(self, p: Point) -> tuple[int, float]:
+        """(index, distance [m]) of the obstacle nearest to ``p`` ((-1, inf) without
+        obstacles): :meth:`point_distances`' minimum in plain floats, for callers that
+        ask once per physics step about a handful of boxes (numpy's per-call overhead
+        was most of the cost there)."""
+        x, y, z = (float(v) for v in p)
+        best, best_d2 = -1, math.inf
+        for i, (lo, hi) in enumerate(self._bounds_f):
+            dx = lo[0] - x if x < lo[0] else (x - hi[0] if x > hi[0] else 0.0)
+            dy = lo[1] - y if y < lo[1] else (y - hi[1] if y > hi[1] else 0.0)
+            dz = lo[2] - z if z < lo[2] else (z - hi[2] if z > hi[2] else 0.0)
+            d2 = dx * dx + dy * dy + dz * dz
+            if d2 < best_d2:
+                best, best_d2 = i, d2
+        return best, math.sqrt(best_d2)
+
     def point_distances(self, p: Point) -> np.ndarray:
         """Distance from ``p`` to every obstacle (surface or centre, per mode) [m]."""
         q = np.asarray(p, dtype=float)

@@ -175,3 +175,30 @@ def test_simplify_keeps_validity():
     out = simplify(path, ch)
     assert out[0] == path[0] and out[-1] == path[-1] and len(out) < len(path)
     assert ch.path_free(out)
+
+
+@pytest.mark.parametrize('mode', ['surface', 'center'])
+def test_nearest_is_point_distances_minimum(mode):
+    """The plain-float nearest obstacle (the simulator's judge, once per physics step)
+    agrees with the vectorised distances, inside, outside and on a face."""
+    rng = np.random.default_rng(3)
+    boxes = [Box(tuple(rng.uniform(-4, 4, 3)), tuple(rng.uniform(0.3, 2.0, 3)), id=str(k))
+             for k in range(7)]
+    checker = CollisionChecker(boxes, mode=mode)
+    points = list(rng.uniform(-6, 6, (300, 3))) + [boxes[2].center, boxes[4].hi]
+    for p in points:
+        d = checker.point_distances(p)
+        i, dist = checker.nearest(p)
+        assert dist == pytest.approx(d.min(), abs=1e-12)
+        assert d[i] == pytest.approx(d.min(), abs=1e-12)
+    assert CollisionChecker([]).nearest((0.0, 0.0, 0.0)) == (-1, math.inf)
+
+
+def test_bounds_contains_margin_tolerance_and_nan():
+    b = Bounds(-1.0, 1.0, -2.0, 2.0, 0.0, 3.0)
+    assert b.contains((1.0, 2.0, 3.0)) and b.contains(np.array([0.0, 0.0, 0.0]))
+    assert not b.contains((1.0 + 1e-6, 0.0, 1.0))
+    assert b.contains((1.0 + 1e-6, 0.0, 1.0), tol=1e-5)
+    assert not b.contains((0.95, 0.0, 1.0), margin=0.1)
+    assert b.contains((0.85, 0.0, 1.0), margin=0.1)
+    assert not b.contains((math.nan, 0.0, 1.0))

@@ -156,14 +156,10 @@ class GroundTruth:
         if self.takeoff_time is not None and self._last is not None:
             self.length += math.dist(p, self._last)
         self._last = p
-        d = self.checker.point_distances(p)
-        if d.size:
-            i = int(d.argmin())
-            clearance = float(d[i]) - self.radius
-            if self.takeoff_time is not None or clearance < 0.0:
-                self.min_clearance = min(self.min_clearance, clearance)
-        else:
-            i, clearance = -1, math.inf
+        i, d = self.checker.nearest(p)
+        clearance = d - self.radius
+        if i >= 0 and (self.takeoff_time is not None or clearance < 0.0):
+            self.min_clearance = min(self.min_clearance, clearance)
         result = self._report.result
         if result == Outcome.COLLISION:
             return None
