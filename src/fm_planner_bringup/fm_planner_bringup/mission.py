@@ -624,8 +624,10 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
                 look_until = now + 20.0
             # Send the goal once the detector's obstacle set has been stable for a while
             # (the planner replans when more obstacles come into view during the flight).
+            # Ground truth is the whole map in its first message: nothing to settle.
+            settle = 0.0 if opt.obstacles == 'ground_truth' else opt.obstacle_settle
             stable = (monitor.obstacle_msgs > 0 and
-                      now - monitor.obstacles_changed_at >= opt.obstacle_settle)
+                      now - monitor.obstacles_changed_at >= settle)
             if phase == 'looking for obstacles' and (stable or now >= look_until) \
                     and monitor.goal_subscribed():
                 monitor.send_goal()
