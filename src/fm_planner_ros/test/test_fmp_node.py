@@ -1,0 +1,67 @@
+"""FmpNode: rclpy's default QoS event handlers kept by default, left out when asked,
+and the node still talks over DDS without them."""
+
+import pytest
+
+rclpy = pytest.importorskip('rclpy')
+
+from rclpy.event_handler import SubscriptionEventCallbacks  # noqa: E402
+from rclpy.qos import QoSProfile  # noqa: E402
+from std_msgs.msg import Int32  # noqa: E402
+
+from fm_planner_ros.node import QOS_EVENTS_ENV, FmpNode  # noqa: E402
+from fm_planner_ros.testing import wait_for  # noqa: E402
+
+
+def _handlers(node):
+    return len(list(node.waitables))
+
+
+def test_default_keeps_the_handlers_env_zero_drops_them(rclpy_context, monkeypatch):
+    monkeypatch.delenv(QOS_EVENTS_ENV, raising=False)
+    warned = FmpNode('fmp_warned', context=rclpy_context)
+    monkeypatch.setenv(QOS_EVENTS_ENV, '0')
+    lean = FmpNode('fmp_lean', context=rclpy_context)
+    explicit = FmpNode('fmp_explicit', context=rclpy_context, qos_event_warnings=True)
+    try:
+        # /parameter_events (made by rclpy itself) has its handlers only where kept.
+        assert _handlers(warned) > 0 and _handlers(explicit) > 0
+        assert _handlers(lean) == 0
+        before = _handlers(warned)
+        warned.create_publisher(Int32, 'x', 1)
+        warned.create_subscription(Int32, 'x', lambda m: None, 1)
+        assert _handlers(warned) == before + 4
+        lean.create_publisher(Int32, 'x', 1)
+        lean.create_subscription(Int32, 'x', lambda m: None, 1)
+        assert _handlers(lean) == 0
+        # Callbacks passed explicitly stay.
+        lean.create_subscription(Int32, 'y', lambda m: None, 1, event_callbacks=(
+            SubscriptionEventCallbacks(incompatible_qos=lambda e: None,
+                                       use_default_callbacks=False)))
+        assert _handlers(lean) == 1
+    finally:
+        for n in (warned, lean, explicit):
+            n.destroy_node()
+
+
+def test_a_lean_pair_exchanges_messages(rclpy_context):
+    from rclpy.executors import SingleThreadedExecutor
+    qos = QoSProfile(depth=10)
+    a = FmpNode('fmp_a', context=rclpy_context, qos_event_warnings=False)
+    b = FmpNode('fmp_b', context=rclpy_context, qos_event_warnings=False)
+    got = []
+    b.create_subscription(Int32, 'n', lambda m: got.append(m.data), qos)
+    pub = a.create_publisher(Int32, 'n', qos)
+    ex = SingleThreadedExecutor(context=rclpy_context)
+    ex.add_node(b)
+    try:
+        def arrived():
+            pub.publish(Int32(data=7))
+            ex.spin_once(timeout_sec=0.05)
+            return 7 in got
+        assert wait_for(arrived, 20.0)
+        a.destroy_publisher(pub)     # no handlers registered: destroying still works
+    finally:
+        ex.shutdown()
+        a.destroy_node()
+        b.destroy_node()
