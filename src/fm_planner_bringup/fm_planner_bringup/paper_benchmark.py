@@ -118,6 +118,52 @@ def load_results(path: Path) -> dict[str, dict]:
     return done
 
 
+#: One line per benchmark run that flew missions into this folder: what it flew, how
+#: long it took (the results' header adds up the runs of the commits in the tables).
+RUNS_FILE = 'runs.jsonl'
+
+
+def record_run(out: Path, prov: dict, args, flown: int, wall_time: float) -> dict:
+    """Append this run (command, commit, model, tables, missions, wall time [s]) to
+    ``out/runs.jsonl`` and return the entry."""
+    entry = {'command': prov['command'], 'commit': prov['commit'],
+             'model_sha256': prov['model_sha256'], 'tables': list(args.tables),
+             'flown': int(flown), 'wall_time': round(float(wall_time), 1),
+             'workers': f'Ray cluster {args.ray}' if getattr(args, 'ray', None)
+             else int(args.workers),
+             'settings': run_settings(args),
+             'finished': time.strftime('%Y-%m-%dT%H:%M:%S%z')}
+    with open(out / RUNS_FILE, 'a', encoding='utf-8') as f:
+        f.write(json.dumps(entry) + '\n')
+    return entry
+
+
+def load_runs(out: Path) -> list[dict]:
+    path = out / RUNS_FILE
+    runs = []
+    if path.exists():
+        for line in path.read_text().splitlines():
+            try:
+                runs.append(json.loads(line))
+            except json.JSONDecodeError:
+                continue
+    return runs
+
+
+def runs_text(runs: list[dict], results: dict[str, dict]) -> str:
+    """The runs that flew the rows of these tables (their commits' runs), with the sum
+    of their wall times: how long the protocol took."""
+    commits = {r.get('commit') for r in results.values()}
+    mine = [r for r in runs if r.get('commit') in commits and r.get('flown', 0) > 0]
+    if not mine:
+        return ''
+    total = sum(r['wall_time'] for r in mine)
+    parts = [f"`{r['command']}` ({r['flown']} missions, {r['wall_time'] / 60:.1f} min, "
+             f"{_at_once(r['workers'])}, finished {r['finished']})" for r in mine]
+    return (f'Flown by {len(mine)} run(s) of {sum(r["flown"] for r in mine)} missions in '
+            f'{total / 60:.1f} min of wall time in all: ' + '; '.join(parts) + '.')
+
+
 # -- provenance: which code and model flew a row -------------------------------------------
 def shipped_model_sha256() -> str:
     """sha256 of the shipped model's weight files ('' when they are missing)."""
@@ -399,6 +445,7 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
           + (f' This run flew {prov["flown"]} missions in {prov["wall_time"] / 60:.1f} min '
              f'of wall time ({_at_once(prov["workers"])}).' if prov and 'wall_time' in prov
              else '')
+          + (f' {runs}' if (runs := runs_text(load_runs(out), results)) else '')
           + ' ACT is takeoff to arrival [s], PL the '
           'flown length [m], ESS = SR[%]/ACT[s], RT the time from goal to first path [s]. '
           'plans: PlanReports of the trials (first plan and replans); raw-valid: the '
@@ -621,6 +668,8 @@ def main(argv=None) -> int:
             bar.close()
         prov = {**prov, 'wall_time': time.monotonic() - t0, 'flown': len(cells),
                 'workers': f'on the Ray cluster {args.ray}' if args.ray else args.workers}
+        if cells:
+            record_run(out, prov, args, len(cells), prov['wall_time'])
     md = report(results, out, prov)
     (out / 'results.md').write_text(md + '\n')
     plots = plot_trials(results, out)

@@ -208,3 +208,25 @@ def test_a_stopped_pool_starts_no_queued_mission_and_leaves_no_worker(tmp_path):
     assert not any(Path(f'/proc/{p}').exists() and 'zombie' not in
                    Path(f'/proc/{p}/status').read_text().lower() for p in pids)
     assert len(list(tmp_path.glob('started_*'))) <= 3        # not the 8 queued
+
+
+def test_the_header_adds_up_the_runs_that_flew_the_tables(tmp_path):
+    """runs.jsonl: each run that flew missions; the header sums the wall time of the
+    runs of the rows' commits (a protocol flown in two runs: ground truth, then the
+    camera tasks), never a run of another commit."""
+    cells = pb.plan_cells(['table1'], 1, 0, ('astar',), tmp_path)
+    results = {c.key: _flown(c, reports=[_report()]) for c in cells}
+    args = pb.build_parser().parse_args(['--tables', 'table1', '--workers', '2'])
+    pb.record_run(tmp_path, PROV, args, 2, 600.0)
+    pb.record_run(tmp_path, PROV, pb.build_parser().parse_args(['--tables', 'physical']),
+                  3, 120.0)
+    pb.record_run(tmp_path, {**PROV, 'commit': 'e' * 40}, args, 9, 999.0)
+    (tmp_path / pb.RUNS_FILE).open('a').write('{"cut by a kill": \n')
+    runs = pb.load_runs(tmp_path)
+    assert [r['flown'] for r in runs] == [2, 3, 9]
+    assert runs[0]['workers'] == 2 and runs[0]['settings'] == pb.run_settings(args)
+    md = pb.report(results, tmp_path, PROV)
+    assert 'Flown by 2 run(s) of 5 missions in 12.0 min of wall time in all' in md
+    assert '999' not in md and '16.6 min' not in md
+    # No run recorded for these commits: no such sentence.
+    assert 'run(s) of' not in pb.report(results, tmp_path / 'nowhere', PROV)
