@@ -62,6 +62,10 @@ SERVER_PARAMS: tuple[ParamSpec, ...] = (
     ParamSpec('replan_on_obstacles', True,
               'replan the current goal when new obstacles invalidate its path'),
     ParamSpec('replan_min_interval', 1.0, 'minimum time between two replans [s]', 0.0, 60.0),
+    ParamSpec('retry_backoff_max', 16.0, 'a plan that keeps failing with the same goal and '
+              'obstacles is retried after replan_min_interval, then twice as long after each '
+              'further failure, up to this [s] (a sampling planner that finds no path spends '
+              'its whole time budget on every try)', 0.0, 600.0),
     ParamSpec('goal_tolerance', 0.3, 'horizontal distance to the goal [m] below which the '
               'goal counts as reached (stops replanning)', 0.0, 10.0),
     ParamSpec('replan_tolerance', 0.1, 'new obstacles invalidate the current path only when '
@@ -106,6 +110,7 @@ class ServerConfig:
     frame_id: str
     replan_on_obstacles: bool
     replan_min_interval: float
+    retry_backoff_max: float
     goal_tolerance: float
     replan_tolerance: float
     min_replan_clearance: float
@@ -370,6 +375,9 @@ class PlannerCore:
         self._hold_since: float | None = None   # since when that hold is seen [s]
         self._due_at = math.inf        # when a deferred replan becomes due [s]
         self._last_deferred = ''       # reason of the deferral last logged (log it once)
+        # Consecutive failed plans for this goal and obstacle set (the retry backoff).
+        self._failures = 0
+        self._failed_version = -1
 
     def _reset(self, futures: list[concurrent.futures.Future]) -> None:
         with self._cond:
@@ -567,6 +575,7 @@ class PlannerCore:
             self._log('warning', 'goal_pose: no obstacles received yet; planning in an '
                       'empty map')
         self.policy.set_goal(goal)
+        self._failures, self._failed_version = 0, -1
         self._plan_and_publish(vehicle, obstacles, version, config, 'goal_pose', replan=False)
 
     def _assess(self, vehicle, obstacles, version: int, config: ServerConfig) -> None:
@@ -642,8 +651,13 @@ class PlannerCore:
         with self._cond:
             self._assessed_version = version
         decision = self.policy.plan_done(res.ok, res.path, replan)
-        if self.policy.pending:   # a failed plan: retry after replan_min_interval
-            self._due_at = self.policy.last_replan + config.replan_min_interval
+        if res.ok or version != self._failed_version:
+            self._failures = 0          # news (a path, other obstacles): try at once again
+        if not res.ok:
+            self._failures += 1
+            self._failed_version = version
+        if self.policy.pending:
+            self._due_at = self.policy.last_replan + self.retry_wait(config)
         if res.ok:
             with self._cond:
                 # A hold reported from now on is a hold for this path, not the last one.
@@ -660,6 +674,14 @@ class PlannerCore:
                       'retrying')
         # Every attempt has its report (a timeout, "no route" too): attribution counts all.
         self._send_report(res, why)
+
+    def retry_wait(self, config: ServerConfig) -> float:
+        """How long [s] after a failed plan the next try comes: replan_min_interval after
+        the first failure, doubled after each further one with the same goal and
+        obstacles, at most retry_backoff_max (never below replan_min_interval)."""
+        base = config.replan_min_interval
+        wait = base * 2.0 ** max(self._failures - 1, 0)
+        return max(base, min(wait, config.retry_backoff_max))
 
     def _send_report(self, res: PlanResult, trigger: str) -> None:
         if res.report is not None:

@@ -541,3 +541,43 @@ def test_the_same_obstacle_set_again_is_no_work_and_a_changed_one_is():
         assert core._obstacles_version == 2
     finally:
         core.stop()
+
+
+def test_a_plan_that_keeps_failing_is_retried_less_and_less_often():
+    """Walled-off goal: retries 0.05, 0.1, 0.2, 0.4, 0.4 ... s apart (backoff up to
+    retry_backoff_max), not every replan_min_interval: a sampling planner spends its
+    whole budget on every failed try (RRT held a lockstep mission 3 min for 60 tries).
+    New obstacles start the count again."""
+    times = []
+    got = threading.Condition()
+
+    def report(rep, trigger):
+        with got:
+            times.append(time.monotonic())
+            got.notify_all()
+    cache = BackendCache(lambda pid: {'delay': 0.0})
+    core = PlannerCore(config(replan_min_interval=0.05, retry_backoff_max=0.4), cache,
+                       Published(), report=report)
+    assert core.retry_wait(core.config) == 0.05
+    core.start()
+    wall = [Box((0.0, 0.0, 0.5), (6.0, 1.0, 1.0), id='wall')]
+    try:
+        core.on_pose((0.0, -6.0, 0.5))
+        core.on_obstacles(wall)
+        core.on_goal((0.0, 6.0, 0.5))
+        with got:
+            assert got.wait_for(lambda: len(times) >= 6, 20.0)
+        gaps = [b - a for a, b in zip(times, times[1:])]
+        # Doubling (scheduled from each try's start: a gap is never shorter), then capped.
+        assert gaps[1] >= 0.095 and gaps[2] >= 0.19 and gaps[3] >= 0.39 and gaps[4] >= 0.39
+        assert core.retry_wait(core.config) == 0.4
+        with got:
+            n = len(times)
+        core.on_obstacles(wall + [Box((3.0, 3.0, 0.5), (0.5, 0.5, 1.0), id='more')])
+        with got:
+            assert got.wait_for(lambda: len(times) >= n + 2, 20.0)
+            t_new = times[n:n + 2]
+        # A changed obstacle set: tried at once, then again after replan_min_interval.
+        assert t_new[1] - t_new[0] < 0.3
+    finally:
+        core.stop()

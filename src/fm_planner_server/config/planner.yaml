@@ -19,6 +19,7 @@
     frame_id: map                   # read-only; requests/obstacles must be in it (or empty)
     replan_on_obstacles: true       # replan the goal_pose goal when new obstacles block the path
     replan_min_interval: 1.0        # [s] at most one replan per interval
+    retry_backoff_max: 16.0         # [s] a failing plan: retries 1, 2, 4, ... s apart, at most this
     goal_tolerance: 0.3             # [m] goal reached: stop replanning
     plan_at_goal_altitude: true     # goal_pose: plan at the goal altitude (paper: fixed altitude)
     replan_tolerance: 0.1           # [m] replan only when the path passes closer than clearance - this
