@@ -301,6 +301,11 @@ ROI_MARGIN = 0.5
 
 #: Node name of the planner in the mission graph (the goal is sent once it subscribes).
 PLANNER_NODE = 'planner'
+EXECUTOR_NODE = 'executor'
+#: The executor still IDLE this long [s, mission clock] after a path reached the runner:
+#: it did not take that path (e.g. STALE: in lockstep a path that reached a just-started
+#: executor late in wall time was seconds old in sim time); the goal is sent again.
+PATH_NOT_TAKEN_AFTER = 5.0
 
 
 class MissionMonitor:
@@ -337,6 +342,8 @@ class MissionMonitor:
         self.obstacle_msgs = 0
         self.obstacles_changed_at = self.now()
         self.goal_sent_at: float | None = None
+        #: Goals sent again because the executor stayed IDLE with a path (PATH_NOT_TAKEN_AFTER).
+        self.path_resends = 0
         self.first_path_latency: float | None = None
         #: Since when [mission clock s] every path received was empty (None: a real one
         #: came last).
@@ -458,6 +465,13 @@ class MissionMonitor:
                    for info in self.node.get_subscriptions_info_by_topic(
                        self.node.resolve_topic_name('goal_pose')))
 
+    def path_subscribed(self) -> bool:
+        """Whether the executor's planned_path subscription is in the graph: a goal sent
+        before it is could be planned before the executor can receive the path."""
+        return any(info.node_name == EXECUTOR_NODE
+                   for info in self.node.get_subscriptions_info_by_topic(
+                       self.node.resolve_topic_name('planned_path')))
+
     def close(self):
         self._spinner.stop()
         self.node.destroy_node()
@@ -495,6 +509,19 @@ def judge_flight(state, report, flying: bool) -> tuple[str, str] | None:
     if name in ('LANDED', 'HOLDING') and arrived:
         return 'SUCCESS', f'executor {name}, simulator reports ARRIVED'
     return 'FAILED', f'executor {name}: {state.detail}'
+
+
+def path_not_taken(monitor: MissionMonitor, state, now: float, last_goal: float) -> bool:
+    """Whether the executor stayed IDLE for :data:`PATH_NOT_TAKEN_AFTER` [s, mission
+    clock] after the latest (non-empty) path reached the runner and after the last goal
+    was sent: it did not take the path, so the goal should go again."""
+    if _state_name(state) != 'IDLE':
+        return False
+    with monitor.lock:
+        if not monitor.planned or not monitor.planned[-1]:
+            return False
+        path_at = monitor.plan_times[-1]
+    return now - max(path_at, last_goal) > PATH_NOT_TAKEN_AFTER
 
 
 def no_path_from_start(monitor: MissionMonitor, now: float) -> tuple[str, str] | None:
@@ -629,7 +656,7 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
             stable = (monitor.obstacle_msgs > 0 and
                       now - monitor.obstacles_changed_at >= settle)
             if phase == 'looking for obstacles' and (stable or now >= look_until) \
-                    and monitor.goal_subscribed():
+                    and monitor.goal_subscribed() and monitor.path_subscribed():
                 monitor.send_goal()
                 last_goal = now
                 phase = 'planning'
@@ -639,6 +666,11 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
             if phase == 'planning' and now - last_goal > 5.0:
                 last_goal = now
                 monitor.send_goal()  # a goal lost before the planner's subscription matched
+            if phase == 'flying' and path_not_taken(monitor, state, now, last_goal):
+                last_goal = now
+                monitor.path_resends += 1
+                say('  the executor did not take the path (see its log); goal sent again')
+                monitor.send_goal()
             verdict = judge_flight(state, report, flying=phase == 'flying')
             if verdict is None and phase == 'flying' and _state_name(state) == 'IDLE':
                 verdict = no_path_from_start(monitor, now)
@@ -728,6 +760,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
         'ESS': summary.ess,
         'reasoning_time': monitor.first_path_latency if monitor else None,
         'plans_received': len(monitor.planned) if monitor else 0,
+        'path_resends': monitor.path_resends if monitor else 0,
         'holds': monitor.holds if monitor else 0,
         'stop_distances': list(monitor.stop_distances) if monitor else [],
         'plan_reports': list(monitor.plan_reports) if monitor else [],

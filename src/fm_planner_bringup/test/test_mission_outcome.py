@@ -95,3 +95,21 @@ def test_lockstep_needs_the_embedded_simulator(tmp_path):
         build_processes(MissionOptions(lockstep=True, autopilot='px4-sitl'), tmp_path)
     with pytest.raises(ValueError, match='obstacles'):
         build_processes(MissionOptions(obstacles='lidar'), tmp_path)
+
+
+def test_a_path_the_executor_did_not_take_sends_the_goal_again():
+    """In lockstep a just-started executor can receive the planner's latched path late
+    in wall time, seconds old in sim time: it ignores it as STALE and stays IDLE (seen
+    as TIMEOUTs in the random scenarios). The runner then sends the goal again."""
+    from fm_planner_bringup.mission import PATH_NOT_TAKEN_AFTER, path_not_taken
+    m = _Monitor(None)
+    m.planned, m.plan_times = [[(0.0, 0.0, 0.5), (1.0, 0.0, 0.5)]], [10.0]
+    after = 10.0 + PATH_NOT_TAKEN_AFTER + 0.1
+    assert path_not_taken(m, _state('IDLE'), after, last_goal=9.0)
+    assert not path_not_taken(m, _state('IDLE'), 10.0 + PATH_NOT_TAKEN_AFTER - 0.1, 9.0)
+    # Not once more right after a resend, nor when the executor took it, nor for an
+    # empty path ("no safe path": no_path_from_start's case).
+    assert not path_not_taken(m, _state('IDLE'), after, last_goal=after - 1.0)
+    assert not path_not_taken(m, _state('FOLLOWING'), after, last_goal=9.0)
+    m.planned = [[]]
+    assert not path_not_taken(m, _state('IDLE'), after, last_goal=9.0)
