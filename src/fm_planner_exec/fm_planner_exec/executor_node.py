@@ -223,10 +223,12 @@ class ExecutorNode(FmpNode):
         self._started_at = self._now()
         self._goal: tuple | None = None
         self._warn_link_timeout(p['link_timeout'])
+        self._sim_time = bool(self.get_parameter('use_sim_time').value)
 
         self.link = MavlinkLink(p['connection'], p['baud'], p['target_system'],
                                 p['target_component'], p['source_system'],
-                                p['source_component'], clock=self._now, log=self._link_log,
+                                p['source_component'], clock=self._link_now,
+                                log=self._link_log,
                                 announce_gcs=p['announce_gcs'],
                                 timesync_rate_hz=p['timesync_rate_hz'],
                                 answer_timesync=p['timesync'])
@@ -396,6 +398,12 @@ class ExecutorNode(FmpNode):
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
+
+    def _link_now(self) -> float | None:
+        """The link's receive stamps [s]: None in sim time before the first /clock
+        (ROS time 0), so nothing received then is taken for seconds old."""
+        ns = self.get_clock().now().nanoseconds
+        return None if ns == 0 and self._sim_time else ns * 1e-9
 
     def _warn_link_timeout(self, link_timeout: float) -> None:
         if link_timeout <= HEARTBEAT_PERIOD:

@@ -83,7 +83,9 @@ class MavlinkLink:
         target_system, target_component: the vehicle's ids (PX4: 1, 1).
         source_system, source_component: ours (companion computer: 1, 191).
         clock: time source for receive stamps [s] (the node's clock, so ACK and heartbeat
-            ages compare with the state machine's ``now``).
+            ages compare with the state machine's ``now``); None while it has no time
+            yet (sim time before the first ``/clock``): messages then are dropped
+            (counted in ``rx_untimed``), never stamped 0.
         log: ``log(level, text)`` for link events.
         on_statustext: called with each complete STATUSTEXT from the vehicle.
         heartbeat_period: own heartbeat period [s, wall].
@@ -95,7 +97,8 @@ class MavlinkLink:
 
     def __init__(self, connection: str, baud: int = 921600, target_system: int = 1,
                  target_component: int = 1, source_system: int = 1,
-                 source_component: int = 191, clock: Callable[[], float] = time.monotonic,
+                 source_component: int = 191,
+                 clock: Callable[[], float | None] = time.monotonic,
                  log: Callable[[str, str], None] | None = None,
                  on_statustext: Callable[[StatusText], None] | None = None,
                  heartbeat_period: float = 1.0, announce_gcs: bool = True,
@@ -140,6 +143,7 @@ class MavlinkLink:
         self.rx_messages = 0
         self.rx_bad = 0
         self.rx_foreign = 0
+        self.rx_untimed = 0
         self.tx_setpoints = 0
         self.tx_errors = 0
         self.timesync_replies = 0
@@ -258,6 +262,12 @@ class MavlinkLink:
             self.rx_foreign += 1
             return
         now = self.clock()
+        if now is None:
+            # Stamped 0, a heartbeat would look seconds old at the first tick of sim time
+            # (a lockstep executor started 2.6 s after its simulator reported LINK_LOST
+            # at once); the vehicle sends it again within a period.
+            self.rx_untimed += 1
+            return
         self.rx_messages += 1
         if mtype == 'HEARTBEAT':
             # Only the autopilot's heartbeat counts (not a camera's or a GCS's).

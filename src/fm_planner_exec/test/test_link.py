@@ -226,3 +226,25 @@ def test_timesync_requests_are_answered_in_the_vision_stamp_base():
     finally:
         link.close()
         veh.close()
+
+
+def test_messages_before_the_clock_has_a_time_are_dropped_not_stamped_zero():
+    """Sim time before the first /clock: a heartbeat stamped 0 looked 2.6 s old at the
+    first tick of a lockstep executor started late and gave LINK_LOST at once. Until
+    the clock has a time nothing is taken; afterwards every message counts."""
+    port = free_udp_port()
+    now = [None]
+    link = MavlinkLink(f'udpin:127.0.0.1:{port}', heartbeat_period=0.2,
+                       clock=lambda: now[0]).open()
+    veh = Vehicle(port)
+    try:
+        veh.heartbeat(0)
+        assert wait_for(lambda: link.rx_untimed >= 1, 3.0)
+        assert link.snapshot().heartbeat_time is None and link.rx_messages == 0
+        now[0] = 2.6
+        veh.heartbeat(0)
+        assert wait_for(lambda: link.snapshot().heartbeat_time == 2.6, 3.0)
+        assert link.snapshot().link_ok(2.7, 2.5)
+    finally:
+        link.close()
+        veh.close()
