@@ -109,6 +109,14 @@ class MissionOptions:
         """Whether the nodes run on the simulator's /clock."""
         return self.lockstep or self.speed_factor != 1.0
 
+    @property
+    def slow_poses(self) -> bool:
+        """Lockstep without a camera: vehicle/pose and sim/pose at
+        :data:`LOCKSTEP_POSE_RATE_HZ`. No camera renders from them; only the runner's
+        safety-stop distances and the planner's replanning start read them, and each
+        message costs every reader a wake (the flown path is the simulator's own trace)."""
+        return self.lockstep and self.obstacles == 'ground_truth'
+
 
 def configure_dds() -> None:
     """DDS settings every mission process inherits (unless the user set them).
@@ -154,7 +162,7 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
     }
     if opt.lockstep:
         per_node['executor']['lockstep'] = True
-        if opt.obstacles == 'ground_truth':
+        if opt.slow_poses:
             per_node['executor']['pose_rate_hz'] = LOCKSTEP_POSE_RATE_HZ
     if opt.obstacles == 'ground_truth':
         # Known obstacles, not a camera's partial view: nothing stays unseen.
@@ -183,10 +191,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     dx, dy = (scenario.goal[0] - scenario.start[0], scenario.goal[1] - scenario.start[1])
     sim_cfg = run_dir / 'sim_vehicle.yaml'
     sim_yaml = {'sim': {'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}
-    if opt.lockstep and opt.obstacles == 'ground_truth':
-        # No camera to render from the poses: only the runner's safety-stop distances
-        # and the planner's replanning start read them, and each message costs every
-        # reader a wake (the flown path is the simulator's own trace).
+    if opt.slow_poses:
         sim_yaml['ros'] = {'pose_rate_hz': LOCKSTEP_POSE_RATE_HZ}
     sim_cfg.write_text(yaml.safe_dump(sim_yaml))
     common = {'use_sim_time': use_sim_time}
@@ -458,19 +463,20 @@ class MissionMonitor:
             if self.first_path_latency is None:
                 self.goal_sent_at = time.monotonic()
 
+    def _subscribed(self, topic: str, node_name: str) -> bool:
+        return any(info.node_name == node_name
+                   for info in self.node.get_subscriptions_info_by_topic(
+                       self.node.resolve_topic_name(topic)))
+
     def goal_subscribed(self) -> bool:
         """Whether the planner itself subscribes to goal_pose (the recorder does too,
         earlier, while the planner is still loading its model)."""
-        return any(info.node_name == PLANNER_NODE
-                   for info in self.node.get_subscriptions_info_by_topic(
-                       self.node.resolve_topic_name('goal_pose')))
+        return self._subscribed('goal_pose', PLANNER_NODE)
 
     def path_subscribed(self) -> bool:
         """Whether the executor's planned_path subscription is in the graph: a goal sent
         before it is could be planned before the executor can receive the path."""
-        return any(info.node_name == EXECUTOR_NODE
-                   for info in self.node.get_subscriptions_info_by_topic(
-                       self.node.resolve_topic_name('planned_path')))
+        return self._subscribed('planned_path', EXECUTOR_NODE)
 
     def close(self):
         self._spinner.stop()
@@ -622,6 +628,8 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
         # A stalled simulation must still end: a wall-clock backstop.
         wall_deadline = t_start + opt.timeout * (3.0 if info['use_sim_time'] else 1.0)
         phase = 'waiting for the vehicle link'
+        # Ground truth is the whole map in its first message: nothing to settle.
+        settle = 0.0 if opt.obstacles == 'ground_truth' else opt.obstacle_settle
         look_until = math.inf
         last_goal = 0.0
         last_status = 0.0
@@ -651,8 +659,6 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
                 look_until = now + 20.0
             # Send the goal once the detector's obstacle set has been stable for a while
             # (the planner replans when more obstacles come into view during the flight).
-            # Ground truth is the whole map in its first message: nothing to settle.
-            settle = 0.0 if opt.obstacles == 'ground_truth' else opt.obstacle_settle
             stable = (monitor.obstacle_msgs > 0 and
                       now - monitor.obstacles_changed_at >= settle)
             if phase == 'looking for obstacles' and (stable or now >= look_until) \

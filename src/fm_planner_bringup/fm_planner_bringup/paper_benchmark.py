@@ -106,16 +106,22 @@ def plan_cells(tables, trials: int, n_random: int, planners, out: Path) -> list[
     return cells
 
 
-def load_results(path: Path) -> dict[str, dict]:
-    done = {}
+def _jsonl(path: Path) -> list[dict]:
+    """The records of a JSONL file we append to (none if it is missing); a line cut by
+    a kill is skipped."""
+    rows = []
     if path.exists():
         for line in path.read_text().splitlines():
             try:
-                r = json.loads(line)
-                done[r['key']] = r
-            except (json.JSONDecodeError, KeyError):
-                continue  # a line cut by a kill: the trial is flown again
-    return done
+                rows.append(json.loads(line))
+            except json.JSONDecodeError:
+                continue
+    return rows
+
+
+def load_results(path: Path) -> dict[str, dict]:
+    # A row without its key (cut by a kill) is flown again.
+    return {r['key']: r for r in _jsonl(path) if isinstance(r, dict) and 'key' in r}
 
 
 #: One line per benchmark run that flew missions into this folder: what it flew, how
@@ -129,8 +135,7 @@ def record_run(out: Path, prov: dict, args, flown: int, wall_time: float) -> dic
     entry = {'command': prov['command'], 'commit': prov['commit'],
              'model_sha256': prov['model_sha256'], 'tables': list(args.tables),
              'flown': int(flown), 'wall_time': round(float(wall_time), 1),
-             'workers': f'Ray cluster {args.ray}' if getattr(args, 'ray', None)
-             else int(args.workers),
+             'workers': run_workers(args),
              'settings': run_settings(args),
              'finished': time.strftime('%Y-%m-%dT%H:%M:%S%z')}
     with open(out / RUNS_FILE, 'a', encoding='utf-8') as f:
@@ -139,15 +144,7 @@ def record_run(out: Path, prov: dict, args, flown: int, wall_time: float) -> dic
 
 
 def load_runs(out: Path) -> list[dict]:
-    path = out / RUNS_FILE
-    runs = []
-    if path.exists():
-        for line in path.read_text().splitlines():
-            try:
-                runs.append(json.loads(line))
-            except json.JSONDecodeError:
-                continue
-    return runs
+    return _jsonl(out / RUNS_FILE)
 
 
 def runs_text(runs: list[dict], results: dict[str, dict]) -> str:
@@ -263,6 +260,11 @@ def mission_options(cell: Cell, args, out: Path) -> MissionOptions:
                           obstacles=getattr(args, 'obstacles', 'camera'),
                           lockstep=getattr(args, 'lockstep', False),
                           plots=not getattr(args, 'no_plots', False))
+
+
+def run_workers(args):
+    """How many missions flew at once (an int), or where (a Ray cluster)."""
+    return f'on the Ray cluster {args.ray}' if getattr(args, 'ray', None) else args.workers
 
 
 def run_settings(args) -> dict:
@@ -667,7 +669,7 @@ def main(argv=None) -> int:
                 f.flush()
             bar.close()
         prov = {**prov, 'wall_time': time.monotonic() - t0, 'flown': len(cells),
-                'workers': f'on the Ray cluster {args.ray}' if args.ray else args.workers}
+                'workers': run_workers(args)}
         if cells:
             record_run(out, prov, args, len(cells), prov['wall_time'])
     md = report(results, out, prov)
