@@ -35,6 +35,9 @@ Metrics per mode, planner and group (``docs/benchmarks/llm_small.json``):
   over the ``visibility`` optimum, mean over queries whose chosen answer is raw-valid;
 * ``pl_ratio_final``: the returned path's length over the optimum, mean over successes;
 * ``p50_ms``: median wall time of :func:`~fm_planner_core.planning.run_planner` [ms];
+* ``raw_valid_greedy_by_obstacles``: ``raw_valid_greedy`` per obstacle count of the
+  scenario (``{"<count>": [queries, fraction]}``): the issue's targets are per count, and
+  the count is what the model's skill falls with;
 * ``n``: queries.
 
 Classical planners (``--baselines``) get system SR, final PL and latency on the paper
@@ -69,7 +72,8 @@ PLANNERS = ('llm_local', 'corner_random', 'corner_argmin')
 GROUPS = ('paper', 'heldout', 'ood')
 METRICS = ('raw_valid_greedy', 'raw_valid_best_of_n', 'raw_valid_greedy_critique',
            'raw_valid_best_of_n_critique', 'raw_valid_by_round', 'system_sr', 'pl_ratio_raw',
-           'pl_ratio_final', 'p50_ms', 'p50_ms_first_round', 'n')
+           'pl_ratio_final', 'p50_ms', 'p50_ms_first_round', 'raw_valid_greedy_by_obstacles',
+           'n')
 #: The out-of-distribution group's scenarios: box edges [m] and counts.
 OOD_SIZES = (0.5, 1.2)
 OOD_OBSTACLES = (9, 10)
@@ -112,6 +116,10 @@ def summarize(rows: list[dict]) -> dict[str, Any]:
     greedy = [r.get('rounds_greedy') or [bool(r['greedy_raw_valid'])] for r in rows]
     anyv = [r.get('rounds_any') or [bool(r['raw_valid'])] for r in rows]
     depth = max(len(g) for g in greedy)
+    by_count: dict[int, list[bool]] = {}
+    for r in rows:
+        if r.get('n_obstacles') is not None:  # rows of older runs lack the count
+            by_count.setdefault(int(r['n_obstacles']), []).append(bool(r['greedy_raw_valid']))
     return {
         'raw_valid_greedy': sum(bool(r['greedy_raw_valid']) for r in rows) / n,
         # round 0 only: the critique rounds are reported separately
@@ -128,6 +136,8 @@ def summarize(rows: list[dict]) -> dict[str, Any]:
         'p50_ms': statistics.median(1000 * r['latency'] for r in rows),
         'p50_ms_first_round': statistics.median(
             1000 * (r.get('first_round_s') or r['latency']) for r in rows),
+        'raw_valid_greedy_by_obstacles': {str(k): [len(v), sum(v) / len(v)]
+                                          for k, v in sorted(by_count.items())} or None,
         'n': n,
     }
 
@@ -191,11 +201,35 @@ def rounds_table(results: dict) -> str:
             '|---|---|---|---|\n' + '\n'.join(lines) + '\n')
 
 
-def _row(planner: str, decoding: str, group: str, name: str, k: int, res, ref: float
-         ) -> dict:
+def obstacles_table(results: dict) -> str:
+    """Greedy raw validity of ``llm_local`` per obstacle count (held-out and OOD groups)."""
+    lines, counts = [], set()
+    for per_planner in results.values():
+        for g in ('heldout', 'ood'):
+            by = (per_planner.get('llm_local', {}).get(g) or {}).get(
+                'raw_valid_greedy_by_obstacles') or {}
+            counts |= {int(k) for k in by}
+    counts = sorted(counts)
+    for mode, per_planner in results.items():
+        for g in ('heldout', 'ood'):
+            by = (per_planner.get('llm_local', {}).get(g) or {}).get(
+                'raw_valid_greedy_by_obstacles')
+            if by:
+                lines.append(f'| {mode} | {g} | ' + ' | '.join(
+                    f"{_pct(by[str(c)][1])} ({by[str(c)][0]})" if str(c) in by else ''
+                    for c in counts) + ' |')
+    if not lines:
+        return ''
+    return ('Greedy raw validity of `llm_local` by obstacle count (queries in brackets):\n\n'
+            '| decoding | scenarios | ' + ' | '.join(f'{c} obstacles' for c in counts)
+            + ' |\n|---|---|' + '---|' * len(counts) + '\n' + '\n'.join(lines) + '\n')
+
+
+def _row(planner: str, decoding: str, group: str, name: str, k: int, res, ref: float,
+         n_obstacles: int | None = None) -> dict:
     rep = res.report
     return {'planner': planner, 'decoding': decoding, 'group': group, 'scenario': name,
-            'repeat': k, 'ok': res.ok, 'error': res.error.name, 'length': res.length,
+            'repeat': k, 'n_obstacles': n_obstacles, 'ok': res.ok, 'error': res.error.name, 'length': res.length,
             'ref_length': ref, 'latency': res.planning_time,
             'raw_valid': bool(res.info.get('raw_valid', False)),
             'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
@@ -274,7 +308,8 @@ def run(args) -> dict:
                 continue
             planner.seed = k
             row = _row(pid, decoding, group, name, k, run_planner(planner, problem,
-                                                                   args.timeout), ref)
+                                                                   args.timeout), ref,
+                       len(problem.obstacles))
             rows.append(row)
             out_rows.write(json.dumps(row) + '\n')
             out_rows.flush()
@@ -382,6 +417,7 @@ def _complete(summ: dict) -> dict:
     s.setdefault('raw_valid_best_of_n_critique', s.get('raw_valid_best_of_n'))
     s.setdefault('raw_valid_by_round', [s.get('raw_valid_greedy')])
     s.setdefault('p50_ms_first_round', s.get('p50_ms'))
+    s.setdefault('raw_valid_greedy_by_obstacles', None)
     return s
 
 
@@ -417,8 +453,14 @@ def render(doc: dict, out: str = '', card: str = '') -> None:
                     f"of them) from seed {s['ood_first_seed']}" if s.get('ood') else '')
                  + (f"; critique rounds <= {s['critique_rounds']}"
                     if s.get('critique_rounds') is not None else '') + '.\n\n'
-                 + markdown_tables(doc['results'], {}) + '\n' + rounds_table(doc['results']))
+                 + markdown_tables(doc['results'], {}) + '\n' + rounds_table(doc['results'])
+                 + _then(obstacles_table(doc['results']), before='\n'))
         path.write_text(head + CARD_BEGIN + block + CARD_END + tail)
+
+
+def _then(block: str, before: str = '', after: str = '') -> str:
+    """``before + block + after``, or nothing when ``block`` is empty."""
+    return before + block + after if block else ''
 
 
 def markdown_report(doc: dict) -> str:
@@ -457,6 +499,7 @@ def markdown_report(doc: dict) -> str:
            if doc.get('baselines_from') else '')
         + markdown_tables(doc['results'], doc['classical']) + '\n'
         + rounds_table(doc['results']) + '\n'
+        + _then(obstacles_table(doc['results']), after='\n') +
         'What the mask knows in each mode (`fm_planner_llm/constrained.py`):\n\n'
         '* `syntax`: the grammar only (existing obstacle indices, at most 16 corners): the '
         'model alone.\n'

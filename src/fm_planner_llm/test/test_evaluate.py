@@ -3,7 +3,7 @@ its provenance, and resumes from its per-query rows."""
 
 import json
 
-from fm_planner_llm.evaluate import GROUPS, METRICS, main
+from fm_planner_llm.evaluate import GROUPS, METRICS, main, obstacles_table
 
 
 def test_json_document_and_resume(tmp_path):
@@ -25,6 +25,11 @@ def test_json_document_and_resume(tmp_path):
                 assert s['raw_valid_greedy_critique'] == s['raw_valid_greedy']
                 assert s['raw_valid_by_round'] == [s['raw_valid_greedy']]
     assert doc['results']['guided']['corner_argmin']['heldout']['pl_ratio_raw'] == 1.0
+    # per obstacle count: the queries add up, and so does the greedy raw validity
+    s = doc['results']['syntax']['corner_random']['heldout']
+    by = s['raw_valid_greedy_by_obstacles']
+    assert sum(q for q, _ in by.values()) == 3 and all(2 <= int(c) <= 8 for c in by)
+    assert abs(sum(q * f for q, f in by.values()) / 3 - s['raw_valid_greedy']) < 1e-9
     assert doc['classical']['astar']['heldout']['n'] == 1
     n_rows = len(rows.read_text().splitlines())
     assert n_rows == 1 + 3 * 2 * 7 + 3  # meta + modes x planners x queries + astar
@@ -56,3 +61,11 @@ def test_model_free_numbers_are_reused_from_an_earlier_document(tmp_path):
     with pytest.raises(SystemExit, match='other settings'):
         main(argv[:-2] + ['--baseline-random', '2', '--reuse-baselines',
                           str(out.with_suffix('.json')), '--rows', str(tmp_path / 'c')])
+
+
+def test_obstacle_count_table_lists_every_count_of_the_model():
+    s = {'raw_valid_greedy_by_obstacles': {'2': [4, 1.0], '8': [2, 0.5]}}
+    table = obstacles_table({'syntax': {'llm_local': {'heldout': s, 'ood': None}}})
+    assert '| 2 obstacles | 8 obstacles |' in table
+    assert '| syntax | heldout | 100.0 % (4) | 50.0 % (2) |' in table
+    assert obstacles_table({'syntax': {'corner_random': {'heldout': s}}}) == ''
