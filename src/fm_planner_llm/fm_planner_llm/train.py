@@ -11,6 +11,10 @@ assistant answer only, and saves the adapter in the standard PEFT format
 (``adapter_config.json`` + ``adapter_model.safetensors``). 8-bit AdamW is used when
 bitsandbytes and CUDA are present, torch AdamW otherwise.
 
+More capacity without starting over: ``--init-model DIR --grow --hidden 192 --heads 6
+--intermediate 576 --layers 4`` widens (and/or deepens) the model of DIR to that shape
+so that it computes the same function (:func:`grow`), and trains on from there.
+
 From scratch (the shipped small model)::
 
     train --from-scratch --data out/pool/train.jsonl --out models/fmp-planner-small \
@@ -323,6 +327,8 @@ def train(args) -> dict:
             model.load_state_dict(ckpt['model'])
         elif args.init_model:
             model = warm_start(args.init_model, tok)
+            if args.grow:
+                model = grow(model, args.hidden, args.layers, args.heads, args.intermediate)
         else:
             from transformers import LlamaForCausalLM
             cfg = small_config(len(tok), tok, args.hidden, args.layers, args.heads,
@@ -573,6 +579,65 @@ def warm_start(model_dir: str | os.PathLike, tok):
     return model
 
 
+def grow(model, hidden: int, layers: int, heads: int, intermediate: int):
+    """A wider and/or deeper copy of the small Llama ``model`` that computes the same
+    function (``train --init-model DIR --grow``): more capacity without starting over.
+
+    The head size stays (so RoPE is unchanged): ``heads`` x ``head_dim`` may exceed
+    ``hidden``. Old weights fill the leading block of every matrix. New residual
+    channels start at zero and stay zero at first because every projection that
+    writes the residual stream (``o_proj``, ``down_proj``, the tied embedding) is zero
+    in its new rows and columns; RMSNorm weights are scaled by sqrt(old / new hidden)
+    and its epsilon by old / new hidden, since the norm divides by the RMS over all
+    channels and the new ones are zero. New
+    heads and MLP neurons read with random weights but write with zero ones, and new
+    layers (appended) are identity blocks (zero ``o_proj`` and ``down_proj``): the
+    output is unchanged (to float rounding). The zero writers get gradients at once,
+    and through them the readers of new heads and layers from the second step.
+    """
+    import torch
+    from transformers import LlamaForCausalLM
+    c = model.config
+    hd = getattr(c, 'head_dim', None) or c.hidden_size // c.num_attention_heads
+    if (hidden < c.hidden_size or layers < c.num_hidden_layers
+            or heads < c.num_attention_heads or intermediate < c.intermediate_size):
+        raise SystemExit(f'--grow: {hidden}/{layers}/{heads}/{intermediate} '
+                         f'(hidden/layers/heads/intermediate) is smaller than the model '
+                         f'({c.hidden_size}/{c.num_hidden_layers}/{c.num_attention_heads}/'
+                         f'{c.intermediate_size})')
+    if c.num_key_value_heads != c.num_attention_heads:
+        raise SystemExit('--grow: grouped-query attention is not supported')
+    cfg = type(c).from_dict(c.to_dict() | {
+        'hidden_size': hidden, 'num_hidden_layers': layers, 'num_attention_heads': heads,
+        'num_key_value_heads': heads, 'intermediate_size': intermediate, 'head_dim': hd,
+        'rms_norm_eps': c.rms_norm_eps * c.hidden_size / hidden})
+    torch.manual_seed(0)
+    new = LlamaForCausalLM(cfg)
+    old_sd, h0 = model.state_dict(), c.hidden_size
+    scale = math.sqrt(h0 / hidden)
+    with torch.no_grad():
+        for name, w in new.state_dict().items():
+            writer = name.endswith(('o_proj.weight', 'down_proj.weight')) or 'embed' in name
+            if name not in old_sd:        # a new layer: an identity block
+                if writer:
+                    w.zero_()
+                continue
+            o = old_sd[name]
+            if w.dim() == 1:              # RMSNorm weight
+                w.fill_(scale)
+                w[:o.shape[0]] = o * scale
+                continue
+            if writer:                    # zero outside the old block
+                w.zero_()
+            w[:o.shape[0], :o.shape[1]] = o
+    if c.tie_word_embeddings:
+        new.tie_weights()
+    print(f'grown {sum(p.numel() for p in model.parameters()):,} -> '
+          f'{sum(p.numel() for p in new.parameters()):,} parameters (hidden {hidden}, '
+          f'{layers} layers, {heads} heads, MLP {intermediate})', flush=True)
+    return new
+
+
 class StreamReader:
     """Fresh labelled records from generator processes, in a fixed order (``--stream``).
 
@@ -678,6 +743,9 @@ def build_argparser() -> argparse.ArgumentParser:
     ap.add_argument('--init-model',
                     help='(scratch) continue from this small model directory (weights '
                          'carried over to the new tokenizer by piece)')
+    ap.add_argument('--grow', action='store_true',
+                    help='(scratch, with --init-model) widen/deepen the model to --hidden/'
+                         '--layers/--heads/--intermediate, computing the same function')
     ap.add_argument('--epochs', type=float, default=60)
     ap.add_argument('--max-steps', type=int, default=0)
     ap.add_argument('--max-minutes', type=float, default=0.0, help='wall-time budget')
@@ -757,6 +825,8 @@ def main(argv: list[str] | None = None) -> int:
     args = build_argparser().parse_args(argv)
     if args.batch_size < 1 or args.lr <= 0 or args.epochs <= 0:
         raise SystemExit('--batch-size, --lr and --epochs must be positive')
+    if args.grow and not (args.from_scratch and args.init_model):
+        raise SystemExit('--grow needs --from-scratch and --init-model (the model to grow)')
     train(args)
     return 0
 

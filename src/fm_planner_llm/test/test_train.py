@@ -157,6 +157,33 @@ def test_warm_start_carries_weights_over_to_a_new_tokenizer(tmp_path):
     assert json.loads((out / 'config.json').read_text())['vocab_size'] == len(new_tok)
 
 
+def test_grow_widens_and_deepens_without_changing_the_function(tiny_base, tmp_path):
+    """--grow: more hidden channels, heads, MLP neurons and layers, the same logits; and
+    train continues from the grown model."""
+    from transformers import AutoModelForCausalLM
+    old = AutoModelForCausalLM.from_pretrained(str(tiny_base)).eval()
+    new = train.grow(old, hidden=48, layers=3, heads=3, intermediate=96).eval()
+    assert (new.config.hidden_size, new.config.num_hidden_layers) == (48, 3)
+    assert new.config.head_dim == old.config.hidden_size // old.config.num_attention_heads
+    x = torch.randint(4, 500, (2, 20))
+    with torch.no_grad():
+        assert torch.allclose(new(x).logits, old(x).logits, atol=1e-4)
+    with pytest.raises(SystemExit, match='smaller'):
+        train.grow(old, hidden=16, layers=3, heads=3, intermediate=96)
+    data = tmp_path / 'data'
+    assert dataset.main(['--out', str(data), '--n', '16', '--heldout', '0', '--format',
+                         'dialect', '--clearance', '0.7']) == 0
+    out = tmp_path / 'grown'
+    assert train.main(['--from-scratch', '--init-model', str(tiny_base), '--tokenizer',
+                       str(tiny_base), '--grow', '--hidden', '48', '--layers', '3',
+                       '--heads', '3', '--intermediate', '96', '--data',
+                       str(data / 'train.jsonl'), '--out', str(out), '--max-steps', '2',
+                       '--batch-size', '8', '--device', 'cpu']) == 0
+    cfg = json.loads((out / 'config.json').read_text())
+    assert (cfg['hidden_size'], cfg['num_hidden_layers'], cfg['intermediate_size']) == \
+        (48, 3, 96)
+
+
 def _weights(model_dir):
     from safetensors.torch import load_file
     return load_file(str(model_dir / 'model.safetensors'))
