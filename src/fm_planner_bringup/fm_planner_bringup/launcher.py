@@ -119,8 +119,11 @@ class Supervisor:
     """
 
     def __init__(self, log_dir: str | os.PathLike, echo: TextIO | None = sys.stdout,
-                 echo_filter=None):
+                 echo_filter=None, zygote=None):
         self.log_dir = Path(log_dir)
+        #: A :class:`~fm_planner_bringup.zygote.Zygote` to fork console-script children
+        #: from (None: every child is exec'd).
+        self.zygote = zygote
         self.log_dir.mkdir(parents=True, exist_ok=True)
         self.echo = echo
         self.echo_filter = echo_filter
@@ -128,13 +131,26 @@ class Supervisor:
         self._lock = threading.Lock()
         self._stopping = False
 
-    def start(self, spec: ProcessSpec) -> subprocess.Popen:
+    def start(self, spec: ProcessSpec):
+        """Start ``spec`` (forked from the zygote where there is one and ``spec`` is a
+        console script, else exec'd); returns its ``Popen`` (or ``ZygoteProcess``)."""
         log = open(self.log_dir / f'{spec.name}.log', 'w', encoding='utf-8')
-        proc = subprocess.Popen(
-            _profiled(spec.name, [str(c) for c in spec.cmd]), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-            stdin=subprocess.DEVNULL, env={**os.environ, **spec.env},
-            preexec_fn=functools.partial(_child_setup, spec.nice, spec.rt_priority),
-            text=True, bufsize=1, errors='replace')
+        cmd, env = [str(c) for c in spec.cmd], {**os.environ, **spec.env}
+        proc = None
+        if self.zygote is not None and not os.environ.get(PROFILE_ENV):
+            from .zygote import ZygoteError, console_entry
+            if console_entry(cmd[0]) is not None:
+                try:
+                    proc = self.zygote.spawn(cmd, env, nice=spec.nice,
+                                             rt_priority=spec.rt_priority)
+                except ZygoteError as e:
+                    log.write(f'[launcher] not forked from the zygote ({e}): started anew\n')
+        if proc is None:
+            proc = subprocess.Popen(
+                _profiled(spec.name, cmd), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                stdin=subprocess.DEVNULL, env=env,
+                preexec_fn=functools.partial(_child_setup, spec.nice, spec.rt_priority),
+                text=True, bufsize=1, errors='replace')
         run = _Running(spec, proc, log, threading.Thread(target=lambda: None))
         run.thread = threading.Thread(target=self._pump, args=(run,), daemon=True,
                                       name=f'pump-{spec.name}')

@@ -31,7 +31,7 @@ from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
 from fm_planner_ros.node import QOS_EVENTS_ENV
-from fm_planner_ros.runtime import executable, free_udp_port
+from fm_planner_ros.runtime import COARSE_CLOCK_TOPIC, executable, free_udp_port
 from fm_planner_ros.spinner import BackgroundSpinner
 from fm_planner_core.scenarios import load_scenario
 
@@ -133,6 +133,13 @@ def configure_dds() -> None:
 OBSTACLE_SOURCES = ('camera', 'ground_truth')
 #: vehicle/pose and sim/pose [Hz] in a lockstep mission without a camera (else 50).
 LOCKSTEP_POSE_RATE_HZ = 10.0
+#: Lockstep: the planner's and the runner's sim time comes from /clock_coarse at this
+#: rate [Hz] (their deadlines and timeouts are seconds long; /clock itself goes at every
+#: control tick, and each message wakes each node on it).
+LOCKSTEP_COARSE_CLOCK_HZ = 5.0
+#: executor/state's periodic rate [Hz] there (else 10): every change of state or hold is
+#: published at once anyway; the planner and the runner wake for each message.
+LOCKSTEP_STATE_RATE_HZ = 2.0
 
 
 def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
@@ -164,6 +171,8 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
         per_node['executor']['lockstep'] = True
         if opt.slow_poses:
             per_node['executor']['pose_rate_hz'] = LOCKSTEP_POSE_RATE_HZ
+            if os.environ.get('FMP_STX') != '0':
+                per_node['executor']['state_rate_hz'] = LOCKSTEP_STATE_RATE_HZ
     if opt.obstacles == 'ground_truth':
         # Known obstacles, not a camera's partial view: nothing stays unseen.
         per_node['executor']['perception'] = 'known_map'
@@ -193,6 +202,8 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     sim_yaml = {'sim': {'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}
     if opt.slow_poses:
         sim_yaml['ros'] = {'pose_rate_hz': LOCKSTEP_POSE_RATE_HZ}
+    if opt.lockstep:
+        sim_yaml.setdefault('ros', {})['coarse_clock_rate_hz'] = LOCKSTEP_COARSE_CLOCK_HZ
     sim_cfg.write_text(yaml.safe_dump(sim_yaml))
     common = {'use_sim_time': use_sim_time}
     # Lockstep processes wake for every control tick: no default QoS event handlers in
@@ -230,6 +241,8 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         cmd = [str(executable(*NODES[node])), '--ros-args']
         if node in ('planner', 'executor') and opt.obstacles == 'ground_truth':
             cmd += ['-r', f'obstacles:={obstacles_topic(opt)}']
+        if node == 'planner' and opt.lockstep:
+            cmd += ['-r', f'/clock:={COARSE_CLOCK_TOPIC}']
         if configs.get(node):
             cmd += ['--params-file', str(share_file(*configs[node]))]
         if mission_cfg.is_file():
@@ -317,7 +330,7 @@ class MissionMonitor:
     """The runner's own ROS node: sends the goal, watches the flight, collects results."""
 
     def __init__(self, scenario, use_sim_time: bool, obstacles_topic: str = 'obstacles',
-                 qos_event_warnings: bool = True):
+                 qos_event_warnings: bool = True, clock_topic: str = '/clock'):
         import rclpy
         from fm_planner_ros.node import FmpNode
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
@@ -331,7 +344,9 @@ class MissionMonitor:
         rclpy.init(context=self.ctx)
         self.node = FmpNode('mission', context=self.ctx, qos_event_warnings=qos_event_warnings,
                             parameter_overrides=[rclpy.parameter.Parameter(
-                                'use_sim_time', value=use_sim_time)])
+                                'use_sim_time', value=use_sim_time)],
+                            cli_args=(['--ros-args', '-r', f'/clock:={clock_topic}']
+                                      if clock_topic != '/clock' else None))
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.lock = threading.Lock()
@@ -561,6 +576,18 @@ def new_run_dir(out: Path) -> Path:
     raise RuntimeError(f'no free run directory under {out}')
 
 
+def node_modules(names=None) -> list[str]:
+    """The entry modules of the mission's node executables (``names``: of these nodes;
+    default all), for a :class:`~fm_planner_bringup.zygote.Zygote` to import once."""
+    from .zygote import console_entry
+    out = []
+    for name in (NODES if names is None else names):
+        entry = console_entry(str(executable(*NODES[name])))
+        if entry is not None:
+            out.append(entry.partition(':')[0])
+    return out
+
+
 def _kept_planner_spec(specs: list[ProcessSpec], info: dict):
     """The planner's spec without the per-mission params file (the kept process's
     identity) and the per-mission planner parameters (set through its service), or
@@ -579,12 +606,15 @@ def _kept_planner_spec(specs: list[ProcessSpec], info: dict):
     return None, {}
 
 
-def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
+def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
     """Run one mission; returns the result dict (also written to result.json).
 
     ``kept_planner`` (a :class:`~fm_planner_bringup.kept_planner.KeptPlanner`): fly with
     that planner process, started if needed and reset for this mission, instead of a new
-    one (a benchmark worker's; the result's ``planner_process`` says which)."""
+    one (a benchmark worker's; the result's ``planner_process`` says which).
+    ``zygote`` (a :class:`~fm_planner_bringup.zygote.Zygote`): fork the mission's node
+    processes from it instead of exec'ing them (a benchmark worker's: they skip their
+    imports; the result's ``processes`` says how they were started)."""
     configure_dds()
     run_dir = new_run_dir(Path(opt.out_dir))
     specs, info = build_processes(opt, run_dir)
@@ -600,7 +630,8 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
     say(f'  logs and outputs: {run_dir}')
     interesting = ('ERROR', 'WARN', 'SIM REPORT', 'fallback', 'replan', 'plan ', 'rejected')
     sup = Supervisor(run_dir / 'logs', echo=None if opt.quiet else sys.stdout,
-                     echo_filter=lambda line: any(k in line for k in interesting))
+                     echo_filter=lambda line: any(k in line for k in interesting),
+                     zygote=zygote)
     stop = threading.Event()
     old_handlers = {s: signal.signal(s, lambda *_: stop.set())
                     for s in (signal.SIGINT, signal.SIGTERM)}
@@ -619,7 +650,8 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
             planner_process = (f'kept: mission {kept_planner.missions} of planner process '
                                f'{kept_planner.starts} of this worker')
         monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'],
-                                 qos_event_warnings=not opt.lockstep)
+                                 qos_event_warnings=not opt.lockstep,
+                                 clock_topic=COARSE_CLOCK_TOPIC if opt.lockstep else '/clock')
         for spec in specs:
             sup.start(spec)
         # The mission's clock (sim time when the nodes use it): timeouts, the obstacle
@@ -720,6 +752,7 @@ def run_mission(opt: MissionOptions, kept_planner=None) -> dict:
     result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes, t_start)
     result['cpu_seconds'] = cpu
     result['planner_process'] = planner_process
+    result['processes'] = 'forked from the worker\'s zygote' if zygote is not None else 'exec'
     if monitor is not None:
         monitor.close()
     (run_dir / 'result.json').write_text(json.dumps(result, indent=2))

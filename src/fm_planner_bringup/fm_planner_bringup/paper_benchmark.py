@@ -49,7 +49,7 @@ from fm_planner_core.provenance import git_commit  # noqa: F401 (re-exported)
 
 from fm_planner_ros.runtime import ensure_ros_domain
 from .kept_planner import KeptPlanner
-from .mission import MissionOptions, run_mission
+from .mission import NODES, MissionOptions, run_mission
 
 PLANNERS = ('llm_local', 'astar', 'rrt', 'greedy', 'visibility')
 RATES = (20, 30, 40, 50, 60, 100, 200)
@@ -296,6 +296,7 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
                 yield cell, fly_one(cell, args, out, prov)
         finally:
             _stop_kept_planner()
+            _stop_zygote()
         return
     import concurrent.futures as cf
     import multiprocessing
@@ -350,8 +351,36 @@ def _stop_kept_planner() -> None:
         _KEPT = None
 
 
+#: This process's zygote (one per worker process; see :mod:`.zygote`).
+_ZYGOTE = None
+
+
+def _zygote(args):
+    """The worker's zygote (None with ``--fresh-processes``, or when it died: exec)."""
+    global _ZYGOTE
+    if getattr(args, 'fresh_processes', False):
+        return None
+    if _ZYGOTE is not None and not _ZYGOTE.alive:
+        _stop_zygote()
+    if _ZYGOTE is None:
+        from .mission import node_modules
+        from .zygote import Zygote
+        # Not the planner's: the worker keeps one planner process (see _kept_planner).
+        _ZYGOTE = Zygote(node_modules([n for n in NODES if n != 'planner']))
+        atexit.register(_stop_zygote)
+    return _ZYGOTE
+
+
+def _stop_zygote() -> None:
+    global _ZYGOTE
+    if _ZYGOTE is not None:
+        _ZYGOTE.close()
+        _ZYGOTE = None
+
+
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
-    r = run_mission(mission_options(cell, args, out), kept_planner=_kept_planner(args, out))
+    r = run_mission(mission_options(cell, args, out), kept_planner=_kept_planner(args, out),
+                    zygote=_zygote(args))
     r.update(key=cell.key, table=cell.table, trial=cell.trial,
              autopilot=getattr(args, 'autopilot', 'sim'), **prov)
     return r
@@ -614,6 +643,9 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument('--fresh-planner', action='store_true',
                     help='start the planner anew for every mission (default: one planner '
                     'process per worker, reset between missions: an LM loads once)')
+    ap.add_argument('--fresh-processes', action='store_true',
+                    help="exec every mission's node processes (default: fork them from a "
+                    'zygote per worker that has imported the node modules once)')
     ap.add_argument('--record', action='store_true', help='keep an MCAP of every trial')
     ap.add_argument('--no-plots', action='store_true',
                     help="no per-mission trajectory plots (about 0.8 CPU-s a mission)")

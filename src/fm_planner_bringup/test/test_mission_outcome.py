@@ -82,6 +82,11 @@ def test_a_ground_truth_lockstep_mission_has_no_camera_and_reads_sim_obstacles(t
     for node in ('planner', 'executor'):
         cmd = by[node].cmd
         assert cmd[cmd.index('-r') + 1] == 'obstacles:=sim/obstacles'
+    # The planner's sim time is the coarse clock; the executor's ticks need /clock.
+    assert '/clock:=/clock_coarse' in by['planner'].cmd
+    assert '/clock:=/clock_coarse' not in by['executor'].cmd
+    sim = yaml.safe_load((tmp_path / 'sim_vehicle.yaml').read_text())
+    assert sim['ros']['coarse_clock_rate_hz'] > 0
     params = yaml.safe_load((tmp_path / 'mission_params.yaml').read_text())
     ex = params['executor']['ros__parameters']
     assert ex['lockstep'] is True and ex['perception'] == 'known_map' and ex['use_sim_time']

@@ -26,7 +26,8 @@ Services: ``executor/start``, ``executor/land`` (std_srvs/Trigger).
 
 The setpoint stream runs on its own timer in its own callback group; path handling,
 state publishing and mocap forwarding run in other groups, and MAVLink I/O in the link's
-threads. The node spins on one thread by default (``spin_threads``): every callback is
+threads. In lockstep the setpoint tick and the state and pose publications run where
+``/clock`` advances sim time instead (one wake per tick). The node spins on one thread by default (``spin_threads``): every callback is
 short, and rclpy's multi-threaded executor cost more than it gave (on PX4 SITL at 200 Hz:
 67.5 Hz sent with 4 threads, 199.9 Hz with one).
 """
@@ -45,6 +46,8 @@ from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.clock import JumpThreshold
+from rclpy.duration import Duration
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 
@@ -285,12 +288,31 @@ class ExecutorNode(FmpNode):
         self._last_pose_time = None
         self._sent_times: deque = deque(maxlen=200_000)
         self._stats_logged = 0.0
-        self._sp_timer = self.create_timer(self._period, self._on_setpoint_timer,
-                                           callback_group=self._sp_group)
-        self.create_timer(1.0 / p['state_rate_hz'], self._on_state_timer,
-                          callback_group=self._io_group)
-        self.create_timer(1.0 / p['pose_rate_hz'], self._on_pose_timer,
-                          callback_group=self._io_group)
+        self._sp_timer = None
+        if self.lockstep:
+            # One wake per control tick: the tick, and the state and pose publications
+            # due with it, run where /clock sets the sim time (a clock jump callback)
+            # instead of on three sim-time timers, each its own wake of the executor
+            # after the /clock message's (2.9 waits per tick -> 1; the wait set is most
+            # of this node's CPU in a lockstep flight). Due times as rclpy's timers
+            # keep them: multiples of the period [ns] from sim time 0.
+            self._ticks = [[int(period * 1e9), 0, fn] for period, fn in (
+                (self._period, self._on_setpoint_timer),
+                (1.0 / p['state_rate_hz'], self._on_state_timer),
+                (1.0 / p['pose_rate_hz'], self._on_pose_timer))]
+            for t in self._ticks:
+                t[1] = t[0]
+            self._tick_jump = self.get_clock().create_jump_callback(
+                JumpThreshold(min_forward=Duration(nanoseconds=1), min_backward=None,
+                              on_clock_change=False),
+                post_callback=self._on_sim_time)
+        else:
+            self._sp_timer = self.create_timer(self._period, self._on_setpoint_timer,
+                                               callback_group=self._sp_group)
+            self.create_timer(1.0 / p['state_rate_hz'], self._on_state_timer,
+                              callback_group=self._io_group)
+            self.create_timer(1.0 / p['pose_rate_hz'], self._on_pose_timer,
+                              callback_group=self._io_group)
         self.get_logger().info(
             f"executor up: {p['connection']} at {p['setpoint_rate_hz']:.0f} Hz, cruise "
             f"{p['cruise_speed']} m/s, lookahead {p['lookahead']} m, "
@@ -424,6 +446,16 @@ class ExecutorNode(FmpNode):
 
     # -- callbacks ------------------------------------------------------------------------
 
+    def _on_sim_time(self, _jump) -> None:
+        """Lockstep: /clock moved sim time forward; run what is due (setpoint tick first)."""
+        now = self.get_clock().now().nanoseconds
+        for t in self._ticks:
+            if now >= t[1]:
+                # The next due time before the callback, as rcl does for a timer: the
+                # setpoint tick's ack tells the simulator this one.
+                t[1] = (now // t[0] + 1) * t[0]
+                t[2]()
+
     def _on_setpoint_timer(self) -> None:
         if self.lockstep:
             self.link.drain()   # everything the simulator sent up to this tick's time
@@ -443,9 +475,7 @@ class ExecutorNode(FmpNode):
         if self.lockstep:
             # The tick's commands and setpoint are on the wire: let sim time run up to
             # the next tick (rcl already scheduled it when this callback began).
-            left = self._sp_timer.time_until_next_call()
-            self.link.send_lockstep_ack(now + (left * 1e-9 if left is not None and left > 0
-                                               else self._period))
+            self.link.send_lockstep_ack(self._ticks[0][1] * 1e-9)
         for level, text in out.logs:
             self._link_log(level, text)
         with self._lock:

@@ -16,6 +16,8 @@ from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallba
 from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
                              SingleThreadedExecutor)
 from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.type_description_service import START_TYPE_DESCRIPTION_SERVICE_PARAM
 
 #: Set to ``0`` to create publishers and subscriptions without rclpy's default QoS event
 #: handlers (the "incompatible QoS / type" warnings). Each handler is a waitable that
@@ -39,9 +41,20 @@ class FmpNode(Node):
     subscription). ``qos_event_warnings`` (None: the environment's) decides for this node
     alone (a process that builds nodes of several runs, e.g. the mission runner)."""
 
-    def __init__(self, node_name: str, *, qos_event_warnings: bool | None = None, **kwargs):
+    def __init__(self, node_name: str, *, qos_event_warnings: bool | None = None,
+                 parameter_services: bool | None = None, **kwargs):
         self._fmp_qos_events = (qos_events_from_env() if qos_event_warnings is None
                                 else bool(qos_event_warnings))
+        if not self._fmp_qos_events and os.environ.get('FMP_LEANX') != '0':
+            # A lean node (lockstep): no parameter services (six of them) and no
+            # ~/get_type_description unless asked for (``parameter_services=True``, e.g.
+            # the kept planner is set through them). Every service is one more entity the
+            # executor walks on every wake: the executor node had 9 services of 18
+            # entities.
+            kwargs.setdefault('start_parameter_services', bool(parameter_services))
+            overrides = list(kwargs.pop('parameter_overrides', None) or [])
+            overrides.append(Parameter(START_TYPE_DESCRIPTION_SERVICE_PARAM, value=False))
+            kwargs['parameter_overrides'] = overrides
         super().__init__(node_name, **kwargs)
 
     def create_publisher(self, *args, event_callbacks=None, **kwargs):

@@ -8,6 +8,11 @@ import socket
 import tempfile
 from pathlib import Path
 
+#: Sim time at a few Hz (rosgraph_msgs/Clock) beside /clock, from the embedded simulator
+#: when ``ros.coarse_clock_rate_hz`` > 0: nodes that need no finer sim time are remapped
+#: to it (``-r /clock:=/clock_coarse``).
+COARSE_CLOCK_TOPIC = '/clock_coarse'
+
 #: Locks of the ROS domains this process claimed (held open until it exits).
 _DOMAIN_LOCKS: dict[int, object] = {}
 

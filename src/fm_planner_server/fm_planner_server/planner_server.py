@@ -73,7 +73,8 @@ class PlannerServer(FmpNode):
     """See the module docstring."""
 
     def __init__(self, **kwargs):
-        super().__init__('planner', **kwargs)
+        # The kept planner of a benchmark worker is set through its parameter services.
+        super().__init__('planner', parameter_services=True, **kwargs)
         # The backends' own warnings and errors (e.g. a server that rejected the grammar).
         self._unforward_logging = forward_python_logging(self.get_logger())
         schemas = backend_schemas(available_planners())

@@ -499,8 +499,9 @@ def test_reset_gives_the_next_trial_a_planner_without_the_last_trials_path(
         goal = point_to_pose((0.0, -7.0, 0.5), 'map')
 
         def plan_from(start, got):
-            pose_pub.publish(point_to_pose(start, 'map'))
             for _ in range(5):      # a goal sent before the planner's reader matched is lost
+                # So is a pose (best effort): both again each time.
+                pose_pub.publish(point_to_pose(start, 'map'))
                 goal_pub.publish(goal)
                 if cl.spin_until(lambda: got, 3.0):
                     return path_from_msg(got[0])

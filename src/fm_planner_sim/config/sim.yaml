@@ -90,5 +90,6 @@ ros:                        # only without --no-ros
   pose_rate_hz: 50.0        # sim/pose (best effort)
   report_rate_hz: 2.0       # sim/report (latched), also sent at once on a change
   clock_rate_hz: 250.0      # /clock with --clock
+  coarse_clock_rate_hz: 0.0 # also /clock_coarse at this rate [Hz] (0: off); see vehicle.py
   clock: false              # --clock
   obstacles_rate_hz: 1.0    # sim/obstacles (latched) is sent again at this rate (volatile readers)

@@ -58,6 +58,7 @@ DEFAULTS: dict = {
                      'bounds_are_walls': True, 'bounds_tolerance': 0.1, 'timeout': 0.0},
     'ros': {'node_name': 'sim_vehicle', 'frame_id': 'map', 'pose_rate_hz': 50.0,
             'report_rate_hz': 2.0, 'clock_rate_hz': 250.0, 'clock': False,
+            'coarse_clock_rate_hz': 0.0,
             'obstacles_rate_hz': 1.0},
 }
 
@@ -310,10 +311,21 @@ class RosBridge:
                                                    qos_profile_sensor_data)
         self.obst_pub = self.node.create_publisher(ObstacleArray, 'sim/obstacles', latched)
         self.report_pub = self.node.create_publisher(MissionReport, 'sim/report', latched)
-        self.clock_pub = None
+        self.clock_pub = self.coarse_pub = None
         if publish_clock:
-            self.clock_pub = self.node.create_publisher(
-                Clock, '/clock', QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE))
+            clock_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE)
+            self.clock_pub = self.node.create_publisher(Clock, '/clock', clock_qos)
+            # /clock at most this often, for nodes that need no finer sim time than that
+            # (remapped to it: the planner and the runner in lockstep). Each /clock
+            # message wakes every node on sim time; in lockstep /clock goes at every
+            # control tick (20-200 Hz of sim time).
+            rate = float(rc['coarse_clock_rate_hz'])
+            if rate > 0.0:
+                from fm_planner_ros.runtime import COARSE_CLOCK_TOPIC
+                self.coarse_pub = self.node.create_publisher(Clock, COARSE_CLOCK_TOPIC,
+                                                             clock_qos)
+                self._coarse_period_ns = int(round(1e9 / rate))
+                self._coarse_next_ns = 0
         self._Clock = Clock
         #: Lockstep: whether the planner is planning (the clock stands still meanwhile).
         self.planner_busy = False
@@ -363,6 +375,10 @@ class RosBridge:
             c.clock = self._stamp()
             self.clock_pub.publish(c)
             self._clock_published = (self.sim.t_ns, time.monotonic())
+            if self.coarse_pub is not None and self.sim.t_ns >= self._coarse_next_ns:
+                self._coarse_next_ns = (self.sim.t_ns // self._coarse_period_ns + 1) * \
+                    self._coarse_period_ns
+                self.coarse_pub.publish(c)
 
     def publish_clock_while_waiting(self, wall_now: float) -> None:
         """Lockstep: the time the simulator waits at, once, and again every 0.2 s of

@@ -25,7 +25,7 @@ class Listener:
         self.node = rclpy.create_node(name, context=ctx)
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.got = {'report': [], 'obstacles': [], 'pose': [], 'clock': []}
+        self.got = {'report': [], 'obstacles': [], 'pose': [], 'clock': [], 'coarse': []}
         lock = threading.Lock()
 
         def rec(key):
@@ -39,6 +39,7 @@ class Listener:
                                       qos_profile_sensor_data)
         best_effort = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT)
         self.node.create_subscription(Clock, '/clock', rec('clock'), best_effort)
+        self.node.create_subscription(Clock, '/clock_coarse', rec('coarse'), best_effort)
         self.executor = SingleThreadedExecutor(context=ctx)
         self.executor.add_node(self.node)
         self.thread = threading.Thread(target=self.executor.spin, daemon=True)
@@ -116,3 +117,31 @@ def test_reports_pose_obstacles_and_clock(processes, rclpy_context):
     finally:
         c.close()
         lis.close()
+
+
+def test_coarse_clock_goes_at_its_rate_beside_clock(processes, rclpy_context, tmp_path):
+    """``ros.coarse_clock_rate_hz``: /clock_coarse carries /clock's time at most that
+    often (the lockstep planner and runner read it); without it, there is none."""
+    send, listen = free_udp_port(), free_udp_port()
+    cfg = tmp_path / 'sim.yaml'
+    cfg.write_text('ros: {coarse_clock_rate_hz: 5.0}\n')
+    lis = Listener(rclpy_context)
+    p = processes.start([executable('fm_planner_sim', 'vehicle'), '--send-port', send,
+                         '--listen-port', listen, '--speed-factor', 4.0, '--clock',
+                         '--config', cfg], 'vehicle')
+    try:
+        assert wait_for(lambda: len(lis.got['coarse']) >= 8, 30.0), processes.log(p)
+        secs = [m.clock.sec + m.clock.nanosec * 1e-9 for _, m in list(lis.got['coarse'])[-7:]]
+        gaps = [b - a for a, b in zip(secs, secs[1:])]
+        # Never faster than 5 Hz of sim time; one /clock step (4 ms) late at most, or a
+        # few when the CPU lags behind the speed factor.
+        assert min(gaps) >= 0.2 - 1e-6 and sum(gaps) / len(gaps) < 0.26, gaps
+        # Each is a /clock time (the same message, published on both).
+        clocks = {(m.clock.sec, m.clock.nanosec) for _, m in list(lis.got['clock'])}
+        last = lis.got['coarse'][-1][1].clock
+        assert wait_for(lambda: (last.sec, last.nanosec) in {
+            (m.clock.sec, m.clock.nanosec) for _, m in list(lis.got['clock'])}, 5.0), clocks
+        assert p.poll() is None
+    finally:
+        lis.close()
+        processes.stop(p)

@@ -1,0 +1,309 @@
+"""Node processes forked from a process that has already imported them (a "zygote").
+
+A lockstep benchmark mission costs a few CPU seconds, and a fresh Python process spends
+0.4-0.7 of them importing rclpy, numpy, pymavlink and its node module before its node
+exists (``python -X importtime``: the executor 0.64 s, the simulator 0.44 s on the 2-core
+dev machine); a mission starts at least two such processes. A benchmark worker therefore
+starts one :class:`Zygote` that imports the mission's node modules once, and the
+supervisor (:class:`~fm_planner_bringup.launcher.Supervisor`) has every node process of
+every later mission forked from it instead of started with ``exec``.
+
+Each child is still a process of its own, as with ``exec``: its own PID and process group,
+its own DDS participant (rclpy is imported in the zygote but never initialised there, so
+no middleware thread or socket exists when it forks), the spec's command line in
+``sys.argv``, its environment and working directory, stdout and stderr into a pipe the
+supervisor reads, its exit status as ``subprocess.Popen`` reports it (negative: killed by
+that signal), and a normal interpreter exit (atexit handlers, non-daemon threads joined).
+What it skips is the interpreter start and the imports. Only console scripts written by
+setuptools (``# EASY-INSTALL-ENTRY-SCRIPT``: the nodes' ``ros2 run`` executables) are
+forked; anything else, and every process while ``FMP_PROFILE_DIR`` profiles them, is
+started as before.
+
+The zygote is single-threaded: it reads spawn requests (JSON, and the child's output pipe
+as an ``SCM_RIGHTS`` file descriptor) from a ``SOCK_SEQPACKET`` socket pair, forks, answers
+with the PID, and reports each child's exit status when it reaps it (woken by SIGCHLD).
+It dies with its parent (``PR_SET_PDEATHSIG``), and its children with it.
+"""
+
+from __future__ import annotations
+
+import functools
+import importlib
+import json
+import os
+import re
+import select
+import signal
+import socket
+import subprocess
+import sys
+import threading
+from pathlib import Path
+from typing import Callable, Sequence
+
+#: Where the zygote finds its end of the socket pair (the parent sets it).
+FD_ENV = 'FMP_ZYGOTE_FD'
+_MAX_MSG = 1 << 20
+
+
+class ZygoteError(RuntimeError):
+    """The zygote is gone or did not answer."""
+
+
+@functools.lru_cache(maxsize=None)
+def console_entry(script: str) -> str | None:
+    """``'module:function'`` of a setuptools console script (None: not one, e.g. a
+    shell script or a file that does not exist)."""
+    try:
+        with open(script, 'r', encoding='utf-8', errors='replace') as f:
+            head = f.read(4096)
+    except OSError:
+        return None
+    m = re.search(r"EASY-INSTALL-ENTRY-SCRIPT: '([^']+)','console_scripts','([^']+)'", head)
+    if m is None:
+        return None
+    from importlib.metadata import PackageNotFoundError, distribution
+    try:
+        eps = distribution(m.group(1)).entry_points
+    except PackageNotFoundError:
+        return None
+    for ep in eps:
+        if ep.group == 'console_scripts' and ep.name == m.group(2):
+            return ep.value
+    return None
+
+
+def _resolve(entry: str) -> Callable[[], object]:
+    module, _, attr = entry.partition(':')
+    obj = importlib.import_module(module.strip())
+    for part in attr.strip().split('.'):
+        obj = getattr(obj, part)
+    return obj
+
+
+# -- the parent's side ---------------------------------------------------------------------
+
+class ZygoteProcess:
+    """A forked child as the supervisor sees it (the parts of ``subprocess.Popen`` it
+    uses): ``pid``, ``stdout`` (text, line by line), ``poll()``, ``wait(timeout)``."""
+
+    def __init__(self, zygote: 'Zygote', pid: int, stdout):
+        self._zygote = zygote
+        self.pid = pid
+        self.stdout = stdout
+        self.returncode: int | None = None
+
+    def poll(self) -> int | None:
+        if self.returncode is None:
+            self.returncode = self._zygote._exit_code(self.pid, 0.0)
+        return self.returncode
+
+    def wait(self, timeout: float | None = None) -> int:
+        if self.returncode is None:
+            self.returncode = self._zygote._exit_code(self.pid, timeout)
+        if self.returncode is None:
+            raise subprocess.TimeoutExpired(f'pid {self.pid}', timeout)
+        return self.returncode
+
+
+class Zygote:
+    """A zygote process that has imported ``preload`` (module names), and forks children.
+
+    Args:
+        preload: modules to import once (e.g. the nodes' entry modules).
+    """
+
+    def __init__(self, preload: Sequence[str] = ()):
+        from .launcher import _child_setup
+        self.preload = list(dict.fromkeys(preload))
+        self._sock, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        self._proc = subprocess.Popen(
+            [sys.executable, '-m', 'fm_planner_bringup.zygote', *self.preload],
+            pass_fds=[theirs.fileno()], stdin=subprocess.DEVNULL,
+            env={**os.environ, FD_ENV: str(theirs.fileno())},
+            preexec_fn=functools.partial(_child_setup, None, 0))
+        theirs.close()
+        self._cond = threading.Condition()
+        self._next_id = 0
+        self._pids: dict[int, int] = {}       # request id -> pid
+        self._exits: dict[int, int] = {}      # pid -> exit status (Popen's convention)
+        self._dead: str | None = None
+        self._send_lock = threading.Lock()
+        self._reader = threading.Thread(target=self._read, name='zygote-reader', daemon=True)
+        self._reader.start()
+        #: Children forked so far.
+        self.spawned = 0
+
+    def _read(self) -> None:
+        while True:
+            try:
+                data = self._sock.recv(_MAX_MSG)
+            except OSError as e:
+                data, why = b'', repr(e)
+            else:
+                why = 'the zygote process exited'
+            if not data:
+                with self._cond:
+                    self._dead = why
+                    self._cond.notify_all()
+                return
+            msg = json.loads(data)
+            with self._cond:
+                if 'exit' in msg:
+                    self._exits[int(msg['exit'])] = int(msg['code'])
+                else:
+                    self._pids[int(msg['id'])] = int(msg['pid'])
+                self._cond.notify_all()
+
+    @property
+    def alive(self) -> bool:
+        return self._dead is None and self._proc.poll() is None
+
+    def spawn(self, cmd: Sequence[str], env: dict, cwd: str | None = None,
+              nice: int | None = None, rt_priority: int = 0,
+              timeout: float = 60.0, entry: str | None = None) -> ZygoteProcess:
+        """Fork a child that runs the console script ``cmd[0]`` (or ``entry``,
+        ``'module:function'``) with ``cmd`` as its ``sys.argv`` and ``env`` as its whole
+        environment.
+
+        Raises:
+            ZygoteError: ``cmd[0]`` is not a console script, or the zygote is gone or
+                did not answer within ``timeout`` [s] (it may still be importing)."""
+        entry = entry or console_entry(str(cmd[0]))
+        if entry is None:
+            raise ZygoteError(f'{cmd[0]} is not a setuptools console script')
+        if not self.alive:
+            raise ZygoteError(f'the zygote is gone: {self._dead or "exited"}')
+        r, w = os.pipe()
+        with self._cond:
+            self._next_id += 1
+            rid = self._next_id
+        req = {'id': rid, 'entry': entry, 'argv': [str(c) for c in cmd], 'env': dict(env),
+               'cwd': cwd or os.getcwd(), 'nice': nice, 'rt_priority': rt_priority}
+        try:
+            with self._send_lock:
+                socket.send_fds(self._sock, [json.dumps(req).encode()], [w])
+        except OSError as e:
+            os.close(r)
+            raise ZygoteError(f'the zygote is gone: {e!r}') from e
+        finally:
+            os.close(w)      # the child holds the write end now: EOF when it exits
+        with self._cond:
+            ok = self._cond.wait_for(lambda: rid in self._pids or self._dead is not None,
+                                     timeout)
+            pid = self._pids.pop(rid, None)
+        if not ok or pid is None:
+            os.close(r)
+            raise ZygoteError(f'the zygote did not fork within {timeout:.0f} s'
+                              if not ok else f'the zygote is gone: {self._dead}')
+        self.spawned += 1
+        return ZygoteProcess(self, pid, os.fdopen(r, 'r', encoding='utf-8',
+                                                  errors='replace'))
+
+    def _exit_code(self, pid: int, timeout: float | None) -> int | None:
+        with self._cond:
+            self._cond.wait_for(lambda: pid in self._exits or self._dead is not None,
+                                timeout)
+            if pid in self._exits:
+                return self._exits[pid]
+            if self._dead is not None:
+                # The zygote died without reporting it: its children got SIGTERM.
+                try:
+                    os.kill(pid, 0)
+                except ProcessLookupError:
+                    return -signal.SIGTERM
+                except PermissionError:
+                    pass
+            return None
+
+    def close(self) -> None:
+        """Stop the zygote (its children get SIGTERM: stop them first)."""
+        try:
+            self._sock.shutdown(socket.SHUT_RDWR)
+        except OSError:
+            pass
+        self._sock.close()
+        try:
+            self._proc.wait(5.0)
+        except subprocess.TimeoutExpired:
+            self._proc.kill()
+            self._proc.wait(5.0)
+
+
+# -- the zygote's side ---------------------------------------------------------------------
+
+def _child(req: dict, out_fd: int) -> Callable[[], object]:
+    """In the forked child: become the requested process; returns its main function."""
+    from .launcher import _child_setup
+    signal.set_wakeup_fd(-1)
+    signal.signal(signal.SIGCHLD, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    _child_setup(req.get('nice'), int(req.get('rt_priority') or 0))
+    os.dup2(out_fd, 1)
+    os.dup2(out_fd, 2)
+    os.close(out_fd)
+    null = os.open(os.devnull, os.O_RDONLY)
+    os.dup2(null, 0)
+    os.close(null)
+    os.chdir(req['cwd'])
+    os.environ.clear()
+    os.environ.update(req['env'])
+    sys.argv = list(req['argv'])
+    return _resolve(req['entry'])
+
+
+def _serve(sock: socket.socket) -> Callable[[], object] | None:
+    """Fork on request until the parent hangs up (None); in a child, its main function."""
+    wake_r, wake_w = os.pipe()
+    os.set_blocking(wake_w, False)
+    signal.signal(signal.SIGCHLD, lambda *_: None)   # set_wakeup_fd needs a handler
+    signal.set_wakeup_fd(wake_w)
+    children: set[int] = set()
+    while True:
+        for pid in list(children):
+            try:
+                done, status = os.waitpid(pid, os.WNOHANG)
+            except ChildProcessError:
+                done, status = pid, 0
+            if done:
+                children.discard(pid)
+                sock.send(json.dumps({'exit': pid,
+                                      'code': os.waitstatus_to_exitcode(status)}).encode())
+        try:
+            ready, _, _ = select.select([sock, wake_r], [], [])
+        except InterruptedError:
+            continue
+        if wake_r in ready:
+            os.read(wake_r, 4096)
+        if sock not in ready:
+            continue
+        data, fds, _flags, _addr = socket.recv_fds(sock, _MAX_MSG, 4)
+        if not data:
+            return None
+        req = json.loads(data)
+        pid = os.fork()
+        if pid == 0:
+            sock.close()
+            os.close(wake_r)
+            os.close(wake_w)
+            return _child(req, fds[0])
+        for fd in fds:
+            os.close(fd)
+        children.add(pid)
+        sock.send(json.dumps({'id': req['id'], 'pid': pid}).encode())
+
+
+def main(argv: list[str] | None = None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    sock = socket.socket(fileno=int(os.environ.pop(FD_ENV)))
+    signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops it (and Ctrl-C it)
+    for module in argv:
+        importlib.import_module(module)
+    child = _serve(sock)
+    # In a child: its main's return value goes to sys.exit, as in a console script.
+    return 0 if child is None else child()
+
+
+if __name__ == '__main__':
+    sys.exit(main())

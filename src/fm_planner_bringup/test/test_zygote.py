@@ -1,0 +1,109 @@
+"""Children forked from a zygote behave as exec'd ones (arguments, environment, working
+directory, output, process group, exit status, signals), and a dead zygote falls back."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+
+import pytest
+
+from fm_planner_bringup.launcher import ProcessSpec, Supervisor
+from fm_planner_bringup.mission import NODES, executable, node_modules
+from fm_planner_bringup.zygote import Zygote, ZygoteError, console_entry
+
+CHILD = textwrap.dedent('''
+    import os, signal, sys
+    def main():
+        print('argv', sys.argv[1:], 'env', os.environ.get('ZYGOTE_TEST'), 'cwd', os.getcwd(),
+              'pgid', os.getpgid(0) == os.getpid(), flush=True)
+        if 'wait' in sys.argv:
+            print('waiting', flush=True)
+            signal.pause()
+        return int(sys.argv[1])
+''')
+
+
+@pytest.fixture
+def zygote(tmp_path, monkeypatch):
+    (tmp_path / 'zygote_child.py').write_text(CHILD)
+    monkeypatch.setenv('PYTHONPATH', os.pathsep.join(
+        [str(tmp_path)] + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]))
+    z = Zygote(['zygote_child'])
+    yield z
+    z.close()
+
+
+def test_console_entry_of_the_node_executables(tmp_path):
+    assert console_entry(str(executable(*NODES['executor']))) == \
+        'fm_planner_exec.executor_node:main'
+    shell = tmp_path / 'run.sh'
+    shell.write_text('#!/bin/sh\necho hi\n')
+    assert console_entry(str(shell)) is None
+    assert console_entry(str(tmp_path / 'missing')) is None
+    assert 'fm_planner_sim.vehicle' in node_modules(['vehicle'])
+
+
+def test_child_gets_argv_env_cwd_and_its_exit_status(zygote, tmp_path):
+    work = tmp_path / 'work'
+    work.mkdir()
+    p = zygote.spawn(['child', '3', 'x'], {**os.environ, 'ZYGOTE_TEST': 'yes'}, cwd=str(work),
+                     entry='zygote_child:main')
+    out = p.stdout.read()
+    assert p.wait(30.0) == 3
+    assert f"argv ['3', 'x'] env yes cwd {work} pgid True" in out
+    p2 = zygote.spawn(['child', '0'], dict(os.environ), entry='zygote_child:main')
+    assert 'env None' in p2.stdout.read()      # the environment is the request's only
+    assert p2.wait(30.0) == 0
+    assert zygote.spawned == 2
+
+
+def test_sigint_ends_a_child_as_it_ends_an_exec_d_python(zygote, tmp_path):
+    (tmp_path / 'run_child.py').write_text(
+        'import sys; sys.path.insert(0, %r); import zygote_child; '
+        'sys.argv[0] = "child"; sys.exit(zygote_child.main())' % str(tmp_path))
+    codes = []
+    for forked in (True, False):
+        if forked:
+            p = zygote.spawn(['child', '0', 'wait'], dict(os.environ), entry='zygote_child:main')
+        else:
+            p = subprocess.Popen([sys.executable, str(tmp_path / 'run_child.py'), '0', 'wait'],
+                                 stdout=subprocess.PIPE, text=True, start_new_session=True)
+        for line in p.stdout:
+            if line.startswith('waiting'):
+                break
+        assert p.poll() is None
+        os.killpg(p.pid, signal.SIGINT)
+        codes.append(p.wait(30.0))
+        p.stdout.close()
+    assert codes[0] == codes[1] != 0
+
+
+def test_a_dead_zygote_refuses_and_the_supervisor_starts_anew(zygote, tmp_path):
+    zygote._proc.kill()
+    zygote._proc.wait(10.0)
+    with pytest.raises(ZygoteError):
+        zygote.spawn(['child', '0'], dict(os.environ), entry='zygote_child:main', timeout=5.0)
+    assert not zygote.alive
+    script = tmp_path / 'hello.sh'
+    script.write_text('#!/bin/sh\necho hello from exec\n')
+    script.chmod(0o755)
+    sup = Supervisor(tmp_path / 'logs', echo=None, zygote=zygote)
+    proc = sup.start(ProcessSpec('hello', [str(script)], required=False))
+    assert proc.wait(30.0) == 0
+    assert sup.stop_all()['hello'] == 0
+    assert 'hello from exec' in (tmp_path / 'logs' / 'hello.log').read_text()
+
+
+def test_supervisor_forks_a_node_console_script(zygote, tmp_path):
+    from fm_planner_bringup.zygote import ZygoteProcess
+    sup = Supervisor(tmp_path / 'logs', echo=None, zygote=zygote)
+    proc = sup.start(ProcessSpec('vehicle', [str(executable(*NODES['vehicle'])), '--help'],
+                                 required=False))
+    assert isinstance(proc, ZygoteProcess)
+    assert proc.wait(60.0) == 0
+    assert sup.stop_all()['vehicle'] == 0
+    assert 'usage:' in (tmp_path / 'logs' / 'vehicle.log').read_text()
