@@ -137,6 +137,8 @@ LOCKSTEP_POSE_RATE_HZ = 10.0
 #: rate [Hz] (their deadlines and timeouts are seconds long; /clock itself goes at every
 #: control tick, and each message wakes each node on it).
 LOCKSTEP_COARSE_CLOCK_HZ = 5.0
+#: Lockstep: /clock's rate [Hz] before the executor's first ack (see build_processes).
+LOCKSTEP_CLOCK_RATE_HZ = 50.0
 #: executor/state's periodic rate [Hz] there (else 10): every change of state or hold is
 #: published at once anyway; the planner and the runner wake for each message.
 LOCKSTEP_STATE_RATE_HZ = 2.0
@@ -203,7 +205,11 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     if opt.slow_poses:
         sim_yaml['ros'] = {'pose_rate_hz': LOCKSTEP_POSE_RATE_HZ}
     if opt.lockstep:
-        sim_yaml.setdefault('ros', {})['coarse_clock_rate_hz'] = LOCKSTEP_COARSE_CLOCK_HZ
+        # After the executor's first ack /clock goes out where the simulator waits for a
+        # tick; before it, at clock_rate_hz (250 by default), every message a wake of
+        # every node on /clock: 50 Hz keeps the first tick within 20 ms of its time.
+        sim_yaml.setdefault('ros', {}).update(coarse_clock_rate_hz=LOCKSTEP_COARSE_CLOCK_HZ,
+                                              clock_rate_hz=LOCKSTEP_CLOCK_RATE_HZ)
     sim_cfg.write_text(yaml.safe_dump(sim_yaml))
     common = {'use_sim_time': use_sim_time}
     # Lockstep processes wake for every control tick: no default QoS event handlers in

@@ -67,6 +67,10 @@ from .offboard import OffboardConfig, OffboardController, State
 from .safety import Geofence, PathRejected, check_path_fresh
 from .safety_monitor import PERCEPTION_MODES, CameraFrustum, MonitorConfig, SafetyMonitor
 
+#: Lockstep: states in which the vehicle is on the ground and the executor only waits
+#: (``lockstep_idle_period``).
+_GROUND_STATES = (State.CONNECTING, State.IDLE, State.LANDED)
+
 #: A link timeout at or below PX4's heartbeat period reports LINK_LOST whenever one beat
 #: is late [s].
 HEARTBEAT_PERIOD = px4.HEARTBEAT_PERIOD
@@ -89,6 +93,11 @@ PARAMS = (
               'after every control tick tell the simulator (MAVLink SYSTEM_TIME) the sim time '
               'of the next one, so sim time never runs past a tick this node has not made',
               read_only=True),
+    ParamSpec('lockstep_idle_period', 0.5, 'lockstep: on the ground with nothing to stream '
+              '(waiting for the link or a path, or landed) the next tick comes this much sim '
+              'time later [s] instead of one setpoint period (0: every period). Sim time '
+              'does not wait for ticks that decide nothing; take-off is at most this late '
+              '(ACT counts from take-off)', 0.0, 5.0, read_only=True),
     ParamSpec('spin_threads', 1, 'threads spinning the node (lockstep: always 1, callbacks in '
               'arrival order, deterministic). 1 by default: on PX4 SITL at 200 Hz one thread '
               'sent 199.9 Hz (p99 interval 6.8 ms), four 67.5 Hz (rclpy\'s multi-threaded '
@@ -302,6 +311,9 @@ class ExecutorNode(FmpNode):
                 (1.0 / p['pose_rate_hz'], self._on_pose_timer))]
             for t in self._ticks:
                 t[1] = t[0]
+            #: Setpoint periods per tick while idle on the ground (lockstep_idle_period).
+            self._idle_ticks = max(1, math.ceil(p['lockstep_idle_period'] / self._period
+                                                - 1e-9))
             self._tick_jump = self.get_clock().create_jump_callback(
                 JumpThreshold(min_forward=Duration(nanoseconds=1), min_backward=None,
                               on_clock_change=False),
@@ -475,7 +487,11 @@ class ExecutorNode(FmpNode):
         if self.lockstep:
             # The tick's commands and setpoint are on the wire: let sim time run up to
             # the next tick (rcl already scheduled it when this callback began).
-            self.link.send_lockstep_ack(self._ticks[0][1] * 1e-9)
+            tick = self._ticks[0]
+            if (out.state in _GROUND_STATES and out.setpoint is None and not out.commands
+                    and self._idle_ticks > 1):
+                tick[1] += (self._idle_ticks - 1) * tick[0]
+            self.link.send_lockstep_ack(tick[1] * 1e-9)
         for level, text in out.logs:
             self._link_log(level, text)
         with self._lock:
