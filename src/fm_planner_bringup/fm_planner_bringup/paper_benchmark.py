@@ -378,9 +378,28 @@ def _stop_zygote() -> None:
         _ZYGOTE = None
 
 
+#: A mission that could not start because a port it was given was taken meanwhile
+#: (another process bound it between the runner's pick and the node's bind: 1 in 48
+#: missions of a two-worker run) is flown again, at most this many more times.
+START_RETRIES = 2
+
+
+def start_failed(r: dict) -> bool:
+    """Whether a mission result is a start-up failure of the harness (a port taken),
+    not an outcome of the flight: nothing flew (no ACT) and a process exited saying so."""
+    act = r.get('ACT')
+    flew = isinstance(act, (int, float)) and math.isfinite(act) and act > 0
+    return (r.get('outcome') == 'ERROR' and 'Address already in use' in r.get('reason', '')
+            and not flew)
+
+
 def fly(cell: Cell, args, out: Path, prov: dict) -> dict:
-    r = run_mission(mission_options(cell, args, out), kept_planner=_kept_planner(args, out),
-                    zygote=_zygote(args))
+    for attempt in range(START_RETRIES + 1):
+        r = run_mission(mission_options(cell, args, out),
+                        kept_planner=_kept_planner(args, out), zygote=_zygote(args))
+        if not start_failed(r):
+            break
+    r['start_retries'] = attempt
     r.update(key=cell.key, table=cell.table, trial=cell.trial,
              autopilot=getattr(args, 'autopilot', 'sim'), **prov)
     return r

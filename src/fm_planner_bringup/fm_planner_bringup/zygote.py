@@ -250,7 +250,18 @@ def _child(req: dict, out_fd: int) -> Callable[[], object]:
     os.environ.clear()
     os.environ.update(req['env'])
     sys.argv = list(req['argv'])
+    _set_name(os.path.basename(sys.argv[0]))
     return _resolve(req['entry'])
+
+
+def _set_name(name: str) -> None:
+    """The process's name as ``top`` and ``ps -o comm`` show it (``PR_SET_NAME``, 15
+    bytes); its command line stays the zygote's."""
+    try:
+        import ctypes
+        ctypes.CDLL('libc.so.6', use_errno=True).prctl(15, name.encode()[:15], 0, 0, 0)
+    except (OSError, AttributeError):
+        pass
 
 
 def _serve(sock: socket.socket) -> Callable[[], object] | None:

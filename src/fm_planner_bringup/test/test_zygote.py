@@ -20,6 +20,7 @@ CHILD = textwrap.dedent('''
     def main():
         print('argv', sys.argv[1:], 'env', os.environ.get('ZYGOTE_TEST'), 'cwd', os.getcwd(),
               'pgid', os.getpgid(0) == os.getpid(), flush=True)
+        print('name', open('/proc/self/comm').read().strip(), flush=True)
         if 'wait' in sys.argv:
             print('waiting', flush=True)
             signal.pause()
@@ -55,6 +56,7 @@ def test_child_gets_argv_env_cwd_and_its_exit_status(zygote, tmp_path):
     out = p.stdout.read()
     assert p.wait(30.0) == 3
     assert f"argv ['3', 'x'] env yes cwd {work} pgid True" in out
+    assert 'name child' in out       # as top and ps -o comm show it
     p2 = zygote.spawn(['child', '0'], dict(os.environ), entry='zygote_child:main')
     assert 'env None' in p2.stdout.read()      # the environment is the request's only
     assert p2.wait(30.0) == 0
