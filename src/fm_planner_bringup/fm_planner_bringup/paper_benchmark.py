@@ -295,8 +295,7 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
             for cell in cells:
                 yield cell, fly_one(cell, args, out, prov)
         finally:
-            _stop_kept_planner()
-            _stop_zygote()
+            _stop_per_worker()
         return
     import concurrent.futures as cf
     import multiprocessing
@@ -330,52 +329,48 @@ def fly_all(cells: list, args, out: Path, prov: dict, fly_one=None, workers=None
                     proc.join(5.0)
 
 
-#: This process's kept planner (one per worker process; see :mod:`.kept_planner`).
-_KEPT: KeptPlanner | None = None
+#: What this process (a worker) keeps across its missions, one of each kind: its
+#: planner process (see :mod:`.kept_planner`) and its zygote (see :mod:`.zygote`).
+_PER_WORKER: dict = {}
+
+
+def _per_worker(kind: str, make):
+    got = _PER_WORKER.get(kind)
+    if got is None:
+        if not _PER_WORKER:
+            atexit.register(_stop_per_worker)   # a pool worker's, when the pool ends
+        got = _PER_WORKER[kind] = make()
+    return got
+
+
+def _stop_per_worker(kind: str | None = None) -> None:
+    """Stop what the worker keeps (``kind``: only that)."""
+    for k in ([kind] if kind else list(_PER_WORKER)):
+        got = _PER_WORKER.pop(k, None)
+        if got is not None:
+            got.stop()
 
 
 def _kept_planner(args, out: Path) -> KeptPlanner | None:
-    global _KEPT
     if getattr(args, 'fresh_planner', False):
         return None
-    if _KEPT is None:
-        _KEPT = KeptPlanner(out / 'runs' / 'kept_planner' / f'worker_{os.getpid()}')
-        atexit.register(_stop_kept_planner)   # a pool worker's, when the pool ends
-    return _KEPT
-
-
-def _stop_kept_planner() -> None:
-    global _KEPT
-    if _KEPT is not None:
-        _KEPT.stop()
-        _KEPT = None
-
-
-#: This process's zygote (one per worker process; see :mod:`.zygote`).
-_ZYGOTE = None
+    return _per_worker('planner', lambda: KeptPlanner(
+        out / 'runs' / 'kept_planner' / f'worker_{os.getpid()}'))
 
 
 def _zygote(args):
-    """The worker's zygote (None with ``--fresh-processes``, or when it died: exec)."""
-    global _ZYGOTE
+    """The worker's zygote (None with ``--fresh-processes``: exec); a new one when the
+    last died."""
     if getattr(args, 'fresh_processes', False):
         return None
-    if _ZYGOTE is not None and not _ZYGOTE.alive:
-        _stop_zygote()
-    if _ZYGOTE is None:
-        from .mission import node_modules
-        from .zygote import Zygote
-        # Not the planner's: the worker keeps one planner process (see _kept_planner).
-        _ZYGOTE = Zygote(node_modules([n for n in NODES if n != 'planner']))
-        atexit.register(_stop_zygote)
-    return _ZYGOTE
-
-
-def _stop_zygote() -> None:
-    global _ZYGOTE
-    if _ZYGOTE is not None:
-        _ZYGOTE.close()
-        _ZYGOTE = None
+    z = _PER_WORKER.get('zygote')
+    if z is not None and not z.alive:
+        _stop_per_worker('zygote')
+    from .mission import node_modules
+    from .zygote import Zygote
+    # Not the planner's module: the worker keeps one planner process (_kept_planner).
+    return _per_worker('zygote', lambda: Zygote(
+        node_modules([n for n in NODES if n != 'planner'])))
 
 
 #: A mission that could not start because a port it was given was taken meanwhile

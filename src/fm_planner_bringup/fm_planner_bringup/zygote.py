@@ -38,7 +38,6 @@ import socket
 import subprocess
 import sys
 import threading
-from pathlib import Path
 from typing import Callable, Sequence
 
 #: Where the zygote finds its end of the socket pair (the parent sets it).
@@ -216,7 +215,7 @@ class Zygote:
                     pass
             return None
 
-    def close(self) -> None:
+    def stop(self) -> None:
         """Stop the zygote (its children get SIGTERM: stop them first)."""
         try:
             self._sock.shutdown(socket.SHUT_RDWR)

@@ -35,7 +35,7 @@ def zygote(tmp_path, monkeypatch):
         [str(tmp_path)] + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]))
     z = Zygote(['zygote_child'])
     yield z
-    z.close()
+    z.stop()
 
 
 def test_console_entry_of_the_node_executables(tmp_path):
