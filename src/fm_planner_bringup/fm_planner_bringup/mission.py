@@ -173,8 +173,7 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
         per_node['executor']['lockstep'] = True
         if opt.slow_poses:
             per_node['executor']['pose_rate_hz'] = LOCKSTEP_POSE_RATE_HZ
-            if os.environ.get('FMP_STX') != '0':
-                per_node['executor']['state_rate_hz'] = LOCKSTEP_STATE_RATE_HZ
+            per_node['executor']['state_rate_hz'] = LOCKSTEP_STATE_RATE_HZ
     if opt.obstacles == 'ground_truth':
         # Known obstacles, not a camera's partial view: nothing stays unseen.
         per_node['executor']['perception'] = 'known_map'

@@ -235,7 +235,8 @@ def test_the_header_adds_up_the_runs_that_flew_the_tables(tmp_path):
 def test_a_mission_that_could_not_start_for_a_taken_port_is_a_harness_failure():
     """Only a start-up failure for a taken port, before anything flew, is flown again."""
     from fm_planner_bringup.paper_benchmark import start_failed
-    taken = "process 'vehicle' exited with code 2; last output:\n    vehicle: [Errno 98] Address already in use"
+    taken = ("process 'vehicle' exited with code 2; last output:\n"
+             "    vehicle: [Errno 98] Address already in use")
     assert start_failed({'outcome': 'ERROR', 'reason': taken, 'ACT': float('nan')})
     assert not start_failed({'outcome': 'ERROR', 'reason': taken, 'ACT': 12.5})
     assert not start_failed({'outcome': 'ERROR', 'reason': 'process exited with code 1',

@@ -27,9 +27,10 @@ Services: ``executor/start``, ``executor/land`` (std_srvs/Trigger).
 The setpoint stream runs on its own timer in its own callback group; path handling,
 state publishing and mocap forwarding run in other groups, and MAVLink I/O in the link's
 threads. In lockstep the setpoint tick and the state and pose publications run where
-``/clock`` advances sim time instead (one wake per tick). The node spins on one thread by default (``spin_threads``): every callback is
-short, and rclpy's multi-threaded executor cost more than it gave (on PX4 SITL at 200 Hz:
-67.5 Hz sent with 4 threads, 199.9 Hz with one).
+``/clock`` advances sim time instead (one wake per tick). The node spins on one thread by
+default (``spin_threads``): every callback is short, and rclpy's multi-threaded executor
+cost more than it gave (on PX4 SITL at 200 Hz: 67.5 Hz sent with 4 threads, 199.9 Hz with
+one).
 """
 
 from __future__ import annotations

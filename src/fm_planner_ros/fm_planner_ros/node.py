@@ -45,7 +45,7 @@ class FmpNode(Node):
                  parameter_services: bool | None = None, **kwargs):
         self._fmp_qos_events = (qos_events_from_env() if qos_event_warnings is None
                                 else bool(qos_event_warnings))
-        if not self._fmp_qos_events and os.environ.get('FMP_LEANX') != '0':
+        if not self._fmp_qos_events:
             # A lean node (lockstep): no parameter services (six of them) and no
             # ~/get_type_description unless asked for (``parameter_services=True``, e.g.
             # the kept planner is set through them). Every service is one more entity the
