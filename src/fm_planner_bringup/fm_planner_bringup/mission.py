@@ -581,16 +581,18 @@ def new_run_dir(out: Path) -> Path:
     raise RuntimeError(f'no free run directory under {out}')
 
 
-def node_modules(names=None) -> list[str]:
-    """The entry modules of the mission's node executables (``names``: of these nodes;
-    default all), for a :class:`~fm_planner_bringup.zygote.Zygote` to import once."""
-    from .zygote import console_entry
-    out = []
-    for name in (NODES if names is None else names):
-        entry = console_entry(str(executable(*NODES[name])))
-        if entry is not None:
-            out.append(entry.partition(':')[0])
-    return out
+#: What a benchmark worker's zygote imports once for the missions' node processes (see
+#: zygote.py): their modules and heavy dependencies that start no thread. Not rclpy, nor
+#: the node modules that import it: loading its middleware library starts two threads,
+#: and a fork keeps only the forking one (the zygote refuses to fork with more).
+ZYGOTE_PRELOAD = (
+    'fm_planner_sim.vehicle', 'fm_planner_sim.camera', 'fm_planner_exec.mavlink_link',
+    'fm_planner_exec.offboard', 'fm_planner_exec.safety_monitor',
+    'fm_planner_exec.local_frame', 'fm_planner_exec.safety', 'fm_planner_exec.mocap',
+    'fm_planner_vision.pipeline', 'fm_planner_vision.depth_detector',
+    'fm_planner_vision.tracking', 'fm_planner_vision.sync', 'cv2',
+    'geometry_msgs.msg', 'nav_msgs.msg', 'sensor_msgs.msg', 'std_msgs.msg',
+    'std_srvs.srv', 'rosgraph_msgs.msg', 'fm_planner_msgs.msg')
 
 
 def _kept_planner_spec(specs: list[ProcessSpec], info: dict):

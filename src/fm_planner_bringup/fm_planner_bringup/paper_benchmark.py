@@ -49,7 +49,7 @@ from fm_planner_core.provenance import git_commit  # noqa: F401 (re-exported)
 
 from fm_planner_ros.runtime import ensure_ros_domain
 from .kept_planner import KeptPlanner
-from .mission import NODES, MissionOptions, run_mission
+from .mission import MissionOptions, run_mission
 
 PLANNERS = ('llm_local', 'astar', 'rrt', 'greedy', 'visibility')
 RATES = (20, 30, 40, 50, 60, 100, 200)
@@ -366,11 +366,9 @@ def _zygote(args):
     z = _PER_WORKER.get('zygote')
     if z is not None and not z.alive:
         _stop_per_worker('zygote')
-    from .mission import node_modules
+    from .mission import ZYGOTE_PRELOAD
     from .zygote import Zygote
-    # Not the planner's module: the worker keeps one planner process (_kept_planner).
-    return _per_worker('zygote', lambda: Zygote(
-        node_modules([n for n in NODES if n != 'planner'])))
+    return _per_worker('zygote', lambda: Zygote(ZYGOTE_PRELOAD))
 
 
 #: A mission that could not start because a port it was given was taken meanwhile

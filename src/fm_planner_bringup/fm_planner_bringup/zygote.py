@@ -4,13 +4,14 @@ A lockstep benchmark mission costs a few CPU seconds, and a fresh Python process
 0.4-0.7 of them importing rclpy, numpy, pymavlink and its node module before its node
 exists (``python -X importtime``: the executor 0.64 s, the simulator 0.44 s on the 2-core
 dev machine); a mission starts at least two such processes. A benchmark worker therefore
-starts one :class:`Zygote` that imports the mission's node modules once, and the
+starts one :class:`Zygote` that imports the nodes' thread-free modules once
+(``mission.ZYGOTE_PRELOAD``: pymavlink, numpy, the messages, the pure cores), and the
 supervisor (:class:`~fm_planner_bringup.launcher.Supervisor`) has every node process of
 every later mission forked from it instead of started with ``exec``.
 
 Each child is still a process of its own, as with ``exec``: its own PID and process group,
-its own DDS participant (rclpy is imported in the zygote but never initialised there, so
-no middleware thread or socket exists when it forks), the spec's command line in
+its own DDS participant (the zygote never imports rclpy: loading its middleware library
+starts threads, and the zygote forks only while it has one thread, see :func:`main`), the spec's command line in
 ``sys.argv``, its environment and working directory, stdout and stderr into a pipe the
 supervisor reads, its exit status as ``subprocess.Popen`` reports it (negative: killed by
 that signal), and a normal interpreter exit (atexit handlers, non-daemon threads joined).
@@ -116,10 +117,13 @@ class Zygote:
         from .launcher import _child_setup
         self.preload = list(dict.fromkeys(preload))
         self._sock, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_SEQPACKET)
+        # numpy's OpenBLAS starts its worker threads when it loads unless told to use
+        # one: the zygote must stay single-threaded (see main). Its children inherit
+        # single-threaded BLAS (their arrays are a few numbers, or image-wide elementwise).
         self._proc = subprocess.Popen(
             [sys.executable, '-m', 'fm_planner_bringup.zygote', *self.preload],
             pass_fds=[theirs.fileno()], stdin=subprocess.DEVNULL,
-            env={**os.environ, FD_ENV: str(theirs.fileno())},
+            env={**os.environ, FD_ENV: str(theirs.fileno()), 'OPENBLAS_NUM_THREADS': '1'},
             preexec_fn=functools.partial(_child_setup, None, 0))
         theirs.close()
         self._cond = threading.Condition()
@@ -304,12 +308,27 @@ def _serve(sock: socket.socket) -> Callable[[], object] | None:
         sock.send(json.dumps({'id': req['id'], 'pid': pid}).encode())
 
 
+def threads() -> int:
+    """This process's thread count (Linux: /proc; 1 where it cannot be read)."""
+    try:
+        return len(os.listdir('/proc/self/task'))
+    except OSError:
+        return 1
+
+
 def main(argv: list[str] | None = None):
     argv = list(sys.argv[1:] if argv is None else argv)
     sock = socket.socket(fileno=int(os.environ.pop(FD_ENV)))
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops it (and Ctrl-C it)
     for module in argv:
         importlib.import_module(module)
+    n = threads()
+    if n > 1:
+        # A fork keeps only the forking thread: what the others held (a lock, a queue
+        # they serve) would be lost in every child. The parent execs instead.
+        print(f'zygote: {n} threads after importing {argv} (one of them starts threads, '
+              f'e.g. rclpy\'s middleware): not forking', file=sys.stderr, flush=True)
+        return 3
     child = _serve(sock)
     # In a child: its main's return value goes to sys.exit, as in a console script.
     return 0 if child is None else child()

@@ -12,7 +12,7 @@ import textwrap
 import pytest
 
 from fm_planner_bringup.launcher import ProcessSpec, Supervisor
-from fm_planner_bringup.mission import NODES, executable, node_modules
+from fm_planner_bringup.mission import NODES, ZYGOTE_PRELOAD, executable
 from fm_planner_bringup.zygote import Zygote, ZygoteError, console_entry
 
 CHILD = textwrap.dedent('''
@@ -45,7 +45,6 @@ def test_console_entry_of_the_node_executables(tmp_path):
     shell.write_text('#!/bin/sh\necho hi\n')
     assert console_entry(str(shell)) is None
     assert console_entry(str(tmp_path / 'missing')) is None
-    assert 'fm_planner_sim.vehicle' in node_modules(['vehicle'])
 
 
 def test_child_gets_argv_env_cwd_and_its_exit_status(zygote, tmp_path):
@@ -109,3 +108,23 @@ def test_supervisor_forks_a_node_console_script(zygote, tmp_path):
     assert proc.wait(60.0) == 0
     assert sup.stop_all()['vehicle'] == 0
     assert 'usage:' in (tmp_path / 'logs' / 'vehicle.log').read_text()
+
+
+def test_the_preload_leaves_the_zygote_single_threaded_and_rclpy_refused(tmp_path):
+    """The zygote forks only with one thread: the benchmark's preload keeps it so; one
+    that imports rclpy (its middleware starts threads) is refused, and spawns fail (the
+    supervisor then execs)."""
+    z = Zygote(ZYGOTE_PRELOAD)
+    try:
+        p = z.spawn(['child'], dict(os.environ), entry='os:getpid', timeout=120.0)
+        p.wait(60.0)
+        assert z.alive and z.spawned == 1
+    finally:
+        z.stop()
+    z = Zygote(['rclpy'])
+    try:
+        with pytest.raises(ZygoteError):
+            z.spawn(['child'], dict(os.environ), entry='os:getpid', timeout=120.0)
+        assert z._proc.wait(60.0) == 3
+    finally:
+        z.stop()
