@@ -181,8 +181,11 @@ class Zygote:
         with self._cond:
             self._next_id += 1
             rid = self._next_id
+        # An exec'd child inherits an ignored SIGINT (Python keeps it ignored), else
+        # Python installs its KeyboardInterrupt handler: the same for a forked one.
         req = {'id': rid, 'entry': entry, 'argv': [str(c) for c in cmd], 'env': dict(env),
-               'cwd': cwd or os.getcwd(), 'nice': nice, 'rt_priority': rt_priority}
+               'cwd': cwd or os.getcwd(), 'nice': nice, 'rt_priority': rt_priority,
+               'sigint_ignored': signal.getsignal(signal.SIGINT) is signal.SIG_IGN}
         try:
             with self._send_lock:
                 socket.send_fds(self._sock, [json.dumps(req).encode()], [w])
@@ -240,7 +243,8 @@ def _child(req: dict, out_fd: int) -> Callable[[], object]:
     from .launcher import _child_setup
     signal.set_wakeup_fd(-1)
     signal.signal(signal.SIGCHLD, signal.SIG_DFL)
-    signal.signal(signal.SIGINT, signal.default_int_handler)
+    signal.signal(signal.SIGINT, signal.SIG_IGN if req.get('sigint_ignored')
+                  else signal.default_int_handler)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     _child_setup(req.get('nice'), int(req.get('rt_priority') or 0))
     os.dup2(out_fd, 1)

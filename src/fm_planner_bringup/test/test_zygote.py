@@ -62,25 +62,45 @@ def test_child_gets_argv_env_cwd_and_its_exit_status(zygote, tmp_path):
     assert zygote.spawned == 2
 
 
-def test_sigint_ends_a_child_as_it_ends_an_exec_d_python(zygote, tmp_path):
+def _sigint_ignored(pid: int) -> bool:
+    """Whether process ``pid`` ignores SIGINT (its SigIgn mask in /proc)."""
+    for line in open(f'/proc/{pid}/status'):
+        if line.startswith('SigIgn:'):
+            return bool(int(line.split()[1], 16) >> (signal.SIGINT - 1) & 1)
+    raise AssertionError('no SigIgn line')
+
+
+@pytest.mark.parametrize('ignored', [False, True])
+def test_sigint_ends_a_child_as_it_ends_an_exec_d_python(zygote, tmp_path, ignored):
+    """A child ends on SIGINT as an exec'd Python does, or ignores it as one does when
+    its parent ignores SIGINT (then SIGTERM ends both)."""
     (tmp_path / 'run_child.py').write_text(
         'import sys; sys.path.insert(0, %r); import zygote_child; '
         'sys.argv[0] = "child"; sys.exit(zygote_child.main())' % str(tmp_path))
+    before = signal.signal(signal.SIGINT, signal.SIG_IGN if ignored
+                           else signal.default_int_handler)
     codes = []
-    for forked in (True, False):
-        if forked:
-            p = zygote.spawn(['child', '0', 'wait'], dict(os.environ), entry='zygote_child:main')
-        else:
-            p = subprocess.Popen([sys.executable, str(tmp_path / 'run_child.py'), '0', 'wait'],
-                                 stdout=subprocess.PIPE, text=True, start_new_session=True)
-        for line in p.stdout:
-            if line.startswith('waiting'):
-                break
-        assert p.poll() is None
-        os.killpg(p.pid, signal.SIGINT)
-        codes.append(p.wait(30.0))
-        p.stdout.close()
-    assert codes[0] == codes[1] != 0
+    try:
+        for forked in (True, False):
+            if forked:
+                p = zygote.spawn(['child', '0', 'wait'], dict(os.environ),
+                                 entry='zygote_child:main')
+            else:
+                p = subprocess.Popen([sys.executable, str(tmp_path / 'run_child.py'), '0',
+                                      'wait'], stdout=subprocess.PIPE, text=True,
+                                     start_new_session=True)
+            for line in p.stdout:
+                if line.startswith('waiting'):
+                    break
+            assert p.poll() is None
+            assert _sigint_ignored(p.pid) == ignored
+            os.killpg(p.pid, signal.SIGTERM if ignored else signal.SIGINT)
+            codes.append(p.wait(30.0))
+            p.stdout.close()
+    finally:
+        signal.signal(signal.SIGINT, before)
+    assert codes[0] == codes[1]
+    assert codes[0] == (-signal.SIGTERM if ignored else -signal.SIGINT)
 
 
 def test_a_dead_zygote_refuses_and_the_supervisor_starts_anew(zygote, tmp_path):
