@@ -42,6 +42,12 @@ runs on the shared machine::
     kill -TERM <pid>            # checkpoint and stop
     nohup nice -n 19 train <same arguments> --resume >> .../train.log 2>&1 &
 
+``--resume`` with other arguments continues the same state under them: other
+``--stream-*`` options change the data mix from the next batch on (a curriculum: the
+stream continues at its saved seed), and a larger ``--max-minutes`` / ``--max-steps``
+stretches the schedule (the learning rate is that of the new, smaller fraction of the
+run), which is how a finished run is trained further.
+
 Progress: a tqdm bar on a terminal, else a line per ``--log-seconds`` (step, loss,
 learning rate, minutes, validation loss when measured).
 
