@@ -175,6 +175,12 @@ class Supervisor:
     def names(self) -> list[str]:
         return [r.spec.name for r in self._running]
 
+    def started_how(self) -> dict[str, str]:
+        """How each process was started: 'forked' (from the zygote) or 'exec'."""
+        from .zygote import ZygoteProcess
+        return {r.spec.name: 'forked' if isinstance(r.proc, ZygoteProcess) else 'exec'
+                for r in self._running}
+
     def cpu_seconds(self) -> dict[str, float]:
         """CPU time [s] (user + system, all threads, and its waited-for children) each
         process still running has used so far; call it before :meth:`stop_all`. Read from

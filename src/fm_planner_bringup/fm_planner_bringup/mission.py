@@ -621,7 +621,7 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
     one (a benchmark worker's; the result's ``planner_process`` says which).
     ``zygote`` (a :class:`~fm_planner_bringup.zygote.Zygote`): fork the mission's node
     processes from it instead of exec'ing them (a benchmark worker's: they skip their
-    imports; the result's ``processes`` says how they were started)."""
+    imports; the result's ``processes`` says how each was started)."""
     configure_dds()
     run_dir = new_run_dir(Path(opt.out_dir))
     specs, info = build_processes(opt, run_dir)
@@ -750,6 +750,7 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
             sys.stdout.write('\n')
         # Where the machine's time went (issue: faster than real time): per process.
         cpu = {**sup.cpu_seconds(), 'mission': round(time.process_time() - cpu0, 3)}
+        started = sup.started_how()
         if kept_spec is not None:
             cpu['planner'] = round(kept_planner.cpu_seconds() - kept_cpu0, 3)
             (run_dir / 'logs' / 'planner.log').write_text(kept_planner.log_since(kept_log0))
@@ -759,7 +760,8 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
     result = _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes, t_start)
     result['cpu_seconds'] = cpu
     result['planner_process'] = planner_process
-    result['processes'] = 'forked from the worker\'s zygote' if zygote is not None else 'exec'
+    # Per process, as the supervisor started it (a refused fork falls back to exec).
+    result['processes'] = started
     if monitor is not None:
         monitor.close()
     (run_dir / 'result.json').write_text(json.dumps(result, indent=2))

@@ -359,13 +359,14 @@ def _kept_planner(args, out: Path) -> KeptPlanner | None:
 
 
 def _zygote(args):
-    """The worker's zygote (None with ``--fresh-processes``: exec); a new one when the
-    last died."""
+    """The worker's zygote (None with ``--fresh-processes``, or once one died or
+    refused to fork: the worker execs from then on rather than start, and pay the
+    imports of, a new zygote for every mission)."""
     if getattr(args, 'fresh_processes', False):
         return None
     z = _PER_WORKER.get('zygote')
     if z is not None and not z.alive:
-        _stop_per_worker('zygote')
+        return None     # kept, dead: stopped with the rest when the worker ends
     from .mission import ZYGOTE_PRELOAD
     from .zygote import Zygote
     return _per_worker('zygote', lambda: Zygote(ZYGOTE_PRELOAD))

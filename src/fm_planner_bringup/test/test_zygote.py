@@ -115,6 +115,7 @@ def test_a_dead_zygote_refuses_and_the_supervisor_starts_anew(zygote, tmp_path):
     sup = Supervisor(tmp_path / 'logs', echo=None, zygote=zygote)
     proc = sup.start(ProcessSpec('hello', [str(script)], required=False))
     assert proc.wait(30.0) == 0
+    assert sup.started_how() == {'hello': 'exec'}
     assert sup.stop_all()['hello'] == 0
     assert 'hello from exec' in (tmp_path / 'logs' / 'hello.log').read_text()
 
@@ -126,6 +127,7 @@ def test_supervisor_forks_a_node_console_script(zygote, tmp_path):
                                  required=False))
     assert isinstance(proc, ZygoteProcess)
     assert proc.wait(60.0) == 0
+    assert sup.started_how() == {'vehicle': 'forked'}
     assert sup.stop_all()['vehicle'] == 0
     assert 'usage:' in (tmp_path / 'logs' / 'vehicle.log').read_text()
 
@@ -148,3 +150,20 @@ def test_the_preload_leaves_the_zygote_single_threaded_and_rclpy_refused(tmp_pat
         assert z._proc.wait(60.0) == 3
     finally:
         z.stop()
+
+
+def test_a_worker_whose_zygote_refused_execs_without_starting_another(monkeypatch):
+    """A zygote that died or refused to fork is not replaced for every mission (each new
+    one would pay the imports again): the worker execs from then on."""
+    import types
+    from fm_planner_bringup import paper_benchmark as pb
+    monkeypatch.setattr(pb, '_PER_WORKER', {})
+    refused = Zygote(['rclpy'])
+    try:
+        assert refused._proc.wait(60.0) == 3
+        pb._PER_WORKER['zygote'] = refused
+        args = types.SimpleNamespace(fresh_processes=False)
+        assert pb._zygote(args) is None and pb._zygote(args) is None
+        assert pb._PER_WORKER['zygote'] is refused
+    finally:
+        refused.stop()
