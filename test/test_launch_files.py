@@ -106,6 +106,7 @@ def test_vehicle_arguments_exist():
 def _declared_parameters(processes, pkg, exe, name, files, rclpy_context):
     """Start a node with params files and list what it declares (over DDS)."""
     from rcl_interfaces.srv import ListParameters
+    from fm_planner_ros.services import call_service
     import rclpy
     args = [executable(pkg, exe), '--ros-args']
     for f in files:
@@ -118,12 +119,10 @@ def _declared_parameters(processes, pkg, exe, name, files, rclpy_context):
         while not client.wait_for_service(timeout_sec=0.5):
             assert proc.poll() is None, f'{name} exited:\n{processes.log(proc)[-3000:]}'
             assert time.monotonic() < end, f'{name} never offered list_parameters'
-        fut = client.call_async(ListParameters.Request())
         ex = rclpy.executors.SingleThreadedExecutor(context=rclpy_context)
         ex.add_node(node)
-        ex.spin_until_future_complete(fut, timeout_sec=20.0)
-        assert fut.done(), f'{name}: list_parameters did not answer'
-        return set(fut.result().result.names)
+        res = call_service(ex, client, ListParameters.Request(), 20.0, resend_after=3.0)
+        return set(res.result.names)
     finally:
         node.destroy_node()
         processes.stop(proc)

@@ -25,6 +25,9 @@ from .launcher import ProcessFailure, ProcessSpec, Supervisor
 
 #: The planner node's name (``fm_planner_server`` ``planner``): its services.
 NODE = 'planner'
+#: How long a parameter set / reset waits for an answer before it asks again [s]: an
+#: answer can be lost on first contact (fm_planner_ros.services).
+RESEND_AFTER = 3.0
 
 
 class KeptPlannerError(RuntimeError):
@@ -161,15 +164,13 @@ class KeptPlanner:
         return self._client[2]
 
     def _call(self, client, request, timeout: float, what: str):
-        if not client.wait_for_service(timeout_sec=timeout):
-            raise KeptPlannerError(f'planner service {what} not available within '
-                                   f'{timeout:.0f} s')
-        fut = client.call_async(request)
-        self._client[3].spin_until_future_complete(fut, timeout_sec=timeout)
-        if not fut.done():
-            raise KeptPlannerError(f'planner service {what} did not answer within '
-                                   f'{timeout:.0f} s')
-        return fut.result()
+        # Parameter sets and resets are idempotent: a lost answer is asked for again.
+        from fm_planner_ros.services import ServiceError, call_service
+        try:
+            return call_service(self._client[3], client, request, timeout,
+                                resend_after=RESEND_AFTER, what=what)
+        except ServiceError as e:
+            raise KeptPlannerError(f'planner {e}') from e
 
     def _close_client(self) -> None:
         import rclpy

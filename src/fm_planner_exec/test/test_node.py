@@ -120,6 +120,7 @@ def test_runtime_parameter_changes_are_validated(processes, rclpy_context):
     import rclpy
     from rcl_interfaces.msg import Parameter as ParamMsg, ParameterType, ParameterValue
     from rcl_interfaces.srv import SetParameters
+    from fm_planner_ros.services import call_service
     ex = processes.start(executor_command(free_udp_port(), 20.0), 'executor')
     from rclpy.executors import SingleThreadedExecutor
     node = rclpy.create_node('param_client', context=rclpy_context)
@@ -132,9 +133,8 @@ def test_runtime_parameter_changes_are_validated(processes, rclpy_context):
         def set_double(name, value):
             p = ParamMsg(name=name, value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE,
                                                          double_value=value))
-            fut = cli.call_async(SetParameters.Request(parameters=[p]))
-            spinner.spin_until_future_complete(fut, timeout_sec=10.0)
-            return fut.result().results[0]
+            return call_service(spinner, cli, SetParameters.Request(parameters=[p]), 30.0,
+                                resend_after=3.0).results[0]
 
         ok = set_double('cruise_speed', 1.5)
         assert ok.successful, ok.reason

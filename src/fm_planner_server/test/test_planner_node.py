@@ -13,6 +13,7 @@ rclpy = pytest.importorskip('rclpy')
 from fm_planner_core.geometry import Box, CollisionChecker  # noqa: E402
 from fm_planner_core.scenarios import load_scenario  # noqa: E402
 from fm_planner_ros.testing import executable, wait_for  # noqa: E402
+from fm_planner_ros.services import call_service  # noqa: E402
 from fm_planner_msgs.msg import ObstacleArray, PlanReport  # noqa: E402
 from fm_planner_msgs.srv import PlanPath  # noqa: E402
 from geometry_msgs.msg import PoseStamped  # noqa: E402
@@ -41,13 +42,10 @@ class Client:
         self.plan = self.node.create_client(PlanPath, 'plan_path')
         self.params = self.node.create_client(SetParameters, 'planner/set_parameters')
 
-    def call(self, client, request, timeout=30.0):
-        # A request sent before the server is discovered is lost: wait for it first.
-        assert client.wait_for_service(timeout_sec=timeout), f'{client.srv_name} not available'
-        future = client.call_async(request)
-        self.executor.spin_until_future_complete(future, timeout_sec=timeout)
-        assert future.done(), 'service call timed out'
-        return future.result()
+    def call(self, client, request, timeout=30.0, resend_after=None):
+        """``resend_after`` [s] for idempotent services only (fm_planner_ros.services)."""
+        return call_service(self.executor, client, request, timeout,
+                            resend_after=resend_after)
 
     def spin(self, seconds):
         end = time.monotonic() + seconds
@@ -73,7 +71,8 @@ class Client:
         else:
             v.type, v.string_value = ParameterType.PARAMETER_STRING, value
         res = self.call(self.params, SetParameters.Request(parameters=[Parameter(name=name,
-                                                                                  value=v)]))
+                                                                                  value=v)]),
+                        resend_after=3.0)
         return res.results[0]
 
     def close(self):
@@ -510,7 +509,7 @@ def test_reset_gives_the_next_trial_a_planner_without_the_last_trials_path(
         obs_pub.publish(obstacles_to_msg([Box((0.0, -1.5, 0.5), id='o1')]))
         assert plan_from((0.0, 6.0, 0.5), paths)[0] == pytest.approx((0.0, 6.0, 0.5))
         reset = cl.node.create_client(Trigger, 'planner/reset')
-        r = cl.call(reset, Trigger.Request())
+        r = cl.call(reset, Trigger.Request(), resend_after=3.0)
         assert r.success and 'cleared' in r.message, r.message
         late = []
         sub = cl.node.create_subscription(Path, 'planned_path', late.append, LATCHED)

@@ -177,6 +177,7 @@ def test_bad_parameters_are_refused(processes, rclpy_context):
     import rclpy
     from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
     from rcl_interfaces.srv import SetParameters
+    from fm_planner_ros.services import call_service
     bad = processes.start([executable('fm_planner_vision', 'obstacle_detector'), '--ros-args',
                            '-p', 'backend:=yolo_onnx', '-p', 'model_path:=/nonexistent.onnx'],
                           'bad')
@@ -197,10 +198,8 @@ def test_bad_parameters_are_refused(processes, rclpy_context):
                                    double_array_value=value)
             else:
                 v = ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=value)
-            fut = cli.call_async(SetParameters.Request(
-                parameters=[Parameter(name=name, value=v)]))
-            ex.spin_until_future_complete(fut, timeout_sec=10.0)
-            return fut.result().results[0]
+            return call_service(ex, cli, SetParameters.Request(
+                parameters=[Parameter(name=name, value=v)]), 30.0, resend_after=3.0).results[0]
         assert not set_('roi', [1.0, 2.0, 3.0]).successful  # needs 6 values
         assert not set_('min_range', 9.0).successful  # >= max_range 8.0
         assert not set_('tracker_smoothing', 0.0).successful  # outside its range
