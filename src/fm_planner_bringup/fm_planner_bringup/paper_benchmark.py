@@ -43,7 +43,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from fm_planner_core.metrics import Trial, summarize
-from fm_planner_core.scenarios import load_scenario, random_scenario, save_scenario
+from fm_planner_core.scenarios import (SOLVABLE_MARK, load_scenario, save_scenario,
+                                      solvable_random_scenario)
 
 from fm_planner_core.provenance import git_commit  # noqa: F401 (re-exported)
 
@@ -98,12 +99,33 @@ def plan_cells(tables, trials: int, n_random: int, planners, out: Path) -> list[
     if 'random' in tables:
         rnd = out / 'scenarios'
         rnd.mkdir(parents=True, exist_ok=True)
-        for seed in range(n_random):
-            path = rnd / f'random_{seed}.yaml'
-            if not path.exists():
-                save_scenario(random_scenario(10_000 + seed), path)
+        for path in random_scenarios(rnd, n_random):
             cells += [Cell('random', p, str(path), 20, 0) for p in planners]
     return cells
+
+
+#: The first random scenario's seed; the k-th file draws from the seed after the
+#: (k-1)-th's, skipping seeds whose scenario has no path.
+RANDOM_SEED0 = 10_000
+
+
+def random_scenarios(folder: Path, n: int) -> list[Path]:
+    """``random_0.yaml`` .. ``random_{n-1}.yaml`` in ``folder``: solvable random scenarios
+    (``solvable_random_scenario``), drawn once and kept, so a resumed run flies the same.
+
+    A kept file that was not drawn this way (older runs drew unsolvable ones too) or that
+    does not follow its predecessor's seed is drawn again.
+    """
+    paths, prev = [], RANDOM_SEED0 - 1
+    for k in range(n):
+        path = folder / f'random_{k}.yaml'
+        sc = load_scenario(path) if path.exists() else None
+        if sc is None or SOLVABLE_MARK not in sc.description or (sc.seed or 0) <= prev:
+            sc = solvable_random_scenario(prev + 1)
+            save_scenario(sc, path)
+        prev = sc.seed
+        paths.append(path)
+    return paths
 
 
 def _jsonl(path: Path) -> list[dict]:

@@ -21,6 +21,26 @@ def test_table2_reuses_table1_trials(tmp_path):
     assert len({c.key for c in both}) == len(both)
 
 
+
+def test_random_cells_fly_solvable_scenarios_drawn_once(tmp_path):
+    from fm_planner_core.scenarios import admits_path, load_scenario, random_scenario
+    from fm_planner_core.scenarios import save_scenario
+    rnd = tmp_path / 'scenarios'
+    rnd.mkdir()
+    # An older run's file: seed 10_002 (no path) saved without the mark is drawn again.
+    save_scenario(random_scenario(10_002), rnd / 'random_2.yaml')
+    cells = pb.plan_cells(['random'], 1, 4, ('astar', 'rrt'), tmp_path)
+    assert len(cells) == 8 and {c.table for c in cells} == {'random'}
+    scens = [load_scenario(rnd / f'random_{k}.yaml') for k in range(4)]
+    seeds = [sc.seed for sc in scens]
+    assert seeds == sorted(set(seeds)) and seeds[0] == pb.RANDOM_SEED0
+    assert 10_002 not in seeds and all(admits_path(sc) for sc in scens)
+    # Kept: a second plan reads the files instead of drawing again (same content).
+    stamp = [(rnd / f'random_{k}.yaml').stat().st_mtime_ns for k in range(4)]
+    pb.plan_cells(['random'], 1, 4, ('astar',), tmp_path)
+    assert stamp == [(rnd / f'random_{k}.yaml').stat().st_mtime_ns for k in range(4)]
+
+
 def _row(cell, ok=True, act=15.0, pl=14.0):
     return {'key': cell.key, 'table': cell.table, 'planner': cell.planner,
             'scenario': cell.scenario, 'setpoint_rate_hz': cell.rate, 'trial': cell.trial,

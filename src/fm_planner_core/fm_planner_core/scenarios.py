@@ -160,3 +160,45 @@ def random_scenario(seed: int, n_obstacles: int | Sequence[int] = (2, 8),
                         obstacles=tuple(boxes), bounds=b, seed=seed,
                         description=f'seeded random scenario, {n} obstacles')
     raise RuntimeError(f'could not place {n} obstacles with free start/goal (seed {seed})')
+
+
+#: Marks a scenario drawn by :func:`solvable_random_scenario` (in its description).
+SOLVABLE_MARK = 'solvable: the visibility-graph planner found a path'
+
+
+def admits_path(scenario: Scenario, clearance: float = DEFAULT_CLEARANCE,
+                timeout: float = 10.0) -> bool:
+    """Whether a collision-free path from start to goal exists at ``clearance`` [m].
+
+    The visibility-graph planner is exact in the plane of the flight (the obstacles stand
+    on the floor and are not flown over), so a failure means no planner can succeed.
+    """
+    from .planners.visibility import VisibilityPlanner   # planners import this module's kin
+    from .planning import run_planner
+    return run_planner(VisibilityPlanner(), scenario.problem(clearance), timeout).ok
+
+
+def solvable_random_scenario(seed: int, max_skip: int = 1000,
+                             clearance: float = DEFAULT_CLEARANCE, **kw) -> Scenario:
+    """The first :func:`random_scenario` from ``seed`` upward that :func:`admits_path`.
+
+    A benchmark scenario without any path measures only how long planners take to give
+    up (every planner fails it alike), so benchmarks draw from this. Its ``seed`` is the
+    one drawn, its description says how many seeds were skipped.
+
+    Args:
+        seed: the first seed tried.
+        max_skip: how many unsolvable seeds in a row before giving up.
+        clearance: the flight's clearance from box surfaces [m].
+        **kw: passed to :func:`random_scenario`.
+    """
+    for s in range(seed, seed + max_skip + 1):
+        sc = random_scenario(s, clearance=clearance, **kw)
+        if admits_path(sc, clearance):
+            return Scenario(name=sc.name, start=sc.start, goal=sc.goal,
+                            obstacles=sc.obstacles, bounds=sc.bounds, seed=s,
+                            description=f'{sc.description}; {SOLVABLE_MARK} at clearance '
+                            f'{clearance:g} m (seeds {seed}..{s - 1} skipped: no path)'
+                            if s > seed else f'{sc.description}; {SOLVABLE_MARK} at '
+                            f'clearance {clearance:g} m')
+    raise RuntimeError(f'no solvable scenario in seeds {seed}..{seed + max_skip}')

@@ -9,8 +9,9 @@ from fm_planner_core import frames
 from fm_planner_core.geometry import CollisionChecker
 from fm_planner_core.metrics import Trial, ess, percentile, success_rate, summarize
 from fm_planner_core.scenarios import (PAPER_SCENARIOS, PHYSICAL_TASKS, Scenario,
-                                       list_scenarios, load_scenario, random_scenario,
-                                       save_scenario)
+                                       SOLVABLE_MARK, admits_path, list_scenarios,
+                                       load_scenario, random_scenario, save_scenario,
+                                       solvable_random_scenario)
 
 
 # -- metrics ---------------------------------------------------------------------------
@@ -116,3 +117,18 @@ def test_random_scenario_deterministic_and_valid():
         assert ch.point_free(sc.start) and ch.point_free(sc.goal)
         assert math.dist(sc.start, sc.goal) >= 8.0
     assert len(random_scenario(1, n_obstacles=5).obstacles) == 5
+
+
+def test_solvable_random_scenario_skips_seeds_without_a_path():
+    # Seed 10_002 walls the workspace off at 0.7 m clearance (every planner fails it);
+    # 10_003 admits a path. Both facts are checked here, not assumed.
+    walled, open_ = random_scenario(10_002), random_scenario(10_003)
+    assert not admits_path(walled) and admits_path(open_)
+    sc = solvable_random_scenario(10_002)
+    assert sc.seed == 10_003 and sc.obstacles == open_.obstacles and sc.start == open_.start
+    assert SOLVABLE_MARK in sc.description and '10002..10002 skipped' in sc.description
+    assert solvable_random_scenario(10_003).seed == 10_003
+    # A wider margin closes the gap the 0.7 m one leaves: the check uses the clearance.
+    assert not admits_path(open_, clearance=3.0)
+    with pytest.raises(RuntimeError, match='no solvable scenario'):
+        solvable_random_scenario(10_002, max_skip=0)

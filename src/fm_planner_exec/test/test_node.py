@@ -111,6 +111,7 @@ def test_mocap_is_forwarded_downsampled_to_px4(processes, rclpy_context):
         # Sleep-paced 120 Hz publishing on a busy machine runs slower: only an upper bound
         # is sharp (never more than the configured rate), the lower one is loose.
         assert rates and 15.0 <= rates[-1] <= 31.0, rates
+        assert ex.poll() is None, processes.log(ex)[-2000:]
     finally:
         obs.close()
 
