@@ -75,6 +75,13 @@ def test_every_constructor_keyword_is_in_the_schema():
             continue
         assert names <= kwargs, (pid, names - kwargs)
         assert kwargs - {'remove_loops'} <= names, (pid, kwargs - names)
+        # One default per parameter: the constructor's (for a direct create_planner)
+        # equals the schema's (the node's); llm_local's threads once differed (0 vs 1).
+        for spec in schema:
+            if spec.name in sig.parameters:
+                d = sig.parameters[spec.name].default
+                assert d is inspect.Parameter.empty or d == spec.default, \
+                    (pid, spec.name, d, spec.default)
 
 
 def test_goal_plans_and_obstacles_do_not_wait_behind_a_slow_plan():

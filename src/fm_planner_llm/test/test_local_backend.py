@@ -44,6 +44,23 @@ def test_shipped_tokenizer_one_token_per_word():
     assert tok.decode(tok.encode(text, add_special_tokens=False)) == text
 
 
+
+def test_default_is_one_torch_thread():
+    """A planner shares its cores with the flight: by default the backend runs torch on
+    one thread (torch's own default, one per core, made queries 15-50x slower on a loaded
+    2-core machine); 0 leaves torch's default alone."""
+    torch = pytest.importorskip('torch')
+    before = torch.get_num_threads()
+    try:
+        torch.set_num_threads(2)
+        create_planner('llm_local', samples=1)
+        assert torch.get_num_threads() == 1
+        torch.set_num_threads(2)
+        create_planner('llm_local', samples=1, threads=0)
+        assert torch.get_num_threads() == 2
+    finally:
+        torch.set_num_threads(before)
+
 @pytest.fixture(scope='module')
 def planner():
     pytest.importorskip('torch')

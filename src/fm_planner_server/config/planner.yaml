@@ -56,7 +56,8 @@
       max_new_tokens: 0             # 0 = 36 (dialect) / 512 (chat models)
       device: cpu                   # cpu | cuda | auto
       seed: 0
-      threads: 0                    # torch CPU threads (0 = torch default)
+      threads: 1                    # torch CPU threads (0 = torch default: one per core;
+                                    # on a loaded machine that made queries 15-50x slower)
       decoding: collision           # the mask (fm_planner_llm.constrained): syntax = grammar only |
                                     # collision = free unvisited corners, the model routes |
                                     # guided = + shortest-path progress, the mask routes

@@ -135,7 +135,7 @@ class AStarPlanner(Planner):
 
     Parameters (keyword arguments):
         cells (int, default 50): cells per axis (paper: 50).
-        cell_size (float [m], default None): square cells instead of ``cells``.
+        cell_size (float [m], default 0 = use ``cells``): square cells instead.
         connectivity (4 or 8, default 4): 8 uses the octile heuristic.
 
     Edge cost is the metric step length (cell width, height or diagonal). The
@@ -152,7 +152,7 @@ class AStarPlanner(Planner):
                   choices=(4, 8)),
     )
 
-    def __init__(self, cells: int = 50, cell_size: float | None = None,
+    def __init__(self, cells: int = 50, cell_size: float = 0.0,
                  connectivity: int = 4, **params):
         super().__init__(cells=cells, cell_size=cell_size, connectivity=connectivity, **params)
         self.cells = int(cells)
@@ -261,7 +261,7 @@ class GreedyPlanner(Planner):
         ParamSpec('seed', 0, 'seed of the random moves at local minima', 0, 2 ** 31 - 1),
     )
 
-    def __init__(self, cells: int = 50, cell_size: float | None = None,
+    def __init__(self, cells: int = 50, cell_size: float = 0.0,
                  max_steps: int = 500, seed: int = 0, remove_loops: bool = True, **params):
         super().__init__(cells=cells, cell_size=cell_size, max_steps=max_steps, seed=seed,
                          remove_loops=remove_loops, **params)

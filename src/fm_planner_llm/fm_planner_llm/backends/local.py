@@ -92,7 +92,12 @@ class LocalLLMPlanner(Planner):
         ParamSpec('device', 'cpu', "'cpu', 'cuda' or 'auto'", choices=('cpu', 'cuda', 'auto')),
         ParamSpec('seed', 0, 'torch seed, re-applied per query (reproducible plans)', 0,
                   2 ** 31 - 1),
-        ParamSpec('threads', 0, 'torch CPU threads (0 = torch default)', 0, 256),
+        # One thread by default: a planner shares its cores with the flight's nodes. With
+        # torch's default (one per core) a 0.2 s query took 3-12 s on a loaded 2-core
+        # machine (its worker threads wait for each other's descheduled peers), and the
+        # benchmark's LM missions timed out where the same query took 0.2 s alone.
+        ParamSpec('threads', 1, 'torch CPU threads (0 = torch default: one per core)', 0,
+                  256),
         ParamSpec('decoding', DEFAULT_DECODING, "dialect models, the mask "
                   "(fm_planner_llm.constrained): 'syntax' = grammar only (the model alone), "
                   "'collision' = only free, unvisited corners, goal when in sight (the "
@@ -107,7 +112,7 @@ class LocalLLMPlanner(Planner):
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
-                 seed: int = 0, threads: int = 0, decoding: str = DEFAULT_DECODING,
+                 seed: int = 0, threads: int = 1, decoding: str = DEFAULT_DECODING,
                  critique_rounds: int = 2, **params):
         super().__init__(model_path=model_path, adapter_path=adapter_path, samples=samples,
                          temperature=temperature, max_new_tokens=max_new_tokens,
