@@ -723,6 +723,7 @@ def main(argv=None) -> int:
             print(f'paper_benchmark: {exc}', file=sys.stderr)
             return 2
         t0 = time.monotonic()
+        flown = 0       # an interrupted run records what it flew, not what it planned
         with open(res_path, 'a', encoding='utf-8') as f:
             bar = tqdm(total=len(cells), desc='missions', unit='flight', file=sys.stderr)
             for cell, r in fly_all(cells, args, out, prov):
@@ -734,11 +735,12 @@ def main(argv=None) -> int:
                 results[cell.key] = r
                 f.write(json.dumps(r) + '\n')
                 f.flush()
+                flown += 1
             bar.close()
-        prov = {**prov, 'wall_time': time.monotonic() - t0, 'flown': len(cells),
+        prov = {**prov, 'wall_time': time.monotonic() - t0, 'flown': flown,
                 'workers': run_workers(args)}
-        if cells:
-            record_run(out, prov, args, len(cells), prov['wall_time'])
+        if flown:
+            record_run(out, prov, args, flown, prov['wall_time'])
     md = report(results, out, prov)
     (out / 'results.md').write_text(md + '\n')
     plots = plot_trials(results, out)
