@@ -577,7 +577,7 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
         md.append('')
     if 'random' in by:
         md += ['## Seeded random scenarios (2-8 obstacles)', '',
-               flown_by(by['random']), '',
+               flown_by(by['random']), '', _random_seeds_text(by['random']), '',
                '| planner | n | SR | ACT [s] | PL [m] | ESS |' + PLAN_COLUMNS,
                '|---|---|---|---|---|---|---|---|---|---|']
         for (p,), rows in sorted(_group(by['random'], 'planner').items()):
@@ -593,6 +593,24 @@ def report(results: dict[str, dict], out: Path, prov: dict | None = None) -> str
                for r in sorted(fails, key=lambda r: r['key'])]
         md.append('')
     return '\n'.join(md)
+
+
+def _random_seeds_text(rows) -> str:
+    """Which seeds the random rows' scenarios came from, and which were skipped."""
+    seeds = set()
+    for r in rows:
+        name = str(r.get('scenario', ''))
+        if name.startswith('random_') and name[7:].isdigit():
+            seeds.add(int(name[7:]))
+    if not seeds:
+        return ''
+    lo, hi = min(seeds), max(seeds)
+    skipped = sorted(set(range(lo, hi + 1)) - seeds)
+    return (f'{len(seeds)} scenarios from seeds {lo}..{hi}; every one admits a path '
+            f'(`solvable_random_scenario`: the visibility-graph planner, exact in the flight '
+            f'plane, finds one at the planners\' clearance). Skipped, having none: '
+            + (', '.join(str(k) for k in skipped) if skipped else 'none') + '. A scenario '
+            'without a path would only measure how long each planner takes to give up.')
 
 
 def _group(rows, *fields):

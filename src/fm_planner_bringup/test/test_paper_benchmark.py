@@ -39,6 +39,11 @@ def test_random_cells_fly_solvable_scenarios_drawn_once(tmp_path):
     stamp = [(rnd / f'random_{k}.yaml').stat().st_mtime_ns for k in range(4)]
     pb.plan_cells(['random'], 1, 4, ('astar',), tmp_path)
     assert stamp == [(rnd / f'random_{k}.yaml').stat().st_mtime_ns for k in range(4)]
+    # The report says which seeds were flown and which were skipped for having no path.
+    rows = {c.key: {**_row(c), 'scenario': load_scenario(c.scenario).name} for c in cells}
+    md = pb.report(rows, tmp_path)
+    assert f'4 scenarios from seeds 10000..{seeds[-1]}' in md
+    assert 'Skipped, having none: 10002.' in md
 
 
 def _row(cell, ok=True, act=15.0, pl=14.0):
