@@ -163,8 +163,11 @@ class Supervisor:
         assert run.proc.stdout is not None
         for line in run.proc.stdout:
             line = line.rstrip('\n')
-            run.log.write(line + '\n')
-            run.log.flush()
+            try:
+                run.log.write(line + '\n')
+                run.log.flush()
+            except ValueError:      # the log is closed: stop_all gave up on this process
+                return
             run.tail.append(line)
             del run.tail[:-40]
             if self.echo is not None and (self.echo_filter is None or self.echo_filter(line)):

@@ -87,20 +87,25 @@ class ZygoteProcess:
     """A forked child as the supervisor sees it (the parts of ``subprocess.Popen`` it
     uses): ``pid``, ``stdout`` (text, line by line), ``poll()``, ``wait(timeout)``."""
 
-    def __init__(self, zygote: 'Zygote', pid: int, stdout):
+    def __init__(self, zygote: 'Zygote', rid: int, pid: int, stdout):
         self._zygote = zygote
+        #: The zygote's id of this child: its exit is reported under it, never under the
+        #: pid, which the kernel hands out again (pid_max 32768 here: a protocol run
+        #: reused pids within the hour, and a new child looked exited with an old one's
+        #: code, was left running and flew on in the next mission's ROS domain).
+        self.rid = rid
         self.pid = pid
         self.stdout = stdout
         self.returncode: int | None = None
 
     def poll(self) -> int | None:
         if self.returncode is None:
-            self.returncode = self._zygote._exit_code(self.pid, 0.0)
+            self.returncode = self._zygote._exit_code(self.rid, self.pid, 0.0)
         return self.returncode
 
     def wait(self, timeout: float | None = None) -> int:
         if self.returncode is None:
-            self.returncode = self._zygote._exit_code(self.pid, timeout)
+            self.returncode = self._zygote._exit_code(self.rid, self.pid, timeout)
         if self.returncode is None:
             raise subprocess.TimeoutExpired(f'pid {self.pid}', timeout)
         return self.returncode
@@ -129,8 +134,9 @@ class Zygote:
         self._cond = threading.Condition()
         self._next_id = 0
         self._pids: dict[int, int] = {}       # request id -> pid
-        self._exits: dict[int, int] = {}      # pid -> exit status (Popen's convention)
+        self._exits: dict[int, int] = {}      # request id -> exit status (Popen's convention)
         self._dead: str | None = None
+        self._abandoned: set[int] = set()     # request ids spawn() gave up waiting for
         self._send_lock = threading.Lock()
         self._reader = threading.Thread(target=self._read, name='zygote-reader', daemon=True)
         self._reader.start()
@@ -153,7 +159,12 @@ class Zygote:
             msg = json.loads(data)
             with self._cond:
                 if 'exit' in msg:
-                    self._exits[int(msg['exit'])] = int(msg['code'])
+                    if int(msg['id']) in self._abandoned:
+                        self._abandoned.discard(int(msg['id']))
+                    else:
+                        self._exits[int(msg['id'])] = int(msg['code'])
+                elif int(msg['id']) in self._abandoned:
+                    _kill(int(msg['pid']))
                 else:
                     self._pids[int(msg['id'])] = int(msg['pid'])
                 self._cond.notify_all()
@@ -198,20 +209,24 @@ class Zygote:
             ok = self._cond.wait_for(lambda: rid in self._pids or self._dead is not None,
                                      timeout)
             pid = self._pids.pop(rid, None)
+            if pid is None:
+                # Given up on: if the fork comes after all, the child is killed at once
+                # (no one supervises it; it would fly on unseen).
+                self._abandoned.add(rid)
         if not ok or pid is None:
             os.close(r)
             raise ZygoteError(f'the zygote did not fork within {timeout:.0f} s'
                               if not ok else f'the zygote is gone: {self._dead}')
         self.spawned += 1
-        return ZygoteProcess(self, pid, os.fdopen(r, 'r', encoding='utf-8',
+        return ZygoteProcess(self, rid, pid, os.fdopen(r, 'r', encoding='utf-8',
                                                   errors='replace'))
 
-    def _exit_code(self, pid: int, timeout: float | None) -> int | None:
+    def _exit_code(self, rid: int, pid: int, timeout: float | None) -> int | None:
         with self._cond:
-            self._cond.wait_for(lambda: pid in self._exits or self._dead is not None,
+            self._cond.wait_for(lambda: rid in self._exits or self._dead is not None,
                                 timeout)
-            if pid in self._exits:
-                return self._exits[pid]
+            if rid in self._exits:
+                return self._exits.pop(rid)
             if self._dead is not None:
                 # The zygote died without reporting it: its children got SIGTERM.
                 try:
@@ -234,6 +249,15 @@ class Zygote:
         except subprocess.TimeoutExpired:
             self._proc.kill()
             self._proc.wait(5.0)
+
+
+def _kill(pid: int) -> None:
+    """SIGKILL a child and its process group (it may not have made its own yet)."""
+    for kill in (lambda: os.killpg(pid, signal.SIGKILL), lambda: os.kill(pid, signal.SIGKILL)):
+        try:
+            kill()
+        except (ProcessLookupError, PermissionError):
+            pass
 
 
 # -- the zygote's side ---------------------------------------------------------------------
@@ -277,16 +301,16 @@ def _serve(sock: socket.socket) -> Callable[[], object] | None:
     os.set_blocking(wake_w, False)
     signal.signal(signal.SIGCHLD, lambda *_: None)   # set_wakeup_fd needs a handler
     signal.set_wakeup_fd(wake_w)
-    children: set[int] = set()
+    children: dict[int, int] = {}    # pid -> request id (a pid is ours until reaped)
     while True:
-        for pid in list(children):
+        for pid, rid in list(children.items()):
             try:
                 done, status = os.waitpid(pid, os.WNOHANG)
             except ChildProcessError:
                 done, status = pid, 0
             if done:
-                children.discard(pid)
-                sock.send(json.dumps({'exit': pid,
+                del children[pid]
+                sock.send(json.dumps({'exit': pid, 'id': rid,
                                       'code': os.waitstatus_to_exitcode(status)}).encode())
         try:
             ready, _, _ = select.select([sock, wake_r], [], [])
@@ -308,7 +332,7 @@ def _serve(sock: socket.socket) -> Callable[[], object] | None:
             return _child(req, fds[0])
         for fd in fds:
             os.close(fd)
-        children.add(pid)
+        children[pid] = int(req['id'])
         sock.send(json.dumps({'id': req['id'], 'pid': pid}).encode())
 
 

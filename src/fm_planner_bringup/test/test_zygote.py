@@ -62,6 +62,53 @@ def test_child_gets_argv_env_cwd_and_its_exit_status(zygote, tmp_path):
     assert zygote.spawned == 2
 
 
+
+def test_a_reused_pid_never_carries_an_old_childs_exit(zygote, tmp_path):
+    """The kernel hands pids out again (pid_max 32768 here; a protocol run wrapped within
+    the hour): a child that got an exited one's pid must not look exited with its code
+    (it was then left running, unsupervised, into the next missions)."""
+    from fm_planner_bringup.zygote import ZygoteProcess
+    old = zygote.spawn(['child', '5'], dict(os.environ), entry='zygote_child:main')
+    assert old.wait(30.0) == 5
+    live = zygote.spawn(['child', '0', 'wait'], dict(os.environ), entry='zygote_child:main')
+    try:
+        assert any('waiting' in live.stdout.readline() for _ in range(3))   # it is up
+        # The live child as if the kernel had given it the old one's pid.
+        twin = ZygoteProcess(zygote, live.rid, old.pid, live.stdout)
+        assert twin.poll() is None and live.poll() is None
+    finally:
+        os.killpg(live.pid, signal.SIGTERM)
+    assert live.wait(30.0) == -signal.SIGTERM
+
+
+def test_a_child_forked_after_spawn_gave_up_is_killed(zygote, monkeypatch):
+    """A fork that comes after spawn() timed out is killed at once, not left flying."""
+    from fm_planner_bringup import zygote as zmod
+    killed = []
+
+    def kill(pid):
+        killed.append(pid)
+        os.kill(pid, signal.SIGKILL)
+    monkeypatch.setattr(zmod, '_kill', kill)
+    with pytest.raises(ZygoteError, match='did not fork within'):
+        # No fork answers within 0 s (the request has only just been sent).
+        zygote.spawn(['child', '0', 'wait'], dict(os.environ), entry='zygote_child:main',
+                     timeout=0.0)
+    assert _wait(lambda: killed, 30.0), 'the late child was not killed'
+    assert _wait(lambda: not zygote._abandoned, 30.0)   # its exit report was swallowed
+    assert zygote._exits == {}
+
+
+def _wait(pred, timeout):
+    import time
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if pred():
+            return True
+        time.sleep(0.02)
+    return pred()
+
+
 def _sigint_ignored(pid: int) -> bool:
     """Whether process ``pid`` ignores SIGINT (its SigIgn mask in /proc)."""
     for line in open(f'/proc/{pid}/status'):
