@@ -1,5 +1,6 @@
 name: random_10000
-description: seeded random scenario, 3 obstacles
+description: 'seeded random scenario, 3 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
 - -0.37
 - 6.18

@@ -1,5 +1,6 @@
 name: random_10001
-description: seeded random scenario, 5 obstacles
+description: 'seeded random scenario, 5 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
 - -0.06
 - 6.76

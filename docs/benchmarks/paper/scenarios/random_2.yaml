@@ -1,12 +1,13 @@
-name: random_10002
-description: seeded random scenario, 8 obstacles
+name: random_10003
+description: 'seeded random scenario, 4 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m (seeds 10002..10002 skipped: no path)'
 start:
-- 1.72
-- 6.82
+- -0.24
+- 6.93
 - 0.5
 goal:
-- -1.08
-- -6.83
+- -1.72
+- -6.33
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -1.25
-  - 0.54
+  - 1.19
+  - 5.48
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -2.46
-  - 1.61
+  - -1.27
+  - 0.7
   - 0.5
   size:
   - 1.0
@@ -45,8 +46,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.94
-  - -1.79
+  - -0.94
+  - -1.61
   - 0.5
   size:
   - 1.0
@@ -56,55 +57,11 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.62
-  - 3.14
+  - 1.42
+  - -4.76
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-- id: o5
-  label: box
-  confidence: 1.0
-  center:
-  - 0.95
-  - 4.53
-  - 0.5
-  size:
-  - 1.0
-  - 1.0
-  - 1.0
-- id: o6
-  label: box
-  confidence: 1.0
-  center:
-  - 1.87
-  - 0.21
-  - 0.5
-  size:
-  - 1.0
-  - 1.0
-  - 1.0
-- id: o7
-  label: box
-  confidence: 1.0
-  center:
-  - -1.16
-  - -2.37
-  - 0.5
-  size:
-  - 1.0
-  - 1.0
-  - 1.0
-- id: o8
-  label: box
-  confidence: 1.0
-  center:
-  - 0.01
-  - -0.15
-  - 0.5
-  size:
-  - 1.0
-  - 1.0
-  - 1.0
-seed: 10002
+seed: 10003

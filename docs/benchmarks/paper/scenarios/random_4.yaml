@@ -1,12 +1,13 @@
-name: random_10004
-description: seeded random scenario, 4 obstacles
+name: random_10005
+description: 'seeded random scenario, 4 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
-- 0.85
-- 5.67
+- -1.97
+- 2.0
 - 0.5
 goal:
-- 1.76
-- -6.92
+- -0.04
+- -6.6
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.99
-  - -0.44
+  - -0.86
+  - 5.24
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.68
-  - -2.16
+  - 1.17
+  - 0.2
   - 0.5
   size:
   - 1.0
@@ -45,8 +46,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 0.25
-  - -0.22
+  - -0.56
+  - 1.48
   - 0.5
   size:
   - 1.0
@@ -56,11 +57,11 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.47
   - -2.43
+  - -1.13
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-seed: 10004
+seed: 10005

@@ -1,12 +1,13 @@
-name: random_10005
-description: seeded random scenario, 4 obstacles
+name: random_10006
+description: 'seeded random scenario, 4 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
-- -1.97
-- 2.0
+- 1.25
+- 5.71
 - 0.5
 goal:
-- -0.04
-- -6.6
+- 1.27
+- -4.69
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.86
-  - 5.24
+  - 1.08
+  - -0.96
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.17
-  - 0.2
+  - -1.39
+  - -0.05
   - 0.5
   size:
   - 1.0
@@ -45,8 +46,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.56
-  - 1.48
+  - -0.3
+  - 5.05
   - 0.5
   size:
   - 1.0
@@ -56,11 +57,11 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -2.43
-  - -1.13
+  - -2.28
+  - -3.75
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-seed: 10005
+seed: 10006

@@ -1,12 +1,13 @@
-name: random_10006
-description: seeded random scenario, 4 obstacles
+name: random_10007
+description: 'seeded random scenario, 3 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
-- 1.25
-- 5.71
+- -2.58
+- 5.52
 - 0.5
 goal:
-- 1.27
-- -4.69
+- 2.43
+- -5.42
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.08
-  - -0.96
+  - -2.24
+  - -1.25
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -1.39
-  - -0.05
+  - 1.47
+  - -0.78
   - 0.5
   size:
   - 1.0
@@ -45,22 +46,11 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.3
-  - 5.05
+  - 1.28
+  - -3.05
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-- id: o4
-  label: box
-  confidence: 1.0
-  center:
-  - -2.28
-  - -3.75
-  - 0.5
-  size:
-  - 1.0
-  - 1.0
-  - 1.0
-seed: 10006
+seed: 10007

@@ -1,12 +1,13 @@
-name: random_10007
-description: seeded random scenario, 3 obstacles
+name: random_10008
+description: 'seeded random scenario, 5 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
-- -2.58
-- 5.52
+- 1.64
+- 6.81
 - 0.5
 goal:
-- 2.43
-- -5.42
+- 1.83
+- -3.97
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -2.24
-  - -1.25
+  - -0.24
+  - 1.49
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.47
-  - -0.78
+  - 1.8
+  - 4.75
   - 0.5
   size:
   - 1.0
@@ -45,11 +46,33 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.28
-  - -3.05
+  - 0.16
+  - -2.69
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-seed: 10007
+- id: o4
+  label: box
+  confidence: 1.0
+  center:
+  - 0.49
+  - -5.26
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+- id: o5
+  label: box
+  confidence: 1.0
+  center:
+  - -2.12
+  - 1.59
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+seed: 10008

@@ -1,12 +1,13 @@
-name: random_10008
-description: seeded random scenario, 5 obstacles
+name: random_10010
+description: 'seeded random scenario, 6 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m (seeds 10009..10009 skipped: no path)'
 start:
-- 1.64
-- 6.81
+- -0.66
+- 4.68
 - 0.5
 goal:
-- 1.83
-- -3.97
+- 1.19
+- -6.37
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.24
-  - 1.49
+  - -2.29
+  - 2.49
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.8
-  - 4.75
+  - 2.47
+  - 4.98
   - 0.5
   size:
   - 1.0
@@ -45,8 +46,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 0.16
-  - -2.69
+  - -0.69
+  - 1.33
   - 0.5
   size:
   - 1.0
@@ -56,8 +57,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 0.49
-  - -5.26
+  - -2.46
+  - -1.68
   - 0.5
   size:
   - 1.0
@@ -67,11 +68,22 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -2.12
-  - 1.59
+  - -0.02
+  - -0.26
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-seed: 10008
+- id: o6
+  label: box
+  confidence: 1.0
+  center:
+  - -0.08
+  - -4.78
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+seed: 10010

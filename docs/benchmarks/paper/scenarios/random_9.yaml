@@ -1,12 +1,13 @@
-name: random_10009
-description: seeded random scenario, 7 obstacles
+name: random_10011
+description: 'seeded random scenario, 7 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
 start:
-- -1.02
-- 5.44
+- -1.32
+- 5.91
 - 0.5
 goal:
-- 1.19
-- -5.95
+- 0.44
+- -6.84
 - 0.5
 bounds:
   x:
@@ -23,8 +24,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 0.31
-  - 1.14
+  - 1.83
+  - -2.16
   - 0.5
   size:
   - 1.0
@@ -34,8 +35,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.31
-  - 2.87
+  - -1.42
+  - 0.5
   - 0.5
   size:
   - 1.0
@@ -45,8 +46,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -2.41
-  - -3.1
+  - 1.01
+  - 4.86
   - 0.5
   size:
   - 1.0
@@ -56,8 +57,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - -0.46
-  - -2.83
+  - -1.89
+  - -3.38
   - 0.5
   size:
   - 1.0
@@ -67,8 +68,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.47
-  - -4.6
+  - 1.32
+  - 1.57
   - 0.5
   size:
   - 1.0
@@ -78,8 +79,8 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.79
-  - 4.56
+  - 0.84
+  - -4.31
   - 0.5
   size:
   - 1.0
@@ -89,11 +90,11 @@ obstacles:
   label: box
   confidence: 1.0
   center:
-  - 1.07
-  - -0.87
+  - -0.43
+  - 3.08
   - 0.5
   size:
   - 1.0
   - 1.0
   - 1.0
-seed: 10009
+seed: 10011

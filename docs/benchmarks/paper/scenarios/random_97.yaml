@@ -1,0 +1,45 @@
+name: random_10105
+description: 'seeded random scenario, 2 obstacles; solvable: the visibility-graph
+  planner found a path at clearance 0.7 m'
+start:
+- 0.17
+- 2.51
+- 0.5
+goal:
+- -1.59
+- -7.49
+- 0.5
+bounds:
+  x:
+  - -3.0
+  - 3.0
+  y:
+  - -8.0
+  - 8.0
+  z:
+  - 0.0
+  - 3.0
+obstacles:
+- id: o1
+  label: box
+  confidence: 1.0
+  center:
+  - 0.41
+  - 0.38
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+- id: o2
+  label: box
+  confidence: 1.0
+  center:
+  - 0.55
+  - -2.33
+  - 0.5
+  size:
+  - 1.0
+  - 1.0
+  - 1.0
+seed: 10105
