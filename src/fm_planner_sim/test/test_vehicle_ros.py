@@ -136,11 +136,17 @@ def test_coarse_clock_goes_at_its_rate_beside_clock(processes, rclpy_context, tm
         # Never faster than 5 Hz of sim time; one /clock step (4 ms) late at most, or a
         # few when the CPU lags behind the speed factor.
         assert min(gaps) >= 0.2 - 1e-6 and sum(gaps) / len(gaps) < 0.26, gaps
-        # Each is a /clock time (the same message, published on both).
-        clocks = {(m.clock.sec, m.clock.nanosec) for _, m in list(lis.got['clock'])}
-        last = lis.got['coarse'][-1][1].clock
-        assert wait_for(lambda: (last.sec, last.nanosec) in {
-            (m.clock.sec, m.clock.nanosec) for _, m in list(lis.got['clock'])}, 5.0), clocks
+        # Each is a /clock time (the same message, published on both): a whole number of
+        # physics steps (4 ms at 250 Hz), which /clock reaches too. (Not "a /clock message
+        # this listener received": /clock at 250 Hz keeps one sample, so a loaded
+        # listener misses some, the one with the coarse time among them.)
+        step_ns = 4_000_000
+        stamps = [m.clock.sec * 1_000_000_000 + m.clock.nanosec
+                  for _, m in list(lis.got['coarse'])]
+        assert all(t % step_ns == 0 for t in stamps), stamps
+        last = stamps[-1]
+        assert wait_for(lambda: max(m.clock.sec * 1_000_000_000 + m.clock.nanosec
+                                    for _, m in list(lis.got['clock'])) >= last, 5.0)
         assert p.poll() is None
     finally:
         lis.close()
