@@ -15,6 +15,7 @@ A scenario is a YAML mapping::
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 from dataclasses import dataclass, field
@@ -195,10 +196,7 @@ def solvable_random_scenario(seed: int, max_skip: int = 1000,
     for s in range(seed, seed + max_skip + 1):
         sc = random_scenario(s, clearance=clearance, **kw)
         if admits_path(sc, clearance):
-            return Scenario(name=sc.name, start=sc.start, goal=sc.goal,
-                            obstacles=sc.obstacles, bounds=sc.bounds, seed=s,
-                            description=f'{sc.description}; {SOLVABLE_MARK} at clearance '
-                            f'{clearance:g} m (seeds {seed}..{s - 1} skipped: no path)'
-                            if s > seed else f'{sc.description}; {SOLVABLE_MARK} at '
-                            f'clearance {clearance:g} m')
+            skipped = f' (seeds {seed}..{s - 1} skipped: no path)' if s > seed else ''
+            return dataclasses.replace(sc, description=f'{sc.description}; {SOLVABLE_MARK} '
+                                       f'at clearance {clearance:g} m{skipped}')
     raise RuntimeError(f'no solvable scenario in seeds {seed}..{seed + max_skip}')
