@@ -142,6 +142,12 @@ LOCKSTEP_CLOCK_RATE_HZ = 50.0
 #: executor/state's periodic rate [Hz] there (else 10): every change of state or hold is
 #: published at once anyway; the planner and the runner wake for each message.
 LOCKSTEP_STATE_RATE_HZ = 2.0
+#: The simulator's MAVLink streams [Hz] there (sim.yaml ``telemetry``; 101 messages per
+#: simulated second by default, each a send, a parse and a wake of the executor's
+#: receive thread): attitude at the default control rate (it only gives the pose its
+#: yaw), system status at 1 Hz and no POSITION_TARGET_LOCAL_NED echo (the executor reads
+#: neither). Position (30 Hz), heartbeat and landed state stay as PX4 streams them.
+LOCKSTEP_TELEMETRY = {'attitude': 20.0, 'sys_status': 1.0, 'position_target_local_ned': 0.0}
 
 
 def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
@@ -203,6 +209,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     sim_yaml = {'sim': {'start_yaw_deg': math.degrees(yaw_enu_to_ned(math.atan2(dy, dx)))}}
     if opt.slow_poses:
         sim_yaml['ros'] = {'pose_rate_hz': LOCKSTEP_POSE_RATE_HZ}
+        sim_yaml['telemetry'] = dict(LOCKSTEP_TELEMETRY)
     if opt.lockstep:
         # After the executor's first ack /clock goes out where the simulator waits for a
         # tick; before it, at clock_rate_hz (250 by default), every message a wake of
