@@ -14,6 +14,7 @@ Ctrl-C, or any process exiting, stops everything (no orphans: see ``launcher``).
 from __future__ import annotations
 
 import argparse
+import bisect
 import json
 import math
 import os
@@ -112,9 +113,10 @@ class MissionOptions:
     @property
     def slow_poses(self) -> bool:
         """Lockstep without a camera: vehicle/pose and sim/pose at
-        :data:`LOCKSTEP_POSE_RATE_HZ`. No camera renders from them; only the runner's
-        safety-stop distances and the planner's replanning start read them, and each
-        message costs every reader a wake (the flown path is the simulator's own trace)."""
+        :data:`LOCKSTEP_POSE_RATE_HZ`. No camera renders from them; the planner keeps the
+        latest as its replanning start and goal check, and each message costs every reader
+        a wake. The flown path and the safety-stop distances come from the simulator's
+        own trajectory (every 0.05 s of sim time), not from these."""
         return self.lockstep and self.obstacles == 'ground_truth'
 
 
@@ -131,8 +133,11 @@ def configure_dds() -> None:
 
 
 OBSTACLE_SOURCES = ('camera', 'ground_truth')
-#: vehicle/pose and sim/pose [Hz] in a lockstep mission without a camera (else 50).
-LOCKSTEP_POSE_RATE_HZ = 10.0
+#: vehicle/pose and sim/pose [Hz] in a lockstep mission without a camera (else 50). The
+#: obstacles are known and never change, so the planner plans once from the vehicle on
+#: the ground; a replan (rare: a path the executor refused) starts from a pose up to
+#: 0.5 s old. 10 -> 2 Hz saved about 0.1 CPU-s a mission.
+LOCKSTEP_POSE_RATE_HZ = 2.0
 #: Lockstep: the planner's and the runner's sim time comes from /clock_coarse at this
 #: rate [Hz] (their deadlines and timeouts are seconds long; /clock itself goes at every
 #: control tick, and each message wakes each node on it).
@@ -307,13 +312,46 @@ def _px4_vehicle(opt: MissionOptions, scenario, run_dir: Path, per_node: dict) -
 TRUTH_FILE = 'truth_trajectory.json'
 
 
-def read_truth_trajectory(run_dir: Path) -> list[tuple[float, float, float]] | None:
-    """The simulator's true trajectory [m, map ENU] (None: none written, e.g. PX4)."""
+def read_truth(run_dir: Path) -> tuple[list[float], list[tuple[float, float, float]]] | None:
+    """The simulator's true trajectory: sim times [s] and positions [m, map ENU] (None:
+    none written, e.g. PX4, or a simulator that did not shut down cleanly)."""
     try:
         data = json.loads((run_dir / TRUTH_FILE).read_text())
-        return [tuple(float(v) for v in p) for p in data['xyz']]
+        xyz = [tuple(float(v) for v in p) for p in data['xyz']]
+        ts = [float(t) for t in data['t']]
     except (OSError, ValueError, KeyError, TypeError):
         return None
+    return (ts, xyz) if len(ts) == len(xyz) else None
+
+
+def read_truth_trajectory(run_dir: Path) -> list[tuple[float, float, float]] | None:
+    """The simulator's true trajectory [m, map ENU] (None: none written, e.g. PX4)."""
+    truth = read_truth(run_dir)
+    return truth[1] if truth is not None else None
+
+
+def stop_distances_from_truth(ts: list[float], xyz: list, stops: list[tuple]) -> list[float]:
+    """How far [m] the vehicle went during each safety stop ``(t0, t1)`` [s, sim time;
+    ``t1`` None: still stopped at the end] from where it was at ``t0``, by the
+    simulator's trajectory (``ts`` ascending). Exact at the trajectory's sampling (0.05 s):
+    the runner's own pose subscription is slower in lockstep and drops samples under load."""
+    def at(t: float):
+        i = bisect.bisect_left(ts, t)
+        if i <= 0:
+            return xyz[0]
+        if i >= len(ts):
+            return xyz[-1]
+        f = (t - ts[i - 1]) / (ts[i] - ts[i - 1]) if ts[i] > ts[i - 1] else 1.0
+        return tuple(a + f * (b - a) for a, b in zip(xyz[i - 1], xyz[i]))
+
+    out = []
+    for t0, t1 in stops:
+        end = ts[-1] if t1 is None else min(t1, ts[-1])
+        p0 = at(t0)
+        lo, hi = bisect.bisect_right(ts, t0), bisect.bisect_left(ts, end)
+        pts = [at(end)] + xyz[lo:hi]
+        out.append(max(math.dist(p0, p) for p in pts))
+    return out
 
 
 #: The embedded simulator (world + autopilot) and px4_vehicle (PX4 SITL + emulated mocap)
@@ -388,6 +426,10 @@ class MissionMonitor:
         self.stop_distances: list[float] = []
         self._stop_from: tuple | None = None
         self._stop_max = 0.0
+        #: The same stops as (start, end) [s] by the executor's state stamps (sim time in
+        #: sim-time missions; end None while one lasts): measured on the simulator's
+        #: trajectory when it has one (stop_distances_from_truth).
+        self.stop_intervals: list[list] = []
         n = self.node
         n.create_subscription(ExecutorState, 'executor/state', self._on_state, 10)
         n.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
@@ -416,9 +458,15 @@ class MissionMonitor:
             reason = getattr(msg, 'hold_reason', '')
             if reason and (not self.safety or not self.safety[-1][2]):
                 self.holds += 1
-            if reason.startswith('safety stop') and self._stop_from is None and self.flown:
+            stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            stopping = reason.startswith('safety stop')
+            if stopping and (not self.stop_intervals or self.stop_intervals[-1][1] is not None):
+                self.stop_intervals.append([stamp, None])
+            elif not stopping and self.stop_intervals and self.stop_intervals[-1][1] is None:
+                self.stop_intervals[-1][1] = stamp
+            if stopping and self._stop_from is None and self.flown:
                 self._stop_from, self._stop_max = self.flown[-1], 0.0
-            elif not reason.startswith('safety stop'):
+            elif not stopping:
                 self.end_stop()
             if hasattr(msg, 'speed_bound'):
                 self.safety.append((self.now(), float(msg.speed_bound), reason))
@@ -599,7 +647,11 @@ ZYGOTE_PRELOAD = (
     'fm_planner_vision.pipeline', 'fm_planner_vision.depth_detector',
     'fm_planner_vision.tracking', 'fm_planner_vision.sync', 'cv2',
     'geometry_msgs.msg', 'nav_msgs.msg', 'sensor_msgs.msg', 'std_msgs.msg',
-    'std_srvs.srv', 'rosgraph_msgs.msg', 'fm_planner_msgs.msg')
+    'std_srvs.srv', 'rosgraph_msgs.msg', 'fm_planner_msgs.msg',
+    # What every rclpy node creates (parameter services and events, rosout, the type
+    # description service): their type support is loaded in the zygote too.
+    'builtin_interfaces.msg', 'rcl_interfaces.msg', 'rcl_interfaces.srv',
+    'type_description_interfaces.srv')
 
 
 def _kept_planner_spec(specs: list[ProcessSpec], info: dict):
@@ -787,12 +839,19 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
     summary = summarize([Trial(success, act, pl)])
     # Judged by the truth (every 0.05 s of sim time); the monitor's subscription to
     # vehicle/pose drops samples on a loaded machine and is only the fallback.
-    truth = read_truth_trajectory(run_dir)
+    timed_truth = read_truth(run_dir)
+    truth = timed_truth[1] if timed_truth is not None else None
     flown = truth if truth is not None else (monitor.flown if monitor else [])
     plot = None
+    stop_distances = []
     if monitor is not None:
         with monitor.lock:
             monitor.end_stop()      # a stop still in progress counts as it stands
+            stop_distances = list(monitor.stop_distances)
+            if timed_truth is not None and monitor.use_sim_time and monitor.stop_intervals:
+                # The executor's stamps and the trajectory share the simulator's clock.
+                stop_distances = stop_distances_from_truth(*timed_truth,
+                                                           monitor.stop_intervals)
     if monitor is not None and opt.plots:
         from .mission_plot import plot_mission
         with monitor.lock:
@@ -817,7 +876,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
         'plans_received': len(monitor.planned) if monitor else 0,
         'path_resends': monitor.path_resends if monitor else 0,
         'holds': monitor.holds if monitor else 0,
-        'stop_distances': list(monitor.stop_distances) if monitor else [],
+        'stop_distances': stop_distances,
         'plan_reports': list(monitor.plan_reports) if monitor else [],
         'detected_obstacles': [o.to_dict() for o in monitor.detected] if monitor else [],
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,

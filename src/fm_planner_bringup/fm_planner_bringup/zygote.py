@@ -344,12 +344,34 @@ def threads() -> int:
         return 1
 
 
+def load_type_support(modules: Sequence[str]) -> int:
+    """Load the C type support of every message and service in the ROS interface
+    modules among ``modules`` (names ending in ``.msg`` / ``.srv``); returns how many.
+
+    A node loads it at its first publisher, subscription or service of each type (a
+    library per package, then a handle per type): 0.07 CPU-s of every forked node's
+    start-up, measured on the dev machine (participant 0.082 -> 0.048 s, a publisher
+    0.005 -> 0.001 s). Loading it starts no thread, so the zygote can do it once."""
+    import inspect
+    n = 0
+    for name in modules:
+        if not name.endswith(('.msg', '.srv')):
+            continue
+        for cls in vars(importlib.import_module(name)).values():
+            load = getattr(type(cls), '__import_type_support__', None)
+            if inspect.isclass(cls) and load is not None:
+                load()
+                n += 1
+    return n
+
+
 def main(argv: list[str] | None = None):
     argv = list(sys.argv[1:] if argv is None else argv)
     sock = socket.socket(fileno=int(os.environ.pop(FD_ENV)))
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops it (and Ctrl-C it)
     for module in argv:
         importlib.import_module(module)
+    load_type_support(argv)
     n = threads()
     if n > 1:
         # A fork keeps only the forking thread: what the others held (a lock, a queue

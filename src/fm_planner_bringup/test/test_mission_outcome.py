@@ -1,5 +1,7 @@
 """The mission runner's verdict from the executor state and the simulator report."""
 
+import pytest
+
 from fm_planner_bringup.mission import judge_flight
 from fm_planner_msgs.msg import ExecutorState, MissionReport
 
@@ -124,3 +126,16 @@ def test_a_path_the_executor_did_not_take_sends_the_goal_again():
     assert not path_not_taken(m, _state('FOLLOWING'), after, last_goal=9.0)
     m.planned = [[]]
     assert not path_not_taken(m, _state('IDLE'), after, last_goal=9.0)
+
+
+def test_stop_distances_are_measured_on_the_simulators_trajectory():
+    from fm_planner_bringup.mission import stop_distances_from_truth
+    # 1 m/s along x, braking from t = 1.0 s to a stand at x = 1.3 m at t = 1.6 s.
+    ts = [i * 0.05 for i in range(61)]
+    xyz = [(min(t, 1.0) + (0.3 * (1 - (1 - min(max(t - 1.0, 0.0), 0.6) / 0.6) ** 2)), 0.0, 0.5)
+           for t in ts]
+    d = stop_distances_from_truth(ts, xyz, [[1.0, 2.5], [2.7, None]])
+    assert d[0] == pytest.approx(0.3, abs=1e-6)
+    assert d[1] == pytest.approx(0.0, abs=1e-9)        # still, and lasting to the end
+    # A stop starting between samples is measured from the interpolated position.
+    assert stop_distances_from_truth(ts, xyz, [[0.975, 1.0]])[0] == pytest.approx(0.025)

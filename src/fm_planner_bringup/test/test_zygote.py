@@ -199,6 +199,32 @@ def test_the_preload_leaves_the_zygote_single_threaded_and_rclpy_refused(tmp_pat
         z.stop()
 
 
+def test_children_start_with_the_messages_type_support_loaded(tmp_path, monkeypatch):
+    """The zygote loads the preloaded interfaces' type support (it would cost every forked
+    node's first entity of each type), still single-threaded."""
+    (tmp_path / 'ts_child.py').write_text(textwrap.dedent('''
+        from geometry_msgs.msg import PoseStamped
+        from rcl_interfaces.srv import GetParameters
+        from std_msgs.msg import Bool
+        def main():
+            print('loaded', type(PoseStamped)._TYPE_SUPPORT is not None,
+                  type(GetParameters)._TYPE_SUPPORT is not None, flush=True)
+            print('not preloaded', type(Bool)._TYPE_SUPPORT is None, flush=True)
+            return 0
+    '''))
+    monkeypatch.setenv('PYTHONPATH', os.pathsep.join(
+        [str(tmp_path)] + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]))
+    z = Zygote(['ts_child', 'geometry_msgs.msg', 'rcl_interfaces.srv'])
+    try:
+        p = z.spawn(['child'], dict(os.environ), entry='ts_child:main', timeout=120.0)
+        out = p.stdout.read()
+        assert p.wait(60.0) == 0
+        assert 'loaded True True' in out and 'not preloaded True' in out
+    finally:
+        z.stop()
+    assert {'rcl_interfaces.srv', 'type_description_interfaces.srv'} <= set(ZYGOTE_PRELOAD)
+
+
 def test_a_worker_whose_zygote_refused_execs_without_starting_another(monkeypatch):
     """A zygote that died or refused to fork is not replaced for every mission (each new
     one would pay the imports again): the worker execs from then on."""
