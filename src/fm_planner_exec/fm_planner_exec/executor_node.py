@@ -26,8 +26,10 @@ Services: ``executor/start``, ``executor/land`` (std_srvs/Trigger).
 
 The setpoint stream runs on its own timer in its own callback group; path handling,
 state publishing and mocap forwarding run in other groups, and MAVLink I/O in the link's
-threads. In lockstep the setpoint tick and the state and pose publications run where
-``/clock`` advances sim time instead (one wake per tick). The node spins on one thread by
+threads. In lockstep the node takes its sim time from the simulator over the MAVLink
+link (not ``/clock``), and the setpoint tick and the state and pose publications run on
+the link's receive thread where that time arrives (one wake per tick), beside the
+callbacks (one lock for both). The node spins on one thread by
 default (``spin_threads``): every callback is short, and rclpy's multi-threaded executor
 cost more than it gave (on PX4 SITL at 200 Hz: 67.5 Hz sent with 4 threads, 199.9 Hz with
 one).
@@ -47,8 +49,9 @@ from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from rclpy.clock import JumpThreshold
+from rclpy.clock import ClockType, JumpThreshold
 from rclpy.duration import Duration
+from rclpy.time import Time
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
 
@@ -71,6 +74,17 @@ from .safety_monitor import PERCEPTION_MODES, CameraFrustum, MonitorConfig, Safe
 #: Lockstep: states in which the vehicle is on the ground and the executor only waits
 #: (``lockstep_idle_period``).
 _GROUND_STATES = (State.CONNECTING, State.IDLE, State.LANDED)
+
+
+def lockstep_idle(state: State, in_control: bool, sends: bool) -> bool:
+    """Lockstep: whether a tick that sent nothing (``sends`` False) may be followed by
+    the next one ``lockstep_idle_period`` later: on the ground, or landing in AUTO.LAND
+    (PX4 lands by itself and no stream is ours: touchdown, its land detector and the
+    disarm took 3.5-4 s of sim time a mission at every setpoint period, a sixth of a
+    visibility mission's ticks)."""
+    if sends:
+        return False
+    return state in _GROUND_STATES or (state == State.LANDING and not in_control)
 
 #: A link timeout at or below PX4's heartbeat period reports LINK_LOST whenever one beat
 #: is late [s].
@@ -95,7 +109,8 @@ PARAMS = (
               'of the next one, so sim time never runs past a tick this node has not made',
               read_only=True),
     ParamSpec('lockstep_idle_period', 0.5, 'lockstep: on the ground with nothing to stream '
-              '(waiting for the link or a path, or landed) the next tick comes this much sim '
+              '(waiting for the link or a path, landed, or landing in AUTO.LAND) the next '
+              'tick comes this much sim '
               'time later [s] instead of one setpoint period (0: every period). Sim time '
               'does not wait for ticks that decide nothing; take-off is at most this late '
               '(ACT counts from take-off)', 0.0, 5.0, read_only=True),
@@ -244,7 +259,8 @@ class ExecutorNode(FmpNode):
                                 log=self._link_log,
                                 announce_gcs=p['announce_gcs'],
                                 timesync_rate_hz=p['timesync_rate_hz'],
-                                answer_timesync=p['timesync'])
+                                answer_timesync=p['timesync'],
+                                on_sim_time=self._on_link_sim_time if p['lockstep'] else None)
         self.link.open()
 
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
@@ -319,6 +335,12 @@ class ExecutorNode(FmpNode):
                 JumpThreshold(min_forward=Duration(nanoseconds=1), min_backward=None,
                               on_clock_change=False),
                 post_callback=self._on_sim_time)
+            # Sim time comes over the MAVLink link, not /clock: the simulator sends it
+            # where it waits for this node's tick, after that time's telemetry, and the
+            # receive thread runs the tick (_on_link_sim_time). A /clock message cost
+            # about 0.6 ms of CPU between the two processes (publish, and the executor's
+            # wait-set rebuild to receive it), once per tick.
+            self._time_source.detach_node()
         else:
             self._sp_timer = self.create_timer(self._period, self._on_setpoint_timer,
                                                callback_group=self._sp_group)
@@ -459,6 +481,14 @@ class ExecutorNode(FmpNode):
 
     # -- callbacks ------------------------------------------------------------------------
 
+    def _on_link_sim_time(self, ns: int) -> None:
+        """Lockstep: the simulator's clock [ns] from the link's receive thread; moves this
+        node's ROS time there, which runs the jump callback (_on_sim_time) here."""
+        if getattr(self, '_tick_jump', None) is not None and \
+                ns > self.get_clock().now().nanoseconds:
+            self.get_clock().set_ros_time_override(Time(nanoseconds=ns,
+                                                        clock_type=ClockType.ROS_TIME))
+
     def _on_sim_time(self, _jump) -> None:
         """Lockstep: /clock moved sim time forward; run what is due (setpoint tick first)."""
         now = self.get_clock().now().nanoseconds
@@ -489,8 +519,9 @@ class ExecutorNode(FmpNode):
             # The tick's commands and setpoint are on the wire: let sim time run up to
             # the next tick (rcl already scheduled it when this callback began).
             tick = self._ticks[0]
-            if (out.state in _GROUND_STATES and out.setpoint is None and not out.commands
-                    and self._idle_ticks > 1):
+            if self._idle_ticks > 1 and lockstep_idle(
+                    out.state, self.controller.in_control,
+                    out.setpoint is not None or bool(out.commands)):
                 tick[1] += (self._idle_ticks - 1) * tick[0]
             self.link.send_lockstep_ack(tick[1] * 1e-9)
         for level, text in out.logs:

@@ -102,7 +102,8 @@ class MavlinkLink:
                  log: Callable[[str, str], None] | None = None,
                  on_statustext: Callable[[StatusText], None] | None = None,
                  heartbeat_period: float = 1.0, announce_gcs: bool = True,
-                 timesync_rate_hz: float = 0.0, answer_timesync: bool = False):
+                 timesync_rate_hz: float = 0.0, answer_timesync: bool = False,
+                 on_sim_time: Callable[[int], None] | None = None):
         self.connection = connection
         self.baud = int(baud)
         self.target_system = int(target_system)
@@ -116,6 +117,12 @@ class MavlinkLink:
         self.announce_gcs = bool(announce_gcs)
         self.timesync_rate_hz = float(timesync_rate_hz)
         self.answer_timesync = bool(answer_timesync)
+        #: Lockstep with the embedded simulator: called with the sim time [ns] of each
+        #: SYSTEM_TIME the vehicle sends with ``time_unix_usec`` 0 (the simulator's clock,
+        #: sent where it waits for our next tick), from the receive thread, outside the
+        #: parser lock, after every message that came before it was handled.
+        self.on_sim_time = on_sim_time
+        self._sim_time_ms: int | None = None     # received, not yet delivered
         self._lock = threading.Lock()
         self._send_lock = threading.Lock()
         # pymavlink's parser is not thread-safe: the receive thread and drain() take turns.
@@ -211,13 +218,24 @@ class MavlinkLink:
             if conn is None:
                 return
             try:
+                # A sim time parsed by a drain() inside the last delivery is due now.
+                self._deliver_sim_time()
                 # Wait outside the parser lock (drain() must never wait 0.1 s for it).
                 if not conn.select(0.1):
                     continue
                 self._receive_pending(conn)
+                self._deliver_sim_time()
             except Exception as e:  # socket errors, serial unplugged, parser exceptions
                 self._error_once(type(e).__name__, f'MAVLink receive error: {e!r}')
                 self._stop.wait(0.05)
+
+    def _deliver_sim_time(self) -> None:
+        """Hand the latest simulator time received to ``on_sim_time`` (the receiver
+        ignores one that is no news: the simulator sends it again while it waits)."""
+        with self._lock:
+            ms, self._sim_time_ms = self._sim_time_ms, None
+        if ms is not None and self.on_sim_time is not None:
+            self.on_sim_time(ms * 1_000_000)
 
     def _receive_pending(self, conn) -> int:
         """Parse and handle every message already received (never blocks on the link)."""
@@ -260,6 +278,12 @@ class MavlinkLink:
             return
         if msg.get_srcSystem() != self.target_system:
             self.rx_foreign += 1
+            return
+        if mtype == 'SYSTEM_TIME' and self.on_sim_time is not None \
+                and msg.time_unix_usec == 0:
+            # The simulator's clock: needs no stamp (before the first one there is none).
+            with self._lock:
+                self._sim_time_ms = int(msg.time_boot_ms)
             return
         now = self.clock()
         if now is None:

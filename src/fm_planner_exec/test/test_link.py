@@ -248,3 +248,33 @@ def test_messages_before_the_clock_has_a_time_are_dropped_not_stamped_zero():
     finally:
         link.close()
         veh.close()
+
+
+def test_the_simulators_clock_arrives_after_the_telemetry_sent_before_it():
+    """Lockstep: SYSTEM_TIME with time_unix_usec 0 is the simulator's clock. The callback
+    gets it [ns] on the receive thread once what was sent before it is in the snapshot,
+    needs no clock of its own (the first one sets it), and PX4's own SYSTEM_TIME (a
+    Unix time) is not taken for it."""
+    port = free_udp_port()
+    got = []
+    link = MavlinkLink(f'udpin:127.0.0.1:{port}', heartbeat_period=0.2, clock=lambda: None)
+
+    def on_time(ns):
+        got.append((ns, link.rx_untimed, threading.current_thread().name))
+
+    link.on_sim_time = on_time
+    link.open()
+    veh = Vehicle(port)
+    try:
+        veh.send(mavlink.MAVLink_system_time_message(1_798_000_000_000_000, 1234))  # PX4's
+        veh.heartbeat(0)
+        veh.send(mavlink.MAVLink_local_position_ned_message(10, 1.0, 2.0, -3.0, 0, 0, 0))
+        veh.send(mavlink.MAVLink_system_time_message(0, 2050))
+        assert wait_for(lambda: got, 3.0)
+        veh.send(mavlink.MAVLink_system_time_message(0, 2100))
+        assert wait_for(lambda: len(got) >= 2, 3.0)
+        # The three before it were handled (untimed: no clock yet) before the first.
+        assert got == [(2_050_000_000, 3, 'mavlink-rx'), (2_100_000_000, 3, 'mavlink-rx')]
+    finally:
+        link.close()
+        veh.close()

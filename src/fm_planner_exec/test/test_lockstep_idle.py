@@ -1,7 +1,8 @@
 """Lockstep executor on the ground: ticks that decide nothing do not hold sim time.
 
-The embedded simulator (``vehicle --lockstep --clock``) publishes ``/clock`` where it
-waits for the executor's next tick. Waiting on the ground for a path, the executor asks
+The embedded simulator (``vehicle --lockstep --clock``) sends its time where it waits
+for the executor's next tick, on the MAVLink link (the executor's clock) and on
+``/clock``. Waiting on the ground for a path, the executor asks
 for its next tick ``lockstep_idle_period`` later instead of one setpoint period
 (``0``: every period), so the clock the simulator publishes moves in those steps."""
 
@@ -53,6 +54,9 @@ def _clock_steps(processes, rclpy_context, idle_period: float) -> list[float]:
     try:
         assert wait_for(lambda: len(times) >= 6, 60.0), (states[-3:], times,
                                                           processes.log(exe))
+        # Its sim time comes over the MAVLink link: no /clock subscription of its own.
+        readers = {i.node_name for i in node.get_subscriptions_info_by_topic('/clock')}
+        assert 'idle_probe' in readers and 'executor' not in readers, readers
         with lock:
             t = list(times)
         return [b - a for a, b in zip(t[1:], t[2:])]   # the first may be before the ack
@@ -71,3 +75,17 @@ def test_an_idle_executor_lets_sim_time_run_in_idle_periods(processes, rclpy_con
 def test_with_idle_period_zero_every_setpoint_period_is_a_tick(processes, rclpy_context):
     gaps = _clock_steps(processes, rclpy_context, 0.0)
     assert max(gaps) <= 0.05 + 0.02, gaps
+
+
+def test_landing_in_auto_land_is_idle_but_lowering_under_offboard_is_not():
+    """PX4 lands by itself in AUTO.LAND (touchdown, land detector, disarm: 3.5-4 s of sim
+    time): nothing to stream, so no tick every setpoint period; anything sent, or the
+    vehicle still ours (lowering to NAV_LAND height in OFFBOARD), ticks every period."""
+    from fm_planner_exec.executor_node import lockstep_idle
+    from fm_planner_exec.offboard import State
+    assert lockstep_idle(State.LANDING, in_control=False, sends=False)
+    assert not lockstep_idle(State.LANDING, in_control=True, sends=False)
+    assert not lockstep_idle(State.LANDING, in_control=False, sends=True)
+    assert not lockstep_idle(State.FOLLOWING, in_control=False, sends=False)
+    assert lockstep_idle(State.IDLE, in_control=False, sends=False)
+    assert lockstep_idle(State.LANDED, in_control=False, sends=False)

@@ -280,6 +280,13 @@ class MavlinkServer:
         return CommandReply(Result.ACCEPTED)
 
     # -- outbound --------------------------------------------------------------------
+    def send_sim_time(self, t_ns: int) -> None:
+        """Lockstep: the sim time [ns] as SYSTEM_TIME (``time_unix_usec`` 0: "unknown",
+        ``time_boot_ms`` the sim time, floored), sent after that time's telemetry. The
+        offboard node (the executor) takes its clock from it and runs its tick."""
+        self.link.send(mavlink.MAVLink_system_time_message(
+            0, (int(t_ns) // 1_000_000) & 0xFFFFFFFF), self.link.destinations(self._wall))
+
     def set_wall(self, wall_now: float) -> None:
         self._wall = wall_now
 

@@ -9,8 +9,9 @@ imported).
 ``--lockstep`` (as PX4 SITL's lockstep with its simulator): sim time advances only when
 the nodes that must react have reacted, so a flight does not depend on machine load.
 The executor (its ``lockstep`` parameter) ends every control tick with a SYSTEM_TIME
-naming the sim time of its next tick; the simulator runs up to that time, publishes it
-on ``/clock`` and waits for the next ack. While the planner says it is busy
+naming the sim time of its next tick; the simulator runs up to that time, sends it back
+on the link (SYSTEM_TIME with ``time_unix_usec`` 0: the executor's clock, after that
+time's telemetry), publishes it on ``/clock`` and waits for the next ack. While the planner says it is busy
 (``planner/busy``, std_msgs/Bool), the clock stands still: planning takes no sim time.
 ``--speed-factor`` then caps the speed (sim time / wall time) instead of setting it.
 """
@@ -332,7 +333,8 @@ class RosBridge:
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
         #: Lockstep: whether a goal was sent (until then the sim runs at real time).
         self.goal_seen = False
-        if bool(sim.cfg['sim']['lockstep']):
+        self.lockstep = bool(sim.cfg['sim']['lockstep'])
+        if self.lockstep:
             from std_msgs.msg import Bool
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
             self.node.create_subscription(
@@ -369,7 +371,10 @@ class RosBridge:
         return Time(sec=sec, nanosec=int((t - sec) * 1e9))
 
     def publish_clock(self) -> None:
-        """/clock at the sim's current time."""
+        """/clock at the sim's current time (in lockstep also on the MAVLink link, where
+        the executor takes it from)."""
+        if self.lockstep:
+            self.sim.server.send_sim_time(self.sim.t_ns)
         if self.clock_pub is not None:
             c = self._Clock()
             c.clock = self._stamp()
