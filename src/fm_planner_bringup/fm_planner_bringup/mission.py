@@ -431,7 +431,10 @@ class MissionMonitor:
         #: trajectory when it has one (stop_distances_from_truth).
         self.stop_intervals: list[list] = []
         n = self.node
-        n.create_subscription(ExecutorState, 'executor/state', self._on_state, 10)
+        # The executor's last states from before this reader matched too (it keeps 10).
+        n.create_subscription(ExecutorState, 'executor/state', self._on_state, QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL))
         n.create_subscription(MissionReport, 'sim/report', self._on_report, latched)
         n.create_subscription(PoseStamped, 'sim/pose', self._on_pose, qos_profile_sensor_data)
         n.create_subscription(PathMsg, 'planned_path', self._on_path, latched)

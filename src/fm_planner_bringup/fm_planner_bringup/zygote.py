@@ -380,8 +380,41 @@ def main(argv: list[str] | None = None):
               f'e.g. rclpy\'s middleware): not forking', file=sys.stderr, flush=True)
         return 3
     child = _serve(sock)
+    if child is None:
+        return 0
     # In a child: its main's return value goes to sys.exit, as in a console script.
-    return 0 if child is None else child()
+    try:
+        code = child()
+    except SystemExit as e:
+        code = e.code
+    _exit_without_finalising(code)
+
+
+def _exit_without_finalising(code) -> None:
+    """End a forked child as the interpreter would after ``sys.exit(code)``: join its
+    non-daemon threads, run its atexit handlers, flush, exit status as ``sys.exit`` gives
+    it; but skip the finalisation of every module and object it inherited from the
+    zygote. That took 0.27-0.3 s of CPU and wall time after each node's own clean-up
+    (an executor: 0.02 s of clean-up, exit 0.29 s later), freeing objects whose pages
+    the fork shared: every write a copy. An exception other than SystemExit is not
+    caught here: it ends the child the usual way (traceback, status 1; SIGINT's
+    KeyboardInterrupt as an exec'd Python ends)."""
+    import atexit
+    if code is None:
+        status = 0
+    elif isinstance(code, int):
+        status = code & 0xFF
+    else:
+        print(code, file=sys.stderr)
+        status = 1
+    threading._shutdown()   # what the interpreter's own exit does first
+    atexit._run_exitfuncs()
+    for f in (sys.stdout, sys.stderr):
+        try:
+            f.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(status)
 
 
 if __name__ == '__main__':

@@ -63,6 +63,36 @@ def test_child_gets_argv_env_cwd_and_its_exit_status(zygote, tmp_path):
 
 
 
+def test_a_child_ends_as_sys_exit_would_with_its_threads_and_atexit_handlers(tmp_path,
+                                                                          monkeypatch):
+    """Forked children skip the interpreter's finalisation (0.3 s a node) but not what a
+    program may rely on at exit: non-daemon threads joined, atexit handlers, flushed
+    output, and the exit status ``sys.exit`` gives (a message: 1)."""
+    (tmp_path / 'exit_child.py').write_text(textwrap.dedent('''
+        import atexit, sys, threading, time
+        def main():
+            atexit.register(lambda: print('atexit ran', flush=False))
+            t = threading.Thread(target=lambda: (time.sleep(0.2), print('thread done')))
+            t.start()
+            sys.stdout.write('unflushed ')
+            if sys.argv[1] == 'msg':
+                sys.exit('bad thing')
+            return int(sys.argv[1])
+    '''))
+    monkeypatch.setenv('PYTHONPATH', os.pathsep.join(
+        [str(tmp_path)] + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]))
+    z = Zygote(['exit_child'])
+    try:
+        for arg, code in (('5', 5), ('msg', 1), ('0', 0)):
+            p = z.spawn(['child', arg], dict(os.environ), entry='exit_child:main')
+            out = p.stdout.read()
+            assert p.wait(30.0) == code, out
+            assert 'unflushed' in out and 'thread done' in out and 'atexit ran' in out, out
+            assert ('bad thing' in out) == (arg == 'msg')
+    finally:
+        z.stop()
+
+
 def test_a_reused_pid_never_carries_an_old_childs_exit(zygote, tmp_path):
     """The kernel hands pids out again (pid_max 32768 here; a protocol run wrapped within
     the hour): a child that got an exited one's pid must not look exited with its code

@@ -21,7 +21,8 @@ Topics (relative names):
     sub ``mocap/pose`` (geometry_msgs/PoseStamped, map ENU): forwarded to PX4 as
         VISION_POSITION_ESTIMATE at ``mocap_forward_rate_hz``.
     pub ``vehicle/pose`` (PoseStamped, map ENU, sensor QoS), ``executor/state``
-        (fm_planner_msgs/ExecutorState, reliable; 10 Hz and on every change).
+        (fm_planner_msgs/ExecutorState, reliable, transient local (depth 10); 10 Hz and
+        on every change).
 Services: ``executor/start``, ``executor/land`` (std_srvs/Trigger).
 
 The setpoint stream runs on its own timer in its own callback group; path handling,
@@ -76,13 +77,15 @@ from .safety_monitor import PERCEPTION_MODES, CameraFrustum, MonitorConfig, Safe
 _GROUND_STATES = (State.CONNECTING, State.IDLE, State.LANDED)
 
 
-def lockstep_idle(state: State, in_control: bool, sends: bool) -> bool:
+def lockstep_idle(state: State, in_control: bool, sends: bool,
+                  goal_out: bool = False) -> bool:
     """Lockstep: whether a tick that sent nothing (``sends`` False) may be followed by
     the next one ``lockstep_idle_period`` later: on the ground, or landing in AUTO.LAND
     (PX4 lands by itself and no stream is ours: touchdown, its land detector and the
     disarm took 3.5-4 s of sim time a mission at every setpoint period, a sixth of a
-    visibility mission's ticks)."""
-    if sends:
+    visibility mission's ticks). Not while IDLE with a goal out (``goal_out``): its
+    path is coming, and the simulator waits at real time for this node to take it."""
+    if sends or (state == State.IDLE and goal_out):
         return False
     return state in _GROUND_STATES or (state == State.LANDING and not in_control)
 
@@ -266,8 +269,12 @@ class ExecutorNode(FmpNode):
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL,
                              history=HistoryPolicy.KEEP_LAST)
+        # Transient local: a reader that asks for it (a mission runner started with this
+        # node) gets the last states sent before it matched, instead of waiting for the
+        # next periodic one (2 Hz in a lockstep mission, sim time running at real time
+        # until the goal: 0.5 s of every mission's wall time). Volatile readers match too.
         state_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                               durability=DurabilityPolicy.VOLATILE)
+                               durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.pose_pub = self.create_publisher(PoseStamped, 'vehicle/pose',
                                               qos_profile_sensor_data)
         self.state_pub = self.create_publisher(ExecutorState, 'executor/state', state_qos)
@@ -521,7 +528,7 @@ class ExecutorNode(FmpNode):
             tick = self._ticks[0]
             if self._idle_ticks > 1 and lockstep_idle(
                     out.state, self.controller.in_control,
-                    out.setpoint is not None or bool(out.commands)):
+                    out.setpoint is not None or bool(out.commands), self._goal is not None):
                 tick[1] += (self._idle_ticks - 1) * tick[0]
             self.link.send_lockstep_ack(tick[1] * 1e-9)
         for level, text in out.logs:

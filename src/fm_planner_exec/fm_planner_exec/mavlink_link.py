@@ -220,8 +220,9 @@ class MavlinkLink:
             try:
                 # A sim time parsed by a drain() inside the last delivery is due now.
                 self._deliver_sim_time()
-                # Wait outside the parser lock (drain() must never wait 0.1 s for it).
-                if not conn.select(0.1):
+                # Wait outside the parser lock (drain() must never wait 0.1 s for it);
+                # at most 20 ms, so close() does not wait longer for this thread.
+                if not conn.select(0.02):
                     continue
                 self._receive_pending(conn)
                 self._deliver_sim_time()

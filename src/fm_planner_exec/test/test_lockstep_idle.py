@@ -89,3 +89,6 @@ def test_landing_in_auto_land_is_idle_but_lowering_under_offboard_is_not():
     assert not lockstep_idle(State.FOLLOWING, in_control=False, sends=False)
     assert lockstep_idle(State.IDLE, in_control=False, sends=False)
     assert lockstep_idle(State.LANDED, in_control=False, sends=False)
+    # A goal out: its path is coming, the simulator waits at real time for it to be taken.
+    assert not lockstep_idle(State.IDLE, in_control=False, sends=False, goal_out=True)
+    assert lockstep_idle(State.LANDED, in_control=False, sends=False, goal_out=True)

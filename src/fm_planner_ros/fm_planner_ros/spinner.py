@@ -43,6 +43,10 @@ class BackgroundSpinner:
 
     def stop(self) -> None:
         self._stop.set()
+        try:
+            self.executor.wake()    # not a whole period later: every mission stops two
+        except Exception:  # noqa: BLE001 - the context may be shut down already
+            pass
         self._thread.join(timeout=2.0)
         self.executor.shutdown(timeout_sec=1.0)
 

@@ -284,6 +284,12 @@ def pose_msg(position_enu, quat_enu, frame: str, stamp):
     return msg
 
 
+#: Lockstep: the most wall time [s] the simulator runs at real time waiting for the
+#: executor to take a planned path (then the speed cap again: a path it refuses must
+#: not hold the flight at real time).
+PATH_TAKE_WALL_S = 2.0
+
+
 class RosBridge:
     """Ground-truth topics (and /clock) for a :class:`Simulator`; imports rclpy lazily."""
 
@@ -333,6 +339,9 @@ class RosBridge:
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
         #: Lockstep: whether a goal was sent (until then the sim runs at real time).
         self.goal_seen = False
+        #: Lockstep: when [wall s, monotonic] the latest planned path (not empty) came
+        #: (None: none, or the latest was empty): see run_lockstep.
+        self.path_at: float | None = None
         self.lockstep = bool(sim.cfg['sim']['lockstep'])
         if self.lockstep:
             from std_msgs.msg import Bool
@@ -340,6 +349,8 @@ class RosBridge:
             self.node.create_subscription(
                 PoseStamped, 'goal_pose', self._on_goal,
                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+            from nav_msgs.msg import Path
+            self.node.create_subscription(Path, 'planned_path', self._on_path, latched)
         self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
                         'report': 1.0 / float(rc['report_rate_hz']),
                         'clock': 1.0 / float(rc['clock_rate_hz']),
@@ -360,6 +371,15 @@ class RosBridge:
 
     def _on_goal(self, _msg) -> None:
         self.goal_seen = True
+
+    def _on_path(self, msg) -> None:
+        self.path_at = time.monotonic() if msg.poses else None
+
+    def path_not_taken(self, wall_now: float) -> bool:
+        """Lockstep: a planned path is out and the vehicle has not taken it yet (no
+        setpoint accepted), for at most :data:`PATH_TAKE_WALL_S` [s] of wall time."""
+        return (self.path_at is not None and not self.sim.model.setpoints_accepted
+                and wall_now - self.path_at < PATH_TAKE_WALL_S)
 
     def _stamp(self):
         from builtin_interfaces.msg import Time
@@ -648,9 +668,14 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                 pass
             ls.waits[who] += time.monotonic() - t0
             continue
+        # And at real time from a planned path until the executor takes it: DDS brings
+        # the (latched) path to a just-started executor 0.1-0.6 s of wall time after it
+        # was published; at the speed cap that was 5-30 s of sim time, and the executor
+        # refused it as STALE (older than max_path_age) or the runner, seeing no take-off,
+        # sent the goal again (3 of 71 missions).
         want = speed_cap if (sim.server.lockstep_due_ms is not None and (
-            ros is None or ros.goal_seen or sim.model.setpoints_accepted
-            or not sim.model.position_valid)) else 1.0
+            ros is None or sim.model.setpoints_accepted or not sim.model.position_valid
+            or (ros.goal_seen and not ros.path_not_taken(now)))) else 1.0
         if want != k:
             k, wall0 = want, now - sim.t / want
         wall0, target, _ = _pace(sim, now, wall0, k, max_lag)   # no burst after a wait

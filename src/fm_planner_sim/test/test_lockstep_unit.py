@@ -69,3 +69,21 @@ def test_the_clock_stands_still_while_the_planner_is_busy():
     assert ls.wait_reason(30.0) == 'planner'
     assert ls.wait_reason(50.1) == ''             # stuck planner: released, logged
     assert 'planner' in logs[-1]
+
+
+def test_a_planned_path_holds_the_clock_at_real_time_until_the_vehicle_takes_it():
+    """Lockstep: from a planned path (not empty) until the first setpoint is accepted,
+    for at most PATH_TAKE_WALL_S of wall time, the simulator runs at real time (the
+    path's way to a just-started executor takes wall time; at the speed cap it aged
+    past max_path_age)."""
+    from types import SimpleNamespace
+    from fm_planner_sim.vehicle import PATH_TAKE_WALL_S, RosBridge
+    model = SimpleNamespace(setpoints_accepted=0)
+    ros = SimpleNamespace(path_at=None, sim=SimpleNamespace(model=model))
+    waiting = lambda now: RosBridge.path_not_taken(ros, now)   # noqa: E731
+    assert not waiting(10.0)                       # no path (or an empty one)
+    ros.path_at = 10.0
+    assert waiting(10.5)
+    assert not waiting(10.0 + PATH_TAKE_WALL_S)    # refused or lost: the cap again
+    model.setpoints_accepted = 3
+    assert not waiting(10.5)                       # taken: flying
