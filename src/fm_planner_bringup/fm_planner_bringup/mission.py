@@ -762,8 +762,13 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
             # (the planner replans when more obstacles come into view during the flight).
             stable = (monitor.obstacle_msgs > 0 and
                       now - monitor.obstacles_changed_at >= settle)
+            # In lockstep the simulator runs at real time from a planned path until the
+            # executor takes it, so the goal need not wait for the runner to see the
+            # executor's path subscription (0.3 s of every mission's wall time: DDS
+            # discovery), which is no proof the planner sees it anyway.
             if phase == 'looking for obstacles' and (stable or now >= look_until) \
-                    and monitor.goal_subscribed() and monitor.path_subscribed():
+                    and monitor.goal_subscribed() and (opt.lockstep
+                                                       or monitor.path_subscribed()):
                 monitor.send_goal()
                 last_goal = now
                 phase = 'planning'
