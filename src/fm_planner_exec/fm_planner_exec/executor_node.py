@@ -52,9 +52,9 @@ from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.clock import ClockType, JumpThreshold
 from rclpy.duration import Duration
-from rclpy.time import Time
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
+from rclpy.time import Time
 
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
@@ -89,6 +89,7 @@ def lockstep_idle(state: State, in_control: bool, sends: bool,
         return False
     return state in _GROUND_STATES or (state == State.LANDING and not in_control)
 
+
 #: A link timeout at or below PX4's heartbeat period reports LINK_LOST whenever one beat
 #: is late [s].
 HEARTBEAT_PERIOD = px4.HEARTBEAT_PERIOD
@@ -112,9 +113,9 @@ PARAMS = (
               'of the next one, so sim time never runs past a tick this node has not made',
               read_only=True),
     ParamSpec('lockstep_idle_period', 0.5, 'lockstep: on the ground with nothing to stream '
-              '(waiting for the link or a path, landed, or landing in AUTO.LAND) the next '
-              'tick comes this much sim '
-              'time later [s] instead of one setpoint period (0: every period). Sim time '
+              '(waiting for the link or a path, landed, or landing in AUTO.LAND; not IDLE '
+              'with a goal out) the next tick comes this much sim time later [s] instead '
+              'of one setpoint period (0: every period). Sim time '
               'does not wait for ticks that decide nothing; take-off is at most this late '
               '(ACT counts from take-off)', 0.0, 5.0, read_only=True),
     ParamSpec('spin_threads', 1, 'threads spinning the node (lockstep: always 1, callbacks in '
@@ -497,7 +498,8 @@ class ExecutorNode(FmpNode):
                                                         clock_type=ClockType.ROS_TIME))
 
     def _on_sim_time(self, _jump) -> None:
-        """Lockstep: /clock moved sim time forward; run what is due (setpoint tick first)."""
+        """Lockstep: sim time moved forward (the simulator's, from the link); run what is
+        due (setpoint tick first)."""
         now = self.get_clock().now().nanoseconds
         for t in self._ticks:
             if now >= t[1]:
