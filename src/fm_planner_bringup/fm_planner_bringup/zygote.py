@@ -274,6 +274,9 @@ def _child(req: dict, out_fd: int) -> Callable[[], object]:
     os.dup2(out_fd, 1)
     os.dup2(out_fd, 2)
     os.close(out_fd)
+    # A crash in C (SIGSEGV, SIGABRT...) leaves every thread's Python stack in the log.
+    import faulthandler
+    faulthandler.enable(all_threads=True)
     null = os.open(os.devnull, os.O_RDONLY)
     os.dup2(null, 0)
     os.close(null)

@@ -252,6 +252,11 @@ class ExecutorNode(FmpNode):
         # One lock for the controller, the monitor and the state publication: callbacks
         # run in several groups of a MultiThreadedExecutor.
         self._lock = threading.Lock()
+        #: Lockstep: held by the link's receive thread while it runs a tick; closing
+        #: stops it for good (see _on_link_sim_time).
+        self._tick_lock = threading.Lock()
+        self._closing = False
+        self.context.on_shutdown(self._on_context_shutdown)
         self._started_at = self._now()
         self._goal: tuple | None = None
         self._warn_link_timeout(p['link_timeout'])
@@ -491,11 +496,22 @@ class ExecutorNode(FmpNode):
 
     def _on_link_sim_time(self, ns: int) -> None:
         """Lockstep: the simulator's clock [ns] from the link's receive thread; moves this
-        node's ROS time there, which runs the jump callback (_on_sim_time) here."""
-        if getattr(self, '_tick_jump', None) is not None and \
-                ns > self.get_clock().now().nanoseconds:
-            self.get_clock().set_ros_time_override(Time(nanoseconds=ns,
-                                                        clock_type=ClockType.ROS_TIME))
+        node's ROS time there, which runs the jump callback (_on_sim_time) here.
+
+        Never once the node is closing or its context is shut down (a SIGINT shuts it
+        down from rclpy's signal handler): a tick on this thread then crashed the
+        process in C (SIGSEGV at the end of 18 of 1,240 missions), so destroy_node waits
+        for a tick in progress before anything is torn down."""
+        with self._tick_lock:
+            if (self._closing or getattr(self, '_tick_jump', None) is None
+                    or not self.context.ok()):
+                return
+            if ns > self.get_clock().now().nanoseconds:
+                self.get_clock().set_ros_time_override(Time(nanoseconds=ns,
+                                                            clock_type=ClockType.ROS_TIME))
+
+    def _on_context_shutdown(self) -> None:
+        self._closing = True    # no lock: a tick in progress may be what waits for us
 
     def _on_sim_time(self, _jump) -> None:
         """Lockstep: sim time moved forward (the simulator's, from the link); run what is
@@ -737,6 +753,8 @@ class ExecutorNode(FmpNode):
             self.get_logger().info(line)
 
     def destroy_node(self):
+        with self._tick_lock:       # no tick of the link's thread from here on
+            self._closing = True
         s = self.setpoint_stats()
         if s.get('n', 0) >= 3:
             # After a SIGINT the context is gone and /rosout with it: print instead.

@@ -210,3 +210,29 @@ def test_state_publication_is_consistent_under_concurrent_callbacks(rclpy_contex
         ex.shutdown(timeout_sec=1.0)
         sub_node.destroy_node()
         node.destroy_node()
+
+
+def test_a_lockstep_executor_ticks_on_link_time_and_never_once_its_context_is_down():
+    """Lockstep: the simulator's time from the link moves the node's clock (and runs its
+    tick); after the context is shut down (a SIGINT does that from rclpy's signal
+    handler) or the node is closing, a time from the link does nothing (a tick then
+    crashed the process in C, SIGSEGV at the end of 18 of 1,240 missions)."""
+    import rclpy
+    from rclpy.parameter import Parameter
+    ctx = rclpy.context.Context()
+    rclpy.init(context=ctx)
+    node = ExecutorNode(context=ctx, parameter_overrides=[
+        Parameter('connection', value=f'udpin:127.0.0.1:{free_udp_port()}'),
+        Parameter('use_sim_time', value=True), Parameter('lockstep', value=True)])
+    try:
+        node._on_link_sim_time(1_000_000_000)
+        assert node.get_clock().now().nanoseconds == 1_000_000_000
+        node._on_link_sim_time(500_000_000)           # never backwards
+        assert node.get_clock().now().nanoseconds == 1_000_000_000
+        rclpy.try_shutdown(context=ctx)
+        assert node._closing
+        node._on_link_sim_time(2_000_000_000)
+        assert node.get_clock().now().nanoseconds == 1_000_000_000
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown(context=ctx)
