@@ -324,12 +324,6 @@ def read_truth(run_dir: Path) -> tuple[list[float], list[tuple[float, float, flo
     return (ts, xyz) if len(ts) == len(xyz) else None
 
 
-def read_truth_trajectory(run_dir: Path) -> list[tuple[float, float, float]] | None:
-    """The simulator's true trajectory [m, map ENU] (None: none written, e.g. PX4)."""
-    truth = read_truth(run_dir)
-    return truth[1] if truth is not None else None
-
-
 def stop_distances_from_truth(ts: list[float], xyz: list, stops: list[tuple]) -> list[float]:
     """How far [m] the vehicle went during each safety stop ``(t0, t1)`` [s, sim time;
     ``t1`` None: still stopped at the end] from where it was at ``t0``, by the

@@ -11,8 +11,9 @@ the nodes that must react have reacted, so a flight does not depend on machine l
 The executor (its ``lockstep`` parameter) ends every control tick with a SYSTEM_TIME
 naming the sim time of its next tick; the simulator runs up to that time, sends it back
 on the link (SYSTEM_TIME with ``time_unix_usec`` 0: the executor's clock, after that
-time's telemetry), publishes it on ``/clock`` and waits for the next ack. While the planner says it is busy
-(``planner/busy``, std_msgs/Bool), the clock stands still: planning takes no sim time.
+time's telemetry), publishes it on ``/clock`` and waits for the next ack. While the
+planner says it is busy (``planner/busy``, std_msgs/Bool), the clock stands still:
+planning takes no sim time.
 ``--speed-factor`` then caps the speed (sim time / wall time) instead of setting it.
 """
 
