@@ -634,11 +634,15 @@ def new_run_dir(out: Path) -> Path:
 
 
 #: What a benchmark worker's zygote imports once for the missions' node processes (see
-#: zygote.py): their modules and heavy dependencies that start no thread. Not rclpy, nor
-#: the node modules that import it: loading its middleware library starts two threads,
-#: and a fork keeps only the forking one (the zygote refuses to fork with more).
+#: zygote.py): rclpy first (its extension loads lttng-ust, whose listener threads are the
+#: only threads a fork may leave behind: the zygote applies lttng-ust's fork protocol),
+#: then the node modules and their heavy dependencies, none of which starts a thread.
 ZYGOTE_PRELOAD = (
-    'fm_planner_sim.vehicle', 'fm_planner_sim.camera', 'fm_planner_exec.mavlink_link',
+    'rclpy', 'rclpy.node', 'rclpy.executors', 'fm_planner_ros.node',
+    'fm_planner_ros.spinner',
+    'fm_planner_sim.vehicle', 'fm_planner_sim.camera', 'fm_planner_sim.camera_node',
+    'fm_planner_exec.executor_node', 'fm_planner_vision.detector_node',
+    'fm_planner_exec.mavlink_link',
     'fm_planner_exec.offboard', 'fm_planner_exec.safety_monitor',
     'fm_planner_exec.local_frame', 'fm_planner_exec.safety', 'fm_planner_exec.mocap',
     'fm_planner_vision.pipeline', 'fm_planner_vision.depth_detector',

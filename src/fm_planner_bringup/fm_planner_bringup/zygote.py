@@ -5,13 +5,14 @@ A lockstep benchmark mission costs a few CPU seconds, and a fresh Python process
 exists (``python -X importtime``: the executor 0.64 s, the simulator 0.44 s on the 2-core
 dev machine); a mission starts at least two such processes. A benchmark worker therefore
 starts one :class:`Zygote` that imports the nodes' thread-free modules once
-(``mission.ZYGOTE_PRELOAD``: pymavlink, numpy, the messages, the pure cores), and the
-supervisor (:class:`~fm_planner_bringup.launcher.Supervisor`) has every node process of
-every later mission forked from it instead of started with ``exec``.
+(``mission.ZYGOTE_PRELOAD``: rclpy, pymavlink, numpy, the messages, the node modules),
+and the supervisor (:class:`~fm_planner_bringup.launcher.Supervisor`) has every node
+process of every later mission forked from it instead of started with ``exec``.
 
 Each child is still a process of its own, as with ``exec``: its own PID and process group,
-its own DDS participant (the zygote never imports rclpy: loading its middleware library
-starts threads, and the zygote forks only while it has one thread, see :func:`main`), the spec's command line in
+its own rclpy context and DDS participant (the zygote imports rclpy but never initialises
+it: no DDS thread exists before the fork; the only threads it has besides its own are
+lttng-ust's, whose fork protocol it follows, see :class:`LttngFork`), the spec's command line in
 ``sys.argv``, its environment and working directory, stdout and stderr into a pipe the
 supervisor reads, its exit status as ``subprocess.Popen`` reports it (negative: killed by
 that signal), and a normal interpreter exit (atexit handlers, non-daemon threads joined).
@@ -20,7 +21,7 @@ setuptools (``# EASY-INSTALL-ENTRY-SCRIPT``: the nodes' ``ros2 run`` executables
 forked; anything else, and every process while ``FMP_PROFILE_DIR`` profiles them, is
 started as before.
 
-The zygote is single-threaded: it reads spawn requests (JSON, and the child's output pipe
+The zygote runs one thread of its own: it reads spawn requests (JSON, and the child's output pipe
 as an ``SCM_RIGHTS`` file descriptor) from a ``SOCK_SEQPACKET`` socket pair, forks, answers
 with the PID, and reports each child's exit status when it reaps it (woken by SIGCHLD).
 It dies with its parent (``PR_SET_PDEATHSIG``), and its children with it.
@@ -327,7 +328,7 @@ def _serve(sock: socket.socket) -> Callable[[], object] | None:
         if not data:
             return None
         req = json.loads(data)
-        pid = os.fork()
+        pid = _fork()
         if pid == 0:
             sock.close()
             os.close(wake_r)
@@ -337,6 +338,104 @@ def _serve(sock: socket.socket) -> Callable[[], object] | None:
             os.close(fd)
         children[pid] = int(req['id'])
         sock.send(json.dumps({'id': req['id'], 'pid': pid}).encode())
+
+
+class LttngFork:
+    """lttng-ust's fork protocol, for a process that has loaded it.
+
+    ROS 2's tracing (``tracetools``) links LTTng-UST into rcl, the rmw and rclpy's
+    extension; loading it starts its listener threads (here two: the global and the
+    per-user session daemon's; they wait for a daemon that is not running). A fork keeps
+    only the forking thread, so lttng-ust's own rule applies (what its
+    ``liblttng-ust-fork.so`` preload does around ``fork``): ``ust_before_fork`` takes its
+    locks and blocks signals, ``ust_after_fork_parent`` releases them, and
+    ``ust_after_fork_child`` resets the child's copy and starts the child's own listener
+    threads. With that, the zygote can import rclpy (0.07 CPU-s, rclpy.node 0.03 more)
+    once instead of every node process after its fork."""
+
+    #: The library's file (``liblttng-ust.so`` or a wheel's ``liblttng-ust-<hash>.so``;
+    #: not ``liblttng-ust-tracepoint``).
+    PATTERN = re.compile(r'/liblttng-ust(-[0-9a-f]{8})?\.so[.0-9]*$')
+
+    def __init__(self, path: str):
+        import ctypes
+        self.path = path
+        lib = ctypes.CDLL(path)     # already loaded: the same handle
+        names = [('lttng_ust_before_fork', 'lttng_ust_after_fork_parent',
+                  'lttng_ust_after_fork_child'),
+                 ('ust_before_fork', 'ust_after_fork_parent', 'ust_after_fork_child')]
+        for before, parent, child in names:
+            if hasattr(lib, before):
+                self._before, self._parent, self._child = (
+                    getattr(lib, before), getattr(lib, parent), getattr(lib, child))
+                break
+        else:
+            raise OSError(f'{path} has no fork hooks')
+        self._sigset = ctypes.create_string_buffer(128)    # sigset_t (glibc: 1024 bits)
+
+    @staticmethod
+    def loaded() -> str | None:
+        """The path of the lttng-ust library this process has mapped (None: none)."""
+        try:
+            with open('/proc/self/maps', encoding='utf-8', errors='replace') as f:
+                for line in f:
+                    path = line.split(maxsplit=5)[-1].strip()
+                    if LttngFork.PATTERN.search(path):
+                        return path
+        except OSError:
+            pass
+        return None
+
+    def before(self) -> None:
+        self._before(self._sigset)
+
+    def after(self, child: bool) -> None:
+        (self._child if child else self._parent)(self._sigset)
+
+
+#: Set by :func:`main` when the preload loaded lttng-ust (its threads are allowed).
+_LTTNG: LttngFork | None = None
+
+
+def _fork() -> int:
+    """``os.fork()``, with lttng-ust's fork protocol where it is loaded."""
+    if _LTTNG is None:
+        return os.fork()
+    _LTTNG.before()
+    try:
+        pid = os.fork()
+    except BaseException:
+        _LTTNG.after(child=False)
+        raise
+    _LTTNG.after(child=pid == 0)
+    return pid
+
+
+def import_preload(modules: Sequence[str]) -> tuple[int, str]:
+    """Import ``modules`` in order; returns (the threads they started that a fork may
+    leave behind, '' or why the zygote must not fork).
+
+    The only ones allowed are lttng-ust's listener threads, started by the module that
+    loaded it (see :class:`LttngFork`); any other thread (rclpy's executor, OpenBLAS
+    workers, a module's own) would be lost in every child with whatever it held."""
+    global _LTTNG
+    allowed = 0
+    for module in modules:
+        before, had_lttng = threads(), LttngFork.loaded() is not None
+        importlib.import_module(module)
+        started = threads() - before
+        if started <= 0:
+            continue
+        path = LttngFork.loaded()
+        if had_lttng or path is None or started > 2:
+            return allowed, (f'{started} thread(s) started by importing {module!r} (a module '
+                             f'that starts threads, e.g. a thread pool)')
+        try:
+            _LTTNG = LttngFork(path)
+        except OSError as e:
+            return allowed, f'{module!r} loaded lttng-ust, whose fork hooks are missing: {e}'
+        allowed += started
+    return allowed, ''
 
 
 def threads() -> int:
@@ -368,19 +467,48 @@ def load_type_support(modules: Sequence[str]) -> int:
     return n
 
 
+def warm_caller_lookup() -> int:
+    """Fill :mod:`inspect`'s file -> module cache for every imported module; returns how
+    many modules it maps.
+
+    rclpy's logger looks up its caller's source line (``inspect.getframeinfo``) at every
+    call; the first lookup in a process maps every module in ``sys.modules`` to its real
+    path: 0.067 CPU-s at each forked node's first log line (measured on the dev machine
+    after the preload; later lines 0.45 ms). Done once here, a child maps only what it
+    imports after the fork (rclpy)."""
+    import inspect
+    inspect.getframeinfo(sys._getframe())
+    return len(inspect.modulesbyfile)
+
+
+def freeze_heap() -> int:
+    """Collect, then move every object to the garbage collector's permanent generation
+    (``gc.freeze``); returns how many.
+
+    A child's full collection would otherwise walk every object the fork shared and write
+    to each one's header: 0.06 CPU-s and 5,700 copied pages per collection (dev machine,
+    after the preload); frozen, 15 pages."""
+    import gc
+    gc.collect()
+    gc.freeze()
+    return gc.get_freeze_count()
+
+
 def main(argv: list[str] | None = None):
     argv = list(sys.argv[1:] if argv is None else argv)
     sock = socket.socket(fileno=int(os.environ.pop(FD_ENV)))
     signal.signal(signal.SIGINT, signal.SIG_IGN)    # the parent stops it (and Ctrl-C it)
-    for module in argv:
-        importlib.import_module(module)
+    allowed, refused = import_preload(argv)
     load_type_support(argv)
+    warm_caller_lookup()
+    freeze_heap()     # last: after it, nothing the zygote allocates is collected
     n = threads()
-    if n > 1:
+    if not refused and n > 1 + allowed:
+        refused = f'{n - 1 - allowed} thread(s) started while loading the type support'
+    if refused:
         # A fork keeps only the forking thread: what the others held (a lock, a queue
         # they serve) would be lost in every child. The parent execs instead.
-        print(f'zygote: {n} threads after importing {argv} (one of them starts threads, '
-              f'e.g. rclpy\'s middleware): not forking', file=sys.stderr, flush=True)
+        print(f'zygote: {refused}: not forking', file=sys.stderr, flush=True)
         return 3
     child = _serve(sock)
     if child is None:

@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import pytest
 
@@ -209,10 +210,24 @@ def test_supervisor_forks_a_node_console_script(zygote, tmp_path):
     assert 'usage:' in (tmp_path / 'logs' / 'vehicle.log').read_text()
 
 
-def test_the_preload_leaves_the_zygote_single_threaded_and_rclpy_refused(tmp_path):
-    """The zygote forks only with one thread: the benchmark's preload keeps it so; one
-    that imports rclpy (its middleware starts threads) is refused, and spawns fail (the
-    supervisor then execs)."""
+def _thread_starter(tmp_path, monkeypatch) -> str:
+    """A module that starts a thread when imported (on PYTHONPATH); returns its name."""
+    (tmp_path / 'starts_a_thread.py').write_text(textwrap.dedent('''
+        import threading, time
+        threading.Thread(target=time.sleep, args=(600,), daemon=True).start()
+    '''))
+    monkeypatch.setenv('PYTHONPATH', os.pathsep.join(
+        [str(tmp_path)] + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]))
+    return 'starts_a_thread'
+
+
+def test_the_preload_forks_with_only_lttngs_threads_and_refuses_others(tmp_path, monkeypatch):
+    """The zygote forks with the benchmark's preload, rclpy included (lttng-ust's listener
+    threads are the only ones it started: the zygote follows lttng-ust's fork protocol);
+    a module that starts any other thread is refused, and spawns fail (the supervisor
+    then execs)."""
+    from fm_planner_bringup.zygote import LttngFork
+    assert ZYGOTE_PRELOAD[0] == 'rclpy'
     z = Zygote(ZYGOTE_PRELOAD)
     try:
         p = z.spawn(['child'], dict(os.environ), entry='os:getpid', timeout=120.0)
@@ -220,13 +235,70 @@ def test_the_preload_leaves_the_zygote_single_threaded_and_rclpy_refused(tmp_pat
         assert z.alive and z.spawned == 1
     finally:
         z.stop()
-    z = Zygote(['rclpy'])
+    # What rclpy's extension links (tracetools): the zygote has to know its fork hooks.
+    __import__('rclpy')
+    path = LttngFork.loaded()
+    if path is not None:
+        LttngFork(path)
+    z = Zygote(['rclpy', _thread_starter(tmp_path, monkeypatch)])
     try:
         with pytest.raises(ZygoteError):
             z.spawn(['child'], dict(os.environ), entry='os:getpid', timeout=120.0)
         assert z._proc.wait(60.0) == 3
     finally:
         z.stop()
+
+
+def test_a_forked_child_runs_a_ros_node_that_talks_over_dds(tmp_path, monkeypatch):
+    """rclpy imported in the zygote: a forked child starts its own context and DDS
+    participant, and a publisher in it reaches a subscriber in this process. The child
+    inherits the zygote's module map and frozen heap."""
+    import rclpy
+    import rclpy.executors
+    from std_msgs.msg import String
+    (tmp_path / 'talker_child.py').write_text(textwrap.dedent('''
+        import gc, inspect, rclpy, time
+        from std_msgs.msg import String
+        def main():
+            print('inherited', len(inspect.modulesbyfile) > 100, gc.get_freeze_count() > 1000,
+                  flush=True)
+            rclpy.init()
+            node = rclpy.create_node('zygote_talker')
+            pub = node.create_publisher(String, 'zygote_chatter', 10)
+            deadline = time.monotonic() + 60.0
+            while pub.get_subscription_count() == 0 and time.monotonic() < deadline:
+                rclpy.spin_once(node, timeout_sec=0.05)
+            for i in range(50):
+                pub.publish(String(data=f'hello {i}'))
+                rclpy.spin_once(node, timeout_sec=0.02)
+            node.destroy_node()
+            rclpy.shutdown()
+            return 0
+    '''))
+    monkeypatch.setenv('PYTHONPATH', os.pathsep.join(
+        [str(tmp_path)] + [p for p in os.environ.get('PYTHONPATH', '').split(os.pathsep) if p]))
+    got = []
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node('zygote_listener', context=ctx)
+    node.create_subscription(String, 'zygote_chatter', lambda m: got.append(m.data), 10)
+    z = Zygote(['rclpy', 'std_msgs.msg', 'talker_child'])
+    try:
+        p = z.spawn(['child'], dict(os.environ), entry='talker_child:main', timeout=120.0)
+        ex = rclpy.executors.SingleThreadedExecutor(context=ctx)
+        ex.add_node(node)
+        deadline = time.monotonic() + 60.0
+        while not got and time.monotonic() < deadline:
+            ex.spin_once(timeout_sec=0.1)
+        out = p.stdout.read()
+        assert p.wait(60.0) == 0, out
+        assert got and got[0].startswith('hello')
+        # The zygote's module map (rclpy's logger looks its callers up) and its frozen heap.
+        assert 'inherited True True' in out
+    finally:
+        z.stop()
+        node.destroy_node()
+        rclpy.shutdown(context=ctx)
 
 
 def test_children_start_with_the_messages_type_support_loaded(tmp_path, monkeypatch):
@@ -255,13 +327,13 @@ def test_children_start_with_the_messages_type_support_loaded(tmp_path, monkeypa
     assert {'rcl_interfaces.srv', 'type_description_interfaces.srv'} <= set(ZYGOTE_PRELOAD)
 
 
-def test_a_worker_whose_zygote_refused_execs_without_starting_another(monkeypatch):
+def test_a_worker_whose_zygote_refused_execs_without_starting_another(tmp_path, monkeypatch):
     """A zygote that died or refused to fork is not replaced for every mission (each new
     one would pay the imports again): the worker execs from then on."""
     import types
     from fm_planner_bringup import paper_benchmark as pb
     monkeypatch.setattr(pb, '_PER_WORKER', {})
-    refused = Zygote(['rclpy'])
+    refused = Zygote([_thread_starter(tmp_path, monkeypatch)])
     try:
         assert refused._proc.wait(60.0) == 3
         pb._PER_WORKER['zygote'] = refused

@@ -184,6 +184,9 @@ class MavlinkServer:
         #: Lockstep: the sim time [ms] of the offboard node's next tick (the
         #: ``time_boot_ms`` of its latest SYSTEM_TIME); None until one arrives.
         self.lockstep_due_ms: int | None = None
+        #: The earliest ``next_due`` of the enabled streams [s, sim] (-inf: look again):
+        #: most physics steps (250 Hz) have no stream due, and :meth:`tick` ends there.
+        self._soonest = -math.inf
 
     # -- inbound ---------------------------------------------------------------------
     def _for_us(self, target_system: int, target_component: int, allow_broadcast: bool) -> bool:
@@ -268,6 +271,7 @@ class MavlinkServer:
         else:
             return CommandReply(Result.DENIED)
         self.streams[name] = _Stream(rate, now)
+        self._soonest = -math.inf
         return CommandReply(Result.ACCEPTED)
 
     def _request_message(self, params, addr, now: float) -> CommandReply:
@@ -313,18 +317,25 @@ class MavlinkServer:
                 for _, msg, addr in due:
                     self.link.send(msg, [addr])
         self._est, self._cmd = est, cmd
+        if now < self._soonest:
+            return
         dst = None
+        soonest = math.inf
         for name, s in self.streams.items():
-            if s.rate <= 0.0 or now < s.next_due:
+            if s.rate <= 0.0:
                 continue
-            period = 1.0 / s.rate
-            # Keep the phase; if far behind (e.g. a stall), restart from now.
-            s.next_due = s.next_due + period if now - s.next_due < period else now + period
-            msg = self._build(name, now)
-            if msg is not None:
-                if dst is None:
-                    dst = self.link.destinations(self._wall)
-                self.link.send(msg, dst)
+            if now >= s.next_due:
+                period = 1.0 / s.rate
+                # Keep the phase; if far behind (e.g. a stall), restart from now.
+                s.next_due = (s.next_due + period if now - s.next_due < period
+                              else now + period)
+                msg = self._build(name, now)
+                if msg is not None:
+                    if dst is None:
+                        dst = self.link.destinations(self._wall)
+                    self.link.send(msg, dst)
+            soonest = min(soonest, s.next_due)
+        self._soonest = soonest
 
     def _build(self, name: str, now: float):
         m = self.model

@@ -222,7 +222,8 @@ class Simulator:
         m.update(self.t, self.est)
         self.cmd = m.control()
         o = self.offset
-        true_cmd = self.cmd.shifted((-o[0], -o[1], -o[2]))
+        true_cmd = (self.cmd if o == (0.0, 0.0, 0.0)
+                    else self.cmd.shifted((-o[0], -o[1], -o[2])))
         s = self.quad.step(self.dt, true_cmd)
         self.est = self._estimate(s)
         for e in m.pop_events():
@@ -340,6 +341,8 @@ class RosBridge:
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
         #: Lockstep: whether a goal was sent (until then the sim runs at real time).
         self.goal_seen = False
+        #: Lockstep: when [wall s, monotonic] the latest goal came (None: none yet).
+        self.goal_at: float | None = None
         #: Lockstep: when [wall s, monotonic] the latest planned path (not empty) came
         #: (None: none, or the latest was empty): see run_lockstep.
         self.path_at: float | None = None
@@ -360,6 +363,9 @@ class RosBridge:
                         # ground-truth missions) miss a message sent before they matched.
                         'obstacles': 1.0 / float(rc['obstacles_rate_hz'])}
         self.next = {k: 0.0 for k in self.periods}
+        #: The earliest of ``next`` [s, sim] with and without /clock (``tick``'s
+        #: argument): most physics steps publish nothing, and :meth:`tick` ends there.
+        self._soonest = {True: -math.inf, False: -math.inf}
         self.publish_obstacles()
         # Only the node's own services (parameters) need spinning.
         self.spinner = BackgroundSpinner(self.node, period=0.1)
@@ -372,6 +378,7 @@ class RosBridge:
 
     def _on_goal(self, _msg) -> None:
         self.goal_seen = True
+        self.goal_at = time.monotonic()
 
     def _on_path(self, msg) -> None:
         self.path_at = time.monotonic() if msg.poses else None
@@ -381,6 +388,15 @@ class RosBridge:
         setpoint accepted), for at most :data:`PATH_TAKE_WALL_S` [s] of wall time."""
         return (self.path_at is not None and not self.sim.model.setpoints_accepted
                 and wall_now - self.path_at < PATH_TAKE_WALL_S)
+
+    def plan_awaited(self, wall_now: float) -> bool:
+        """Lockstep: a goal is out and no path has come for it yet (nor has the vehicle
+        taken setpoints), for at most :data:`PATH_TAKE_WALL_S` [s] of wall time since the
+        goal: the planner holds the clock only once it is busy, and before that it may
+        still be waiting for the vehicle's pose or the obstacles (DDS discovery)."""
+        return (self.goal_at is not None and self.path_at is None
+                and not self.sim.model.setpoints_accepted
+                and wall_now - self.goal_at < PATH_TAKE_WALL_S)
 
     def _stamp(self):
         from builtin_interfaces.msg import Time
@@ -433,6 +449,8 @@ class RosBridge:
     def tick(self, clock: bool = True) -> None:
         """Publish whatever is due at the sim's current time (``clock=False``: not
         /clock, which lockstep publishes where it waits)."""
+        if self.sim.t + 0.5 * self.sim.dt < self._soonest[clock]:
+            return
         if clock and self.clock_pub is not None and self._due('clock'):
             self.publish_clock()
         if self._due('pose'):
@@ -442,6 +460,9 @@ class RosBridge:
             self.publish_report(self.sim.truth.report)
         if self._due('obstacles'):
             self.publish_obstacles()
+        with_clock = clock and self.clock_pub is not None
+        self._soonest[clock] = min(v for k, v in self.next.items()
+                                   if with_clock or k != 'clock')
 
     def close(self) -> None:
         try:
@@ -673,10 +694,14 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
         # the (latched) path to a just-started executor 0.1-0.6 s of wall time after it
         # was published; at the speed cap that was 5-30 s of sim time, and the executor
         # refused it as STALE (older than max_path_age) or the runner, seeing no take-off,
-        # sent the goal again (3 of 71 missions).
+        # sent the goal again (3 of 71 missions). Likewise from a goal until its path:
+        # a planner that had not yet heard the vehicle's pose planned only when it came,
+        # and at the speed cap the runner had meanwhile sent the goal again (5 s of sim
+        # time later): a second plan (1 of 8 missions once the nodes started faster).
         want = speed_cap if (sim.server.lockstep_due_ms is not None and (
             ros is None or sim.model.setpoints_accepted or not sim.model.position_valid
-            or (ros.goal_seen and not ros.path_not_taken(now)))) else 1.0
+            or (ros.goal_seen and not ros.path_not_taken(now)
+                and not ros.plan_awaited(now)))) else 1.0
         if want != k:
             k, wall0 = want, now - sim.t / want
         wall0, target, _ = _pace(sim, now, wall0, k, max_lag)   # no burst after a wait
@@ -686,10 +711,22 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
             except InterruptedError:
                 pass
             continue
-        sim.step()
-        if ros is not None:
-            # Before the executor's first ack the clock runs at the usual rate.
-            ros.tick(clock=sim.server.lockstep_due_ms is None)
+        # Step on to the executor's next tick (or the speed cap, or the planner turning
+        # busy) before reading the socket again: between two ticks the executor sends
+        # nothing the physics uses (its setpoints and commands come with its ack, which
+        # it sends only once it has seen the tick's time; its heartbeats, on the wall
+        # clock, wait a few milliseconds more). Reading the socket, asking the lockstep
+        # and pacing at every 4 ms step was a quarter of the simulator's CPU.
+        due = sim.server.lockstep_due_ms
+        due_ns = -1 if due is None else due * 1_000_000
+        while True:
+            sim.step()
+            if ros is not None:
+                # Before the executor's first ack the clock runs at the usual rate.
+                ros.tick(clock=due is None)
+            if (sim.t_ns >= due_ns or sim.t + dt > target + 1e-12
+                    or (ros is not None and ros.planner_busy) or stop()):
+                break
     sim.log(f'lockstep: waited {ls.waits["executor"]:.1f} s for the executor and '
             f'{ls.waits["planner"]:.1f} s for the planner (wall)')
 

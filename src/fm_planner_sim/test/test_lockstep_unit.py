@@ -87,3 +87,22 @@ def test_a_planned_path_holds_the_clock_at_real_time_until_the_vehicle_takes_it(
     assert not waiting(10.0 + PATH_TAKE_WALL_S)    # refused or lost: the cap again
     model.setpoints_accepted = 3
     assert not waiting(10.5)                       # taken: flying
+
+
+def test_a_goal_holds_the_clock_at_real_time_until_its_path_comes():
+    """Lockstep: from a goal until a path comes (or the vehicle takes setpoints), for at
+    most PATH_TAKE_WALL_S of wall time, the simulator runs at real time: a planner still
+    waiting for the vehicle's pose is not busy yet, and at the speed cap the runner sent
+    the goal again before the first plan (two plans for one goal)."""
+    from fm_planner_sim.vehicle import PATH_TAKE_WALL_S, RosBridge
+    model = SimpleNamespace(setpoints_accepted=0)
+    ros = SimpleNamespace(goal_at=None, path_at=None, sim=SimpleNamespace(model=model))
+    awaited = lambda now: RosBridge.plan_awaited(ros, now)   # noqa: E731
+    assert not awaited(10.0)                        # no goal yet: the idle rules apply
+    ros.goal_at = 10.0
+    assert awaited(10.5)
+    assert not awaited(10.0 + PATH_TAKE_WALL_S)     # no answer: the cap again
+    ros.path_at = 10.6
+    assert not awaited(10.7)                        # planned: path_not_taken takes over
+    ros.path_at, model.setpoints_accepted = None, 3
+    assert not awaited(10.7)                        # flying (a later empty path)

@@ -84,3 +84,36 @@ def test_split_ros_args():
     ours, ros = split_ros_args(['--no-ros', '--ros-args', '-r', '__ns:=/uav1', '--',
                                 '--clock'])
     assert ours == ['--no-ros', '--clock'] and ros == ['-r', '__ns:=/uav1']
+
+
+def test_telemetry_streams_keep_their_rates_and_a_new_interval_applies_at_once():
+    """The server skips the steps with no stream due (a quick exit on the earliest due
+    time): every stream still goes out at its rate, and SET_MESSAGE_INTERVAL takes effect
+    at the next step, not when the old earliest due time comes."""
+    sim = make()
+    sent = []
+    sim.server.link.send = lambda msg, dst: sent.append((round(sim.t, 6), msg.get_type()))
+    sim.server.link.destinations = lambda wall: [('127.0.0.1', 1)]
+    try:
+        for _ in range(int(2.0 / sim.dt)):
+            sim.step()
+        counts = {}
+        for t, name in sent:
+            counts[name] = counts.get(name, 0) + 1
+        for name, s in sim.server.streams.items():
+            if s.rate > 0.0 and name in ('HEARTBEAT', 'ATTITUDE', 'EXTENDED_SYS_STATE'):
+                assert abs(counts.get(name, 0) - 2.0 * s.rate) <= 1, (name, counts)
+        # Every stream off but the heartbeat (1 Hz): then ATTITUDE at 100 Hz from now on.
+        for name in list(sim.server.streams):
+            if name != 'HEARTBEAT':
+                sim.server.streams[name].rate = 0.0
+        sim.server._soonest = float('-inf')
+        sim.step()
+        sent.clear()
+        t0 = sim.t
+        reply = sim.server._set_interval((30, 10_000.0), sim.t)      # ATTITUDE, 10 ms
+        assert reply.result == 0
+        sim.step()
+        assert sent and sent[0][1] == 'ATTITUDE' and sent[0][0] <= t0 + 2 * sim.dt
+    finally:
+        sim.close()
