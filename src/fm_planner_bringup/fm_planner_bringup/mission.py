@@ -31,7 +31,7 @@ import yaml
 from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
-from fm_planner_ros.node import QOS_EVENTS_ENV
+from fm_planner_ros.node import EXECUTOR_ENV, QOS_EVENTS_ENV
 from fm_planner_ros.runtime import COARSE_CLOCK_TOPIC, executable, free_udp_port
 from fm_planner_ros.spinner import BackgroundSpinner
 from fm_planner_core.scenarios import load_scenario
@@ -149,10 +149,13 @@ LOCKSTEP_CLOCK_RATE_HZ = 50.0
 LOCKSTEP_STATE_RATE_HZ = 2.0
 #: The simulator's MAVLink streams [Hz] there (sim.yaml ``telemetry``; 101 messages per
 #: simulated second by default, each a send, a parse and a wake of the executor's
-#: receive thread): attitude at the default control rate (it only gives the pose its
-#: yaw), system status at 1 Hz and no POSITION_TARGET_LOCAL_NED echo (the executor reads
-#: neither). Position (30 Hz), heartbeat and landed state stay as PX4 streams them.
-LOCKSTEP_TELEMETRY = {'attitude': 20.0, 'sys_status': 1.0, 'position_target_local_ned': 0.0}
+#: receive thread): position and attitude not as streams but with each tick's time
+#: (``lockstep_state_with_time``: the state at the tick, 20 a second at the default
+#: control rate, where the 30 Hz stream gave one up to 33 ms old), system status at 1 Hz
+#: and no POSITION_TARGET_LOCAL_NED echo (the executor reads neither). Heartbeat and
+#: landed state stay as PX4 streams them.
+LOCKSTEP_TELEMETRY = {'local_position_ned': 0.0, 'attitude': 0.0, 'sys_status': 1.0,
+                      'position_target_local_ned': 0.0}
 
 
 def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Path) -> dict:
@@ -215,6 +218,7 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     if opt.slow_poses:
         sim_yaml['ros'] = {'pose_rate_hz': LOCKSTEP_POSE_RATE_HZ}
         sim_yaml['telemetry'] = dict(LOCKSTEP_TELEMETRY)
+        sim_yaml['sim']['lockstep_state_with_time'] = True
     if opt.lockstep:
         # After the executor's first ack /clock goes out where the simulator waits for a
         # tick; before it, at clock_rate_hz (250 by default), every message a wake of
@@ -226,6 +230,10 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     # Lockstep processes wake for every control tick: no default QoS event handlers in
     # their wait sets (fm_planner_ros.node.QOS_EVENTS_ENV).
     lean_env = {QOS_EVENTS_ENV: '0'} if opt.lockstep else {}
+    # ... and their single-threaded nodes spin on rclpy's EventsExecutor (EXECUTOR_ENV):
+    # a quarter of the default executor's CPU per message or timer.
+    if opt.lockstep:
+        lean_env[EXECUTOR_ENV] = 'events'
     per_node = mission_overrides(opt, scenario, send_port, run_dir)
     for node, params in opt.extra_params.items():
         per_node.setdefault(node, {}).update(params)
@@ -374,7 +382,8 @@ class MissionMonitor:
     """The runner's own ROS node: sends the goal, watches the flight, collects results."""
 
     def __init__(self, scenario, use_sim_time: bool, obstacles_topic: str = 'obstacles',
-                 qos_event_warnings: bool = True, clock_topic: str = '/clock'):
+                 qos_event_warnings: bool = True, clock_topic: str = '/clock',
+                 events_executor: bool = False):
         import rclpy
         from fm_planner_ros.node import FmpNode
         from rclpy.qos import (DurabilityPolicy, QoSProfile, ReliabilityPolicy,
@@ -442,7 +451,8 @@ class MissionMonitor:
                               latched if obstacles_topic == 'sim/obstacles' else 10)
         self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
         self._PoseStamped = PoseStamped
-        self._spinner = BackgroundSpinner(n, context=self.ctx, period=0.1)
+        self._spinner = BackgroundSpinner(n, context=self.ctx, period=0.1,
+                                          events=events_executor)
 
     def now(self) -> float:
         """The mission's time [s]: sim time on /clock when the nodes use it, else wall."""
@@ -638,7 +648,7 @@ def new_run_dir(out: Path) -> Path:
 #: only threads a fork may leave behind: the zygote applies lttng-ust's fork protocol),
 #: then the node modules and their heavy dependencies, none of which starts a thread.
 ZYGOTE_PRELOAD = (
-    'rclpy', 'rclpy.node', 'rclpy.executors', 'fm_planner_ros.node',
+    'rclpy', 'rclpy.node', 'rclpy.executors', 'rclpy.experimental', 'fm_planner_ros.node',
     'fm_planner_ros.spinner',
     'fm_planner_sim.vehicle', 'fm_planner_sim.camera', 'fm_planner_sim.camera_node',
     'fm_planner_exec.executor_node', 'fm_planner_vision.detector_node',
@@ -718,6 +728,7 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
                                f'{kept_planner.starts} of this worker')
         monitor = MissionMonitor(scenario, info['use_sim_time'], info['obstacles_topic'],
                                  qos_event_warnings=not opt.lockstep,
+                                 events_executor=opt.lockstep,
                                  clock_topic=COARSE_CLOCK_TOPIC if opt.lockstep else '/clock')
         for spec in specs:
             sup.start(spec)

@@ -89,12 +89,14 @@ def test_a_ground_truth_lockstep_mission_has_no_camera_and_reads_sim_obstacles(t
     assert '/clock:=/clock_coarse' not in by['executor'].cmd
     sim = yaml.safe_load((tmp_path / 'sim_vehicle.yaml').read_text())
     assert sim['ros']['coarse_clock_rate_hz'] > 0
-    # Fewer MAVLink streams, but never fewer of what the executor flies on.
+    # Fewer MAVLink streams, but never fewer of what the executor flies on: position and
+    # attitude go with every tick's time instead of as streams.
     from fm_planner_sim.vehicle import load_config
-    tel = load_config(tmp_path / 'sim_vehicle.yaml')['telemetry']
-    assert tel['position_target_local_ned'] == 0.0 and tel['attitude'] == 20.0
-    assert tel['local_position_ned'] == 30.0 and tel['heartbeat'] == 1.0
-    assert tel['extended_sys_state'] == 5.0
+    cfg = load_config(tmp_path / 'sim_vehicle.yaml')
+    tel = cfg['telemetry']
+    assert tel['position_target_local_ned'] == 0.0 and tel['attitude'] == 0.0
+    assert tel['local_position_ned'] == 0.0 and cfg['sim']['lockstep_state_with_time']
+    assert tel['heartbeat'] == 1.0 and tel['extended_sys_state'] == 5.0
     params = yaml.safe_load((tmp_path / 'mission_params.yaml').read_text())
     ex = params['executor']['ros__parameters']
     assert ex['lockstep'] is True and ex['perception'] == 'known_map' and ex['use_sim_time']

@@ -11,6 +11,7 @@ import threading
 from typing import Callable
 
 import rclpy
+import rclpy.executors
 from rclpy._rclpy_pybind11 import RCLError
 from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.executors import (ExternalShutdownException, MultiThreadedExecutor,
@@ -31,6 +32,44 @@ QOS_EVENTS_ENV = 'FMP_QOS_EVENT_WARNINGS'
 def qos_events_from_env() -> bool:
     """Whether new publishers and subscriptions get rclpy's default QoS event handlers."""
     return os.environ.get(QOS_EVENTS_ENV, '1') != '0'
+
+
+#: Set to ``events`` to spin single-threaded nodes (:func:`run_node` with one thread,
+#: :class:`~fm_planner_ros.spinner.BackgroundSpinner`) with rclpy's EventsExecutor
+#: (``rclpy.experimental``, written in C++) instead of its default executor, which
+#: rebuilds its wait set in Python at every wake: 0.85 ms of CPU per message received
+#: against 0.2 ms (1,000 /clock messages to a node with one subscription, dev machine),
+#: and a sim-time timer costs the same. Lockstep missions set it for their processes
+#: (their planner and runner wake about 250 times a mission). Anything else keeps the
+#: default executor: the EventsExecutor is experimental in Jazzy.
+EXECUTOR_ENV = 'FMP_EXECUTOR'
+
+
+def events_executor_from_env() -> bool:
+    """Whether :data:`EXECUTOR_ENV` asks for the EventsExecutor."""
+    return os.environ.get(EXECUTOR_ENV, '') == 'events'
+
+
+def single_threaded_executor(context=None, events: bool | None = None):
+    """rclpy's SingleThreadedExecutor, or its EventsExecutor where ``events`` is true
+    (None: as :data:`EXECUTOR_ENV` says). Spin either one with ``spin_once`` (as
+    :func:`spin_until_shutdown` does): the EventsExecutor's ``spin()`` of the Jazzy
+    wheels ran no callback here and kept a core busy."""
+    if events_executor_from_env() if events is None else events:
+        from rclpy.experimental import EventsExecutor
+        return EventsExecutor(context=context)
+    return SingleThreadedExecutor(context=context)
+
+
+def spin_until_shutdown(executor) -> None:
+    """Spin ``executor`` until its context shuts down (Ctrl-C): ``spin()`` for rclpy's
+    own executors, ``spin_once`` in a loop for the EventsExecutor (see
+    :func:`single_threaded_executor`)."""
+    if isinstance(executor, rclpy.executors.Executor):
+        executor.spin()
+        return
+    while executor.context.ok():
+        executor.spin_once(timeout_sec=0.1)
 
 
 class FmpNode(Node):
@@ -73,7 +112,7 @@ def run_node(factory: Callable[[], object], name: str, args=None,
              fatal: tuple[type[BaseException], ...] = (ValueError,),
              on_exit: Callable[[object], int | None] | None = None,
              until: Callable[[object], bool] | None = None,
-             abandon_busy_threads: bool = False) -> int:
+             abandon_busy_threads: bool = False, events: bool | None = None) -> int:
     """Initialise rclpy, build the node, spin until Ctrl-C / shutdown, clean up.
 
     Args:
@@ -98,6 +137,9 @@ def run_node(factory: Callable[[], object], name: str, args=None,
             interpreter's finalisation would stop them inside a C call, which aborted the
             planner (SIGABRT) when a mission ended while it planned. Only for processes
             (the node's console script), never in-process.
+        events: one thread spins on rclpy's EventsExecutor (None: as
+            :data:`EXECUTOR_ENV` says; False for a node with coroutine callbacks, which
+            the EventsExecutor does not await).
 
     Returns:
         The process exit status (0 after a clean shutdown).
@@ -113,12 +155,12 @@ def run_node(factory: Callable[[], object], name: str, args=None,
         return code if isinstance(code, int) and code > 0 else 2
     n_threads = threads(node) if callable(threads) else threads
     executor = MultiThreadedExecutor(num_threads=n_threads) if n_threads > 1 \
-        else SingleThreadedExecutor()
+        else single_threaded_executor(events=events)
     executor.add_node(node)
     code = 0
     try:
         if until is None:
-            executor.spin()
+            spin_until_shutdown(executor)
         else:
             while rclpy.ok() and not until(node):
                 executor.spin_once(timeout_sec=0.1)

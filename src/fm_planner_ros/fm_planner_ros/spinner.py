@@ -5,7 +5,8 @@ from __future__ import annotations
 import threading
 
 import rclpy
-from rclpy.executors import SingleThreadedExecutor
+
+from .node import single_threaded_executor
 
 
 class BackgroundSpinner:
@@ -15,10 +16,13 @@ class BackgroundSpinner:
         *nodes: rclpy nodes (all of one context).
         context: their context (None = the default one).
         period: how often the thread checks for stop [s].
+        events: spin with rclpy's EventsExecutor (None: as ``FMP_EXECUTOR`` says; see
+            :func:`fm_planner_ros.node.single_threaded_executor`).
     """
 
-    def __init__(self, *nodes, context=None, period: float = 0.05):
-        self.executor = SingleThreadedExecutor(context=context)
+    def __init__(self, *nodes, context=None, period: float = 0.05,
+                 events: bool | None = None):
+        self.executor = single_threaded_executor(context=context, events=events)
         for n in nodes:
             self.executor.add_node(n)
         self._period = float(period)

@@ -65,3 +65,52 @@ def test_a_lean_pair_exchanges_messages(rclpy_context):
         ex.shutdown()
         a.destroy_node()
         b.destroy_node()
+
+
+def test_the_events_executor_spins_messages_and_sim_time_timers(rclpy_context, monkeypatch):
+    """FMP_EXECUTOR=events: single-threaded spinning on rclpy's EventsExecutor, which
+    delivers messages and runs a timer on ROS time set by another thread (as the
+    executor's lockstep clock does), spun by spin_once in the BackgroundSpinner; the
+    default stays rclpy's SingleThreadedExecutor."""
+    import threading
+    from rclpy.clock import ClockType
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.parameter import Parameter
+    from rclpy.time import Time
+    from fm_planner_ros.node import EXECUTOR_ENV, single_threaded_executor
+    from fm_planner_ros.spinner import BackgroundSpinner
+    monkeypatch.delenv(EXECUTOR_ENV, raising=False)
+    assert isinstance(single_threaded_executor(context=rclpy_context), SingleThreadedExecutor)
+    monkeypatch.setenv(EXECUTOR_ENV, 'events')
+    ex = single_threaded_executor(context=rclpy_context)
+    assert not isinstance(ex, SingleThreadedExecutor)
+    ex.shutdown()
+    a = FmpNode('fmp_ev_a', context=rclpy_context, qos_event_warnings=False)
+    b = FmpNode('fmp_ev_b', context=rclpy_context, qos_event_warnings=False,
+                parameter_overrides=[Parameter('use_sim_time', value=True)])
+    got, ticks = [], []
+    b.create_subscription(Int32, 'ev', lambda m: got.append(m.data), QoSProfile(depth=10))
+    b.create_timer(0.1, lambda: ticks.append(b.get_clock().now().nanoseconds))
+    pub = a.create_publisher(Int32, 'ev', QoSProfile(depth=10))
+    spinner = BackgroundSpinner(b, context=rclpy_context, period=0.05)
+    try:
+        assert not isinstance(spinner.executor, SingleThreadedExecutor)
+
+        def arrived():
+            pub.publish(Int32(data=5))
+            return bool(got)
+        assert wait_for(arrived, timeout=30.0)
+        clock = b.get_clock()
+
+        def advance():      # sim time 10 ms a step from this thread
+            for k in range(1, 101):
+                clock.set_ros_time_override(Time(nanoseconds=k * 10_000_000,
+                                                 clock_type=ClockType.ROS_TIME))
+                threading.Event().wait(0.002)
+        advance()
+        assert wait_for(lambda: len(ticks) >= 10, timeout=30.0), ticks
+        assert ticks[0] == 100_000_000 and ticks[9] == 1_000_000_000
+    finally:
+        spinner.stop()
+        a.destroy_node()
+        b.destroy_node()

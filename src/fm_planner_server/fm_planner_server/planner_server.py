@@ -265,7 +265,10 @@ def main(args=None) -> int:
     # Single-threaded: every callback is quick (plans run on the core's thread; the
     # service awaits them). An abandoned backend query may still be computing when the
     # node stops.
-    return run_node(PlannerServer, 'planner', args=args, threads=1, abandon_busy_threads=True)
+    # Its services are coroutines (they await the planner's worker): rclpy's default
+    # executor, never the EventsExecutor, which does not await them.
+    return run_node(PlannerServer, 'planner', args=args, threads=1, abandon_busy_threads=True,
+                    events=False)
 
 
 if __name__ == '__main__':

@@ -25,6 +25,7 @@ sim:
   lockstep: false           # --lockstep: wait for the executor's ticks and the planner (README)
   lockstep_timeout_s: 10.0  # wall time a silent executor is waited for before going on
   lockstep_planner_timeout_s: 120.0  # same for a planner that stays busy
+  lockstep_state_with_time: false  # lockstep: position + attitude go with each tick's time
 
 telemetry:                  # stream rates [Hz]; 0 disables (PX4 onboard link in comments)
   heartbeat: 1.0            # 1 Hz

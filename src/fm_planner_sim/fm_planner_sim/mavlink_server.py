@@ -187,6 +187,11 @@ class MavlinkServer:
         #: The earliest ``next_due`` of the enabled streams [s, sim] (-inf: look again):
         #: most physics steps (250 Hz) have no stream due, and :meth:`tick` ends there.
         self._soonest = -math.inf
+        #: Lockstep: the position and attitude go with each sim time sent
+        #: (:meth:`send_sim_time`), i.e. once per tick of the offboard node and of the
+        #: tick's time, where their streams would give it a sample up to a period old
+        #: and 1.5 more messages a tick to parse (their stream rates are then set to 0).
+        self.state_with_time = False
 
     # -- inbound ---------------------------------------------------------------------
     def _for_us(self, target_system: int, target_component: int, allow_broadcast: bool) -> bool:
@@ -287,9 +292,18 @@ class MavlinkServer:
     def send_sim_time(self, t_ns: int) -> None:
         """Lockstep: the sim time [ns] as SYSTEM_TIME (``time_unix_usec`` 0: "unknown",
         ``time_boot_ms`` the sim time, floored), sent after that time's telemetry. The
-        offboard node (the executor) takes its clock from it and runs its tick."""
+        offboard node (the executor) takes its clock from it and runs its tick.
+
+        With :attr:`state_with_time`, LOCAL_POSITION_NED and ATTITUDE of that time go
+        just before it."""
+        dst = self.link.destinations(self._wall)
+        if self.state_with_time:
+            for name in ('LOCAL_POSITION_NED', 'ATTITUDE'):
+                msg = self._build(name, t_ns * 1e-9)
+                if msg is not None:
+                    self.link.send(msg, dst)
         self.link.send(mavlink.MAVLink_system_time_message(
-            0, (int(t_ns) // 1_000_000) & 0xFFFFFFFF), self.link.destinations(self._wall))
+            0, (int(t_ns) // 1_000_000) & 0xFFFFFFFF), dst)
 
     def set_wall(self, wall_now: float) -> None:
         self._wall = wall_now
@@ -340,7 +354,7 @@ class MavlinkServer:
     def _build(self, name: str, now: float):
         m = self.model
         est: VehicleState = getattr(self, '_est', m.state)
-        ms = int(now * 1000.0) & 0xFFFFFFFF
+        ms = int(round(now * 1000.0)) & 0xFFFFFFFF   # nearest: a float sum of steps
         if name == 'HEARTBEAT':
             return mavlink.MAVLink_heartbeat_message(MAV_TYPE_QUADROTOR, MAV_AUTOPILOT_PX4,
                                                      m.base_mode, m.custom_mode,

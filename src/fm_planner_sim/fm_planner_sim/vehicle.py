@@ -52,7 +52,7 @@ DEFAULTS: dict = {
             'estimator_bias_z_range': None, 'position_noise_std': 0.0,
             'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1,
             'lockstep': False, 'lockstep_timeout_s': 10.0,
-            'lockstep_planner_timeout_s': 120.0},
+            'lockstep_planner_timeout_s': 120.0, 'lockstep_state_with_time': False},
     'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
     'dynamics': {f.name: f.default for f in dataclasses.fields(DynamicsParams)},
@@ -170,6 +170,7 @@ class Simulator:
                                 int(link['sysid']), int(link['compid']))
         self.server = MavlinkServer(self.link, self.model, cfg['telemetry'], log,
                                     bool(link['statustext_to_gcs_only']))
+        self.server.state_with_time = bool(cfg['sim']['lockstep_state_with_time'])
         self.t = 0.0
         self.steps = 0
         #: The step [ns]: sim time on /clock is ``steps * dt_ns`` exactly (a float sum

@@ -117,3 +117,31 @@ def test_telemetry_streams_keep_their_rates_and_a_new_interval_applies_at_once()
         assert sent and sent[0][1] == 'ATTITUDE' and sent[0][0] <= t0 + 2 * sim.dt
     finally:
         sim.close()
+
+
+def test_lockstep_state_goes_with_each_sim_time():
+    """lockstep_state_with_time: LOCAL_POSITION_NED and ATTITUDE of the tick's time go
+    just before its SYSTEM_TIME (the executor then flies on the state at its tick);
+    without a valid estimate no position goes out."""
+    sim = make()
+    sent = []
+    sim.server.link.send = lambda msg, dst: sent.append(msg)
+    sim.server.link.destinations = lambda wall: [('127.0.0.1', 1)]
+    sim.server.state_with_time = True
+    try:
+        sim.server.send_sim_time(sim.t_ns)
+        assert [m.get_type() for m in sent] == ['ATTITUDE', 'SYSTEM_TIME']   # no estimate
+        while not sim.model.position_valid:
+            sim.step()
+        sent.clear()
+        sim.server.send_sim_time(sim.t_ns)
+        assert [m.get_type() for m in sent] == ['LOCAL_POSITION_NED', 'ATTITUDE',
+                                                'SYSTEM_TIME']
+        assert sent[0].time_boot_ms == sent[2].time_boot_ms == sim.t_ns // 1_000_000
+        assert sent[0].z == sim.est.pos[2]
+        sim.server.state_with_time = False
+        sent.clear()
+        sim.server.send_sim_time(sim.t_ns)
+        assert [m.get_type() for m in sent] == ['SYSTEM_TIME']
+    finally:
+        sim.close()
