@@ -139,9 +139,10 @@ OBSTACLE_SOURCES = ('camera', 'ground_truth')
 #: 0.5 s old. 10 -> 2 Hz saved about 0.1 CPU-s a mission.
 LOCKSTEP_POSE_RATE_HZ = 2.0
 #: Lockstep: the planner's and the runner's sim time comes from /clock_coarse at this
-#: rate [Hz] (their deadlines and timeouts are seconds long; /clock itself goes at every
-#: control tick, and each message wakes each node on it).
-LOCKSTEP_COARSE_CLOCK_HZ = 5.0
+#: rate [Hz] (their deadlines, replanning intervals and timeouts are a second or more;
+#: /clock itself goes at every control tick, and each message wakes each node on it:
+#: 5 -> 2 Hz took 80 of the planner's 250 wakes a mission).
+LOCKSTEP_COARSE_CLOCK_HZ = 2.0
 #: Lockstep: /clock's rate [Hz] before the executor's first ack (see build_processes).
 LOCKSTEP_CLOCK_RATE_HZ = 50.0
 #: executor/state's periodic rate [Hz] there (else 10): every change of state or hold is

@@ -48,7 +48,8 @@ from fm_planner_msgs.srv import PlanPath
 from fm_planner_msgs.msg import PlanReport
 from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_from_msg,
                                         path_to_msg, pose_to_point, report_to_msg)
-from fm_planner_ros.node import FmpNode, forward_python_logging, run_node
+from fm_planner_ros.node import (FmpNode, events_executor_from_env, forward_python_logging,
+                                 run_node)
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
@@ -103,9 +104,15 @@ class PlannerServer(FmpNode):
                     self.get_logger().error(f'backend {pid!r} unavailable: {exc}')
         self._pub_lock = threading.Lock()   # the worker publishes; a reset replaces them
         self._make_outputs()
-        self.srv = self.create_service(PlanPath, 'plan_path', self._on_plan_path,
+        # On rclpy's EventsExecutor (FMP_EXECUTOR=events, lockstep missions), which does
+        # not await coroutines, the services wait for the core on the spinning thread
+        # instead: the inputs wait meanwhile (a lockstep mission resets the planner
+        # between trials and flies goals, not plan_path calls).
+        self._blocking = events_executor_from_env()
+        wrap = _blocking_service if self._blocking else (lambda handler: handler)
+        self.srv = self.create_service(PlanPath, 'plan_path', wrap(self._on_plan_path),
                                        callback_group=MutuallyExclusiveCallbackGroup())
-        self.reset_srv = self.create_service(Trigger, '~/reset', self._on_reset,
+        self.reset_srv = self.create_service(Trigger, '~/reset', wrap(self._on_reset),
                                              callback_group=MutuallyExclusiveCallbackGroup())
         # Needed on one thread too: rclpy holds a callback's group until its coroutine
         # returns, so the awaiting plan_path (its own group) must not share one with the
@@ -185,11 +192,14 @@ class PlannerServer(FmpNode):
         self.core.on_executor_state(msg.state_name, msg.hold_reason)
 
     # -- service ----------------------------------------------------------------------------
-    def _answer(self, pending: concurrent.futures.Future) -> RclFuture:
+    def _answer(self, pending: concurrent.futures.Future):
         """The core's answer as an rclpy future the service callback awaits: the node
         spins single-threaded (rclpy's multi-threaded executor cost this node 4 of its 6
         CPU seconds in a lockstep mission, waking for every /clock and pose), and a
-        waiting coroutine leaves the inputs flowing meanwhile."""
+        waiting coroutine leaves the inputs flowing meanwhile. With blocking services
+        (see __init__), an awaitable that waits for the answer where it is awaited."""
+        if self._blocking:
+            return _Waited(pending)
         fut = RclFuture(executor=self.executor)
         fut.add_done_callback(lambda _f: None)   # set_result then wakes the executor
 
@@ -261,14 +271,38 @@ class PlannerServer(FmpNode):
         super().destroy_node()
 
 
+class _Waited:
+    """Awaiting it waits for a concurrent future on the awaiting thread and gives its
+    result without suspending the coroutine (see :func:`_blocking_service`)."""
+
+    def __init__(self, pending: concurrent.futures.Future):
+        self.pending = pending
+
+    def __await__(self):
+        return self.pending.result()
+        yield  # unreachable: makes this a generator, as __await__ must return an iterator
+
+
+def _blocking_service(handler):
+    """A plain service callback that runs the coroutine ``handler`` to its end at once
+    (its awaits are :class:`_Waited`, which never suspend)."""
+    def call(request, response):
+        coro = handler(request, response)
+        try:
+            coro.send(None)
+        except StopIteration as done:
+            return done.value
+        coro.close()
+        raise RuntimeError(f'{handler.__name__} suspended on an awaitable that is not '
+                           f'_Waited')
+    return call
+
+
 def main(args=None) -> int:
     # Single-threaded: every callback is quick (plans run on the core's thread; the
     # service awaits them). An abandoned backend query may still be computing when the
     # node stops.
-    # Its services are coroutines (they await the planner's worker): rclpy's default
-    # executor, never the EventsExecutor, which does not await them.
-    return run_node(PlannerServer, 'planner', args=args, threads=1, abandon_busy_threads=True,
-                    events=False)
+    return run_node(PlannerServer, 'planner', args=args, threads=1, abandon_busy_threads=True)
 
 
 if __name__ == '__main__':

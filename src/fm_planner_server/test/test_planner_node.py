@@ -101,6 +101,30 @@ def _start_node(processes):
 
 
 @pytest.mark.node
+def test_plan_path_service_on_the_events_executor(processes, rclpy_context):
+    """FMP_EXECUTOR=events (lockstep missions): the service waits for the core on the
+    spinning thread and answers as the awaiting one does."""
+    from fm_planner_ros.node import EXECUTOR_ENV
+    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
+                            '--params-file', CONFIG], 'planner', env={EXECUTOR_ENV: 'events'})
+    cl = Client(rclpy_context)
+    try:
+        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
+        req, sc = _request('s2')
+        res = cl.call(cl.plan, req)
+        assert res.error_code == PlanPath.Response.ERROR_NONE, res.error_msg
+        pts = path_from_msg(res.path)
+        assert CollisionChecker(sc.obstacles, sc.bounds, 0.7).path_free(pts)
+        assert res.report.planner_used == 'astar' and res.report.raw_valid
+        req.start = point_to_pose((float('nan'), 0.0, 0.5), 'map')
+        bad = cl.call(cl.plan, req)
+        assert bad.error_code != PlanPath.Response.ERROR_NONE and not bad.path.poses
+        assert proc.poll() is None
+    finally:
+        cl.close()
+
+
+@pytest.mark.node
 def test_plan_path_service(processes, rclpy_context):
     proc = _start_node(processes)
     cl = Client(rclpy_context)
@@ -235,13 +259,13 @@ def test_fallback_and_timeout(processes, rclpy_context):
 
 
 @pytest.mark.node
-def _start_replanner(processes, context, *params):
+def _start_replanner(processes, context, *params, env=None):
     """Planner process + a client with planned_path/obstacles/vehicle/pose/goal_pose I/O,
     once all of them are matched."""
     args = [executable('fm_planner_server', 'planner'), '--ros-args', '--params-file', CONFIG]
     for p in params:
         args += ['-p', p]
-    proc = processes.start(args, 'planner')
+    proc = processes.start(args, 'planner', env=env)
     cl = Client(context)
     paths = []
     cl.node.create_subscription(Path, 'planned_path', paths.append, LATCHED)
@@ -486,14 +510,18 @@ def test_node_stays_responsive_while_a_service_query_plans(processes, rclpy_cont
 
 
 @pytest.mark.node
+@pytest.mark.parametrize('executor', ['default', 'events'])
 def test_reset_gives_the_next_trial_a_planner_without_the_last_trials_path(
-        processes, rclpy_context):
+        processes, rclpy_context, executor):
     """``~/reset`` (a benchmark keeps one planner per worker): the next trial's executor,
     a late joiner of the latched ``planned_path``, must never get the last trial's path,
-    or it would fly it in the next scenario."""
+    or it would fly it in the next scenario. On rclpy's EventsExecutor too (lockstep
+    missions: the services then wait for the core instead of awaiting it)."""
     from std_srvs.srv import Trigger
+    from fm_planner_ros.node import EXECUTOR_ENV
     proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
-        processes, rclpy_context, 'default_planner:=visibility')
+        processes, rclpy_context, 'default_planner:=visibility',
+        env={EXECUTOR_ENV: 'events'} if executor == 'events' else None)
     try:
         goal = point_to_pose((0.0, -7.0, 0.5), 'map')
 
