@@ -94,39 +94,20 @@ def _request(scenario, planner_id='', **over):
     return req, sc
 
 
-def _start_node(processes):
+def _start_node(processes, env=None):
     proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
-                            '--params-file', CONFIG], 'planner')
+                            '--params-file', CONFIG], 'planner', env=env)
     return proc
 
 
 @pytest.mark.node
-def test_plan_path_service_on_the_events_executor(processes, rclpy_context):
-    """FMP_EXECUTOR=events (lockstep missions): the service waits for the core on the
-    spinning thread and answers as the awaiting one does."""
+@pytest.mark.parametrize('executor', ['default', 'events'])
+def test_plan_path_service(processes, rclpy_context, executor):
+    """plan_path end to end; with FMP_EXECUTOR=events (lockstep missions) the service
+    waits for the core on the spinning thread and answers all the same."""
     from fm_planner_ros.node import EXECUTOR_ENV
-    proc = processes.start([executable('fm_planner_server', 'planner'), '--ros-args',
-                            '--params-file', CONFIG], 'planner', env={EXECUTOR_ENV: 'events'})
-    cl = Client(rclpy_context)
-    try:
-        assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
-        req, sc = _request('s2')
-        res = cl.call(cl.plan, req)
-        assert res.error_code == PlanPath.Response.ERROR_NONE, res.error_msg
-        pts = path_from_msg(res.path)
-        assert CollisionChecker(sc.obstacles, sc.bounds, 0.7).path_free(pts)
-        assert res.report.planner_used == 'astar' and res.report.raw_valid
-        req.start = point_to_pose((float('nan'), 0.0, 0.5), 'map')
-        bad = cl.call(cl.plan, req)
-        assert bad.error_code != PlanPath.Response.ERROR_NONE and not bad.path.poses
-        assert proc.poll() is None
-    finally:
-        cl.close()
-
-
-@pytest.mark.node
-def test_plan_path_service(processes, rclpy_context):
-    proc = _start_node(processes)
+    proc = _start_node(processes, env={EXECUTOR_ENV: 'events'} if executor == 'events'
+                       else None)
     cl = Client(rclpy_context)
     try:
         assert cl.plan.wait_for_service(timeout_sec=30.0), processes.log(proc)
