@@ -114,3 +114,24 @@ def test_the_events_executor_spins_messages_and_sim_time_timers(rclpy_context, m
         spinner.stop()
         a.destroy_node()
         b.destroy_node()
+
+
+def test_spin_until_shutdown_ends_cleanly_when_the_context_shuts_down_mid_spin():
+    """The EventsExecutor raises from spin_once when a SIGINT shuts its context down
+    meanwhile: that is a clean stop; the same error with the context still up is not."""
+    from types import SimpleNamespace
+    from fm_planner_ros.node import spin_until_shutdown
+
+    class Events:
+        def __init__(self, shut_down_first):
+            self.ok = True
+            self.context = SimpleNamespace(ok=lambda: self.ok)
+            self.shut_down_first = shut_down_first
+
+        def spin_once(self, timeout_sec=None):
+            if self.shut_down_first:
+                self.ok = False
+            raise RuntimeError('Unable to convert call argument')
+    spin_until_shutdown(Events(shut_down_first=True))      # returns
+    with pytest.raises(RuntimeError):
+        spin_until_shutdown(Events(shut_down_first=False))
