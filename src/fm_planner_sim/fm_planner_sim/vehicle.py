@@ -342,8 +342,10 @@ class RosBridge:
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
         #: Lockstep: whether a goal was sent (until then the sim runs at real time).
         self.goal_seen = False
-        #: Lockstep: when [wall s, monotonic] the latest goal came (None: none yet).
+        #: Lockstep: when [wall s, monotonic] the latest goal came (None: none yet), and
+        #: the latest planned path, empty ("no path") or not (None: none yet).
         self.goal_at: float | None = None
+        self.answered_at: float | None = None
         #: Lockstep: when [wall s, monotonic] the latest planned path (not empty) came
         #: (None: none, or the latest was empty): see run_lockstep.
         self.path_at: float | None = None
@@ -382,7 +384,8 @@ class RosBridge:
         self.goal_at = time.monotonic()
 
     def _on_path(self, msg) -> None:
-        self.path_at = time.monotonic() if msg.poses else None
+        self.answered_at = time.monotonic()
+        self.path_at = self.answered_at if msg.poses else None
 
     def path_not_taken(self, wall_now: float) -> bool:
         """Lockstep: a planned path is out and the vehicle has not taken it yet (no
@@ -391,11 +394,13 @@ class RosBridge:
                 and wall_now - self.path_at < PATH_TAKE_WALL_S)
 
     def plan_awaited(self, wall_now: float) -> bool:
-        """Lockstep: a goal is out and no path has come for it yet (nor has the vehicle
-        taken setpoints), for at most :data:`PATH_TAKE_WALL_S` [s] of wall time since the
-        goal: the planner holds the clock only once it is busy, and before that it may
-        still be waiting for the vehicle's pose or the obstacles (DDS discovery)."""
-        return (self.goal_at is not None and self.path_at is None
+        """Lockstep: a goal is out and no answer (a path, or an empty one) has come for
+        it yet (nor has the vehicle taken setpoints), for at most
+        :data:`PATH_TAKE_WALL_S` [s] of wall time since the goal: the planner holds the
+        clock only once it is busy, and before that it may still be waiting for the
+        vehicle's pose or the obstacles (DDS discovery)."""
+        return (self.goal_at is not None
+                and (self.answered_at is None or self.answered_at < self.goal_at)
                 and not self.sim.model.setpoints_accepted
                 and wall_now - self.goal_at < PATH_TAKE_WALL_S)
 

@@ -96,13 +96,15 @@ def test_a_goal_holds_the_clock_at_real_time_until_its_path_comes():
     the goal again before the first plan (two plans for one goal)."""
     from fm_planner_sim.vehicle import PATH_TAKE_WALL_S, RosBridge
     model = SimpleNamespace(setpoints_accepted=0)
-    ros = SimpleNamespace(goal_at=None, path_at=None, sim=SimpleNamespace(model=model))
+    ros = SimpleNamespace(goal_at=None, answered_at=None, sim=SimpleNamespace(model=model))
     awaited = lambda now: RosBridge.plan_awaited(ros, now)   # noqa: E731
     assert not awaited(10.0)                        # no goal yet: the idle rules apply
     ros.goal_at = 10.0
     assert awaited(10.5)
     assert not awaited(10.0 + PATH_TAKE_WALL_S)     # no answer: the cap again
-    ros.path_at = 10.6
-    assert not awaited(10.7)                        # planned: path_not_taken takes over
-    ros.path_at, model.setpoints_accepted = None, 3
-    assert not awaited(10.7)                        # flying (a later empty path)
+    ros.answered_at = 10.6
+    assert not awaited(10.7)     # answered (a path, or "no path": its retries hold busy)
+    ros.goal_at = 11.0
+    assert awaited(11.1)                            # a new goal waits for its own answer
+    ros.answered_at, model.setpoints_accepted = 11.2, 3
+    assert not awaited(11.3)                        # flying
