@@ -120,15 +120,16 @@ def run_node(factory: Callable[[], object], name: str, args=None,
              fatal: tuple[type[BaseException], ...] = (ValueError,),
              on_exit: Callable[[object], int | None] | None = None,
              until: Callable[[object], bool] | None = None,
-             abandon_busy_threads: bool = False, events: bool | None = None) -> int:
+             abandon_busy_threads: bool = False) -> int:
     """Initialise rclpy, build the node, spin until Ctrl-C / shutdown, clean up.
 
     Args:
         factory: builds the node (after ``rclpy.init``).
         name: the node's name, for the start-up error line.
         args: command-line arguments (``--ros-args ...``); None = ``sys.argv``.
-        threads: executor threads; 1 = a single-threaded executor. Nodes whose
-            callback groups must not block each other use several. A callable is asked
+        threads: executor threads; 1 = a single-threaded executor (rclpy's
+            EventsExecutor where :data:`EXECUTOR_ENV` asks for it). Nodes whose callback
+            groups must not block each other use several. A callable is asked
             with the built node (e.g. the executor in lockstep: one thread, since
             rclpy's multi-threaded executor wakes a sim-time timer up to tens of ms
             late, 4.3 ms median / 63 ms p90 against 0.9 / 1.2 ms single-threaded).
@@ -145,9 +146,6 @@ def run_node(factory: Callable[[], object], name: str, args=None,
             interpreter's finalisation would stop them inside a C call, which aborted the
             planner (SIGABRT) when a mission ended while it planned. Only for processes
             (the node's console script), never in-process.
-        events: one thread spins on rclpy's EventsExecutor (None: as
-            :data:`EXECUTOR_ENV` says; False for a node with coroutine callbacks, which
-            the EventsExecutor does not await).
 
     Returns:
         The process exit status (0 after a clean shutdown).
@@ -163,7 +161,7 @@ def run_node(factory: Callable[[], object], name: str, args=None,
         return code if isinstance(code, int) and code > 0 else 2
     n_threads = threads(node) if callable(threads) else threads
     executor = MultiThreadedExecutor(num_threads=n_threads) if n_threads > 1 \
-        else single_threaded_executor(events=events)
+        else single_threaded_executor()
     executor.add_node(node)
     code = 0
     try:
