@@ -226,6 +226,18 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         # every node on /clock: 50 Hz keeps the first tick within 20 ms of its time.
         sim_yaml.setdefault('ros', {}).update(coarse_clock_rate_hz=LOCKSTEP_COARSE_CLOCK_HZ,
                                               clock_rate_hz=LOCKSTEP_CLOCK_RATE_HZ)
+    per_node = mission_overrides(opt, scenario, send_port, run_dir)
+    for node, params in opt.extra_params.items():
+        per_node.setdefault(node, {}).update(params)
+    if opt.lockstep and opt.obstacles == 'camera':
+        # The camera in lockstep: the simulator publishes the pose of each frame on
+        # sim/camera_pose and holds its clock until the detector has handled the frame;
+        # the camera renders each of those poses (not on its own timer), so what the
+        # detector sees, and when in sim time, no longer depends on the CPU.
+        rate = camera_rate(per_node, mission_cfg)
+        sim_yaml['sim']['lockstep_camera_rate_hz'] = rate
+        per_node.setdefault('camera', {}).update(render_on_pose=True,
+                                                 pose_topic='sim/camera_pose', rate=rate)
     sim_cfg.write_text(yaml.safe_dump(sim_yaml))
     common = {'use_sim_time': use_sim_time}
     # Lockstep processes wake for every control tick: no default QoS event handlers in
@@ -235,9 +247,6 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
     # a quarter of the default executor's CPU per message or timer.
     if opt.lockstep:
         lean_env[EXECUTOR_ENV] = 'events'
-    per_node = mission_overrides(opt, scenario, send_port, run_dir)
-    for node, params in opt.extra_params.items():
-        per_node.setdefault(node, {}).update(params)
 
     # Per-run values go into one params file passed last: node-specific entries of later
     # files win over earlier ones (a plain `-p` would lose to the files' node sections).
@@ -282,6 +291,19 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
             'run_params': run_params,
             'planner_params': {**common, **per_node.get('planner', {})}}
     return specs, info
+
+
+def camera_rate(per_node: dict, mission_cfg: Path) -> float:
+    """The camera's frame rate [Hz] in this mission: its per-run value, else the mission
+    YAML's, else the camera's default."""
+    rate = per_node.get('camera', {}).get('rate')
+    if rate is None and mission_cfg.is_file():
+        doc = yaml.safe_load(mission_cfg.read_text()) or {}
+        rate = ((doc.get('camera') or {}).get('ros__parameters') or {}).get('rate')
+    if rate is None:
+        from fm_planner_sim.camera_node import PARAMS
+        rate = next(p.default for p in PARAMS if p.name == 'rate')
+    return float(rate)
 
 
 AUTOPILOTS = ('sim', 'px4-sitl')
@@ -331,6 +353,16 @@ def read_truth(run_dir: Path) -> tuple[list[float], list[tuple[float, float, flo
     except (OSError, ValueError, KeyError, TypeError):
         return None
     return (ts, xyz) if len(ts) == len(xyz) else None
+
+
+def read_lockstep_stats(run_dir: Path) -> dict | None:
+    """The lockstep simulator's bookkeeping from its trajectory file (``run_lockstep``'s
+    return value), None when it wrote none."""
+    try:
+        stats = json.loads((run_dir / TRUTH_FILE).read_text()).get('lockstep')
+    except (OSError, ValueError, AttributeError):
+        return None
+    return stats if isinstance(stats, dict) else None
 
 
 def stop_distances_from_truth(ts: list[float], xyz: list, stops: list[tuple]) -> list[float]:
@@ -900,6 +932,10 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
         'min_clearance': float(report.min_clearance) if report is not None else math.nan,
         'flown': [tuple(round(v, 3) for v in p) for p in flown[::4 if truth else 5]],
         'flown_source': 'simulator truth, every 0.2 s' if truth else 'vehicle/pose',
+        # What the lockstep simulator waited for (wall seconds per node, frames the
+        # detector handled) and how many waits it gave up: 0 means no node's slowness
+        # reached the flight.
+        'lockstep_waits': read_lockstep_stats(run_dir) if opt.lockstep else None,
         'mcap': str(mcap) if mcap.exists() else None,
         'plot': str(plot) if plot else None,
         'exit_codes': codes,

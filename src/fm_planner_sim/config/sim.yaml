@@ -26,6 +26,8 @@ sim:
   lockstep_timeout_s: 10.0  # wall time a silent executor is waited for before going on
   lockstep_planner_timeout_s: 120.0  # same for a planner that stays busy
   lockstep_state_with_time: false  # lockstep: position + attitude go with each tick's time
+  lockstep_camera_rate_hz: 0.0     # lockstep: camera frames [Hz, sim] the detector is waited for (0: none)
+  lockstep_camera_timeout_s: 5.0   # wall time a silent detector is waited for before going on
 
 telemetry:                  # stream rates [Hz]; 0 disables (PX4 onboard link in comments)
   heartbeat: 1.0            # 1 Hz

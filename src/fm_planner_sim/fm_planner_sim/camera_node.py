@@ -15,6 +15,13 @@ Every frame is stamped with the stamp of the pose it was rendered from (sim time
 the simulator runs with sim time), so a detector can look the pose up exactly. Without
 a pose the camera renders nothing, unless ``initial_pose`` is set (then it renders from
 that pose, stamped with the node clock, until the first pose arrives).
+
+With ``render_on_pose`` the camera renders one frame for every pose message instead of
+at ``rate``: a lockstep mission points ``pose_topic`` at ``sim/camera_pose``, where the
+simulator publishes the pose at each frame time and holds its clock until the detector
+has handled that frame (it sends the pose again while it waits: a frame lost on the way
+is rendered again; the detector never handles a stamp twice).
+The rendering runs on a worker thread, newest pose first.
 """
 
 from __future__ import annotations
@@ -65,6 +72,8 @@ PARAMS = (
     ParamSpec('wall_margin', 1.0, 'walls this far outside the scenario bounds [m]; < 0 = no '
               'walls', -1.0, 100.0, read_only=True),
     ParamSpec('pose_topic', 'sim/pose', 'ground-truth vehicle pose (PoseStamped)', read_only=True),
+    ParamSpec('render_on_pose', False, 'render a frame for each pose message on pose_topic '
+              '(the simulator\'s frame times in lockstep) instead of at rate', read_only=True),
     ParamSpec('initial_pose', [0.0], "[x, y, z, yaw] to render from until a pose arrives on "
               "pose_topic, frames stamped with the node clock (a detector then needs "
               "the same pose); [0.0] = render nothing until a pose arrives", read_only=True),
@@ -120,6 +129,7 @@ class CameraNode(FmpNode):
         self._lock = threading.Lock()
         self._pose = None  # (stamp msg or None, position, quaternion)
         self._rendered_stamp = None
+        self._pose_seq = self._rendered_seq = 0   # render_on_pose: poses received, rendered
         if g['scenario']:
             sc = load_scenario(g['scenario'])
             self._set_world(sc.obstacles, sc.bounds)
@@ -148,7 +158,15 @@ class CameraNode(FmpNode):
         self.pub_gt = self.create_publisher(ObstacleArray, 'camera/ground_truth/obstacles',
                                             sensor)
         self.frames = 0
-        self.create_timer(1.0 / g['rate'], self._tick, callback_group=render)
+        self.render_on_pose = bool(g['render_on_pose'])
+        self._wake = threading.Condition(self._lock)
+        self._stopping = False
+        if self.render_on_pose:
+            self._worker = threading.Thread(target=self._render_loop, name='camera_render',
+                                            daemon=True)
+            self._worker.start()
+        else:
+            self.create_timer(1.0 / g['rate'], self._tick, callback_group=render)
 
     @staticmethod
     def _imperfections(g: dict) -> Imperfections:
@@ -187,21 +205,51 @@ class CameraNode(FmpNode):
             return
         with self._lock:
             self._pose = (msg.header.stamp, (p.x, p.y, p.z), (q.w, q.x, q.y, q.z))
+            self._pose_seq += 1
+            if self.render_on_pose:
+                self._wake.notify()
 
-    def _tick(self) -> None:
+    def _tick(self, again: bool = False) -> None:
+        """Render and publish a frame from the newest pose; ``again``: even when its stamp
+        was rendered already."""
         with self._lock:
             pose = self._pose
             if pose is None:
                 return
             stamp, pos, quat = pose
-            if stamp is not None and stamp == self._rendered_stamp:
+            if stamp is not None and stamp == self._rendered_stamp and not again:
                 return  # no new pose since the last frame (paused sim): nothing new to see
             self._rendered_stamp = stamp
+            self._rendered_seq = self._pose_seq
             frame = self.cam.render(pos, quat)
             boxes = self.cam.obstacles
         if stamp is None:
             stamp = self.get_clock().now().to_msg()
         self._publish(frame, stamp, boxes)
+
+    def _render_loop(self) -> None:
+        """``render_on_pose``: a frame for each pose message (the newest when several came
+        meanwhile), off the executor's thread (a frame is milliseconds of numpy; the pose
+        callback only hands the pose over)."""
+        while True:
+            with self._lock:
+                while not self._stopping and self._pose_seq == self._rendered_seq:
+                    self._wake.wait()
+                if self._stopping:
+                    return
+            try:
+                self._tick(again=True)
+            except Exception as e:  # noqa: BLE001 - a bad frame must not end the camera
+                self.get_logger().error(f'frame not rendered: {e}',
+                                        throttle_duration_sec=5.0)
+
+    def destroy_node(self):
+        with self._lock:
+            self._stopping = True
+            self._wake.notify_all()
+        if self.render_on_pose and self._worker.is_alive():
+            self._worker.join(timeout=2.0)
+        return super().destroy_node()
 
     def _publish(self, frame, stamp, boxes) -> None:
         h, w = self.intr.height, self.intr.width
@@ -253,7 +301,10 @@ def main(args=None):
             return 2
         scenario = argv[i + 1]
         del argv[i:i + 2]
-    return run_node(lambda: CameraNode(scenario=scenario), 'camera', args=argv, threads=2)
+    # Rendering on poses, the work is on the node's worker: one thread spins (rclpy's
+    # EventsExecutor in a lockstep mission).
+    return run_node(lambda: CameraNode(scenario=scenario), 'camera', args=argv,
+                    threads=lambda node: 1 if node.render_on_pose else 2)
 
 
 if __name__ == '__main__':

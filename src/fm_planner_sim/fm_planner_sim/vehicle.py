@@ -13,7 +13,10 @@ naming the sim time of its next tick; the simulator runs up to that time, sends 
 on the link (SYSTEM_TIME with ``time_unix_usec`` 0: the executor's clock, after that
 time's telemetry), publishes it on ``/clock`` and waits for the next ack. While the
 planner says it is busy (``planner/busy``, std_msgs/Bool), the clock stands still:
-planning takes no sim time.
+planning takes no sim time. With ``sim.lockstep_camera_rate_hz`` the camera is in
+lockstep too: at each frame time the simulator publishes the pose on ``sim/camera_pose``
+and holds the clock until the detector says it has handled the frame stamped with it
+(``obstacles/frame_done``, std_msgs/Header).
 ``--speed-factor`` then caps the speed (sim time / wall time) instead of setting it.
 """
 
@@ -27,6 +30,7 @@ import os
 import random
 import select
 import signal
+import socket
 import sys
 import time
 from pathlib import Path
@@ -52,7 +56,8 @@ DEFAULTS: dict = {
             'estimator_bias_z_range': None, 'position_noise_std': 0.0,
             'position_noise_tau': 2.0, 'seed': 0, 'max_lag_s': 0.1,
             'lockstep': False, 'lockstep_timeout_s': 10.0,
-            'lockstep_planner_timeout_s': 120.0, 'lockstep_state_with_time': False},
+            'lockstep_planner_timeout_s': 120.0, 'lockstep_state_with_time': False,
+            'lockstep_camera_rate_hz': 0.0, 'lockstep_camera_timeout_s': 5.0},
     'telemetry': {k.lower(): v for k, v in DEFAULT_RATES.items()},
     'px4': {f.name: f.default for f in dataclasses.fields(Px4Params)},
     'dynamics': {f.name: f.default for f in dataclasses.fields(DynamicsParams)},
@@ -157,6 +162,12 @@ class Simulator:
         if not (math.isfinite(self.noise_std) and self.noise_std >= 0.0
                 and math.isfinite(self.noise_tau) and self.noise_tau > 0.0):
             raise ConfigError('position_noise_std must be >= 0 and position_noise_tau > 0')
+        cam_rate, cam_timeout = (float(sim['lockstep_camera_rate_hz']),
+                                 float(sim['lockstep_camera_timeout_s']))
+        if not (math.isfinite(cam_rate) and 0.0 <= cam_rate <= 1000.0
+                and math.isfinite(cam_timeout) and cam_timeout > 0.0):
+            raise ConfigError(f'lockstep_camera_rate_hz must be in [0, 1000] and '
+                              f'lockstep_camera_timeout_s > 0, got {cam_rate}, {cam_timeout}')
         self.rng = random.Random(int(sim['seed']))
         self.noise = [0.0, 0.0, 0.0]
         self.model = Px4Model(Px4Params.from_dict(cfg['px4']))
@@ -293,6 +304,11 @@ def pose_msg(position_enu, quat_enu, frame: str, stamp):
 PATH_TAKE_WALL_S = 2.0
 
 
+#: Lockstep camera: a frame's pose goes again after this much wall time [s] without the
+#: detector's ack (a frame takes tens of ms to render and handle, a few 100 ms loaded).
+FRAME_RESEND_WALL_S = 1.0
+
+
 class RosBridge:
     """Ground-truth topics (and /clock) for a :class:`Simulator`; imports rclpy lazily."""
 
@@ -358,6 +374,31 @@ class RosBridge:
                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
             from nav_msgs.msg import Path
             self.node.create_subscription(Path, 'planned_path', self._on_path, latched)
+        #: Lockstep camera (``sim.lockstep_camera_rate_hz`` > 0): frame period [ns, sim],
+        #: when the next frame is due [ns], the stamp of the frame out and not yet
+        #: handled by the detector (None: none), the newest frame it handled [ns] and how
+        #: many acks came. The acks wake :func:`run_lockstep` through ``wake_fd``.
+        self.camera_period_ns = 0
+        self.frame_pending_ns: int | None = None
+        self.frame_done_ns = -1
+        self.frame_acks = 0
+        self._next_frame_ns = 0
+        self._frame_published_wall = 0.0
+        self.wake_fd = None
+        rate = float(sim.cfg['sim']['lockstep_camera_rate_hz'])
+        if self.lockstep and rate > 0.0:
+            from std_msgs.msg import Header
+            self.camera_period_ns = int(round(1e9 / rate))
+            self.camera_pose_pub = self.node.create_publisher(
+                PoseStamped, 'sim/camera_pose', QoSProfile(
+                    depth=1, reliability=ReliabilityPolicy.RELIABLE))
+            self.node.create_subscription(
+                Header, 'obstacles/frame_done', self._on_frame_done,
+                QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+            self._wake_r, self._wake_w = socket.socketpair()
+            self._wake_r.setblocking(False)
+            self._wake_w.setblocking(False)
+            self.wake_fd = self._wake_r.fileno()
         self.periods = {'pose': 1.0 / float(rc['pose_rate_hz']),
                         'report': 1.0 / float(rc['report_rate_hz']),
                         'clock': 1.0 / float(rc['clock_rate_hz']),
@@ -386,6 +427,58 @@ class RosBridge:
     def _on_path(self, msg) -> None:
         self.answered_at = time.monotonic()
         self.path_at = self.answered_at if msg.poses else None
+
+    def _on_frame_done(self, msg) -> None:
+        ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
+        self.frame_done_ns = max(self.frame_done_ns, ns)
+        self.frame_acks += 1
+        try:
+            self._wake_w.send(b'.')
+        except (BlockingIOError, OSError):
+            pass    # the reader has a wake-up pending already
+
+    def drain_wake(self) -> None:
+        """Empty the wake-up socket (after a select on ``wake_fd``)."""
+        try:
+            while self._wake_r.recv(4096):
+                pass
+        except (BlockingIOError, OSError):
+            pass
+
+    def camera_frame_due(self) -> bool:
+        """Lockstep camera: whether the sim time reached the next frame's time."""
+        return self.camera_period_ns > 0 and self.sim.t_ns >= self._next_frame_ns
+
+    def publish_camera_frame(self) -> None:
+        """Lockstep camera: the pose of a frame on ``sim/camera_pose``, stamped with the
+        current sim time; the next frame is due at the next multiple of the period."""
+        t = self.sim.t_ns
+        self._next_frame_ns = (t // self.camera_period_ns + 1) * self.camera_period_ns
+        self.frame_pending_ns = t
+        self._publish_camera_pose()
+
+    def _publish_camera_pose(self) -> None:
+        pos, quat = self.sim.pose_enu
+        self.camera_pose_pub.publish(pose_msg(pos, quat, self.frame, self._stamp()))
+        self._frame_published_wall = time.monotonic()
+
+    def frame_awaited(self) -> int | None:
+        """Lockstep camera: the stamp [ns] of the frame out and not yet handled by the
+        detector (None: none)."""
+        if self.frame_pending_ns is not None and self.frame_done_ns >= self.frame_pending_ns:
+            self.frame_pending_ns = None
+        return self.frame_pending_ns
+
+    def republish_frame_while_waiting(self, wall_now: float) -> None:
+        """Lockstep camera: the awaited frame's pose again every
+        :data:`FRAME_RESEND_WALL_S` of ``wall_now`` [s]: the camera reads it best effort,
+        and a frame's images can be lost on their way to the detector; either must not
+        cost a wait of ``lockstep_camera_timeout_s``. The clock stands still, so it is the
+        same pose and stamp: the camera renders it again, and the detector never handles a
+        stamp twice."""
+        if (self.frame_pending_ns is not None and self.sim.t_ns == self.frame_pending_ns
+                and wall_now - self._frame_published_wall > FRAME_RESEND_WALL_S):
+            self._publish_camera_pose()
 
     def path_not_taken(self, wall_now: float) -> bool:
         """Lockstep: a planned path is out and the vehicle has not taken it yet (no
@@ -477,6 +570,9 @@ class RosBridge:
             pass
         self.node.destroy_node()
         self._rclpy.try_shutdown()
+        if self.wake_fd is not None:
+            self._wake_r.close()
+            self._wake_w.close()
 
 
 def split_ros_args(argv: list[str]) -> tuple[list[str], list[str]]:
@@ -525,13 +621,17 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
-def write_trajectory(path: str, trace) -> None:
-    """The ground-truth trace as JSON ``{"t": [...], "xyz": [[x, y, z], ...]}``."""
+def write_trajectory(path: str, trace, lockstep: Optional[dict] = None) -> None:
+    """The ground-truth trace as JSON ``{"t": [...], "xyz": [[x, y, z], ...]}``, with
+    the lockstep's bookkeeping (``lockstep``: see :func:`run_lockstep`) when there is one."""
     import json
     tmp = f'{path}.tmp'
+    doc = {'frame': 'map', 't': [round(s[0], 4) for s in trace],
+           'xyz': [[round(v, 4) for v in s[1:]] for s in trace]}
+    if lockstep is not None:
+        doc['lockstep'] = lockstep
     with open(tmp, 'w', encoding='utf-8') as f:
-        json.dump({'frame': 'map', 't': [round(s[0], 4) for s in trace],
-                   'xyz': [[round(v, 4) for v in s[1:]] for s in trace]}, f)
+        json.dump(doc, f)
     os.replace(tmp, path)     # a reader never sees half a file
 
 
@@ -612,23 +712,33 @@ def run(sim: Simulator, speed_factor: float, stop: Callable[[], bool],
 class Lockstep:
     """When the simulator may take its next step (see the module docstring).
 
-    Pure bookkeeping, no sockets: ``sim.server.lockstep_due_ms`` (the executor's acks)
-    and ``planner_busy()`` say what the nodes need; :meth:`wait_reason` says whether the
-    next step must wait, and for whom. A node silent for longer than its timeout
-    [s, wall] is logged and not waited for until it acks again: a dead process must not
-    freeze the simulation (the mission notices the dead process itself).
+    Pure bookkeeping, no sockets: ``sim.server.lockstep_due_ms`` (the executor's acks),
+    ``planner_busy()`` and ``frame_awaited()`` (the stamp of a camera frame the detector
+    has not handled yet, or None) say what the nodes need; :meth:`wait_reason` says
+    whether the next step must wait, and for whom. A node silent for longer than its
+    timeout [s, wall] is logged and not waited for until it acks again: a dead process
+    must not freeze the simulation (the mission notices the dead process itself). The
+    camera is waited for only once the detector has handled a frame (``frame_acks()``,
+    the count of its acks, above zero): a camera and detector still starting must not
+    hold the clock, and one given up is not waited for until its next ack.
     """
 
     def __init__(self, sim: 'Simulator', planner_busy: Callable[[], bool],
                  executor_timeout: float, planner_timeout: float,
-                 log: Callable[[str], None]):
+                 log: Callable[[str], None],
+                 frame_awaited: Callable[[], Optional[int]] = lambda: None,
+                 frame_acks: Callable[[], int] = lambda: 0, camera_timeout: float = 5.0):
         self.sim = sim
         self.planner_busy = planner_busy
+        self.frame_awaited = frame_awaited
+        self.frame_acks = frame_acks
         self.timeout = {'executor': float(executor_timeout),
-                        'planner': float(planner_timeout)}
+                        'planner': float(planner_timeout), 'camera': float(camera_timeout)}
         self.log = log
-        self.waits = {'executor': 0.0, 'planner': 0.0}   # wall time spent waiting [s]
+        # wall time spent waiting [s]
+        self.waits = {'executor': 0.0, 'planner': 0.0, 'camera': 0.0}
         self.released = 0                                 # waits given up
+        self._camera_released_at: Optional[int] = None    # frame_acks() when given up
         # who -> (what it is waited for: the busy episode or the due tick, since [wall s])
         self._waiting: dict[str, tuple] = {}
         self._given_up: dict[str, object] = {}
@@ -659,16 +769,32 @@ class Lockstep:
         if due is not None and self.sim.t_ns >= due * 1_000_000:
             if self._wait('executor', due, wall_now):
                 return 'executor'
+        frame = self.frame_awaited()
+        if frame is not None:
+            acks = self.frame_acks()
+            if acks > 0 and (self._camera_released_at is None
+                             or acks > self._camera_released_at):
+                self._camera_released_at = None
+                if self._wait('camera', frame, wall_now):
+                    return 'camera'
+                self._camera_released_at = acks
         return ''
 
 
 def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
-                 ros: Optional[RosBridge] = None) -> None:
-    """Step the simulator in lockstep with the executor and the planner (at most
-    ``speed_cap`` x wall time) until ``stop()`` is true."""
+                 ros: Optional[RosBridge] = None) -> dict:
+    """Step the simulator in lockstep with the executor, the planner and (with
+    ``sim.lockstep_camera_rate_hz``) the camera, at most ``speed_cap`` x wall time, until
+    ``stop()`` is true. Returns what it waited for: ``waits_s`` (wall time per node
+    [s]), ``released`` (waits given up after a node's timeout: where that happened the
+    flight may depend on load) and ``camera_frames`` (frames the detector handled)."""
     cfg = sim.cfg['sim']
+    camera = ros is not None and ros.camera_period_ns > 0
     ls = Lockstep(sim, (lambda: ros.planner_busy) if ros is not None else (lambda: False),
-                  cfg['lockstep_timeout_s'], cfg['lockstep_planner_timeout_s'], sim.log)
+                  cfg['lockstep_timeout_s'], cfg['lockstep_planner_timeout_s'], sim.log,
+                  ros.frame_awaited if camera else (lambda: None),
+                  (lambda: ros.frame_acks) if camera else (lambda: 0),
+                  cfg['lockstep_camera_timeout_s'])
     dt, max_lag = sim.dt, float(cfg['max_lag_s'])
     fd = sim.link.fileno()
     # Real time until the executor's first ack (nodes still starting must not see
@@ -685,13 +811,19 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
         sim.receive(now)
         who = ls.wait_reason(now)
         if who:
-            if ros is not None:      # the time the executor waits for
+            if ros is not None and who != 'camera':      # the time the executor waits for
                 ros.publish_clock_while_waiting(now)
             t0 = time.monotonic()
             try:
-                # The executor's ack arrives on the link (select wakes for it at once);
-                # the planner's busy flag comes from a ROS thread: poll for that one.
-                select.select([fd], [], [], 0.05 if who == 'executor' else 0.01)
+                # The executor's ack arrives on the link (select wakes for it at once),
+                # the detector's through the wake-up socket; the planner's busy flag
+                # comes from a ROS thread: poll for that one.
+                if who == 'camera':
+                    ros.republish_frame_while_waiting(now)
+                    if select.select([fd, ros.wake_fd], [], [], 0.05)[0]:
+                        ros.drain_wake()
+                else:
+                    select.select([fd], [], [], 0.05 if who == 'executor' else 0.01)
             except InterruptedError:
                 pass
             ls.waits[who] += time.monotonic() - t0
@@ -730,11 +862,19 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
             if ros is not None:
                 # Before the executor's first ack the clock runs at the usual rate.
                 ros.tick(clock=due is None)
+                if camera and ros.camera_frame_due():
+                    ros.publish_camera_frame()
+                    break
             if (sim.t_ns >= due_ns or sim.t + dt > target + 1e-12
                     or (ros is not None and ros.planner_busy) or stop()):
                 break
+    cam = (f', {ls.waits["camera"]:.1f} s for the camera ({ros.frame_acks} frames '
+           f'handled)' if camera else '')
     sim.log(f'lockstep: waited {ls.waits["executor"]:.1f} s for the executor and '
-            f'{ls.waits["planner"]:.1f} s for the planner (wall)')
+            f'{ls.waits["planner"]:.1f} s for the planner{cam} (wall); '
+            f'{ls.released} wait(s) given up')
+    return {'waits_s': {k: round(v, 3) for k, v in ls.waits.items()},
+            'released': ls.released, 'camera_frames': ros.frame_acks if camera else 0}
 
 
 def main(argv: Optional[list[str]] = None) -> int:
@@ -781,9 +921,9 @@ def main(argv: Optional[list[str]] = None) -> int:
             f'{", /clock" if ros is not None and cfg["ros"]["clock"] else ""}'
             f'{", lockstep" if cfg["sim"]["lockstep"] else ""}')
         runner = run_lockstep if cfg['sim']['lockstep'] else run
-        runner(sim, float(cfg['sim']['speed_factor']), lambda: stopping['flag'], ros)
+        stats = runner(sim, float(cfg['sim']['speed_factor']), lambda: stopping['flag'], ros)
         if a.trajectory:
-            write_trajectory(a.trajectory, sim.truth.trace)
+            write_trajectory(a.trajectory, sim.truth.trace, stats)
         log(f'shutting down at sim t={sim.t:.2f} s; rx {sim.link.rx_packets} packets '
             f'({sim.link.rx_bad} bad), setpoints accepted {sim.model.setpoints_accepted} '
             f'ignored {sim.model.setpoints_ignored}; {sim.truth.report.log_line()}')

@@ -108,3 +108,49 @@ def test_a_goal_holds_the_clock_at_real_time_until_its_path_comes():
     assert awaited(11.1)                            # a new goal waits for its own answer
     ros.answered_at, model.setpoints_accepted = 11.2, 3
     assert not awaited(11.3)                        # flying
+
+
+def make_camera(timeout=5.0):
+    """A Lockstep with a camera: ``cam['pending']`` the frame out (None: none),
+    ``cam['acks']`` how many frames the detector has handled."""
+    sim = FakeSim()
+    cam = {'pending': None, 'acks': 0}
+    logs = []
+    ls = Lockstep(sim, lambda: False, executor_timeout=5.0, planner_timeout=20.0,
+                  log=logs.append, frame_awaited=lambda: cam['pending'],
+                  frame_acks=lambda: cam['acks'], camera_timeout=timeout)
+    return sim, cam, ls, logs
+
+
+def test_the_camera_is_not_waited_for_before_the_detector_handled_a_frame():
+    sim, cam, ls, _ = make_camera()
+    cam['pending'] = 66_000_000
+    assert ls.wait_reason(0.0) == ''          # camera and detector still starting
+    cam['acks'] = 1
+    assert ls.wait_reason(0.1) == 'camera'    # from the first ack on: every frame
+    cam['pending'] = None                     # handled
+    assert ls.wait_reason(0.2) == ''
+
+
+def test_a_silent_detector_is_released_and_waited_for_again_after_its_next_ack():
+    sim, cam, ls, logs = make_camera(timeout=5.0)
+    cam['acks'], cam['pending'] = 3, 200_000_000
+    assert ls.wait_reason(0.0) == 'camera'
+    assert ls.wait_reason(4.9) == 'camera'
+    assert ls.wait_reason(5.1) == ''
+    assert ls.released == 1 and 'camera' in logs[-1]
+    cam['pending'] = 266_000_000              # the next frame: not waited for (no ack)
+    assert ls.wait_reason(5.2) == ''
+    assert ls.wait_reason(20.0) == ''
+    cam['acks'] = 4                           # it reacts again: lockstep again
+    assert ls.wait_reason(20.1) == 'camera'
+
+
+def test_the_executor_tick_is_waited_for_before_the_camera():
+    sim, cam, ls, _ = make_camera()
+    sim.server.lockstep_due_ms = 50
+    sim.t_ns = 52_000_000
+    cam['acks'], cam['pending'] = 1, 52_000_000
+    assert ls.wait_reason(0.0) == 'executor'
+    sim.server.lockstep_due_ms = 100
+    assert ls.wait_reason(0.0) == 'camera'

@@ -5,7 +5,12 @@ Subscribes (sensor QoS, best effort; RealSense driver names, relative):
   (16UC1 with ``depth_unit_scale`` m per unit, or 32FC1 m), camera/color/camera_info,
   and the vehicle pose (``pose_topic``, geometry_msgs/PoseStamped, map ENU).
 Publishes (reliable): ``obstacles`` (fm_planner_msgs/ObstacleArray, map frame, stamped
-with the image stamp) and ``obstacles/markers`` (visualization_msgs/MarkerArray).
+with the image stamp) and ``obstacles/markers`` (visualization_msgs/MarkerArray), and
+after every frame it has handled, used or dropped, ``obstacles/frame_done``
+(std_msgs/Header: the frame's stamp; ``frame_id`` the map frame when ``obstacles`` went
+out for it, empty when it was dropped): the lockstep simulator holds its clock on it. No
+stamp is handled twice: the synchroniser drops images as old as a set it emitted (a
+lockstep camera renders a frame again when its images were lost on the way).
 
 Colour, depth and camera info are matched by stamp (:mod:`.sync`); the vehicle pose at
 the image stamp is interpolated from a short buffer. All logic lives in the pure
@@ -27,6 +32,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityP
                        qos_profile_sensor_data)
 from rclpy.time import Time
 from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import Header
 from visualization_msgs.msg import Marker, MarkerArray
 
 from fm_planner_core.geometry import Bounds
@@ -172,6 +178,7 @@ class ObstacleDetectorNode(FmpNode):
                               history=HistoryPolicy.KEEP_LAST, depth=10)
         self.pub = self.create_publisher(ObstacleArray, 'obstacles', reliable)
         self.pub_markers = self.create_publisher(MarkerArray, 'obstacles/markers', reliable)
+        self.pub_done = self.create_publisher(Header, 'obstacles/frame_done', reliable)
         self.create_timer(1.0, self._watchdog, callback_group=other)
         self.get_logger().info(
             f"obstacle_detector: backend {p['backend']}, pose from '{p['pose_topic']}', "
@@ -260,6 +267,16 @@ class ObstacleDetectorNode(FmpNode):
 
     # ------------------------------------------------------------ processing
     def _on_frame(self, color: Image, depth: Image, info: CameraInfo) -> None:
+        done = Header()
+        done.stamp = depth.header.stamp
+        try:
+            if self._handle_frame(color, depth, info):
+                done.frame_id = self.frame_id
+        finally:
+            self.pub_done.publish(done)
+
+    def _handle_frame(self, color: Image, depth: Image, info: CameraInfo) -> bool:
+        """One synchronised frame; True when obstacles were published for it."""
         log = self.get_logger()
         t = stamp_s(depth.header.stamp)
         try:
@@ -277,22 +294,23 @@ class ObstacleDetectorNode(FmpNode):
             depth_m = depth_to_meters(d_raw, depth.encoding, self.unit_scale)
         except FrameError as e:
             log.warn(f'frame dropped: {e}', throttle_duration_sec=_THROTTLE)
-            return
+            return False
         try:
             pos, quat = self.poses.lookup(t)
         except PoseLookupError as e:
             log.warn(f'frame dropped, no pose for it: {e}', throttle_duration_sec=_THROTTLE)
-            return
+            return False
         try:
             res = self.pipeline.process(depth_m, cam, pos, quat, rgb, t)
         except (FrameError, ValueError) as e:
             log.warn(f'frame dropped: {e}', throttle_duration_sec=_THROTTLE)
-            return
+            return False
         if res.warning:
             log.warn(f'no detections from this frame: {res.warning}',
                      throttle_duration_sec=_THROTTLE)
         self.frames += 1
         self._publish(res.obstacles, depth.header.stamp)
+        return True
 
     def _publish(self, boxes, stamp) -> None:
         arr = ObstacleArray()

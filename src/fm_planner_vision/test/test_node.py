@@ -68,11 +68,12 @@ class _Peer:
         self.node.destroy_node()
 
 
-def _start(processes, scenario, extra_cam=(), extra_det=()):
+def _start(processes, scenario, extra_cam=(), extra_det=(), env=None):
     cam = processes.start([executable('fm_planner_sim', 'camera'), '--ros-args',
-                           '-p', f'scenario:={scenario}', *extra_cam], 'camera')
+                           '-p', f'scenario:={scenario}', *extra_cam], 'camera', env=env)
     det = processes.start([executable('fm_planner_vision', 'obstacle_detector'), '--ros-args',
-                           '-p', 'tracker_confirm_frames:=2', *extra_det], 'detector')
+                           '-p', 'tracker_confirm_frames:=2', *extra_det], 'detector',
+                          env=env)
     return cam, det
 
 
@@ -170,6 +171,80 @@ def test_with_the_vehicle_simulator_process(processes, rclpy_context):
     finally:
         peer.close()
     assert veh.poll() is None and cam.poll() is None and det.poll() is None
+
+
+def test_a_camera_on_poses_renders_each_pose_and_the_detector_acks_each_frame_once(
+        processes, rclpy_context):
+    """``render_on_pose`` (lockstep): a frame for each pose message on its pose topic;
+    the detector acks every frame on ``obstacles/frame_done``, with the map frame when
+    obstacles went out for it and empty when it dropped it, and never handles a stamp
+    twice (the simulator re-sends a frame's pose while it waits)."""
+    import rclpy
+    from geometry_msgs.msg import PoseStamped
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
+    from std_msgs.msg import Header
+    from ament_index_python.packages import get_package_share_directory
+    # As a mission runs them: with Fast DDS's default 0.5 MiB shared-memory segment most
+    # single 640x480 depth frames are lost (a stream at 15 Hz gets some through).
+    profile = (f"{get_package_share_directory('fm_planner_bringup')}"
+               f"/config/fastdds_large_data.xml")
+    cam, det = _start(processes, 's1', extra_cam=['-p', 'render_on_pose:=true',
+                                                  '-p', 'pose_topic:=sim/camera_pose'],
+                      env={'FASTRTPS_DEFAULT_PROFILES_FILE': profile})
+    node = rclpy.create_node('frame_peer', context=rclpy_context)
+    reliable = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+    pub_cam = node.create_publisher(PoseStamped, 'sim/camera_pose', reliable)
+    pub_veh = node.create_publisher(PoseStamped, 'vehicle/pose', qos_profile_sensor_data)
+    done = []
+    node.create_subscription(Header, 'obstacles/frame_done', done.append, reliable)
+    ex = SingleThreadedExecutor(context=rclpy_context)
+    ex.add_node(node)
+    stop = threading.Event()
+    spin = threading.Thread(target=lambda: [ex.spin_once(timeout_sec=0.05)
+                                            for _ in iter(stop.is_set, True)], daemon=True)
+    spin.start()
+
+    def pose(t: float):
+        m = PoseStamped()
+        m.header.stamp.sec, m.header.stamp.nanosec = int(t), int(round((t % 1) * 1e9))
+        m.header.frame_id = 'map'
+        m.pose.position.x, m.pose.position.y, m.pose.position.z = 0.0, 3.0, 0.5
+        q = quat_from_yaw(-math.pi / 2)
+        m.pose.orientation.w, m.pose.orientation.x = q[0], q[1]
+        m.pose.orientation.y, m.pose.orientation.z = q[2], q[3]
+        return m
+
+    def acks(t: float):
+        return [h for h in list(done) if h.stamp == pose(t).header.stamp]
+
+    def send_until_acked(t: float, vehicle: bool = False) -> bool:
+        def go():
+            if vehicle:
+                pub_veh.publish(pose(t))
+            pub_cam.publish(pose(t))
+            return bool(acks(t))
+        return wait_for(go, 30.0, 0.2)
+    try:
+        # No vehicle pose: the frame is dropped, and acked all the same (empty frame_id).
+        assert send_until_acked(1.0), processes.log(cam)[-2000:] + processes.log(det)[-2000:]
+        for _ in range(3):
+            pub_cam.publish(pose(1.0))      # rendered again, not handled again
+        assert send_until_acked(1.5)
+        assert len(acks(1.0)) == 1 and acks(1.0)[0].frame_id == ''
+        # With the vehicle's pose at the frame's stamp: used, obstacles out, 'map'.
+        t = 2.0
+        while t < 40.0 and not any(h.frame_id == 'map' for h in acks(t)):
+            t += 0.1
+            assert send_until_acked(t, vehicle=True)
+        assert t < 40.0, processes.log(det)[-3000:]
+        assert len(acks(t)) == 1
+    finally:
+        stop.set()
+        spin.join(2)
+        ex.shutdown()
+        node.destroy_node()
+    assert cam.poll() is None and det.poll() is None
 
 
 def test_bad_parameters_are_refused(processes, rclpy_context):
