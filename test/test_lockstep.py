@@ -80,6 +80,33 @@ def test_same_mission_same_flight_idle_or_loaded(tmp_path):
     assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
 
 
+def test_a_camera_mission_sees_and_flies_the_same_idle_or_loaded(tmp_path):
+    """With the camera in lockstep (the simulator holds its clock at every frame until the
+    detector has handled it) what the detector sees, and when in sim time, no longer
+    depends on the CPU: T2, where the camera finds the obstacles on the way and the
+    planner replans, flown twice, the second time under a CPU hog on every core."""
+    def fly(name, hog):
+        opt = MissionOptions(scenario='t2', planner='astar', fallback='', lockstep=True,
+                             obstacles='camera', speed_factor=20.0, record=False,
+                             quiet=True, timeout=180.0, out_dir=str(tmp_path / name),
+                             plots=False)
+        with CpuHog(hog):
+            return run_mission(opt)
+    idle, loaded = fly('idle', False), fly('loaded', True)
+    for r in (idle, loaded):
+        assert r['outcome'] == 'SUCCESS', r['reason']
+        waits = r['lockstep_waits']
+        # Every frame was waited for: none given up, hundreds handled.
+        assert waits['released'] == 0 and waits['camera_frames'] > 100, waits
+    assert abs(idle['ACT'] - loaded['ACT']) <= ACT_TOLERANCE, (idle['ACT'], loaded['ACT'])
+    d = polyline_distance(idle['flown'], loaded['flown'])
+    assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
+    seen = [sorted((o['center'][0], o['center'][1]) for o in r['detected_obstacles'])
+            for r in (idle, loaded)]
+    assert len(seen[0]) == len(seen[1]) >= 3, seen
+    assert all(math.dist(a, b) <= 0.1 for a, b in zip(*seen)), seen
+
+
 def test_a_kept_planner_flies_the_next_mission_as_a_fresh_one_would(tmp_path):
     """A benchmark worker keeps its planner process (an LM loads once) and resets it
     between missions: the mission after another one, in another scenario, flies as with

@@ -186,6 +186,13 @@ def mission_overrides(opt: MissionOptions, scenario, send_port: int, run_dir: Pa
     }
     if opt.lockstep:
         per_node['executor']['lockstep'] = True
+        if opt.obstacles == 'camera':
+            # Planning takes no sim time in lockstep, so the replanner's rate limit (for a
+            # planner that thinks for seconds in real time) buys nothing there; a replan
+            # it deferred would come when the planner's coarse clock passed its time,
+            # which depends on the wall clock: replan at once, when the frame's
+            # obstacles are assessed (the simulator waits for that).
+            per_node['planner']['replan_min_interval'] = 0.0
         if opt.slow_poses:
             per_node['executor']['pose_rate_hz'] = LOCKSTEP_POSE_RATE_HZ
             per_node['executor']['state_rate_hz'] = LOCKSTEP_STATE_RATE_HZ

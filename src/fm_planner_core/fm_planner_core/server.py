@@ -242,6 +242,10 @@ class PlannerCore:
         clock: monotonic time [s] (injectable for tests).
         busy: called with True when the worker starts work and with False when it has
             none left (a lockstep simulator stops its clock in between).
+        obstacles_seen: called with the stamp given to :meth:`on_obstacles` once that
+            set is dealt with: at once when it was no news, else after the worker
+            assessed it (and replanned, if it had to); a later set's stamp answers for
+            the ones before it. A lockstep simulator with the camera waits for it.
     """
 
     def __init__(self, config: ServerConfig, backends: BackendCache,
@@ -249,10 +253,12 @@ class PlannerCore:
                  log: Callable[[str, str], None] = lambda level, text: None,
                  report: Callable[[Any, str], None] = lambda report, trigger: None,
                  clock: Callable[[], float] = time.monotonic,
-                 busy: Callable[[bool], None] = lambda busy: None):
+                 busy: Callable[[bool], None] = lambda busy: None,
+                 obstacles_seen: Callable[[Any], None] = lambda stamp: None):
         self.config = config
         self._busy_cb = busy
         self._busy = False
+        self._seen_cb = obstacles_seen
         self.backends = backends
         self._publish = publish
         self._report = report
@@ -291,18 +297,33 @@ class PlannerCore:
                 if first:
                     self._cond.notify_all()
 
-    def on_obstacles(self, boxes: Sequence[Box]) -> None:
+    def on_obstacles(self, boxes: Sequence[Box], stamp: Any = None) -> bool:
+        """A new obstacle set (``stamp``: what ``obstacles_seen`` answers with); True
+        when it is news. News makes the core busy at once (not only when the worker
+        wakes): a lockstep clock must stop before this call returns, not a few ticks
+        later."""
         boxes = list(boxes)
+        ack = None
         with self._cond:
-            if boxes == self._obstacles:
+            if stamp is not None:
+                self._obstacles_stamp = stamp
+            news = boxes != self._obstacles
+            if not news:
                 # The same set again (a latched map re-sent for late joiners, 1 Hz from
                 # the simulator) is no news: nothing to assess. Each assessment is a busy
                 # episode that holds a lockstep clock for a DDS round trip (2.0 s of a
-                # 5 s RRT flight waited for this planner).
-                return
-            self._obstacles = boxes
-            self._obstacles_version += 1
-            self._cond.notify_all()
+                # 5 s RRT flight waited for this planner). Seen now, unless the set it
+                # repeats still waits for the worker (whose ack then answers for both).
+                if stamp is not None and self._assessed_version == self._obstacles_version:
+                    ack = self._acked_stamp = stamp
+            else:
+                self._obstacles = boxes
+                self._obstacles_version += 1
+                self._set_busy(True)
+                self._cond.notify_all()
+        if ack is not None:
+            self._seen_cb(ack)
+        return news
 
     def latest_obstacles(self) -> list[Box] | None:
         with self._cond:
@@ -368,6 +389,8 @@ class PlannerCore:
         self._new_goal: Point | None = None
         self._vehicle: Point | None = None
         self._obstacles: list[Box] | None = None
+        self._obstacles_stamp: Any = None    # of the newest set (on_obstacles' stamp)
+        self._acked_stamp: Any = None        # the newest stamp given to obstacles_seen
         self._assessed_version = self._obstacles_version
         self._executor_state = ''
         self._flying_seen = False
@@ -460,15 +483,25 @@ class PlannerCore:
                 if self._stop:
                     return
                 job = self._take()
-            self._set_busy(True)
+                self._set_busy(True)
             try:
                 job()
             except Exception as exc:  # noqa: BLE001 - log, never let the worker die
                 self._log('error', f'planner worker: {type(exc).__name__}: {exc}')
+            ack = None
             with self._cond:
-                idle = not self._work_ready()
-            if idle:
-                self._set_busy(False)
+                # The newest obstacle set is dealt with (the job assessed it): its stamp
+                # is seen. One that came meanwhile waits for the next job.
+                if (self._assessed_version == self._obstacles_version
+                        and self._obstacles_stamp is not None
+                        and self._obstacles_stamp != self._acked_stamp):
+                    ack = self._acked_stamp = self._obstacles_stamp
+                # Under the lock: news that came meanwhile set busy, and must not be
+                # answered by a "not busy" from here.
+                if not self._work_ready():
+                    self._set_busy(False)
+            if ack is not None:
+                self._seen_cb(ack)
 
     def _set_busy(self, busy: bool) -> None:
         if busy != self._busy:

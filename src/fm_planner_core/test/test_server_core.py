@@ -537,15 +537,55 @@ def test_the_same_obstacle_set_again_is_no_work_and_a_changed_one_is():
             time.sleep(0.01)
         before = len(episodes)
         for _ in range(5):
-            core.on_obstacles([Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a')])
-        assert core._obstacles_version == 1
-        # A changed set is assessed (one more busy episode, on the worker).
-        core.on_obstacles([Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a'),
-                           Box((-2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='b')])
-        while len(episodes) == before and time.monotonic() < deadline:
-            time.sleep(0.01)
+            assert not core.on_obstacles([Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a')])
+        assert core._obstacles_version == 1 and not core._busy
+        # A changed set is news and is assessed: busy before on_obstacles returns (a
+        # lockstep clock stops at once), one more busy episode, then idle again.
+        assert core.on_obstacles([Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a'),
+                                  Box((-2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='b')])
         assert len(episodes) == before + 1
         assert core._obstacles_version == 2
+        while core._busy and time.monotonic() < deadline:
+            time.sleep(0.01)
+        assert not core._busy and len(episodes) == before + 1
+    finally:
+        core.stop()
+
+
+def test_an_obstacle_set_is_seen_at_once_when_no_news_and_after_its_assessment_when_news():
+    """``obstacles_seen`` (what a lockstep simulator with the camera waits for): the same
+    set again is seen at once; a new one only once the worker has assessed it (and
+    replanned: its path is out first), while the core is busy from the moment it came."""
+    seen, busy = [], []
+    got = threading.Condition()
+
+    def on_seen(stamp):
+        with got:
+            seen.append((stamp, len(pub.items)))
+            got.notify_all()
+    cache = BackendCache(lambda pid: {'delay': 0.0})
+    pub = Published()
+    core = PlannerCore(config(), cache, pub, lambda lvl, text: None,
+                       busy=busy.append, obstacles_seen=on_seen)
+    core.start()
+    try:
+        boxes = [Box((2.5, 0.0, 0.5), (1.0, 1.0, 1.0), id='a')]
+        first_path(core, pub, boxes)
+        with got:
+            assert got.wait_for(lambda: not core._busy, 20.0)
+        paths = len(pub.items)
+        assert not core.on_obstacles(list(boxes), stamp='s1')    # no news: seen at once
+        assert seen[-1] == ('s1', paths)
+        # News that blocks the path: busy at once, seen only after the replan went out.
+        wall = [Box((x, 0.0, 0.5), (0.5, 0.5, 3.0), id=f'w{i}')
+                for i, x in enumerate((-0.6, 0.0, 0.6))]
+        assert core.on_obstacles(boxes + wall, stamp='s2')
+        assert core._busy and busy[-1] is True
+        with got:
+            assert got.wait_for(lambda: seen[-1][0] == 's2', 20.0), seen
+        assert seen[-1][1] > paths, seen        # the replan went out before
+        assert busy[-1] is False
+        assert [s for s, _ in seen].count('s2') == 1
     finally:
         core.stop()
 

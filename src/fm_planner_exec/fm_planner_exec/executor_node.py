@@ -17,6 +17,9 @@ Topics (relative names):
     sub ``obstacles`` (fm_planner_msgs/ObstacleArray, map, reliable): the latest
         obstacles; every message runs the safety monitor at once (see
         :mod:`fm_planner_exec.safety_monitor`), and so does every control period.
+        Each message handled is acked on ``executor/obstacles_seen`` (std_msgs/Header,
+        the message's stamp, reliable): a lockstep simulator with the camera holds its
+        clock until the executor has seen a frame's obstacles.
     sub ``goal_pose`` (PoseStamped, map, reliable): the goal paths must end at.
     sub ``mocap/pose`` (geometry_msgs/PoseStamped, map ENU): forwarded to PX4 as
         VISION_POSITION_ESTIMATE at ``mocap_forward_rate_hz``.
@@ -58,6 +61,7 @@ from rclpy.time import Time
 
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
+from std_msgs.msg import Header
 from std_srvs.srv import Trigger
 from fm_planner_core.frames import quat_from_yaw
 from fm_planner_core.geometry import Box
@@ -300,6 +304,7 @@ class ExecutorNode(FmpNode):
                               history=HistoryPolicy.KEEP_LAST)
         self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, reliable,
                                  callback_group=self._obstacle_group)
+        self._seen_pub = self.create_publisher(Header, 'executor/obstacles_seen', reliable)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, reliable,
                                  callback_group=self._io_group)
         self._mocap = Downsampler(p['mocap_forward_rate_hz'])
@@ -652,6 +657,12 @@ class ExecutorNode(FmpNode):
             self._state_dirty = True
 
     def _on_obstacles(self, msg: ObstacleArray) -> None:
+        try:
+            self._take_obstacles(msg)
+        finally:
+            self._seen_pub.publish(Header(stamp=msg.header.stamp))
+
+    def _take_obstacles(self, msg: ObstacleArray) -> None:
         if msg.header.frame_id and msg.header.frame_id != self._p['frame_id']:
             self.get_logger().warning(f'obstacles in frame {msg.header.frame_id!r} ignored '
                                       f"(expected {self._p['frame_id']!r})",

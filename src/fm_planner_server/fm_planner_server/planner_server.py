@@ -24,6 +24,11 @@ Topics (relative names):
     pub ``planner/busy`` (std_msgs/Bool, transient-local, reliable, depth 1): True while
         the worker plans or assesses, False when it has nothing left; a lockstep
         simulator (``vehicle --lockstep``) holds its clock meanwhile.
+    pub ``planner/obstacles_seen`` (std_msgs/Header, reliable): the stamp of an
+        ``obstacles`` message once the planner has dealt with it: at once when the set
+        was no news, else when the worker has assessed it (and replanned if it had to;
+        a later message's stamp answers for earlier ones). A lockstep simulator with the
+        camera holds its clock until the planner has seen a frame's obstacles.
     pub ``plan_report`` (fm_planner_msgs/PlanReport, transient-local, reliable, depth
         10): who did what, with every ``planned_path`` (planner, fallback, decoding, raw
         validity of the backend's own answer, repairs, model id and weights sha256).
@@ -54,7 +59,7 @@ from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, Header
 from std_srvs.srv import Trigger
 from rclpy.task import Future as RclFuture
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
@@ -86,12 +91,14 @@ class PlannerServer(FmpNode):
         self.backends = BackendCache(self.params.prefixed)
         # Latched: a simulator that starts later still learns whether planning goes on.
         self.busy_pub = self.create_publisher(Bool, 'planner/busy', LATCHED)
+        self.seen_pub = self.create_publisher(Header, 'planner/obstacles_seen', RELIABLE)
         sim_time = bool(self.get_parameter('use_sim_time').value)
         self.core = PlannerCore(
             config, self.backends, self._publish, self._log, self._publish_report,
             # Replanning intervals in sim time when the simulation runs faster than life.
             clock=self._sim_now if sim_time else time.monotonic,
-            busy=lambda b: self.busy_pub.publish(Bool(data=bool(b))))
+            busy=lambda b: self.busy_pub.publish(Bool(data=bool(b))),
+            obstacles_seen=lambda stamp: self.seen_pub.publish(Header(stamp=stamp)))
         self.busy_pub.publish(Bool(data=False))
         # Load models before any subscription exists: a goal that arrives while torch
         # is still importing would otherwise wait unseen.
@@ -172,9 +179,12 @@ class PlannerServer(FmpNode):
     # -- inputs: convert and hand over (never plan here) ----------------------------------
     def _on_obstacles(self, msg: ObstacleArray) -> None:
         try:
-            self.core.on_obstacles(obstacles_from_msg(msg, self.core.config.frame_id))
+            boxes = obstacles_from_msg(msg, self.core.config.frame_id)
         except ConversionError as exc:
             self.get_logger().error(f'obstacles ignored: {exc}')
+            self.seen_pub.publish(Header(stamp=msg.header.stamp))    # dealt with: ignored
+            return
+        self.core.on_obstacles(boxes, msg.header.stamp)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         try:

@@ -16,7 +16,10 @@ planner says it is busy (``planner/busy``, std_msgs/Bool), the clock stands stil
 planning takes no sim time. With ``sim.lockstep_camera_rate_hz`` the camera is in
 lockstep too: at each frame time the simulator publishes the pose on ``sim/camera_pose``
 and holds the clock until the detector says it has handled the frame stamped with it
-(``obstacles/frame_done``, std_msgs/Header).
+(``obstacles/frame_done``, std_msgs/Header) and, when the detector published obstacles
+for it, until the planner and the executor have dealt with them
+(``planner/obstacles_seen`` once the planner assessed them and replanned if it had to,
+``executor/obstacles_seen``).
 ``--speed-factor`` then caps the speed (sim time / wall time) instead of setting it.
 """
 
@@ -304,6 +307,9 @@ def pose_msg(position_enu, quat_enu, frame: str, stamp):
 PATH_TAKE_WALL_S = 2.0
 
 
+#: Lockstep camera: the nodes whose ``<name>/obstacles_seen`` acks the simulator waits for
+#: after a frame whose obstacles the detector published.
+OBSTACLE_CONSUMERS = ('planner', 'executor')
 #: Lockstep camera: a frame's pose goes again after this much wall time [s] without the
 #: detector's ack (a frame takes tens of ms to render and handle, a few 100 ms loaded).
 FRAME_RESEND_WALL_S = 1.0
@@ -382,6 +388,11 @@ class RosBridge:
         self.frame_pending_ns: int | None = None
         self.frame_done_ns = -1
         self.frame_acks = 0
+        #: Newest frame [ns] whose obstacles the detector published, and the newest
+        #: obstacles stamp [ns] each consumer has acked (absent: none yet; a consumer is
+        #: waited for once it has acked once, as the detector).
+        self.obstacles_out_ns = -1
+        self.seen_ns: dict[str, int] = {}
         self._next_frame_ns = 0
         self._frame_published_wall = 0.0
         self.wake_fd = None
@@ -392,9 +403,13 @@ class RosBridge:
             self.camera_pose_pub = self.node.create_publisher(
                 PoseStamped, 'sim/camera_pose', QoSProfile(
                     depth=1, reliability=ReliabilityPolicy.RELIABLE))
-            self.node.create_subscription(
-                Header, 'obstacles/frame_done', self._on_frame_done,
-                QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+            acks = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE)
+            self.node.create_subscription(Header, 'obstacles/frame_done',
+                                          self._on_frame_done, acks)
+            for who in OBSTACLE_CONSUMERS:
+                self.node.create_subscription(
+                    Header, f'{who}/obstacles_seen',
+                    lambda m, who=who: self._on_obstacles_seen(who, m), acks)
             self._wake_r, self._wake_w = socket.socketpair()
             self._wake_r.setblocking(False)
             self._wake_w.setblocking(False)
@@ -430,8 +445,18 @@ class RosBridge:
 
     def _on_frame_done(self, msg) -> None:
         ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
+        if msg.frame_id:
+            self.obstacles_out_ns = max(self.obstacles_out_ns, ns)
         self.frame_done_ns = max(self.frame_done_ns, ns)
         self.frame_acks += 1
+        self._wake()
+
+    def _on_obstacles_seen(self, who: str, msg) -> None:
+        ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
+        self.seen_ns[who] = max(self.seen_ns.get(who, -1), ns)
+        self._wake()
+
+    def _wake(self) -> None:
         try:
             self._wake_w.send(b'.')
         except (BlockingIOError, OSError):
@@ -464,8 +489,12 @@ class RosBridge:
 
     def frame_awaited(self) -> int | None:
         """Lockstep camera: the stamp [ns] of the frame out and not yet handled by the
-        detector (None: none)."""
-        if self.frame_pending_ns is not None and self.frame_done_ns >= self.frame_pending_ns:
+        detector, or whose obstacles a consumer (planner, executor) that acks obstacles
+        has not seen yet (None: none)."""
+        k = self.frame_pending_ns
+        if k is not None and self.frame_done_ns >= k and (
+                self.obstacles_out_ns < k
+                or all(ns >= k for ns in self.seen_ns.values())):
             self.frame_pending_ns = None
         return self.frame_pending_ns
 
