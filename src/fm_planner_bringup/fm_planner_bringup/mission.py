@@ -245,6 +245,9 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         sim_yaml['sim']['lockstep_camera_rate_hz'] = rate
         per_node.setdefault('camera', {}).update(render_on_pose=True,
                                                  pose_topic='sim/camera_pose', rate=rate)
+        # In lockstep every frame's images and poses come one after the other: one
+        # thread (rclpy's EventsExecutor, EXECUTOR_ENV) takes them in arrival order.
+        per_node.setdefault('obstacle_detector', {})['spin_threads'] = 1
     sim_cfg.write_text(yaml.safe_dump(sim_yaml))
     common = {'use_sim_time': use_sim_time}
     # Lockstep processes wake for every control tick: no default QoS event handlers in

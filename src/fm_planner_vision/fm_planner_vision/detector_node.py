@@ -103,6 +103,10 @@ PARAMS = (
     ParamSpec('camera_mount_rpy', [0.0, 0.0, 0.0], 'camera roll, pitch (>0 down), yaw [rad]',
               length=3, read_only=True),
     ParamSpec('map_frame', 'map', 'frame of the published obstacles', read_only=True),
+    ParamSpec('spin_threads', 2, 'threads spinning the node: 2 lets poses in while a frame is '
+              'processed; 1 handles every message in arrival order (a lockstep mission: '
+              "rclpy's multi-threaded executor was a third of this node's CPU there)",
+              1, 2, read_only=True),
 )
 
 
@@ -153,6 +157,7 @@ class ObstacleDetectorNode(FmpNode):
         self.poses = PoseBuffer(p['pose_buffer_length'], p['pose_tolerance'])
         self.unit_scale = p['depth_unit_scale']
         self.frame_id = p['map_frame']
+        self.spin_threads = int(p['spin_threads'])
 
         self.sync = ApproximateSync(3, p['sync_slop'], p['sync_queue_size'], self._on_frame)
         self._last = {'color': 0.0, 'depth': 0.0, 'info': 0.0}
@@ -316,17 +321,23 @@ class ObstacleDetectorNode(FmpNode):
         arr = ObstacleArray()
         arr.header.stamp = stamp
         arr.header.frame_id = self.frame_id
-        markers = MarkerArray()
-        clear = Marker()
-        clear.header = arr.header
-        clear.action = Marker.DELETEALL
-        markers.markers.append(clear)
+        # Markers only for someone who looks (RViz, a recorder): three messages per box
+        # each frame were a tenth of this node's CPU in a lockstep mission.
+        markers = None
+        if self.pub_markers.get_subscription_count() > 0:
+            markers = MarkerArray()
+            clear = Marker()
+            clear.header = arr.header
+            clear.action = Marker.DELETEALL
+            markers.markers.append(clear)
         for i, b in enumerate(boxes):
             o = Obstacle()
             o.id, o.label, o.confidence = b.id, b.label, float(b.confidence)
             o.center.x, o.center.y, o.center.z = (float(v) for v in b.center)
             o.size.x, o.size.y, o.size.z = (float(v) for v in b.size)
             arr.obstacles.append(o)
+            if markers is None:
+                continue
             cube = Marker()
             cube.header = arr.header
             cube.ns, cube.id, cube.type, cube.action = 'obstacles', i, Marker.CUBE, Marker.ADD
@@ -346,13 +357,14 @@ class ObstacleDetectorNode(FmpNode):
             text.text = f'{b.id} {b.label} {b.confidence:.2f}'
             markers.markers += [cube, text]
         self.pub.publish(arr)
-        self.pub_markers.publish(markers)
+        if markers is not None:
+            self.pub_markers.publish(markers)
 
 
 def main(args=None):
     # ValueError: bad parameters; RuntimeError: a model that won't load.
-    return run_node(ObstacleDetectorNode, 'obstacle_detector', args=args, threads=2,
-                    fatal=(ValueError, RuntimeError))
+    return run_node(ObstacleDetectorNode, 'obstacle_detector', args=args,
+                    threads=lambda node: node.spin_threads, fatal=(ValueError, RuntimeError))
 
 
 if __name__ == '__main__':
