@@ -17,6 +17,7 @@ Pure numpy + OpenCV; nothing here imports rclpy.
 from __future__ import annotations
 
 import math
+import weakref
 from dataclasses import dataclass, field
 
 import cv2
@@ -24,7 +25,8 @@ import numpy as np
 
 from fm_planner_core.geometry import Bounds
 
-from .projection import BoxEstimate, CameraModel, FrameError, box_from_points
+from .projection import (BoxEstimate, CameraModel, FrameError, box_from_sorted_points,
+                         quantile_1d, sorted_quantile)
 
 
 @dataclass(frozen=True)
@@ -102,7 +104,9 @@ class Detection:
         bbox: (x0, y0, x1, y1) [px], x1/y1 exclusive.
         confidence: in [0, 1].
         label: class name ('obstacle' for the depth backend).
-        mask: optional boolean mask at the geometry's working resolution.
+        mask: optional boolean mask at the geometry's working resolution (read-only
+            from the depth backend: :func:`lift` reuses what ``detect`` worked out
+            from it).
     """
 
     bbox: tuple[int, int, int, int]
@@ -110,10 +114,37 @@ class Detection:
     label: str = 'obstacle'
     class_id: int = -1
     mask: np.ndarray | None = field(default=None, repr=False)
+    # The depth backend's _Region behind ``mask``, for lift().
+    _region: _Region | None = field(default=None, init=False, repr=False, compare=False)
+
+    def __getstate__(self):
+        # The region belongs to a frame of this process (a weak reference): a pickled
+        # or copied detection goes without it and lift() works from the mask.
+        state = self.__dict__.copy()
+        state['_region'] = None
+        return state
+
+
+def _f32_at_least(v: float) -> np.float32:
+    """Smallest float32 >= v: for a float32 x, x >= v exactly when x >= it."""
+    f = np.float32(v)
+    return np.nextafter(f, np.float32(np.inf)) if float(f) < v else f
+
+
+def _f32_at_most(v: float) -> np.float32:
+    """Largest float32 <= v: for a float32 x, x <= v exactly when x <= it."""
+    f = np.float32(v)
+    return np.nextafter(f, np.float32(-np.inf)) if float(f) > v else f
 
 
 class FrameGeometry:
-    """One depth frame in the map: filtered depth, map points and the foreground mask."""
+    """One depth frame in the map: filtered depth, map points and the foreground mask.
+
+    All arrays are at the working resolution (``downsample``). The map points are kept
+    planar, ``xyz`` (3, h, w) [m], so that each coordinate is one contiguous pass and a
+    region's points are gathered coordinate by coordinate; ``points`` is the same data
+    as an (h, w, 3) view.
+    """
 
     def __init__(self, depth_m: np.ndarray, camera: CameraModel, origin: np.ndarray,
                  r_map_optical: np.ndarray, config: DepthConfig):
@@ -123,10 +154,10 @@ class FrameGeometry:
         self.config = cfg = config
         self.full_camera = camera
         self.factor = f = cfg.downsample
-        d = np.nan_to_num(depth_m.astype(np.float32, copy=False), nan=0.0,
-                          posinf=0.0, neginf=0.0)
-        if f > 1:
-            d = np.ascontiguousarray(d[::f, ::f])
+        # Subsample first, into one float32 copy: every later pass runs on the working
+        # image only. No data (NaN, +-inf) becomes 0 for the median filter.
+        d = np.array(depth_m[::f, ::f] if f > 1 else depth_m, dtype=np.float32, order='C')
+        np.copyto(d, np.float32(0.0), where=~np.isfinite(d))
         if cfg.median_ksize >= 3:
             d = cv2.medianBlur(d, cfg.median_ksize)
         self.camera = cam = camera.downsampled(f)
@@ -139,6 +170,7 @@ class FrameGeometry:
             raise EmptyDepthError(f'only {100 * self.valid_fraction:.2f} % of the depth '
                                   f'pixels are valid')
         self.depth = np.where(valid, d, np.float32(np.nan))
+        self._filtered, self._valid = d, valid
         self.in_range = valid & (d <= cfg.max_range)
         self.origin = np.asarray(origin, dtype=np.float64)
         self.rotation = np.asarray(r_map_optical, dtype=np.float64)
@@ -147,9 +179,17 @@ class FrameGeometry:
         y = ((np.arange(h, dtype=np.float32) - cam.cy) / cam.fy)[:, None] * d
         r = self.rotation.astype(np.float32)
         o = self.origin.astype(np.float32)
-        self.points = np.stack([r[i, 0] * x + r[i, 1] * y + r[i, 2] * d + o[i]
-                                for i in range(3)], axis=-1)
-        z = self.points[..., 2]
+        # r @ (x, y, d) + o with the float32 operations in the order
+        # ((r0 x + r1 y) + r2 d) + o: the same rounding whatever the layout.
+        self.xyz = xyz = np.empty((3, h, w), dtype=np.float32)
+        tmp = np.empty_like(d)
+        for i in range(3):
+            c = xyz[i]
+            np.multiply(x, r[i, 0], out=c)
+            c += np.multiply(y, r[i, 1], out=tmp)
+            c += np.multiply(d, r[i, 2], out=tmp)
+            c += o[i]
+        z = xyz[2]
         # Like the range limit, max_height only marks points as unusable: a wall cut by
         # it must not leave a thin strip below the cut that looks like an obstacle.
         fg = valid & (z > cfg.floor_height)
@@ -157,27 +197,34 @@ class FrameGeometry:
         if cfg.roi is not None:
             lo, hi = cfg.roi.lo, cfg.roi.hi
             for i in range(3):
-                fg &= (self.points[..., i] >= lo[i]) & (self.points[..., i] <= hi[i])
+                # float32 bounds that select the same points as the float64 ones:
+                # the comparisons then run without casting every point to float64.
+                fg &= ((xyz[i] >= _f32_at_least(lo[i]))
+                       & (xyz[i] <= _f32_at_most(hi[i])))
         self.foreground = fg
         self._edges = None
+
+    @property
+    def points(self) -> np.ndarray:
+        """Map points (h, w, 3) [m]: a view of ``xyz``."""
+        return np.moveaxis(self.xyz, 0, -1)
 
     @property
     def edges(self) -> np.ndarray:
         """Pixels next to a relative depth jump > ``edge_rel`` (or next to no data)."""
         if self._edges is None:
             cfg = self.config
-            d = np.nan_to_num(self.depth, nan=0.0)
+            d = np.where(self._valid, self._filtered, np.float32(0.0))
             # A median of k*k samples has about 1.25 / k of the raw sigma.
             red = 1.25 / cfg.median_ksize if cfg.median_ksize >= 3 else 1.0
-            zmax_x = np.maximum(d[:, 1:], d[:, :-1])
-            zmax_y = np.maximum(d[1:, :], d[:-1, :])
-
-            def thr(z):
-                return np.float32(cfg.edge_rel) * z + np.float32(3.0 * red) * (
-                    np.float32(cfg.noise_base) + np.float32(cfg.noise_coeff) * z * z)
+            # The threshold at the larger depth of two neighbours. Each float32 step of
+            # it rounds monotonically for z >= 0, so thr(max(a, b)) == max(thr(a),
+            # thr(b)) exactly: one pass of it over the image serves both directions.
+            t = np.float32(cfg.edge_rel) * d + np.float32(3.0 * red) * (
+                np.float32(cfg.noise_base) + np.float32(cfg.noise_coeff) * d * d)
             e = np.zeros(d.shape, dtype=bool)
-            dx = np.abs(d[:, 1:] - d[:, :-1]) > thr(zmax_x)
-            dy = np.abs(d[1:, :] - d[:-1, :]) > thr(zmax_y)
+            dx = np.abs(d[:, 1:] - d[:, :-1]) > np.maximum(t[:, 1:], t[:, :-1])
+            dy = np.abs(d[1:, :] - d[:-1, :]) > np.maximum(t[1:, :], t[:-1, :])
             e[:, 1:] |= dx
             e[:, :-1] |= dx
             e[1:, :] |= dy
@@ -191,12 +238,13 @@ class FrameGeometry:
         Returns (labels, stats) as cv2.connectedComponentsWithStats gives them, for the
         whole working image or the (r0, r1, c0, c1) window in working pixels.
         """
-        m = self.foreground & ~self.edges
+        fg, e = self.foreground, self.edges
         if window is not None:
             r0, r1, c0, c1 = window
-            m = m[r0:r1, c0:c1]
+            fg, e = fg[r0:r1, c0:c1], e[r0:r1, c0:c1]
+        m = fg > e  # foreground and not an edge
         n, labels, stats, _ = cv2.connectedComponentsWithStats(
-            m.astype(np.uint8), connectivity=4, ltype=cv2.CV_32S)
+            m.view(np.uint8), connectivity=4, ltype=cv2.CV_32S)
         return n, labels, stats
 
     def to_full_bbox(self, x0, y0, w, h) -> tuple[int, int, int, int]:
@@ -205,17 +253,56 @@ class FrameGeometry:
         return (int(x0 * f), int(y0 * f), int(min(fw, (x0 + w) * f)), int(min(fh, (y0 + h) * f)))
 
 
-def _is_structure(points: np.ndarray, cfg: DepthConfig) -> bool:
-    lo = np.quantile(points, 0.02, axis=0)
-    hi = np.quantile(points, 0.98, axis=0)
+class _Region:
+    """The pixels ``m`` of a window of the working image (top left at r0, c0) and their
+    map points, ``pts`` (3, N) [m], with what is derived from them computed once: the
+    detector's tests and :func:`lift` need the same sorted coordinates and range."""
+
+    def __init__(self, geom: FrameGeometry, m: np.ndarray, r0: int, c0: int):
+        self.geom = weakref.ref(geom)  # a detection must not keep its frame alive
+        self.m, self.r0, self.c0 = m, r0, c0
+        self.mask = None  # the full-image mask handed out with it, if any
+        win = (slice(r0, r0 + m.shape[0]), slice(c0, c0 + m.shape[1]))
+        # Plane by plane: a 2D mask over the last two axes of a 3D view is 10x slower.
+        self.pts = np.stack([geom.xyz[k][win][m] for k in range(3)])
+        self.depth = geom.depth[win][m]
+        self._origin = geom.origin
+        self._sorted = None
+        self._range = None
+
+    @property
+    def sorted(self) -> np.ndarray:
+        """``pts`` with each coordinate sorted: one sort for every quantile."""
+        if self._sorted is None:
+            self._sorted = np.sort(self.pts, axis=1)
+        return self._sorted
+
+    @property
+    def range(self) -> float:
+        """5 % quantile of the horizontal distance camera -> points [m]."""
+        if self._range is None:
+            # As np.linalg.norm of the (N, 2) offsets: float64, sqrt(dx * dx + dy * dy).
+            dx = self.pts[0] - self._origin[0]
+            dy = self.pts[1] - self._origin[1]
+            self._range = quantile_1d(np.sqrt(dx * dx + dy * dy), 0.05)
+        return self._range
+
+
+def _is_structure(sorted_pts: np.ndarray, cfg: DepthConfig) -> bool:
+    """Whether points, (3, N) with each coordinate sorted, span more than an obstacle."""
+    lo = sorted_quantile(sorted_pts, 0.02)
+    hi = sorted_quantile(sorted_pts, 0.98)
     return bool(hi[0] - lo[0] > cfg.max_obstacle_size or hi[1] - lo[1] > cfg.max_obstacle_size
                 or hi[2] - lo[2] > cfg.max_obstacle_height)
 
 
-def _is_background(geom: FrameGeometry, mask: np.ndarray, r0: int, r1: int, c0: int,
+def _is_background(geom: FrameGeometry, m: np.ndarray, r0: int, r1: int, c0: int,
                    c1: int, pad: int = 3) -> bool:
     """Whether a region is seen only *behind* its neighbours (a wall patch between
     obstacles), never in front of anything.
+
+    ``m`` is the region's mask in the window r0:r1, c0:c1 of the working image: its
+    box, widened by ``pad`` working pixels where the image allows.
 
     Looks at the pixels just outside the region (``pad`` working pixels, wider than
     the hole bands a stereo camera leaves along depth edges), ignoring floor, no-data
@@ -224,22 +311,22 @@ def _is_background(geom: FrameGeometry, mask: np.ndarray, r0: int, r1: int, c0: 
     nearer ones. No data in the outermost ring (open space, beyond range) counts as
     farther.
     """
-    hh, ww = mask.shape
-    R0, R1, C0, C1 = max(0, r0 - pad), min(hh, r1 + pad), max(0, c0 - pad), min(ww, c1 + pad)
-    m = mask[R0:R1, C0:C1].astype(np.uint8)
+    m8 = m.view(np.uint8)
     kernel = np.ones((3, 3), np.uint8)
-    ring = cv2.dilate(m, kernel, iterations=pad).astype(bool) & ~m.astype(bool)
-    d = geom.depth[R0:R1, C0:C1]
-    z = geom.points[R0:R1, C0:C1, 2]
-    dz = np.where(m.astype(bool), np.nan_to_num(d, nan=0.0), 0.0).astype(np.float32)
+    ring = cv2.dilate(m8, kernel, iterations=pad) > m8  # dilated and not the region
+    d = geom.depth[r0:r1, c0:c1]
+    z = geom.xyz[2, r0:r1, c0:c1]
+    # Region pixels are foreground, so they all have depth.
+    dz = np.where(m, d, np.float32(0.0))
     near_max = cv2.dilate(dz, kernel, iterations=pad)  # region depth next to each ring px
-    dz_min = np.where(m.astype(bool), np.nan_to_num(d, nan=np.inf), np.inf).astype(np.float32)
+    dz_min = np.where(m, d, np.float32(np.inf))
     near_min = cv2.erode(dz_min, kernel, iterations=pad)
-    use = ring & np.isfinite(d) & (z > geom.config.floor_height) & (near_max > 0.0)
+    has_d = np.isfinite(d)
+    use = ring & has_d & (z > geom.config.floor_height) & (near_max > 0.0)
     # No data far from the silhouette (beyond the hole bands) is open space or out of
     # range: background, i.e. farther.
-    inner = cv2.dilate(m, kernel, iterations=pad - 1).astype(bool)
-    void = ring & ~inner & ~np.isfinite(d)
+    inner = cv2.dilate(m8, kernel, iterations=pad - 1).view(bool)
+    void = ring > (inner | has_d)
     n = int(np.count_nonzero(use)) + int(np.count_nonzero(void))
     if n < 20:
         return False
@@ -247,6 +334,10 @@ def _is_background(geom: FrameGeometry, mask: np.ndarray, r0: int, r1: int, c0: 
     far = np.count_nonzero(use & (d > near_max * (1.0 + rel))) + np.count_nonzero(void)
     near = np.count_nonzero(use & (d < near_min * (1.0 - rel)))
     return bool(far < 0.05 * n and near >= 0.3 * n)
+
+
+#: Working pixels around a region that :func:`_is_background` looks at.
+_RING = 3
 
 
 class DepthDetector:
@@ -257,42 +348,51 @@ class DepthDetector:
     def __init__(self, config: DepthConfig | None = None):
         self.config = config or DepthConfig()
 
-    def _near(self, geom: FrameGeometry, mask: np.ndarray) -> bool:
+    def _near(self, region: _Region) -> bool:
         """Whether the region's nearest points are within ``side_cut_max_range``."""
-        pts = geom.points[mask]
-        d = np.linalg.norm(pts[:, :2] - geom.origin[:2], axis=1)
-        return bool(d.size) and float(np.quantile(d, 0.05)) <= self.config.side_cut_max_range
+        return bool(region.pts.shape[1]) and region.range <= self.config.side_cut_max_range
 
     def detect(self, geom: FrameGeometry, color: np.ndarray | None = None) -> list[Detection]:
         """2D detections (with masks at working resolution) for one frame."""
         cfg = self.config
         n, labels, stats = geom.regions()
         min_px = max(1, cfg.min_region_px // (geom.factor ** 2))
+        hh, ww = geom.depth.shape
         out = []
-        for i in range(1, n):
-            x0, y0, w, h, area = (int(v) for v in stats[i])
-            if area < min_px:
-                continue
-            side = x0 == 0 or x0 + w >= geom.depth.shape[1]
+        # Noise leaves many tiny regions: skip them before the Python loop.
+        for i in (np.flatnonzero(stats[1:, cv2.CC_STAT_AREA] >= min_px) + 1).tolist():
+            x0, y0, w, h, area = stats[i].tolist()
+            side = x0 == 0 or x0 + w >= ww
             if cfg.reject_side_regions and side and cfg.roi is None:
                 continue
-            mask = labels == i
-            inr = mask & geom.in_range
+            # No pixel of the region lies outside its box: every test below runs on
+            # the box (widened by _is_background's ring), not on the whole image.
+            r0, r1 = max(0, y0 - _RING), min(hh, y0 + h + _RING)
+            c0, c1 = max(0, x0 - _RING), min(ww, x0 + w + _RING)
+            region = labels[r0:r1, c0:c1] == i
+            inr = region & geom.in_range[r0:r1, c0:c1]
             n_in = int(np.count_nonzero(inr))
             if n_in < min_px or n_in < 0.8 * area:
                 continue  # beyond range, or runs on past the range or height limit
-            if cfg.reject_side_regions and side and not self._near(geom, inr):
+            reg = _Region(geom, inr, r0, c0)
+            if cfg.reject_side_regions and side and not self._near(reg):
                 continue  # far and cut: wait until it is seen whole (noisy fragments)
-            if _is_structure(geom.points[inr], cfg):
+            if _is_structure(reg.sorted, cfg):
                 continue
-            if _is_background(geom, mask, y0, y0 + h, x0, x0 + w):
+            if _is_background(geom, region, r0, r1, c0, c1, _RING):
                 continue
-            mask = inr
+            mask = np.zeros((hh, ww), dtype=bool)
+            mask[r0:r1, c0:c1] = inr
+            # Read-only: lift() trusts reg to describe it.
+            mask.flags.writeable = False
+            reg.mask = mask
             # Confidence: how much of the region's box has depth, and how big it is.
             fill = area / float(w * h)
             conf = min(1.0, area / (4.0 * min_px)) * min(1.0, 0.5 + fill)
-            out.append(Detection(geom.to_full_bbox(x0, y0, w, h), float(conf), 'obstacle',
-                                 -1, mask))
+            det = Detection(geom.to_full_bbox(x0, y0, w, h), float(conf), 'obstacle', -1,
+                            mask)
+            det._region = reg
+            out.append(det)
         return out
 
 
@@ -307,8 +407,16 @@ def lift(det: Detection, geom: FrameGeometry, quantile: float = 0.01,
     f = geom.factor
     hh, ww = geom.depth.shape
     x0, y0, x1, y1 = det.bbox
-    if det.mask is not None:
-        mask = det.mask
+    reg = det._region
+    if reg is not None and reg.mask is det.mask and reg.geom() is geom:
+        pass  # the depth backend's region, with its points (and maybe more) worked out
+    elif det.mask is not None:
+        mask = np.asarray(det.mask, dtype=bool)
+        if mask.shape != (hh, ww):
+            raise ValueError(f'mask is {mask.shape}, the working image {(hh, ww)}')
+        # Work on the mask's bounding box only.
+        c0, r0, w, h = cv2.boundingRect(np.ascontiguousarray(mask).view(np.uint8))
+        reg = _Region(geom, mask[r0:r0 + h, c0:c0 + w], r0, c0)
     else:
         r0, r1 = max(0, y0 // f), min(hh, -(-y1 // f))
         c0, c1 = max(0, x0 // f), min(ww, -(-x1 // f))
@@ -318,28 +426,27 @@ def lift(det: Detection, geom: FrameGeometry, quantile: float = 0.01,
         if n <= 1:
             return None
         best = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
-        mask = np.zeros((hh, ww), dtype=bool)
-        mask[r0:r1, c0:c1] = labels == best
-        inr = mask & geom.in_range
-        if np.count_nonzero(inr) < 0.8 * np.count_nonzero(mask):
+        region = labels == best
+        m = region & geom.in_range[r0:r1, c0:c1]
+        if np.count_nonzero(m) < 0.8 * int(stats[best, cv2.CC_STAT_AREA]):
             return None
-        mask = inr
-    pts = geom.points[mask]
-    if len(pts) < min_points:
+        reg = _Region(geom, m, r0, c0)
+    n = reg.pts.shape[1]
+    if n < min_points:
         return None
-    if _is_structure(pts, geom.config):
+    if _is_structure(reg.sorted, geom.config):
         return None
     # Edge filtering removed one working pixel along the silhouette: add its width back.
-    pad = float(np.median(geom.depth[mask])) / geom.camera.fx
-    box = box_from_points(pts, geom.origin, floor_z=0.0, snap_to_floor=snap_to_floor,
-                          quantile=quantile, label=det.label, confidence=det.confidence,
-                          lateral_pad=pad)
-    d = np.linalg.norm(pts[:, :2] - geom.origin[:2], axis=1)
-    rows = np.flatnonzero(mask.any(axis=1))
-    cols = np.flatnonzero(mask.any(axis=0))
+    pad = float(np.median(reg.depth)) / geom.camera.fx
+    box = box_from_sorted_points(reg.sorted.astype(np.float64), geom.origin, floor_z=0.0,
+                                 snap_to_floor=snap_to_floor, quantile=quantile,
+                                 label=det.label, confidence=det.confidence,
+                                 lateral_pad=pad)
+    rows = np.flatnonzero(reg.m.any(axis=1)) + reg.r0
+    cols = np.flatnonzero(reg.m.any(axis=0)) + reg.c0
     side_cut = bool(cols[0] == 0 or cols[-1] == ww - 1)
     truncated = bool(side_cut or rows[0] == 0 or rows[-1] == hh - 1)
-    return BoxEstimate(box, int(len(pts)), float(np.quantile(d, 0.05)), truncated, side_cut)
+    return BoxEstimate(box, int(n), reg.range, truncated, side_cut)
 
 
 def detect_boxes(detector, geom: FrameGeometry, color: np.ndarray | None = None,

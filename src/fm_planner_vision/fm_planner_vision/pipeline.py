@@ -42,6 +42,10 @@ def make_backend(backend: str, depth_config: DepthConfig, model_path: str = '',
     raise ValueError(f"backend must be 'depth' or 'yolo_onnx', got {backend!r}")
 
 
+#: The eight corners of a box, as signs of its half size.
+_CORNER_SIGNS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+
+
 class Pipeline:
     """Backend + lifting + tracker for one camera."""
 
@@ -93,8 +97,7 @@ class Pipeline:
         cfg = geom.config
         c = np.asarray(track.center, dtype=float)
         h = 0.5 * np.asarray(track.size, dtype=float)
-        corners = c + h * np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1)
-                                    for z in (-1, 1)])
+        corners = c + h * _CORNER_SIGNS
         pc = (corners - geom.origin) @ geom.rotation  # rows: corners in the optical frame
         if np.any(pc[:, 2] <= cfg.min_range) or np.all(pc[:, 2] >= cfg.max_range):
             return False

@@ -232,8 +232,9 @@ def depth_to_meters(raw: np.ndarray, encoding: str, unit_scale: float = 0.001) -
         raise FrameError(f'depth must be single-channel, got shape {raw.shape}')
     enc = encoding.upper()
     if enc in ('16UC1', 'MONO16'):
-        d = raw.astype(np.float32) * np.float32(unit_scale)
-        d[raw == 0] = np.nan
+        # One pass: the cast to float32 happens inside the multiply.
+        d = np.multiply(raw, np.float32(unit_scale), dtype=np.float32)
+        np.copyto(d, np.float32(np.nan), where=raw == 0)
         return d
     if enc == '32FC1':
         d = raw.astype(np.float32, copy=True)
@@ -253,6 +254,65 @@ class BoxEstimate:
     side_cut: bool = False  # ... its left or right border (the footprint is partial)
 
 
+def sorted_quantile(s: np.ndarray, q: float):
+    """``np.quantile(x, q, axis=-1)`` (method 'linear', ``q`` a Python float) of an ``x``
+    sorted along its last axis: the same value, bit for bit, without numpy's partition.
+
+    A region needs a dozen quantiles of the same points; one sort serves them all, and
+    each np.quantile call would copy and partition the points again. ``s`` may also be
+    partitioned instead of sorted, at the two indexes around ``(n - 1) * q`` and at
+    ``n - 1`` (the largest value, where NaN sorts: then the result is NaN, as numpy's).
+    It follows numpy 2's own steps (test_detector_exact pins it to np.quantile).
+    """
+    if not 0.0 <= q <= 1.0:
+        raise ValueError(f'quantile must be in [0, 1], got {q}')
+    n = s.shape[-1]
+    v = (n - 1) * q  # numpy's virtual index of the 'linear' method
+    if v >= n - 1:  # numpy takes the last value twice, with gamma = v + 1
+        i = j = n - 1
+        t = v + 1.0
+    else:
+        i = math.floor(v)
+        j = i + 1
+        t = v - i
+    a, b = s[..., i], s[..., j]
+    diff = b - a
+    # numpy's _lerp, in the array's dtype (a Python float t is weak: float32 stays float32)
+    r = b - diff * (1.0 - t) if t >= 0.5 else a + diff * t
+    last = s[..., n - 1]
+    if np.any(np.isnan(last)):
+        r = np.where(np.isnan(last), last, r)
+    return r
+
+
+def quantile_1d(values: np.ndarray, q: float) -> float:
+    """``float(np.quantile(values, q))`` of a 1-D array, via one np.partition."""
+    n = len(values)
+    i = min(math.floor((n - 1) * q), n - 1)
+    kth = sorted({i, min(i + 1, n - 1), n - 1})  # what sorted_quantile reads
+    return float(sorted_quantile(np.partition(values, kth), q))
+
+
+def sorted_histogram(values: np.ndarray, bins: int, first: float,
+                     last: float) -> tuple[np.ndarray, np.ndarray]:
+    """``np.histogram(values, bins, range=(first, last))`` of sorted 1-D ``values``:
+    the same counts and edges, from one bisection per edge instead of a pass over
+    every value. Bins are closed on the left, the last one on both sides."""
+    if first > last:
+        raise ValueError('max must be larger than min in range parameter.')
+    if not (np.isfinite(first) and np.isfinite(last)):
+        raise ValueError(f'supplied range of [{first}, {last}] is not finite')
+    if first == last:
+        first, last = first - 0.5, last + 0.5
+    dtype = np.result_type(first, last, values)
+    if np.issubdtype(dtype, np.integer):
+        dtype = np.result_type(dtype, float)
+    edges = np.linspace(first, last, bins + 1, endpoint=True, dtype=dtype)
+    cum = np.concatenate((values.searchsorted(edges[:-1], 'left'),
+                          values.searchsorted(edges[-1:], 'right')))
+    return np.diff(cum), edges
+
+
 def _face_peak(values: np.ndarray, lo: float, hi: float, low_side: bool) -> float:
     """Coordinate of the face nearest the camera along one axis [m].
 
@@ -260,12 +320,14 @@ def _face_peak(values: np.ndarray, lo: float, hi: float, low_side: bool) -> floa
     the depth noise (symmetrically), so the histogram peak in the near half of the
     range locates the face without the noise bias a low quantile has. Falls back to the
     quantile when there is no clear peak (the face is not visible).
+
+    ``values`` must be sorted (see :func:`sorted_histogram`).
     """
     span = hi - lo
     if span <= 0.04 or len(values) < 50:
         return lo if low_side else hi
     bins = int(min(60, max(8, span / 0.02)))
-    hist, edges = np.histogram(values, bins=bins, range=(lo - 0.1 * span, hi + 0.1 * span))
+    hist, edges = sorted_histogram(values, bins, lo - 0.1 * span, hi + 0.1 * span)
     hist = np.convolve(hist, np.ones(3) / 3.0, mode='same')
     n = len(hist)
     half = slice(0, n // 2) if low_side else slice(n // 2, n)
@@ -301,17 +363,30 @@ def box_from_points(points: np.ndarray, camera: np.ndarray, floor_z: float = 0.0
     p = np.asarray(points, dtype=float)
     if p.ndim != 2 or p.shape[1] != 3 or len(p) == 0:
         raise ValueError(f'need (N, 3) points, got {p.shape}')
-    lo = np.quantile(p, quantile, axis=0)
-    hi = np.quantile(p, 1.0 - quantile, axis=0)
+    s = np.ascontiguousarray(p.T)
+    s.sort(axis=1)
+    return box_from_sorted_points(s, camera, floor_z, snap_to_floor, quantile, label,
+                                  confidence, min_size, lateral_pad)
+
+
+def box_from_sorted_points(s: np.ndarray, camera: np.ndarray, floor_z: float = 0.0,
+                           snap_to_floor: float = 0.15, quantile: float = 0.01,
+                           label: str = 'obstacle', confidence: float = 1.0,
+                           min_size: float = 0.05, lateral_pad: float = 0.0) -> Box:
+    """:func:`box_from_points` of points given as (3, N) float64 coordinates [m], each
+    row sorted (the coordinates need not come from the same points any more): callers
+    that already sorted them for other quantiles save the sort."""
+    lo = sorted_quantile(s, quantile)
+    hi = sorted_quantile(s, 1.0 - quantile)
     near = {}
     for a in (0, 1):
         if camera[a] <= lo[a]:
             near[a] = 'lo'
-            lo[a] = _face_peak(p[:, a], lo[a], hi[a], True)
+            lo[a] = _face_peak(s[a], lo[a], hi[a], True)
             hi[a] += lateral_pad
         elif camera[a] >= hi[a]:
             near[a] = 'hi'
-            hi[a] = _face_peak(p[:, a], lo[a], hi[a], False)
+            hi[a] = _face_peak(s[a], lo[a], hi[a], False)
             lo[a] -= lateral_pad
         else:
             lo[a] -= lateral_pad
