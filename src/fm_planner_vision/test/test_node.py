@@ -218,16 +218,18 @@ def test_a_camera_on_poses_renders_each_pose_and_the_detector_acks_each_frame_on
     def acks(t: float):
         return [h for h in list(done) if h.stamp == pose(t).header.stamp]
 
-    def send_until_acked(t: float, vehicle: bool = False) -> bool:
+    def send_until_acked(t: float, vehicle: bool = False, timeout: float = 30.0) -> bool:
         def go():
             if vehicle:
                 pub_veh.publish(pose(t))
             pub_cam.publish(pose(t))
             return bool(acks(t))
-        return wait_for(go, 30.0, 0.2)
+        return wait_for(go, timeout, 0.2)
     try:
         # No vehicle pose: the frame is dropped, and acked all the same (empty frame_id).
-        assert send_until_acked(1.0), processes.log(cam)[-2000:] + processes.log(det)[-2000:]
+        # The first one waits for both processes to start and discover each other.
+        assert send_until_acked(1.0, timeout=90.0), (processes.log(cam)[-2000:]
+                                                     + processes.log(det)[-2000:])
         for _ in range(3):
             pub_cam.publish(pose(1.0))      # rendered again, not handled again
         assert send_until_acked(1.5)
