@@ -31,6 +31,8 @@ import math
 import sys
 import threading
 
+import numpy as np
+
 from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
 from fm_planner_ros.node import FmpNode, run_node
@@ -256,7 +258,7 @@ class CameraNode(FmpNode):
         color = Image()
         color.header.stamp, color.header.frame_id = stamp, self.frame_id
         color.height, color.width, color.encoding, color.step = h, w, 'rgb8', 3 * w
-        color.data = array.array('B', frame.color.tobytes())
+        color.data = _bytes_array(frame.color)
         depth = Image()
         depth.header = color.header
         depth.height, depth.width = h, w
@@ -267,28 +269,37 @@ class CameraNode(FmpNode):
             depth.encoding, depth.step = '32FC1', 4 * w
             raw = frame.depth_32fc1()
         depth.is_bigendian = int(sys.byteorder == 'big')
-        depth.data = array.array('B', raw.tobytes())
+        depth.data = _bytes_array(raw)
         info = CameraInfo()
         info.header = color.header
         info.width, info.height = w, h
         info.distortion_model = self.info.distortion_model
         info.d, info.k, info.r, info.p = (list(self.info.d), list(self.info.k),
                                           list(self.info.r), list(self.info.p))
-        gt = ObstacleArray()
-        gt.header.stamp, gt.header.frame_id = stamp, 'map'
-        min_px = self.get_parameter('ground_truth_min_px').value
-        for i, b in enumerate(boxes):
-            if frame.visible.get(b.id or str(i), 0) >= min_px:
-                o = Obstacle()
-                o.id, o.label, o.confidence = b.id or str(i), b.label, 1.0
-                o.center.x, o.center.y, o.center.z = b.center
-                o.size.x, o.size.y, o.size.z = b.size
-                gt.obstacles.append(o)
         self.pub_color.publish(color)
         self.pub_depth.publish(depth)
         self.pub_info.publish(info)
-        self.pub_gt.publish(gt)
+        if self.pub_gt.get_subscription_count() > 0:   # for evaluation only
+            gt = ObstacleArray()
+            gt.header.stamp, gt.header.frame_id = stamp, 'map'
+            min_px = self.get_parameter('ground_truth_min_px').value
+            for i, b in enumerate(boxes):
+                if frame.visible.get(b.id or str(i), 0) >= min_px:
+                    o = Obstacle()
+                    o.id, o.label, o.confidence = b.id or str(i), b.label, 1.0
+                    o.center.x, o.center.y, o.center.z = b.center
+                    o.size.x, o.size.y, o.size.z = b.size
+                    gt.obstacles.append(o)
+            self.pub_gt.publish(gt)
         self.frames += 1
+
+
+def _bytes_array(a) -> array.array:
+    """An image's bytes as the array.array('B') an Image's ``data`` takes, copied once
+    (``tobytes()`` and then array.array would copy 0.9 MB twice per colour frame)."""
+    out = array.array('B')
+    out.frombytes(memoryview(np.ascontiguousarray(a)).cast('B'))
+    return out
 
 
 def main(args=None):
