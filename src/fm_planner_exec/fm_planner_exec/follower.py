@@ -19,12 +19,13 @@ All positions are map ENU [m], velocities [m/s], yaw ENU [rad].
 from __future__ import annotations
 
 import math
+from bisect import bisect_left, bisect_right
 from dataclasses import dataclass
 from typing import Sequence
 
 import numpy as np
 
-from .safety import limit_speed, limit_step
+from .safety import limit_speed, limit_step, norm3
 
 
 @dataclass(frozen=True)
@@ -160,45 +161,74 @@ class PathFollower:
             else:
                 v = c.corner_tolerance / (c.response_time * sin_t)
             self._vertex_speed[i] = min(c.cruise_speed, max(c.min_corner_speed, v))
+        # The same geometry as plain floats for the per-tick queries: numpy's per-call
+        # overhead on 3-vectors (~1-3 us a call, ~40 calls a tick) was most of their cost
+        # (profiled). Same values, so the same arithmetic gives the same bits.
+        self._pts_l = [tuple(q) for q in self.points.tolist()]
+        self._dir_l = [tuple(q) for q in self._seg_dir.tolist()]
+        self._len_l = self._seg_len.tolist()
+        self._s_l = self.s.tolist()
+        self._vspeed_l = self._vertex_speed.tolist()
+        self._orig_l = self._orig_index.tolist()
 
     @property
     def goal(self) -> tuple[float, float, float]:
         g = self.points[-1]
         return (float(g[0]), float(g[1]), float(g[2]))
 
+    def _segment(self, s: float) -> int:
+        """Index of the segment that arc length ``s`` [m] (already clamped) lies on."""
+        i = bisect_right(self._s_l, s) - 1
+        return min(max(i, 0), len(self._len_l) - 1)
+
+    def _point_at(self, s: float) -> tuple[float, float, float]:
+        """:meth:`point_at` as a tuple [m]."""
+        if len(self._pts_l) == 1:
+            return self._pts_l[0]
+        s = min(max(s, 0.0), self.length)
+        i = self._segment(s)
+        (ax, ay, az), (dx, dy, dz) = self._pts_l[i], self._dir_l[i]
+        u = s - self._s_l[i]
+        return (ax + dx * u, ay + dy * u, az + dz * u)
+
+    def _tangent_at(self, s: float) -> tuple[float, float, float]:
+        """:meth:`tangent_at` as a tuple (unit, or zeros on a one-point path)."""
+        if len(self._pts_l) == 1:
+            return (0.0, 0.0, 0.0)
+        return self._dir_l[self._segment(min(max(s, 0.0), self.length))]
+
     def point_at(self, s: float) -> np.ndarray:
         """Point at arc length ``s`` [m] (clamped to the path)."""
-        if len(self.points) == 1:
-            return self.points[0].copy()
-        s = min(max(s, 0.0), self.length)
-        i = int(np.clip(np.searchsorted(self.s, s, side='right') - 1, 0, len(self._seg_len) - 1))
-        return self.points[i] + self._seg_dir[i] * (s - self.s[i])
+        return np.array(self._point_at(s))
 
     def tangent_at(self, s: float) -> np.ndarray:
-        if len(self.points) == 1:
-            return np.zeros(3)
-        s = min(max(s, 0.0), self.length)
-        i = int(np.clip(np.searchsorted(self.s, s, side='right') - 1, 0, len(self._seg_len) - 1))
-        return self._seg_dir[i]
+        """Unit direction of the path at arc length ``s`` [m] (clamped; zeros on a
+        one-point path)."""
+        return np.array(self._tangent_at(s))
 
     def project(self, position: Sequence[float], lo: float = -math.inf,
                 hi: float = math.inf) -> float:
         """Arc length of the closest path point to ``position`` within [lo, hi] [m]."""
-        if len(self.points) == 1:
+        if len(self._pts_l) == 1:
             return 0.0
-        p = np.asarray(position, dtype=float)
-        i0 = int(max(0, np.searchsorted(self.s, lo, side='right') - 1))
-        i1 = int(min(len(self._seg_len), np.searchsorted(self.s, hi, side='left')))
-        i1 = max(i1, i0 + 1)
-        a = self.points[i0:i1]
-        d = self._seg_dir[i0:i1]
-        s0 = self.s[i0:i1]
-        t_lo = np.clip(lo - s0, 0.0, self._seg_len[i0:i1])
-        t_hi = np.clip(hi - s0, t_lo, self._seg_len[i0:i1])
-        t = np.clip(np.einsum('ij,ij->i', p - a, d), t_lo, t_hi)
-        closest = a + d * t[:, None]
-        k = int(np.argmin(np.linalg.norm(closest - p, axis=1)))
-        return float(self.s[i0 + k] + t[k])
+        px, py, pz = (float(v) for v in position)
+        s_l, n_seg = self._s_l, len(self._len_l)
+        i0 = max(0, bisect_right(s_l, lo) - 1)
+        i1 = max(min(n_seg, bisect_left(s_l, hi)), i0 + 1)
+        best, best_s = math.inf, 0.0
+        for i in range(i0, i1):
+            (ax, ay, az), (dx, dy, dz) = self._pts_l[i], self._dir_l[i]
+            s0, seg = s_l[i], self._len_l[i]
+            t_lo = _clip(lo - s0, 0.0, seg)
+            t_hi = _clip(hi - s0, t_lo, seg)
+            qx, qy, qz = px - ax, py - ay, pz - az
+            # x + z first, then y: the order numpy's einsum sums a 3-long row in (the
+            # float version of this search reproduces the vectorised one bit for bit).
+            t = _clip((qx * dx + qz * dz) + qy * dy, t_lo, t_hi)
+            d = norm3((ax + dx * t - px, ay + dy * t - py, az + dz * t - pz))
+            if d < best:                       # the first of equals, as np.argmin
+                best, best_s = d, s0 + t
+        return best_s
 
     def speed_limit(self, s: float) -> float:
         """Highest carrot speed at arc length ``s`` that can still brake for every
@@ -206,15 +236,20 @@ class PathFollower:
         c = self.config
         a = c.max_accel
         v = c.cruise_speed
-        i = int(np.searchsorted(self.s, s, side='right'))
-        for k in range(i, len(self.points)):
-            d = self.s[k] - s
-            if d < 0.0:
+        s_l, vs = self._s_l, self._vspeed_l
+        last = len(s_l) - 1
+        reach = (c.cruise_speed ** 2) / (2.0 * a) + 1e-9
+        k = bisect_right(s_l, s)
+        while k <= last:
+            d = s_l[k] - s
+            if d > reach and k < last:
+                # Corners farther than the braking distance from cruise speed cannot
+                # bind, and the vertices are in order: only the goal is left to check.
+                k = last
                 continue
-            # Corners farther than the braking distance from cruise speed cannot bind.
-            if d > (c.cruise_speed ** 2) / (2.0 * a) + 1e-9 and k < len(self.points) - 1:
-                continue
-            v = min(v, math.sqrt(self._vertex_speed[k] ** 2 + 2.0 * a * d))
+            if d >= 0.0:
+                v = min(v, math.sqrt(vs[k] ** 2 + 2.0 * a * d))
+            k += 1
         return min(v, c.max_speed)
 
     # -- stop limit (the safety monitor's) ------------------------------------------------
@@ -246,8 +281,7 @@ class PathFollower:
     def remaining(self) -> np.ndarray:
         """The path from the vehicle's projection to the goal, (n, 3) [m]."""
         s0 = self._progress
-        i = int(np.searchsorted(self.s, s0, side='right'))
-        return np.vstack([self.point_at(s0)[None], self.points[i:]])
+        return np.array([self._point_at(s0)] + self._pts_l[bisect_right(self._s_l, s0):])
 
     def _stop_speed(self, s: float) -> float:
         if math.isinf(self._stop):
@@ -285,8 +319,12 @@ class PathFollower:
         ``velocity`` [m/s], when known, gates goal arrival on ``settle_speed``.
         """
         c = self.config
-        p = np.asarray(position, dtype=float)
-        if p.shape != (3,) or not np.all(np.isfinite(p)):
+        try:
+            x, y, z = position
+            p = (float(x), float(y), float(z))
+        except (TypeError, ValueError):
+            p = None
+        if p is None or not all(math.isfinite(v) for v in p):
             raise ValueError(f'position must be 3 finite numbers, got {position!r}')
         dt = max(0.0, float(now) - self._t)
         self._t = float(now)
@@ -312,24 +350,30 @@ class PathFollower:
 
         # Aim at the middle of the hold interval: the setpoint stays for hold_time.
         s_aim = min(self._carrot_s + self._carrot_v * 0.5 * self.hold_time, cap, self._stop)
-        target = limit_step(p, self.point_at(s_aim), c.lookahead)
-        tangent = self.tangent_at(s_aim)
+        target = limit_step(p, self._point_at(s_aim), c.lookahead)
+        tx, ty, tz = self._tangent_at(s_aim)
         vel = (0.0, 0.0, 0.0)
         if c.velocity_feedforward and self._carrot_s < self.length:
-            vel = limit_speed(tangent * self._carrot_v, c.max_speed)
-        if c.yaw_mode == 'path' and math.hypot(tangent[0], tangent[1]) > 1e-6:
-            self._yaw = math.atan2(tangent[1], tangent[0])
+            cv = self._carrot_v
+            vel = limit_speed((tx * cv, ty * cv, tz * cv), c.max_speed)
+        if c.yaw_mode == 'path' and math.hypot(tx, ty) > 1e-6:
+            self._yaw = math.atan2(ty, tx)
         elif c.yaw_mode == 'fixed':
             self._yaw = self._fixed_yaw
 
-        goal = self.points[-1]
-        slow = velocity is None or float(np.linalg.norm(velocity)) <= c.settle_speed
+        gx, gy, gz = self._pts_l[-1]
+        slow = velocity is None or norm3(velocity) <= c.settle_speed
         reached = (self._carrot_s >= self.length - 1e-9 and slow
-                   and float(np.linalg.norm(p - goal)) <= c.goal_tolerance)
-        idx = int(np.searchsorted(self.s, self._progress, side='right'))
-        idx = min(idx, len(self.points) - 1)
+                   and norm3((p[0] - gx, p[1] - gy, p[2] - gz)) <= c.goal_tolerance)
+        idx = min(bisect_right(self._s_l, self._progress), len(self._pts_l) - 1)
         return FollowerOutput(
-            position=(float(target[0]), float(target[1]), float(target[2])),
-            velocity=vel, yaw=self._yaw, progress=self._progress, carrot=self._carrot_s,
-            waypoint_index=int(self._orig_index[idx]),
+            position=target, velocity=vel, yaw=self._yaw, progress=self._progress,
+            carrot=self._carrot_s, waypoint_index=self._orig_l[idx],
             distance_to_goal=max(0.0, self.length - self._progress), reached=reached)
+
+
+def _clip(x: float, lo: float, hi: float) -> float:
+    """``np.clip`` of one float (the same comparisons, so the same result, ties and
+    signed zeros included) without numpy's per-call overhead."""
+    x = x if x > lo else lo
+    return x if x < hi else hi

@@ -46,7 +46,10 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from fm_planner_core.geometry import DEFAULT_CLEARANCE, Box, CollisionChecker
+from fm_planner_core.geometry import (DEFAULT_CLEARANCE, Box, CollisionChecker,
+                                      point_segment_distance)
+
+from .safety import norm3
 
 PERCEPTION_MODES = ('camera', 'known_map')
 
@@ -258,28 +261,61 @@ class SafetyMonitor:
         self.obstacles_time: Optional[float] = None     # receipt time of the latest set
         self.messages = 0
         self._views: deque[_View] = deque(maxlen=self.config.max_views)
-        self._poses: deque[tuple[float, np.ndarray, float]] = deque()
+        self._poses: deque[tuple[float, tuple[float, float, float], float]] = deque()
         self._checker = CollisionChecker((), None, 0.0, self.config.clearance_mode)
         #: Exact segment distances for the current obstacle set, by segment: the remaining
         #: path keeps its vertices from tick to tick, so only the leg from the vehicle's
         #: projection is new (profiled: these distances were 40 % of the executor's CPU).
         self._seg_memo: dict[bytes, np.ndarray] = {}
+        #: By end point: the exactly measured segment ending there that keeps farthest
+        #: from the obstacles, (start [m], its least distance [m]). The leg from the
+        #: vehicle's projection is new on every tick but lies on such a segment (see
+        #: :meth:`_leg_clear`; profiled: its exact distances were about a fifth of a
+        #: tick).
+        self._anchors: dict[bytes, tuple[np.ndarray, float]] = {}
+        #: The boxes' corners for the camera's occlusion test (in either clearance mode).
+        self._box_lo = self._box_hi = np.zeros((0, 3))
 
     #: Most segments :attr:`_seg_memo` holds before it starts over [-].
     SEG_MEMO_MAX = 512
+    #: :meth:`_leg_clear` must prove this much more than the threshold [m]: far above the
+    #: rounding of the distances (~1e-15 m), so it clears only what the exact
+    #: distances would clear too.
+    ANCHOR_MARGIN = 1e-9
 
     def _set_checker(self, obstacles: tuple, mode: str) -> None:
         self._checker = CollisionChecker(obstacles, None, 0.0, mode)
         self._seg_memo = {}
+        self._anchors = {}
+        self._box_lo = np.array([o.lo for o in obstacles]).reshape(-1, 3)
+        self._box_hi = np.array([o.hi for o in obstacles]).reshape(-1, 3)
 
     def _segment_distances(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Exact distances of segment ``a``-``b`` to every obstacle [m], memoised."""
         key = a.tobytes() + b.tobytes()
         d = self._seg_memo.get(key)
         if d is None:
             if len(self._seg_memo) >= self.SEG_MEMO_MAX:
                 self._seg_memo = {}
+                self._anchors = {}
             d = self._seg_memo[key] = self._checker.segment_distances(a, b)
+            end = b.tobytes()
+            old = self._anchors.get(end)
+            if d.size and (old is None or d.min() > old[1]):
+                self._anchors[end] = (a.copy(), float(d.min()))
         return d
+
+    def _leg_clear(self, a: np.ndarray, b: np.ndarray, threshold: float) -> bool:
+        """Whether segment ``a``-``b`` keeps at least ``threshold`` [m] from every obstacle,
+        proven without measuring it: moving a segment's start by e moves none of its
+        points by more than e, so it keeps the least distance of a measured segment
+        ``a0``-``b`` less the distance e of ``a`` from that segment (about 0 for the
+        vehicle's leg, which lies on a path segment). False: not proven (measure it)."""
+        anchor = self._anchors.get(b.tobytes())
+        if anchor is None:
+            return False
+        a0, d0 = anchor
+        return d0 - point_segment_distance(a, a0, b) >= threshold + self.ANCHOR_MARGIN
 
     # -- inputs -------------------------------------------------------------------------
 
@@ -290,9 +326,14 @@ class SafetyMonitor:
 
     def add_pose(self, t: float, position: Sequence[float], yaw: float) -> None:
         """Vehicle pose at time ``t`` [s] (map ENU [m], yaw ENU [rad])."""
-        p = np.asarray(position, dtype=float)
-        if p.shape != (3,) or not np.all(np.isfinite(p)) or not math.isfinite(yaw) \
-                or not math.isfinite(t):
+        try:
+            # Plain floats: called on every control tick (numpy's checks cost more).
+            x, y, z = position
+            p = (float(x), float(y), float(z))
+        except (TypeError, ValueError):
+            return
+        if not (math.isfinite(p[0]) and math.isfinite(p[1]) and math.isfinite(p[2])
+                and math.isfinite(yaw) and math.isfinite(t)):
             return
         if self._poses and t <= self._poses[-1][0]:
             if t < self._poses[-1][0] - self.POSE_HISTORY:
@@ -303,7 +344,7 @@ class SafetyMonitor:
         while self._poses and self._poses[0][0] < t - self.POSE_HISTORY:
             self._poses.popleft()
 
-    def _pose_at(self, t: float) -> Optional[tuple[np.ndarray, float]]:
+    def _pose_at(self, t: float) -> Optional[tuple[tuple[float, float, float], float]]:
         if not self._poses:
             return None
         best = min(self._poses, key=lambda e: abs(e[0] - t))
@@ -392,6 +433,9 @@ class SafetyMonitor:
         half = 0.5 * np.diff(s)
         near = np.nonzero(self.clearances(mid) - half < threshold)[0]
         for i in near:
+            key = pts[i].tobytes() + pts[i + 1].tobytes()
+            if key not in self._seg_memo and self._leg_clear(pts[i], pts[i + 1], threshold):
+                continue
             d = self._segment_distances(pts[i], pts[i + 1])
             if d.min() >= threshold:
                 continue
@@ -452,8 +496,7 @@ class SafetyMonitor:
             mv = c.body_radius / math.cos(cam.vfov / 2.0)
             q = pts[todo]
             seen = np.zeros(len(q), dtype=bool)
-            lo = np.array([o.lo for o in self.obstacles]).reshape(-1, 3)
-            hi = np.array([o.hi for o in self.obstacles]).reshape(-1, 3)
+            lo, hi = self._box_lo, self._box_hi
             for v in reversed(views):                  # newest first: usually enough
                 rest = ~seen
                 if not np.any(rest):
@@ -464,8 +507,18 @@ class SafetyMonitor:
                       & (np.abs(y) <= x * th - mh) & (np.abs(z) <= x * tv - mv))
                 if np.any(ok) and lo.shape[0]:
                     idx = np.nonzero(ok)[0]
-                    a = np.repeat(v.origin[None], len(idx), axis=0)
-                    ok[idx] &= ~_segments_hit_boxes(a, q[rest][idx], lo, hi)
+                    b = q[rest][idx]
+                    # Only boxes that overlap the bounding box of these sight lines can
+                    # hide a point: on the others the slab test finds no hit, to the bit
+                    # (a box strictly beyond both ends on an axis gives t >= 1 or < 0),
+                    # and most boxes are elsewhere (profiled: the test was a quarter of
+                    # the known-space test).
+                    span_lo = np.minimum(b.min(axis=0), v.origin)
+                    span_hi = np.maximum(b.max(axis=0), v.origin)
+                    occ = np.all((lo <= span_hi) & (hi >= span_lo), axis=1)
+                    if np.any(occ):
+                        a = np.repeat(v.origin[None], len(idx), axis=0)
+                        ok[idx] &= ~_segments_hit_boxes(a, b, lo[occ], hi[occ])
                 sub = np.nonzero(rest)[0]
                 seen[sub[ok]] = True
             known[todo] = seen
@@ -490,13 +543,14 @@ class SafetyMonitor:
         vehicle's projection, map ENU [m]) given its ``velocity`` [m/s]."""
         c = self.config
         thr = c.threshold if threshold is None else threshold
-        v = 0.0 if velocity is None else float(np.linalg.norm(np.asarray(velocity, float)))
+        v = 0.0 if velocity is None else norm3([float(x) for x in velocity])
         if not math.isfinite(v):
             v = 0.0
         candidates: list[tuple[float, str, str]] = []
         violation = ''
         pts = np.asarray(ahead, dtype=float).reshape(-1, 3)
-        here = float(self.clearances(pts[:1])[0]) if len(pts) else math.inf
+        # One point: the checker's plain-float nearest (same value as clearances()).
+        here = self._checker.nearest(pts[0])[1] if len(pts) else math.inf
         if here < thr + self.JITTER:
             # Already closer than that (an obstacle seen late, an escape leg): what
             # counts is getting closer still, down to the body radius.

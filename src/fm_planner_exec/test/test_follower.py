@@ -191,3 +191,36 @@ def test_corner_speed_follows_turn_angle():
     assert f._vertex_speed[1] == pytest.approx(0.2)
     assert f._vertex_speed[2] == pytest.approx(0.1 / (0.5 * math.sin(math.radians(20))))
     assert f.speed_limit(2.9) < 0.5          # braking for the corner ahead
+
+
+def test_projection_and_geometry_match_the_vectorised_definition():
+    """The per-tick geometry in plain floats gives numpy's vectorised answers to the bit:
+    the closest point within the search window, the point and direction at an arc
+    length, the remaining path."""
+    rng = np.random.default_rng(5)
+    for _ in range(40):
+        path = np.cumsum(rng.normal(size=(int(rng.integers(2, 8)), 3)), axis=0)
+        fol = PathFollower(path, FollowerConfig(), path[0], 0.0)
+        for _ in range(20):
+            p = path[int(rng.integers(len(path)))] + rng.normal(size=3)
+            lo, hi = float(rng.uniform(-1.0, fol.length - 0.1)), float(rng.uniform(0, 12))
+            lo, hi = (-math.inf, math.inf) if hi > 10.0 else (lo, lo + hi)
+            # The definition: clamp the projection onto every segment in the window.
+            i0 = max(0, int(np.searchsorted(fol.s, lo, side='right')) - 1)
+            i1 = max(min(len(fol._seg_len), int(np.searchsorted(fol.s, hi))), i0 + 1)
+            a, d, s0, n = (fol.points[i0:i1], fol._seg_dir[i0:i1], fol.s[i0:i1],
+                           fol._seg_len[i0:i1])
+            t_lo = np.clip(lo - s0, 0.0, n)
+            t = np.clip(np.einsum('ij,ij->i', p - a, d), t_lo, np.clip(hi - s0, t_lo, n))
+            k = int(np.argmin(np.linalg.norm(a + d * t[:, None] - p, axis=1)))
+            assert fol.project(p, lo, hi) == float(s0[k] + t[k])
+            s = float(rng.uniform(-0.5, fol.length + 0.5))
+            i = int(np.clip(np.searchsorted(fol.s, min(max(s, 0.0), fol.length), side='right')
+                            - 1, 0, len(fol._seg_len) - 1))
+            sc = min(max(s, 0.0), fol.length)
+            assert np.array_equal(fol.point_at(s), fol.points[i] + fol._seg_dir[i] * (sc - fol.s[i]))
+            assert np.array_equal(fol.tangent_at(s), fol._seg_dir[i])
+        fol._progress = float(rng.uniform(0.0, fol.length))
+        j = int(np.searchsorted(fol.s, fol._progress, side='right'))
+        assert np.array_equal(fol.remaining(),
+                              np.vstack([fol.point_at(fol._progress)[None], fol.points[j:]]))

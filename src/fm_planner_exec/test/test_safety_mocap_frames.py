@@ -138,3 +138,12 @@ def test_px4_mode_names():
     assert px4.mode_name(84148224) == 'AUTO.RTL'
     assert px4.is_auto_land(100925440) and not px4.is_offboard(100925440)
     assert px4.result_name(1) == 'TEMPORARILY_REJECTED'
+
+
+def test_norm3_is_numpys_norm_to_the_bit():
+    """The plain-float length the executor uses every tick equals np.linalg.norm."""
+    from fm_planner_exec.safety import norm3
+    rng = np.random.default_rng(3)
+    v = rng.normal(size=(5000, 3)) * rng.choice([1e-3, 1.0, 1e3], size=(5000, 1))
+    assert all(norm3(tuple(r)) == float(np.linalg.norm(r)) for r in v)
+    assert norm3((3.0, 4.0, 12.0)) == 13.0

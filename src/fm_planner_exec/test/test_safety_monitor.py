@@ -347,3 +347,61 @@ def test_segment_memo_gives_the_checker_answers_and_follows_new_obstacles():
     hit, want = mon.first_violation(path, 0.7), fresh.first_violation(path, 0.7)
     assert hit is not None and hit[2] == 'new', hit
     assert hit == want
+
+
+def test_the_vehicles_leg_is_cleared_from_its_measured_segment_and_still_caught():
+    """The leg from the vehicle's projection is new on every tick: on a segment that was
+    measured clear with room to spare it is cleared without measuring it again (no
+    new exact distances), and it is measured, and caught, where the room is not there
+    (the answers are those of a monitor that measures everything)."""
+    cfg = MonitorConfig(perception='known_map')
+    b = (0.0, 6.0, 0.5)
+    seg = np.array([(0.0, 0.0, 0.5), b])
+    beside = [Box((1.5, 3.0, 0.5), (1.0, 1.0, 1.0), id='beside')]    # 1 m from the leg
+    mon = SafetyMonitor(cfg)
+    mon.set_obstacles(0.0, beside)
+    assert mon.first_violation(seg, 0.7) is None                    # measured once
+    calls = []
+    exact = mon._checker.segment_distances
+    mon._checker.segment_distances = lambda a, b: calls.append(1) or exact(a, b)
+    for y in np.linspace(0.05, 5.5, 12):
+        assert mon.first_violation(np.array([(0.0, y, 0.5), b]), 0.7) is None
+    assert not calls, 'a leg on the measured segment was measured again'
+    # Closer than its measured distance allows: measured, and the answer is exact.
+    assert mon.first_violation(np.array([(0.0, 1.0, 0.5), b]), 1.05) is not None
+    assert calls
+    # A leg off the segment gets no credit beyond its offset.
+    assert mon.first_violation(np.array([(0.9, 2.0, 0.5), b]), 0.7) is not None
+    # And a monitor that measures everything agrees, tick by tick, on a blocked leg.
+    blocked = beside + [Box((0.0, 4.0, 0.5), (0.4, 0.4, 1.0), id='on')]
+    mon.set_obstacles(0.1, blocked)
+    mon.first_violation(seg, 0.6)
+    for y in np.linspace(0.05, 5.5, 12):
+        leg = np.array([(0.0, y, 0.5), b])
+        fresh = SafetyMonitor(cfg)
+        fresh.set_obstacles(0.1, blocked)
+        assert mon.first_violation(leg, 0.6) == fresh.first_violation(leg, 0.6)
+
+
+def test_boxes_away_from_the_sight_lines_change_nothing_and_a_box_between_hides():
+    """The occlusion test skips boxes outside the sight lines' bounding box: far boxes
+    give the same known distance as none, and a box between the camera and the path
+    still hides what is behind it."""
+    cfg = MonitorConfig(perception='camera')
+    ahead = [(0.0, 0.0, 1.0), (0.0, 6.0, 1.0)]
+    far = [Box((3.0, 3.0, 1.0), (0.5, 0.5, 2.0)), Box((-3.0, -6.0, 1.0), (0.5, 0.5, 2.0)),
+           Box((0.0, 3.0, 2.9), (0.4, 0.4, 0.1))]     # above the sight lines
+    between = Box((0.0, 2.5, 1.0), (0.2, 0.2, 0.2), id='between')
+
+    def known(boxes):
+        mon = SafetyMonitor(cfg)
+        mon.add_pose(0.0, (0.0, -0.1, 1.0), math.pi / 2)
+        mon.set_obstacles(0.0, boxes, 0.0)
+        return mon.known_distance(0.0, ahead)
+
+    free = known([])
+    assert free > 5.0
+    assert known(far) == free
+    hidden = known(far + [between])
+    assert hidden < free and hidden == known([between])
+    assert 2.3 < hidden <= 2.6, hidden        # the samples in and behind it are not known
