@@ -106,7 +106,7 @@ class ControlCommand:
                               self.z_vel_max_dn, self.xy_vel_max)
 
 
-@dataclass
+@dataclass(slots=True)   # slots: one is made and read several times per physics step
 class VehicleState:
     """True kinematic state, NED [m], [m/s], [m/s^2], [rad], [rad/s]."""
 
@@ -131,6 +131,18 @@ def _clamp(v: float, lo: float, hi: float) -> float:
     return lo if v < lo else hi if v > hi else v
 
 
+def _vel_setpoint(pos_sp: Optional[float], vel_sp: Optional[float], acc_sp: Optional[float],
+                  pos: float, gain: float) -> Optional[float]:
+    """One axis' velocity setpoint [m/s] before the limits: position P [1/s] plus the
+    velocity feed-forward, else the velocity setpoint, else 0 (hold still) unless only an
+    acceleration is commanded (None)."""
+    if pos_sp is not None:
+        return gain * (pos_sp - pos) + (vel_sp or 0.0)
+    if vel_sp is not None:
+        return vel_sp
+    return 0.0 if acc_sp is None else None
+
+
 class Quadrotor:
     """Point-mass multicopter under PX4-like position control.
 
@@ -148,6 +160,9 @@ class Quadrotor:
         self.s = VehicleState(pos=(x, y, z), yaw=wrap_pi(float(yaw)), on_ground=z >= 0.0)
         # Commanded (jerk-limited) acceleration, the controller's internal state.
         self._a_cmd: Vec = (0.0, 0.0, 0.0)
+        # tan(tilt_max_deg) for the parameter value it was computed from (see _tilt_tan).
+        self._tilt_deg = math.nan
+        self._tilt_tan_v = math.nan
 
     @property
     def state(self) -> VehicleState:
@@ -156,49 +171,56 @@ class Quadrotor:
     # -- controller --------------------------------------------------------------
     def _acc_setpoint(self, cmd: ControlCommand) -> Vec:
         p, s = self.p, self.s
-        gains_p = (p.xy_p, p.xy_p, p.z_p)
-        gains_v = (p.xy_vel_p, p.xy_vel_p, p.z_vel_p)
-        v_sp: list[Optional[float]] = [None, None, None]
-        for i in range(3):
-            if cmd.pos[i] is not None:
-                v_sp[i] = gains_p[i] * (cmd.pos[i] - s.pos[i]) + (cmd.vel[i] or 0.0)
-            elif cmd.vel[i] is not None:
-                v_sp[i] = cmd.vel[i]
-            elif cmd.acc[i] is None:
-                v_sp[i] = 0.0  # nothing commanded: hold still on this axis
+        kp_xy, kp_z = p.xy_p, p.z_p
+        cp, cv, ca = cmd.pos, cmd.vel, cmd.acc
+        x, y, z = s.pos
+        vx = _vel_setpoint(cp[0], cv[0], ca[0], x, kp_xy)
+        vy = _vel_setpoint(cp[1], cv[1], ca[1], y, kp_xy)
+        vz = _vel_setpoint(cp[2], cv[2], ca[2], z, kp_z)
         # Velocity limits: horizontal norm, then the asymmetric vertical limit.
         vxy_max = p.xy_vel_max if cmd.xy_vel_max is None else min(p.xy_vel_max, cmd.xy_vel_max)
-        if v_sp[0] is not None and v_sp[1] is not None:
-            n = math.hypot(v_sp[0], v_sp[1])
+        if vx is not None and vy is not None:
+            n = math.hypot(vx, vy)
             if n > vxy_max:
-                v_sp[0], v_sp[1] = v_sp[0] * vxy_max / n, v_sp[1] * vxy_max / n
+                vx, vy = vx * vxy_max / n, vy * vxy_max / n
         else:
-            for i in (0, 1):
-                if v_sp[i] is not None:
-                    v_sp[i] = _clamp(v_sp[i], -vxy_max, vxy_max)
-        if v_sp[2] is not None:
+            if vx is not None:
+                vx = _clamp(vx, -vxy_max, vxy_max)
+            if vy is not None:
+                vy = _clamp(vy, -vxy_max, vxy_max)
+        if vz is not None:
             dn = p.z_vel_max_dn if cmd.z_vel_max_dn is None else min(p.z_vel_max_dn,
                                                                     cmd.z_vel_max_dn)
-            v_sp[2] = _clamp(v_sp[2], -p.z_vel_max_up, dn)
-        self.s.v_sp = tuple(v_sp)
-        a = [0.0, 0.0, 0.0]
-        for i in range(3):
-            ff = cmd.acc[i] or 0.0
-            a[i] = ff if v_sp[i] is None else gains_v[i] * (v_sp[i] - s.vel[i]) + ff
-        n = math.hypot(a[0], a[1])
+            vz = _clamp(vz, -p.z_vel_max_up, dn)
+        s.v_sp = (vx, vy, vz)
+        # Velocity P plus the acceleration feed-forward (alone where no velocity is set).
+        kv_xy = p.xy_vel_p
+        ex, ey, ez = s.vel
+        fx, fy, fz = ca[0] or 0.0, ca[1] or 0.0, ca[2] or 0.0
+        ax = fx if vx is None else kv_xy * (vx - ex) + fx
+        ay = fy if vy is None else kv_xy * (vy - ey) + fy
+        az = fz if vz is None else p.z_vel_p * (vz - ez) + fz
+        n = math.hypot(ax, ay)
         if n > p.acc_hor_max:
-            a[0], a[1] = a[0] * p.acc_hor_max / n, a[1] * p.acc_hor_max / n
-        a[2] = _clamp(a[2], -p.acc_up_max, p.acc_down_max)
-        return (a[0], a[1], a[2])
+            ax, ay = ax * p.acc_hor_max / n, ay * p.acc_hor_max / n
+        return (ax, ay, _clamp(az, -p.acc_up_max, p.acc_down_max))
 
     def _slew(self, target: Vec, dt: float) -> Vec:
         """Jerk limit: move the commanded acceleration towards ``target``."""
-        d = [t - c for t, c in zip(target, self._a_cmd)]
-        n = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+        cx, cy, cz = self._a_cmd
+        dx, dy, dz = target[0] - cx, target[1] - cy, target[2] - cz
+        n = math.sqrt(dx * dx + dy * dy + dz * dz)
         lim = self.p.jerk_max * dt
         if n > lim:
-            d = [v * lim / n for v in d]
-        return (self._a_cmd[0] + d[0], self._a_cmd[1] + d[1], self._a_cmd[2] + d[2])
+            dx, dy, dz = dx * lim / n, dy * lim / n, dz * lim / n
+        return (cx + dx, cy + dy, cz + dz)
+
+    def _tilt_tan(self) -> float:
+        """tan(MPC_TILTMAX_AIR) [-], recomputed only when the parameter changes."""
+        deg = self.p.tilt_max_deg
+        if deg != self._tilt_deg:
+            self._tilt_deg, self._tilt_tan_v = deg, math.tan(math.radians(deg))
+        return self._tilt_tan_v
 
     # -- physics -----------------------------------------------------------------
     def step(self, dt: float, cmd: ControlCommand | None) -> VehicleState:
@@ -207,16 +229,17 @@ class Quadrotor:
             raise ValueError(f'dt must be > 0, got {dt}')
         p, s = self.p, self.s
         g = GRAVITY
-        if cmd is None or not cmd.motors:
+        motors = cmd is not None and cmd.motors
+        if not motors:
             self._a_cmd = (0.0, 0.0, 0.0)
-            f = (0.0, 0.0, 0.0)  # specific force of the rotors (NED)
+            fx = fy = fz = 0.0  # specific force of the rotors (NED)
             thrust = 0.0
         else:
-            self._a_cmd = self._slew(self._acc_setpoint(cmd), dt)
+            a = self._a_cmd = self._slew(self._acc_setpoint(cmd), dt)
             # Specific force the rotors must produce: a = f + g  ->  f = a - g.
-            fx, fy, fz = self._a_cmd[0], self._a_cmd[1], self._a_cmd[2] - g
+            fx, fy, fz = a[0], a[1], a[2] - g
             # Tilt limit (keep the vertical part, shrink the horizontal part).
-            tmax = math.tan(math.radians(p.tilt_max_deg))
+            tmax = self._tilt_tan()
             fh = math.hypot(fx, fy)
             if fz < 0.0 and fh > -fz * tmax:
                 k = -fz * tmax / fh
@@ -229,44 +252,44 @@ class Quadrotor:
                 fx, fy, fz, n = 0.0, 0.0, -lo, lo
             elif n > hi:
                 fx, fy, fz, n = fx * hi / n, fy * hi / n, fz * hi / n, hi
-            f = (fx, fy, fz)
             thrust = n / g
-        acc = [f[0], f[1], f[2] + g]
-        vel = [s.vel[i] + acc[i] * dt for i in range(3)]
-        pos = [s.pos[i] + vel[i] * dt for i in range(3)]
+        ax, ay, az = fx, fy, fz + g
+        vx, vy, vz = s.vel
+        vx, vy, vz = vx + ax * dt, vy + ay * dt, vz + az * dt
+        x, y, z = s.pos
+        x, y, z = x + vx * dt, y + vy * dt, z + vz * dt
         on_ground = False
-        if pos[2] >= 0.0:
+        if z >= 0.0:
             # Ground contact: the floor carries the weight; friction stops sliding.
-            pos[2] = 0.0
-            if vel[2] > 0.0:
-                vel[2] = 0.0
-            if acc[2] >= 0.0:
+            z = 0.0
+            if vz > 0.0:
+                vz = 0.0
+            if az >= 0.0:
                 on_ground = True
-                vel[0] = vel[1] = 0.0
-                acc = [0.0, 0.0, 0.0]
+                vx = vy = 0.0
+                ax = ay = az = 0.0
         # Attitude follows the thrust direction (perfect attitude loop), yaw its own P loop.
         yaw = s.yaw
         yaw_rate = 0.0
-        if cmd is not None and cmd.motors and not on_ground:
+        if motors and not on_ground:
             rmax = math.radians(p.yaw_rate_max_deg)
             if cmd.yaw is not None:
                 yaw_rate = _clamp(p.yaw_p * wrap_pi(cmd.yaw - yaw), -rmax, rmax)
             elif cmd.yaw_rate is not None:
                 yaw_rate = _clamp(cmd.yaw_rate, -rmax, rmax)
             yaw = wrap_pi(yaw + yaw_rate * dt)
-        roll, pitch = s.roll, s.pitch
         if thrust > 0.0 and not on_ground:
             # Rotate the thrust direction into the heading frame to read roll/pitch.
             cy, sy = math.cos(yaw), math.sin(yaw)
-            fxb = cy * f[0] + sy * f[1]
-            fyb = -sy * f[0] + cy * f[1]
+            fxb = cy * fx + sy * fy
+            fyb = -sy * fx + cy * fy
             # FRD body: thrust along -z_b; forward acceleration needs nose-down pitch.
-            pitch = math.atan2(-fxb, -f[2])
-            roll = math.atan2(fyb, math.hypot(f[2], fxb))
+            pitch = math.atan2(-fxb, -fz)
+            roll = math.atan2(fyb, math.hypot(fz, fxb))
         else:
             roll = pitch = 0.0
-        rates = ((roll - s.roll) / dt, (pitch - s.pitch) / dt, yaw_rate)
-        self.s = VehicleState(pos=tuple(pos), vel=tuple(vel), acc=tuple(acc), roll=roll,
-                              pitch=pitch, yaw=yaw, rates=rates, on_ground=on_ground,
-                              thrust=thrust, v_sp=s.v_sp)
+        # Positional: a new state per step (callers keep the old ones), built cheaply.
+        self.s = VehicleState((x, y, z), (vx, vy, vz), (ax, ay, az), roll, pitch, yaw,
+                              ((roll - s.roll) / dt, (pitch - s.pitch) / dt, yaw_rate),
+                              on_ground, thrust, s.v_sp)
         return self.s

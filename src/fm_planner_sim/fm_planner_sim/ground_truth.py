@@ -27,6 +27,10 @@ class Outcome(IntEnum):
     TIMEOUT = 3
 
 
+# Looked up once: an enum member's attribute access costs ~0.1 us, at 250 Hz per sample.
+_IN_PROGRESS, _COLLISION = Outcome.IN_PROGRESS, Outcome.COLLISION
+
+
 @dataclass(frozen=True)
 class Report:
     """The judgement so far; numbers are frozen at the moment of a final result.
@@ -111,6 +115,13 @@ class GroundTruth:
         self.length = 0.0
         self.min_clearance = math.inf
         self._last: Optional[tuple[float, float, float]] = None
+        # Skipping exact distances (see update): the nearest-box distance [m] at the
+        # sample ``_near_at``, and ``_wall_slack`` [m] how far inside the bounds (plus
+        # their tolerance) ``_wall_at`` lay; None: compute at the next sample.
+        self._near_at: Optional[tuple[float, float, float]] = None
+        self._near_d = 0.0
+        self._wall_at: Optional[tuple[float, float, float]] = None
+        self._wall_slack = 0.0
         self._report = Report()
         self.now = 0.0
         #: The true trajectory, one ``(t [s], x, y, z [m, map ENU])`` per
@@ -144,24 +155,50 @@ class GroundTruth:
     def elapsed(self) -> float:
         return 0.0 if self.takeoff_time is None else self.now - self.takeoff_time
 
+    #: [m] margin for rounding in the lower bounds of :meth:`update` (their terms are
+    #: below 1e3 m and exact to ~1e-13 m): a sample closer to a decision than this is
+    #: decided exactly.
+    SKIP_MARGIN = 1e-9
+
     def update(self, t: float, pos_enu: Sequence[float]) -> Optional[Report]:
-        """Take one sample at sim time ``t`` [s]; returns the report when the result changes."""
+        """Take one sample at sim time ``t`` [s]; returns the report when the result changes.
+
+        The nearest-box distance and the bounds test are the judge's cost at 250 Hz, and
+        most samples cannot change their outcome: a distance changes by at most how far
+        the vehicle moved, so while the last exact distance minus the distance moved
+        since keeps the clearance above zero and above :attr:`min_clearance` (after
+        take-off; only a collision counts before), the exact distance is not needed;
+        likewise the bounds while the vehicle is provably inside. ``min_clearance``, the
+        collision sample and its report are exactly those of computing every sample.
+        """
         p = (float(pos_enu[0]), float(pos_enu[1]), float(pos_enu[2]))
         self.now = t
-        if not self.trace or t - self.trace[-1][0] >= self.TRACE_PERIOD - 1e-9:
-            self.trace.append((t, *p))
-        if self.takeoff_time is None and p[2] > self.liftoff_height:
-            self.takeoff_time = t
-            self._last = p
-        if self.takeoff_time is not None and self._last is not None:
-            self.length += math.dist(p, self._last)
+        trace = self.trace
+        if not trace or t - trace[-1][0] >= self.TRACE_PERIOD - 1e-9:
+            trace.append((t, *p))
+        takeoff_time, last = self.takeoff_time, self._last
+        if takeoff_time is None and p[2] > self.liftoff_height:
+            self.takeoff_time = takeoff_time = t
+            last = p
+        if takeoff_time is not None and last is not None:
+            self.length += math.dist(p, last)
         self._last = p
-        i, d = self.checker.nearest(p)
-        clearance = d - self.radius
-        if i >= 0 and (self.takeoff_time is not None or clearance < 0.0):
-            self.min_clearance = min(self.min_clearance, clearance)
+        near_at = self._near_at
+        if near_at is not None:
+            # Lower bound of the clearance [m] from the last exact distance.
+            lb = self._near_d - math.dist(p, near_at) - self.radius - self.SKIP_MARGIN
+            if not (lb > 0.0 and (takeoff_time is None or lb > self.min_clearance)):
+                near_at = None  # (also where lb is nan)
+        if near_at is None:
+            i, d = self.checker.nearest(p)
+            self._near_at, self._near_d = p, d
+            clearance = d - self.radius
+            if i >= 0 and (takeoff_time is not None or clearance < 0.0):
+                self.min_clearance = min(self.min_clearance, clearance)
+        else:
+            clearance = math.inf  # not needed: provably >= 0 and no new minimum
         result = self._report.result
-        if result == Outcome.COLLISION:
+        if result == _COLLISION:
             return None
         if clearance < 0.0:
             oid = self.obstacles[i].id or f'#{i}'
@@ -170,12 +207,11 @@ class GroundTruth:
                                   f'{-clearance:.3f} m)', self.elapsed, self.length,
                                   self.min_clearance, oid, p)
             return self._report
-        if self.walls and not self.bounds.contains(p, tol=self.bounds_tol):
+        if self.walls and not self._inside_bounds(p):
             self._report = Report(Outcome.COLLISION, 'left the workspace bounds', self.elapsed,
                                   self.length, self.min_clearance, '', p)
             return self._report
-        if (result == Outcome.IN_PROGRESS and self.goal is not None
-                and self.takeoff_time is not None):
+        if result == _IN_PROGRESS and self.goal is not None and takeoff_time is not None:
             g = self.goal
             dist = (math.hypot(p[0] - g[0], p[1] - g[1]) if self.mode == 'xy'
                     else math.dist(p, g))
@@ -183,10 +219,24 @@ class GroundTruth:
                 self._report = Report(Outcome.ARRIVED, f'within {dist:.2f} m of the goal',
                                       self.elapsed, self.length, self.min_clearance, '', p)
                 return self._report
-        if (result == Outcome.IN_PROGRESS and self.timeout > 0.0
-                and self.takeoff_time is not None and self.elapsed >= self.timeout):
+        if (result == _IN_PROGRESS and self.timeout > 0.0
+                and takeoff_time is not None and self.elapsed >= self.timeout):
             self._report = Report(Outcome.TIMEOUT, f'not arrived {self.timeout:.1f} s after '
                                   'take-off', self.elapsed, self.length, self.min_clearance,
                                   '', p)
             return self._report
         return None
+
+    def _inside_bounds(self, p: tuple[float, float, float]) -> bool:
+        """``bounds.contains(p, tol=bounds_tolerance)``, asked only when the slack
+        [m] measured at an earlier sample, less the distance moved since, does not
+        prove it."""
+        at = self._wall_at
+        if at is not None and self._wall_slack - math.dist(p, at) > self.SKIP_MARGIN:
+            return True
+        inside = self.bounds.contains(p, tol=self.bounds_tol)
+        if inside:
+            self._wall_at, self._wall_slack = p, self.bounds.margin(p) + self.bounds_tol
+        else:
+            self._wall_at = None
+        return inside

@@ -122,6 +122,8 @@ class MavlinkLink:
 
     def destinations(self, wall_now: float) -> list[tuple]:
         """The partner plus recently heard peers."""
+        if not self.peers:
+            return [self.target]
         stale = [a for a, t in self.peers.items() if wall_now - t > PEER_TIMEOUT]
         for a in stale:
             del self.peers[a]
@@ -310,6 +312,8 @@ class MavlinkServer:
 
     def flush_statustexts(self) -> None:
         """Send STATUSTEXT for everything the model said since the last call."""
+        if not self.model.statustexts:
+            return  # the usual physics step (this runs after each)
         for sev, text in self.model.pop_statustexts():
             data = text.encode('utf-8')
             chunks = [data[i:i + 50] for i in range(0, max(len(data), 1), 50)]
@@ -338,17 +342,18 @@ class MavlinkServer:
         for name, s in self.streams.items():
             if s.rate <= 0.0:
                 continue
-            if now >= s.next_due:
+            due = s.next_due
+            if now >= due:
                 period = 1.0 / s.rate
                 # Keep the phase; if far behind (e.g. a stall), restart from now.
-                s.next_due = (s.next_due + period if now - s.next_due < period
-                              else now + period)
+                due = s.next_due = due + period if now - due < period else now + period
                 msg = self._build(name, now)
                 if msg is not None:
                     if dst is None:
                         dst = self.link.destinations(self._wall)
                     self.link.send(msg, dst)
-            soonest = min(soonest, s.next_due)
+            if due < soonest:
+                soonest = due
         self._soonest = soonest
 
     def _build(self, name: str, now: float):

@@ -131,6 +131,15 @@ class FlightMode:
     main: int
     sub: int = 0
 
+    def __eq__(self, other):
+        # The generated __eq__ builds two tuples; the commander compares modes several
+        # times per physics step (250 Hz).
+        if other is self:
+            return True
+        if other.__class__ is self.__class__:
+            return self.main == other.main and self.sub == other.sub
+        return NotImplemented
+
     @property
     def custom_mode(self) -> int:
         """HEARTBEAT.custom_mode: ``(main << 16) | (sub << 24)``."""
@@ -164,6 +173,7 @@ TAKEOFF = FlightMode(MainMode.AUTO, AutoSubMode.TAKEOFF)
 RTL = FlightMode(MainMode.AUTO, AutoSubMode.RTL)
 MISSION = FlightMode(MainMode.AUTO, AutoSubMode.MISSION)
 POSCTL = FlightMode(MainMode.POSCTL)
+_AUTO = int(MainMode.AUTO)   # (an enum member's lookup costs ~0.1 us, at 250 Hz)
 #: Auto modes that only make sense in the air; after a disarm PX4 does not return to them.
 _IN_AIR_AUTO = (LAND, TAKEOFF, RTL)
 #: Modes in which PX4 prevents arming.
@@ -279,6 +289,8 @@ class Px4Model:
         self.landed_since: Optional[float] = now
         self.took_off = False
         self.setpoint: Optional[Setpoint] = None
+        self._offboard_sp: Optional[Setpoint] = None   # what _offboard_cmd was made of
+        self._offboard_cmd = ControlCommand(motors=False)
         self.setpoints_accepted = 0
         self.setpoints_ignored = 0
         self.failsafe = False
@@ -613,10 +625,15 @@ class Px4Model:
             self.home = state.pos
             self._text(Severity.INFO, 'Armed by external command')
         self._land_detector(now, state)
-        self._auto_disarm(now)
-        self._offboard_failsafe(now)
-        self._position_failsafe(now)
-        self._navigator(now, state)
+        if self.armed:
+            # Each of these does nothing while disarmed (not calling them spares the CPU).
+            self._auto_disarm(now)
+            self._offboard_failsafe(now)
+            self._position_failsafe(now)
+        elif self.failsafe:
+            self._offboard_failsafe(now)  # its resume part does not need the arming
+        if self.mode.main == _AUTO:
+            self._navigator(now, state)   # only AUTO sub-modes navigate
 
     def _land_detector(self, now: float, s: VehicleState) -> None:
         p = self.p
@@ -634,7 +651,11 @@ class Px4Model:
                 self._airborne_since = None
         else:
             self._airborne_since = None
-            still = s.on_ground and math.sqrt(sum(v * v for v in s.vel)) < 0.1
+            if s.on_ground:
+                vx, vy, vz = s.vel
+                still = math.sqrt(vx * vx + vy * vy + vz * vz) < 0.1
+            else:
+                still = False
             if still:
                 if self._still_since is None:
                     self._still_since = now
@@ -717,7 +738,13 @@ class Px4Model:
         hold = self._hold
         if m == OFFBOARD and self.setpoint is not None:
             sp = self.setpoint
-            return ControlCommand(True, sp.pos, sp.vel, sp.acc, sp.yaw, sp.yaw_rate)
+            if sp is not self._offboard_sp:
+                # One command per accepted setpoint (they come at 10-50 Hz, this runs at
+                # the physics rate); callers share it and must not change it (none does).
+                self._offboard_sp = sp
+                self._offboard_cmd = ControlCommand(True, sp.pos, sp.vel, sp.acc, sp.yaw,
+                                                    sp.yaw_rate)
+            return self._offboard_cmd
         if m == TAKEOFF:
             return ControlCommand(True, (hold[0], hold[1], self._takeoff_z), yaw=self._hold_yaw)
         if m == LAND or (m == RTL and self._rtl_phase == 'land'):

@@ -120,3 +120,73 @@ def test_trace_samples_the_truth_every_period_and_is_written_whole(tmp_path):
     data = json.loads(out.read_text())
     assert len(data['t']) == len(data['xyz']) == len(gt.trace) and data['frame'] == 'map'
     assert not (tmp_path / 'truth.json.tmp').exists()
+
+
+def _wander(seed, start, targets, n_each=600, step=0.004):
+    """A seeded random walk [m] drifting towards each of ``targets`` in turn for
+    ``n_each`` samples (250 Hz, ~3 m/s), z kept >= 0: it approaches, grazes, recedes."""
+    import random
+    rng = random.Random(seed)
+    p = list(start)
+    v = [0.0, 0.0, 0.0]
+    out = []
+    for target in targets:
+        for _ in range(n_each):
+            d = [g - c for g, c in zip(target, p)]
+            nd = math.hypot(*d) or 1.0
+            for i in range(3):
+                v[i] = 0.9 * v[i] + (0.5 * rng.uniform(-1, 1) + d[i] / nd) * step
+                p[i] += v[i]
+            p[2] = max(0.0, p[2])
+            out.append(tuple(p))
+    return out
+
+
+@pytest.mark.parametrize('seed', range(4))
+def test_min_clearance_and_collision_are_those_of_an_exact_distance_every_sample(seed):
+    """The judge skips exact distances it can bound (see GroundTruth.update): min_clearance
+    after every sample, the collision's sample and its numbers must still be exactly what
+    the distance of every sample gives, with and without walls."""
+    from fm_planner_core.geometry import CollisionChecker
+    boxes = [BOX, Box((2.0, 1.5, 1.0), (0.6, 0.6, 2.0), id='o2')]
+    bounds = Bounds()
+    radius = 0.2
+    ref = CollisionChecker(boxes, bounds=None, clearance=radius)
+    # On the ground first, then past o1 and o2 (about 0.1-0.25 m off their faces), away,
+    # out of the bounds (x > 3 m) and back into a box.
+    side = 0.5 + radius + 0.1 + 0.05 * seed
+    start = (side, -5.0, 0.0)
+    pts = [start] * 20 + _wander(seed, start, [(side, 0.0, 0.5), (2.2 - side, 1.5, 1.0),
+                                               (-2.0, 4.0, 1.5), (3.3, 4.0, 1.0),
+                                               (0.0, 0.0, 0.5)])
+    for walls in (False, True):
+        gt = GroundTruth(boxes, goal=None, bounds=bounds, vehicle_radius=radius,
+                         bounds_are_walls=walls)
+        calls = [0]
+        nearest = gt.checker.nearest
+
+        def counted(p):
+            calls[0] += 1
+            return nearest(p)
+        gt.checker.nearest = counted
+        exp_min, airborne, hit = math.inf, False, None
+        for k, p in enumerate(pts):
+            r = gt.update(k * 0.004, p)
+            airborne = airborne or p[2] > gt.liftoff_height
+            i, d = ref.nearest(p)
+            if airborne or d - radius < 0.0:
+                exp_min = min(exp_min, d - radius)
+            assert gt.min_clearance == exp_min, k
+            if hit is None:
+                if d - radius < 0.0:
+                    hit = k
+                    assert r is not None and r.result == Outcome.COLLISION, k
+                    assert r.obstacle_id == boxes[i].id and r.min_clearance == exp_min
+                    assert f'penetration {radius - d:.3f} m' in r.detail
+                elif walls and not bounds.contains(p, tol=gt.bounds_tol):
+                    hit = k
+                    assert r is not None and 'workspace' in r.detail, k
+                else:
+                    assert r is None, k
+        assert hit is not None                      # the walk ends in a collision
+        assert calls[0] < len(pts) * 0.5            # and most distances were skipped
