@@ -241,18 +241,31 @@ class MavlinkLink:
     def _receive_pending(self, conn) -> int:
         """Parse and handle every message already received (never blocks on the link)."""
         n = 0
+        udp = isinstance(conn, mavutil.mavudp)
         with self._rx_lock:
             while True:
-                msg = conn.recv_match(blocking=False)
-                if msg is None:
-                    return n
-                n += 1
-                try:
-                    self._handle(msg)
-                except Exception as e:  # a malformed but CRC-valid message must not kill us
-                    self.rx_bad += 1
-                    self._error_once('handle-' + type(e).__name__,
-                                     f'could not handle {msg.get_type()}: {e!r}')
+                if udp:
+                    # A datagram at a time, parsed whole: pymavlink's recv_match loop (its
+                    # conditions, a failed recvfrom per call, the per-message bookkeeping
+                    # of post_message, whose statistics nothing here reads) cost more
+                    # than the parsing in a lockstep executor, 3-4 messages a tick.
+                    data = conn.recv()
+                    if not data:
+                        return n
+                    msgs = conn.mav.parse_buffer(data) or ()
+                else:
+                    msg = conn.recv_match(blocking=False)
+                    if msg is None:
+                        return n
+                    msgs = (msg,)
+                for msg in msgs:
+                    n += 1
+                    try:
+                        self._handle(msg)
+                    except Exception as e:  # a malformed but CRC-valid message must not kill us
+                        self.rx_bad += 1
+                        self._error_once('handle-' + type(e).__name__,
+                                         f'could not handle {msg.get_type()}: {e!r}')
 
     def drain(self) -> int:
         """Handle, now, every message the vehicle has already sent; returns how many.
