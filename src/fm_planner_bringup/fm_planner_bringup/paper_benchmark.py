@@ -473,7 +473,18 @@ def flown_by(rows) -> str:
                if decoded else '')
             + f'; obstacles {count("obstacles", SETTINGS["obstacles"], str)}; '
             + count('lockstep', SETTINGS['lockstep'],
-                    lambda v: 'lockstep' if v else 'real time') + '.')
+                    lambda v: 'lockstep' if v else 'real time') + _released(rows) + '.')
+
+
+def _released(rows) -> str:
+    """Lockstep rows whose simulator gave up waiting for a node (its timeout passed, so
+    that node's slowness may have reached the flight), in words ('' for real time)."""
+    known = [r['lockstep_waits'] for r in rows if isinstance(r.get('lockstep_waits'), dict)]
+    if not known:
+        return ''
+    given_up = sum(1 for w in known if w.get('released'))
+    return (f' ({given_up} of {len(known)} lockstep flights had a wait given up)' if given_up
+            else f' (no lockstep wait given up in {len(known)} flights)')
 
 
 def _summ(rows):
