@@ -80,6 +80,7 @@ def test_same_mission_same_flight_idle_or_loaded(tmp_path):
     assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
 
 
+@pytest.mark.timeout(600)     # two camera missions, one under a CPU hog: 1-3 min each
 def test_a_camera_mission_sees_and_flies_the_same_idle_or_loaded(tmp_path):
     """With the camera in lockstep (the simulator holds its clock at every frame until the
     detector has handled it) what the detector sees, and when in sim time, no longer
