@@ -68,16 +68,27 @@ def spin_until_shutdown(executor) -> None:
     if isinstance(executor, rclpy.executors.Executor):
         executor.spin()
         return
+    failures = 0
     while executor.context.ok():
         try:
             executor.spin_once(timeout_sec=0.1)
+            failures = 0
         except Exception:  # noqa: BLE001 - see below
             # A SIGINT that shuts the context down during spin_once makes the
             # EventsExecutor raise (RuntimeError "Unable to convert call argument"): 4
-            # executors of 1,240 missions exited 1 after their flight. A clean stop.
-            if executor.context.ok():
+            # executors of 1,240 missions exited 1 after their flight. A clean stop. The
+            # same error came with the context still up (5 of 1,240 missions, at their
+            # SIGINT too: the shutdown lands a moment later), so one more spin decides;
+            # an error that repeats is real.
+            if not executor.context.ok():
+                return
+            failures += 1
+            if failures >= SPIN_FAILURES_FATAL:
                 raise
-            return
+
+
+#: spin_once errors in a row, the context still up, that end :func:`spin_until_shutdown`.
+SPIN_FAILURES_FATAL = 3
 
 
 class FmpNode(Node):

@@ -118,20 +118,26 @@ def test_the_events_executor_spins_messages_and_sim_time_timers(rclpy_context, m
 
 def test_spin_until_shutdown_ends_cleanly_when_the_context_shuts_down_mid_spin():
     """The EventsExecutor raises from spin_once when a SIGINT shuts its context down
-    meanwhile: that is a clean stop; the same error with the context still up is not."""
+    meanwhile (or just before it does): a clean stop; the same error again and again
+    with the context still up is not."""
     from types import SimpleNamespace
-    from fm_planner_ros.node import spin_until_shutdown
+    from fm_planner_ros.node import SPIN_FAILURES_FATAL, spin_until_shutdown
 
     class Events:
-        def __init__(self, shut_down_first):
+        def __init__(self, shut_down_after):
             self.ok = True
+            self.calls = 0
             self.context = SimpleNamespace(ok=lambda: self.ok)
-            self.shut_down_first = shut_down_first
+            self.shut_down_after = shut_down_after    # calls until the shutdown lands
 
         def spin_once(self, timeout_sec=None):
-            if self.shut_down_first:
+            self.calls += 1
+            if self.calls >= self.shut_down_after:
                 self.ok = False
             raise RuntimeError('Unable to convert call argument')
-    spin_until_shutdown(Events(shut_down_first=True))      # returns
+    spin_until_shutdown(Events(shut_down_after=1))      # down during the call: returns
+    spin_until_shutdown(Events(shut_down_after=2))      # down a moment later: returns
+    never = Events(shut_down_after=10 ** 9)
     with pytest.raises(RuntimeError):
-        spin_until_shutdown(Events(shut_down_first=False))
+        spin_until_shutdown(never)
+    assert never.calls == SPIN_FAILURES_FATAL
