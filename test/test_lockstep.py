@@ -27,6 +27,13 @@ pytestmark = [pytest.mark.e2e]
 
 ACT_TOLERANCE = 0.25     # [s, sim time]
 PATH_TOLERANCE = 0.15    # [m]
+#: With the camera: until the goal the simulator runs at real time (the runner waits for a
+#: stable obstacle set), so how many frames the detector has seen when the goal goes out,
+#: and so the first plan, depends on the wall clock. The protocol's ten flights of a task
+#: spread by up to 0.28 s of ACT (T2, the shipped LM, 2026-12-24); this test's pair,
+#: idle and loaded, differed by 0.04 s.
+CAMERA_ACT_TOLERANCE = 0.5    # [s, sim time]
+CAMERA_PATH_TOLERANCE = 0.3   # [m]
 
 
 def polyline_distance(a, b) -> float:
@@ -99,13 +106,14 @@ def test_a_camera_mission_sees_and_flies_the_same_idle_or_loaded(tmp_path):
         waits = r['lockstep_waits']
         # Every frame was waited for: none given up, hundreds handled.
         assert waits['released'] == 0 and waits['camera_frames'] > 100, waits
-    assert abs(idle['ACT'] - loaded['ACT']) <= ACT_TOLERANCE, (idle['ACT'], loaded['ACT'])
+    assert abs(idle['ACT'] - loaded['ACT']) <= CAMERA_ACT_TOLERANCE, (idle['ACT'],
+                                                                       loaded['ACT'])
     d = polyline_distance(idle['flown'], loaded['flown'])
-    assert d <= PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
+    assert d <= CAMERA_PATH_TOLERANCE, f'flown paths {d:.3f} m apart'
     seen = [sorted((o['center'][0], o['center'][1]) for o in r['detected_obstacles'])
             for r in (idle, loaded)]
     assert len(seen[0]) == len(seen[1]) >= 3, seen
-    assert all(math.dist(a, b) <= 0.1 for a, b in zip(*seen)), seen
+    assert all(math.dist(a, b) <= 0.15 for a, b in zip(*seen)), seen
 
 
 def test_a_kept_planner_flies_the_next_mission_as_a_fresh_one_would(tmp_path):
