@@ -286,7 +286,11 @@ def build_processes(opt: MissionOptions, run_dir: Path) -> tuple[list[ProcessSpe
         cmd = [str(executable(*NODES[node])), '--ros-args']
         if node in ('planner', 'executor') and opt.obstacles == 'ground_truth':
             cmd += ['-r', f'obstacles:={obstacles_topic(opt)}']
-        if node == 'planner' and opt.lockstep:
+        if node in ('planner', 'camera', 'obstacle_detector') and opt.lockstep:
+            # Sim time at a few Hz is all they need (the camera stamps each frame with
+            # its pose's stamp, the detector its obstacles with the frame's): /clock
+            # goes at every control tick, a wake of each of them, and with nobody
+            # reading it the simulator does not publish it at all.
             cmd += ['-r', f'/clock:={COARSE_CLOCK_TOPIC}']
         if configs.get(node):
             cmd += ['--params-file', str(share_file(*configs[node]))]

@@ -538,22 +538,24 @@ class ExecutorNode(FmpNode):
             out = self.controller.step(now, vehicle)
             # The ground measured at arming: every z from here on is relative to it.
             self.frame.ground_offset = self.controller.ground_offset
-        # Commands before the setpoint: a refusal must not hinge on packet order.
-        for cmd in out.commands:
-            self.link.send_command(cmd.command, cmd.params)
-        if out.setpoint is not None:
-            pos, yaw, vel = self.frame.setpoint_to_local(out.setpoint)
-            if self.link.send_setpoint(pos, yaw, vel):
-                self._sent_times.append(now)
-        if self.lockstep:
-            # The tick's commands and setpoint are on the wire: let sim time run up to
-            # the next tick (rcl already scheduled it when this callback began).
-            tick = self._ticks[0]
-            if self._idle_ticks > 1 and lockstep_idle(
-                    out.state, self.controller.in_control,
-                    out.setpoint is not None or bool(out.commands), self._goal is not None):
-                tick[1] += (self._idle_ticks - 1) * tick[0]
-            self.link.send_lockstep_ack(tick[1] * 1e-9)
+        with self.link.batch():     # the tick's messages in one datagram, in this order
+            # Commands before the setpoint: a refusal must not hinge on packet order.
+            for cmd in out.commands:
+                self.link.send_command(cmd.command, cmd.params)
+            if out.setpoint is not None:
+                pos, yaw, vel = self.frame.setpoint_to_local(out.setpoint)
+                if self.link.send_setpoint(pos, yaw, vel):
+                    self._sent_times.append(now)
+            if self.lockstep:
+                # After the tick's commands and setpoint: let sim time run up to the
+                # next tick (rcl already scheduled it when this callback began).
+                tick = self._ticks[0]
+                if self._idle_ticks > 1 and lockstep_idle(
+                        out.state, self.controller.in_control,
+                        out.setpoint is not None or bool(out.commands),
+                        self._goal is not None):
+                    tick[1] += (self._idle_ticks - 1) * tick[0]
+                self.link.send_lockstep_ack(tick[1] * 1e-9)
         for level, text in out.logs:
             self._link_log(level, text)
         with self._lock:

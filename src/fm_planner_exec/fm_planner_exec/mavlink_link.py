@@ -20,6 +20,7 @@ in the receive loop are logged once per kind and retried.
 from __future__ import annotations
 
 import collections
+import contextlib
 import math
 import os
 import threading
@@ -40,6 +41,16 @@ MAV_TYPE_GCS = 6
 MAV_COMP_ID_MISSIONPLANNER = 190
 CMD_SET_MESSAGE_INTERVAL = 511
 MSG_ID_TIMESYNC = 111
+
+
+class _Queue:
+    """A file for pymavlink's encoder that keeps what it writes (:meth:`MavlinkLink.batch`)."""
+
+    def __init__(self):
+        self.parts: list[bytes] = []
+
+    def write(self, buf) -> None:
+        self.parts.append(bytes(buf))
 
 
 class LinkError(RuntimeError):
@@ -424,6 +435,35 @@ class MavlinkLink:
             self.tx_errors += 1
             self._error_once('tx-' + type(e).__name__, f'MAVLink send error: {e!r}')
             return False
+
+    @contextlib.contextmanager
+    def batch(self):
+        """Everything sent inside the block goes out together, as one UDP datagram: a
+        control tick's commands, setpoint and lockstep ack were two or three datagrams,
+        each a send here and a wake and a receive in the autopilot. PX4 (and the
+        embedded simulator) parse every message of a datagram in order, as they come
+        from PX4's own mavlink module, which fills datagrams up to its buffer. Other
+        links (serial) send as before, message by message. A send failure of the
+        datagram is counted in ``tx_errors``; the senders inside the block have already
+        reported success (the bytes were queued)."""
+        conn = self._conn
+        if not isinstance(conn, mavutil.mavudp):
+            yield
+            return
+        queued = _Queue()
+        with self._send_lock:
+            conn.mav.file = queued
+        try:
+            yield
+        finally:
+            with self._send_lock:
+                conn.mav.file = conn
+                if queued.parts:
+                    try:
+                        conn.write(b''.join(queued.parts))
+                    except Exception as e:
+                        self.tx_errors += 1
+                        self._error_once('tx-' + type(e).__name__, f'MAVLink send error: {e!r}')
 
     def send_heartbeat(self) -> bool:
         ok = self._send(lambda mav: mav.heartbeat_send(

@@ -27,6 +27,7 @@ class Vehicle:
         self.parser = mavlink.MAVLink(None)
         self.parser.robust_parsing = True
         self.received = []
+        self.datagrams = []     # the message types of each datagram received
         self.acks = 2
         self.stop = threading.Event()
         self.thread = threading.Thread(target=self._rx, daemon=True)
@@ -50,7 +51,9 @@ class Vehicle:
                 continue
             except OSError:
                 return
-            for m in self.parser.parse_buffer(data) or []:
+            msgs = self.parser.parse_buffer(data) or []
+            self.datagrams.append([m.get_type() for m in msgs])
+            for m in msgs:
                 self.received.append((time.monotonic(), m))
                 if m.get_type() == 'COMMAND_LONG':
                     for _ in range(self.acks):
@@ -152,6 +155,32 @@ def test_setpoint_encoding(pair):
     assert a.coordinate_frame == 1 and (a.x, a.y, a.z) == (1.0, 2.0, -0.5)
     assert a.yaw == pytest.approx(0.3) and b.vx == 0.5
     assert a.target_system == 1 and a.target_component == 1
+
+
+def test_a_batch_goes_out_as_one_datagram_in_order(pair):
+    """A control tick's command, setpoint and lockstep ack: one datagram, the messages in
+    the order sent (the simulator parses them in that order); outside a batch each
+    message is a datagram of its own."""
+    link, veh = pair
+    veh.acks = 0
+    veh.heartbeat(0)
+    assert wait_for(lambda: veh.of_type('HEARTBEAT'), 3.0)
+    with link.batch():
+        assert link.send_command(400, [1.0] + [0.0] * 6)
+        assert link.send_setpoint((1.0, 2.0, -0.5), 0.3)
+        assert link.send_lockstep_ack(1.25)
+        time.sleep(0.05)    # nothing may leave before the block ends
+        assert not [d for d in veh.datagrams if 'SYSTEM_TIME' in d]
+    assert wait_for(lambda: [d for d in veh.datagrams if 'SYSTEM_TIME' in d], 3.0)
+    batch = [d for d in veh.datagrams if 'SYSTEM_TIME' in d]
+    assert [[t for t in d if t != 'HEARTBEAT'] for d in batch] == [
+        ['COMMAND_LONG', 'SET_POSITION_TARGET_LOCAL_NED', 'SYSTEM_TIME']]
+    assert veh.of_type('SYSTEM_TIME')[-1].time_boot_ms == 1250
+    link.send_setpoint((1.0, 2.0, -0.5), 0.3)
+    link.send_lockstep_ack(1.3)
+    assert wait_for(lambda: len([d for d in veh.datagrams if 'SYSTEM_TIME' in d]) == 2, 3.0)
+    assert [d for d in veh.datagrams if 'SYSTEM_TIME' in d][-1] == ['SYSTEM_TIME']
+    assert link.tx_errors == 0
 
 
 def test_junk_and_foreign_systems_are_dropped(pair):

@@ -134,8 +134,17 @@ class MavlinkLink:
 
     def send(self, msg, addrs: Iterable[tuple]) -> None:
         """Pack ``msg`` once and send it to each of ``addrs``; nobody listening is fine."""
-        buf = msg.pack(self.mav)
-        self.mav.seq = (self.mav.seq + 1) % 256
+        self.send_many((msg,), addrs)
+
+    def send_many(self, msgs: Iterable, addrs: Iterable[tuple]) -> None:
+        """Pack ``msgs`` in order into one datagram for each of ``addrs`` (as PX4's
+        mavlink module fills its datagrams): one send, and one wake of the receiver,
+        instead of one per message."""
+        parts = []
+        for msg in msgs:
+            parts.append(msg.pack(self.mav))
+            self.mav.seq = (self.mav.seq + 1) % 256
+        buf = b''.join(parts)
         for a in addrs:
             try:
                 self.sock.sendto(buf, a)
@@ -298,14 +307,15 @@ class MavlinkServer:
 
         With :attr:`state_with_time`, LOCAL_POSITION_NED and ATTITUDE of that time go
         just before it."""
-        dst = self.link.destinations(self._wall)
+        msgs = []
         if self.state_with_time:
             for name in ('LOCAL_POSITION_NED', 'ATTITUDE'):
                 msg = self._build(name, t_ns * 1e-9)
                 if msg is not None:
-                    self.link.send(msg, dst)
-        self.link.send(mavlink.MAVLink_system_time_message(
-            0, (int(t_ns) // 1_000_000) & 0xFFFFFFFF), dst)
+                    msgs.append(msg)
+        msgs.append(mavlink.MAVLink_system_time_message(
+            0, (int(t_ns) // 1_000_000) & 0xFFFFFFFF))
+        self.link.send_many(msgs, self.link.destinations(self._wall))
 
     def set_wall(self, wall_now: float) -> None:
         self._wall = wall_now

@@ -362,6 +362,7 @@ class RosBridge:
         #: Lockstep: whether the planner is planning (the clock stands still meanwhile).
         self.planner_busy = False
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
+        self._clock_readers_checked, self._clock_has_readers = -math.inf, False
         #: Lockstep: whether a goal was sent (until then the sim runs at real time).
         self.goal_seen = False
         #: Lockstep: when [wall s, monotonic] the latest goal came (None: none yet), and
@@ -541,14 +542,30 @@ class RosBridge:
         if self.lockstep:
             self.sim.server.send_sim_time(self.sim.t_ns)
         if self.clock_pub is not None:
-            c = self._Clock()
-            c.clock = self._stamp()
-            self.clock_pub.publish(c)
-            self._clock_published = (self.sim.t_ns, time.monotonic())
+            wall = time.monotonic()
+            c = None
+            if self._clock_readers(wall):
+                c = self._Clock()
+                c.clock = self._stamp()
+                self.clock_pub.publish(c)
+            self._clock_published = (self.sim.t_ns, wall)
             if self.coarse_pub is not None and self.sim.t_ns >= self._coarse_next_ns:
                 self._coarse_next_ns = (self.sim.t_ns // self._coarse_period_ns + 1) * \
                     self._coarse_period_ns
+                if c is None:
+                    c = self._Clock()
+                    c.clock = self._stamp()
                 self.coarse_pub.publish(c)
+
+    def _clock_readers(self, wall: float) -> bool:
+        """Whether /clock has a subscriber, asked again every 0.25 s of ``wall`` [s]. In a
+        lockstep mission with ground truth nobody reads /clock (the executor's time comes
+        over MAVLink, the planner's and the runner's from /clock_coarse), and publishing
+        it at every tick was a tenth of the simulator's CPU."""
+        if wall >= self._clock_readers_checked + 0.25:
+            self._clock_readers_checked = wall
+            self._clock_has_readers = self.clock_pub.get_subscription_count() > 0
+        return self._clock_has_readers
 
     def publish_clock_while_waiting(self, wall_now: float) -> None:
         """Lockstep: the time the simulator waits at, once, and again every 0.2 s of

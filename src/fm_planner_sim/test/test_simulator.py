@@ -121,11 +121,17 @@ def test_telemetry_streams_keep_their_rates_and_a_new_interval_applies_at_once()
 
 def test_lockstep_state_goes_with_each_sim_time():
     """lockstep_state_with_time: LOCAL_POSITION_NED and ATTITUDE of the tick's time go
-    just before its SYSTEM_TIME (the executor then flies on the state at its tick);
-    without a valid estimate no position goes out."""
+    just before its SYSTEM_TIME (the executor then flies on the state at its tick), all
+    three in one datagram; without a valid estimate no position goes out."""
     sim = make()
-    sent = []
-    sim.server.link.send = lambda msg, dst: sent.append(msg)
+    sent, datagrams = [], []
+    sim.server.link.send = lambda msg, dst: None     # the streams (heartbeat, ...)
+
+    def send_many(msgs, dst):
+        msgs = list(msgs)
+        datagrams.append(len(msgs))
+        sent.extend(msgs)
+    sim.server.link.send_many = send_many
     sim.server.link.destinations = lambda wall: [('127.0.0.1', 1)]
     sim.server.state_with_time = True
     try:
@@ -137,6 +143,7 @@ def test_lockstep_state_goes_with_each_sim_time():
         sim.server.send_sim_time(sim.t_ns)
         assert [m.get_type() for m in sent] == ['LOCAL_POSITION_NED', 'ATTITUDE',
                                                 'SYSTEM_TIME']
+        assert datagrams == [2, 3]
         assert sent[0].time_boot_ms == sent[2].time_boot_ms == sim.t_ns // 1_000_000
         assert sent[0].z == sim.est.pos[2]
         sim.server.state_with_time = False
