@@ -65,6 +65,18 @@ NO_PATH_FROM_START_TIMEOUT = 60.0
 
 #: Executor states (fm_planner_msgs/ExecutorState) that end a mission.
 FINAL_STATES = {'LANDED', 'HOLDING', 'ABORTED', 'LINK_LOST', 'ERROR'}
+#: Executor states it enters only with a path it took.
+FLYING_STATES = {'PRE_STREAM', 'ARMING', 'TAKEOFF', 'FOLLOWING', 'HOLDING', 'LANDING'}
+
+
+def goal_answered(path_seen: bool, state) -> bool:
+    """Whether the goal sent has been planned for: the runner saw a path on
+    ``planned_path``, or the executor is already flying one. Only the first: in a
+    lockstep mission the latched path reached the runner's own subscription after the
+    executor had taken off (DDS delivers it late to one reader), 5 s of sim time went by
+    at the speed cap and the runner sent the goal again (2 of 1,210 missions, a second
+    plan during the flight)."""
+    return path_seen or _state_name(state) in FLYING_STATES
 
 
 def share_file(pkg: str, rel: str) -> Path:
@@ -829,7 +841,7 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
                 last_goal = now
                 phase = 'planning'
                 say(f'  goal {scenario.goal} sent with {n_obs} obstacle(s) detected so far')
-            if phase == 'planning' and monitor.planned:
+            if phase == 'planning' and goal_answered(bool(monitor.planned), state):
                 phase = 'flying'
             if phase == 'planning' and now - last_goal > 5.0:
                 last_goal = now

@@ -2,7 +2,7 @@
 
 import pytest
 
-from fm_planner_bringup.mission import judge_flight
+from fm_planner_bringup.mission import goal_answered, judge_flight
 from fm_planner_msgs.msg import ExecutorState, MissionReport
 
 
@@ -141,3 +141,14 @@ def test_stop_distances_are_measured_on_the_simulators_trajectory():
     assert d[1] == pytest.approx(0.0, abs=1e-9)        # still, and lasting to the end
     # A stop starting between samples is measured from the interpolated position.
     assert stop_distances_from_truth(ts, xyz, [[0.975, 1.0]])[0] == pytest.approx(0.025)
+
+
+def test_a_goal_is_answered_by_a_path_seen_or_by_an_executor_flying_one():
+    """The runner sends the goal again only while nobody has a path: not when the
+    executor flies one that the runner's own subscription has not delivered yet."""
+    assert not goal_answered(False, None)
+    assert not goal_answered(False, _state('IDLE'))
+    assert not goal_answered(False, _state('CONNECTING'))
+    assert goal_answered(True, _state('IDLE'))
+    for name in ('PRE_STREAM', 'ARMING', 'TAKEOFF', 'FOLLOWING', 'HOLDING', 'LANDING'):
+        assert goal_answered(False, _state(name)), name
