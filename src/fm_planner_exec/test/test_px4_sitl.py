@@ -276,7 +276,12 @@ def test_px4_pilot_mode_change_is_not_fought(px4_flight):
         beats = sitl.beats(t_abort)
         assert beats and all(b.custom_mode == loiter and b.armed for b in beats), \
             [px4.mode_name(b.custom_mode) for b in beats]
-        assert sitl.truth().position[2] > 1.0                        # hovering, not landing
+        # Hovering, not landing (the beats above say LOITER, not LAND). The loiter holds
+        # PX4's own altitude estimate, which on GPS and baro lies off the truth by up to
+        # half a metre (the true altitude was 0.968 m after a switch at about 1.5 m).
+        z = sitl.truth().position[2]
+        assert sitl.wait_beats(2, 10.0), 'PX4 heartbeat lost'
+        assert z > 0.6 and sitl.truth().position[2] > 0.6, (z, sitl.truth().position[2])
         assert obs.state == 'ABORTED'
         # The pilot lands it.
         ack = gcs.command(px4.CMD_NAV_LAND, 0, 0, 0, math.nan, math.nan, math.nan, math.nan,
