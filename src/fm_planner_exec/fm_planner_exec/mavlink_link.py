@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import collections
 import contextlib
+import io
 import math
 import os
 import threading
@@ -41,16 +42,6 @@ MAV_TYPE_GCS = 6
 MAV_COMP_ID_MISSIONPLANNER = 190
 CMD_SET_MESSAGE_INTERVAL = 511
 MSG_ID_TIMESYNC = 111
-
-
-class _Queue:
-    """A file for pymavlink's encoder that keeps what it writes (:meth:`MavlinkLink.batch`)."""
-
-    def __init__(self):
-        self.parts: list[bytes] = []
-
-    def write(self, buf) -> None:
-        self.parts.append(bytes(buf))
 
 
 class LinkError(RuntimeError):
@@ -450,7 +441,7 @@ class MavlinkLink:
         if not isinstance(conn, mavutil.mavudp):
             yield
             return
-        queued = _Queue()
+        queued = io.BytesIO()     # pymavlink's encoder writes each packed message to it
         with self._send_lock:
             conn.mav.file = queued
         try:
@@ -458,9 +449,9 @@ class MavlinkLink:
         finally:
             with self._send_lock:
                 conn.mav.file = conn
-                if queued.parts:
+                if queued.tell():
                     try:
-                        conn.write(b''.join(queued.parts))
+                        conn.write(queued.getvalue())
                     except Exception as e:
                         self.tx_errors += 1
                         self._error_once('tx-' + type(e).__name__, f'MAVLink send error: {e!r}')

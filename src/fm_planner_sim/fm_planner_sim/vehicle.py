@@ -543,18 +543,18 @@ class RosBridge:
             self.sim.server.send_sim_time(self.sim.t_ns)
         if self.clock_pub is not None:
             wall = time.monotonic()
-            c = None
-            if self._clock_readers(wall):
-                c = self._Clock()
-                c.clock = self._stamp()
-                self.clock_pub.publish(c)
             self._clock_published = (self.sim.t_ns, wall)
-            if self.coarse_pub is not None and self.sim.t_ns >= self._coarse_next_ns:
+            readers = self._clock_readers(wall)
+            coarse = self.coarse_pub is not None and self.sim.t_ns >= self._coarse_next_ns
+            if not (readers or coarse):
+                return
+            c = self._Clock()
+            c.clock = self._stamp()
+            if readers:
+                self.clock_pub.publish(c)
+            if coarse:
                 self._coarse_next_ns = (self.sim.t_ns // self._coarse_period_ns + 1) * \
                     self._coarse_period_ns
-                if c is None:
-                    c = self._Clock()
-                    c.clock = self._stamp()
                 self.coarse_pub.publish(c)
 
     def _clock_readers(self, wall: float) -> bool:
