@@ -20,7 +20,7 @@ With ``render_on_pose`` the camera renders one frame for every pose message inst
 at ``rate``: a lockstep mission points ``pose_topic`` at ``sim/camera_pose``, where the
 simulator publishes the pose at each frame time and holds its clock until the detector
 has handled that frame (it sends the pose again while it waits: a frame lost on the way
-is rendered again; the detector never handles a stamp twice).
+is rendered again; the detector never handles a stamp twice, it acks it again).
 The rendering runs on a worker thread, newest pose first.
 """
 

@@ -504,8 +504,8 @@ class RosBridge:
         :data:`FRAME_RESEND_WALL_S` of ``wall_now`` [s]: the camera reads it best effort,
         and a frame's images can be lost on their way to the detector; either must not
         cost a wait of ``lockstep_camera_timeout_s``. The clock stands still, so it is the
-        same pose and stamp: the camera renders it again, and the detector never handles a
-        stamp twice."""
+        same pose and stamp: the camera renders it again, and the detector acks it again but
+        never handles a stamp twice."""
         if (self.frame_pending_ns is not None and self.sim.t_ns == self.frame_pending_ns
                 and wall_now - self._frame_published_wall > FRAME_RESEND_WALL_S):
             self._publish_camera_pose()

@@ -10,7 +10,9 @@ after every frame it has handled, used or dropped, ``obstacles/frame_done``
 (std_msgs/Header: the frame's stamp; ``frame_id`` the map frame when ``obstacles`` went
 out for it, empty when it was dropped): the lockstep simulator holds its clock on it. No
 stamp is handled twice: the synchroniser drops images as old as a set it emitted (a
-lockstep camera renders a frame again when its images were lost on the way).
+lockstep camera renders a frame again when its images were lost on the way); depth of
+the stamp last acked is acked again, unchanged (the first ack can go out before the
+publisher has matched the simulator's subscription, and would otherwise be lost).
 
 Colour, depth and camera info are matched by stamp (:mod:`.sync`); the vehicle pose at
 the image stamp is interpolated from a short buffer. All logic lives in the pure
@@ -162,6 +164,7 @@ class ObstacleDetectorNode(FmpNode):
         self.sync = ApproximateSync(3, p['sync_slop'], p['sync_queue_size'], self._on_frame)
         self._last = {'color': 0.0, 'depth': 0.0, 'info': 0.0}
         self._emitted_before = 0
+        self._done: Header | None = None    # the last frame_done sent
         self.frames = 0
         images = MutuallyExclusiveCallbackGroup()
         other = MutuallyExclusiveCallbackGroup()
@@ -246,6 +249,9 @@ class ObstacleDetectorNode(FmpNode):
 
     def _on_msg(self, stream: int, key: str, msg) -> None:
         self._last[key] = time.monotonic()
+        if key == 'depth' and self._done is not None and msg.header.stamp == self._done.stamp:
+            self.pub_done.publish(self._done)   # handled already: the same answer again
+            return
         try:
             self.sync.add(stream, stamp_s(msg.header.stamp), msg)
         except ValueError as e:
@@ -278,6 +284,7 @@ class ObstacleDetectorNode(FmpNode):
             if self._handle_frame(color, depth, info):
                 done.frame_id = self.frame_id
         finally:
+            self._done = done
             self.pub_done.publish(done)
 
     def _handle_frame(self, color: Image, depth: Image, info: CameraInfo) -> bool:

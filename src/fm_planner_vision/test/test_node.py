@@ -173,13 +173,15 @@ def test_with_the_vehicle_simulator_process(processes, rclpy_context):
     assert veh.poll() is None and cam.poll() is None and det.poll() is None
 
 
-def test_a_camera_on_poses_renders_each_pose_and_the_detector_acks_each_frame_once(
+def test_a_camera_on_poses_renders_each_pose_and_the_detector_handles_each_frame_once(
         processes, rclpy_context):
     """``render_on_pose`` (lockstep): a frame for each pose message on its pose topic;
     the detector acks every frame on ``obstacles/frame_done``, with the map frame when
     obstacles went out for it and empty when it dropped it, and never handles a stamp
-    twice (the simulator re-sends a frame's pose while it waits)."""
+    twice (the simulator re-sends a frame's pose while it waits): a frame rendered again
+    gets the same ack again and no second obstacle message."""
     import rclpy
+    from fm_planner_msgs.msg import ObstacleArray
     from geometry_msgs.msg import PoseStamped
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
@@ -198,6 +200,8 @@ def test_a_camera_on_poses_renders_each_pose_and_the_detector_acks_each_frame_on
     pub_veh = node.create_publisher(PoseStamped, 'vehicle/pose', qos_profile_sensor_data)
     done = []
     node.create_subscription(Header, 'obstacles/frame_done', done.append, reliable)
+    obstacles = []
+    node.create_subscription(ObstacleArray, 'obstacles', obstacles.append, reliable)
     ex = SingleThreadedExecutor(context=rclpy_context)
     ex.add_node(node)
     stop = threading.Event()
@@ -227,20 +231,31 @@ def test_a_camera_on_poses_renders_each_pose_and_the_detector_acks_each_frame_on
         return wait_for(go, timeout, 0.2)
     try:
         # No vehicle pose: the frame is dropped, and acked all the same (empty frame_id).
-        # The first one waits for both processes to start and discover each other.
+        # The first one waits for both processes to start and discover each other (an ack
+        # sent before the detector's publisher matched our subscription is lost: the
+        # re-rendered frame is acked again).
         assert send_until_acked(1.0, timeout=90.0), (processes.log(cam)[-2000:]
                                                      + processes.log(det)[-2000:])
+        n = len(acks(1.0))
         for _ in range(3):
-            pub_cam.publish(pose(1.0))      # rendered again, not handled again
+            pub_cam.publish(pose(1.0))      # rendered again: acked again, not handled again
+        assert wait_for(lambda: len(acks(1.0)) > n, 30.0)
         assert send_until_acked(1.5)
-        assert len(acks(1.0)) == 1 and acks(1.0)[0].frame_id == ''
+        assert {h.frame_id for h in acks(1.0)} == {''}
         # With the vehicle's pose at the frame's stamp: used, obstacles out, 'map'.
         t = 2.0
         while t < 40.0 and not any(h.frame_id == 'map' for h in acks(t)):
             t += 0.1
             assert send_until_acked(t, vehicle=True)
         assert t < 40.0, processes.log(det)[-3000:]
-        assert len(acks(t)) == 1
+        for _ in range(3):
+            pub_cam.publish(pose(t))
+        k = len(acks(t))
+        assert wait_for(lambda: len(acks(t)) > k, 30.0)
+        assert {h.frame_id for h in acks(t)} == {'map'}
+        stamp = pose(t).header.stamp
+        assert wait_for(lambda: any(o.header.stamp == stamp for o in obstacles), 10.0)
+        assert len([o for o in obstacles if o.header.stamp == stamp]) == 1  # handled once
     finally:
         stop.set()
         spin.join(2)
