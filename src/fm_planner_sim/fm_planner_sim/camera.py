@@ -131,7 +131,7 @@ class Frame:
     """One rendered frame.
 
     Attributes:
-        color: HxWx3 uint8 RGB.
+        color: HxWx3 uint8 RGB (None: rendered without colour, ``render(color=False)``).
         depth: HxW float32 z-depth [m], NaN where there is no data.
         surface: HxW int16: box index (>= 0) or NO_HIT/FLOOR/WALL/CEILING.
         visible: box id -> number of pixels where that box is seen.
@@ -139,7 +139,7 @@ class Frame:
         camera_rotation: rotation optical -> map.
     """
 
-    color: np.ndarray
+    color: np.ndarray | None
     depth: np.ndarray
     surface: np.ndarray
     visible: dict[str, int]
@@ -259,8 +259,13 @@ class RGBDCamera:
                     and u.max() <= k.width - 1 - margin_px
                     and v.max() <= k.height - 1 - margin_px)
 
-    def render(self, position: Sequence[float], orientation: Sequence[float]) -> Frame:
-        """Render one frame from the vehicle pose (base_link in map, quaternion w,x,y,z)."""
+    def render(self, position: Sequence[float], orientation: Sequence[float],
+               color: bool = True) -> Frame:
+        """Render one frame from the vehicle pose (base_link in map, quaternion w,x,y,z).
+
+        ``color`` False: no colour image (``Frame.color`` None), for a reader of depth
+        alone. The random draws of the colour's exposure and noise are made all the same,
+        so depth, surfaces and every later frame are those of a render with colour."""
         origin, r_wo = self.camera_pose(position, orientation)
         o = origin.astype(np.float32)
         r = r_wo.astype(np.float32)
@@ -296,7 +301,7 @@ class RGBDCamera:
         seen = self._boxes(depth, code, d, inv, o, origin, r_wo)
 
         surface = _lookup(code, self._surface_table())
-        color = self._shade(code)
+        rgb = self._shade(code) if color else self._shade_draws(code.shape)
         if not finite:
             np.copyto(depth, np.float32(np.nan), where=np.isinf(depth, out=mask))
         depth = self._degrade_depth(depth)
@@ -306,7 +311,7 @@ class RGBDCamera:
             if n > 0:
                 box = self.obstacles[index]
                 visible[box.id or str(index)] = n
-        return Frame(color, depth, surface, visible, origin, r_wo)
+        return Frame(rgb, depth, surface, visible, origin, r_wo)
 
     def _buf(self, name: str, shape: tuple, dtype=np.float32) -> np.ndarray:
         """Scratch array ``name``, kept from frame to frame: fresh ones per step cost more
@@ -504,6 +509,15 @@ class RGBDCamera:
         out += noise
         np.clip(out, 0, 255, out=out)
         return out.astype(np.uint8)
+
+    def _shade_draws(self, shape: tuple) -> None:
+        """The random draws :meth:`_shade` makes for an image of ``shape`` (H, W),
+        without the image: the generator's stream stays that of a colour render."""
+        imp = self.imperfections
+        if imp.exposure_std > 0.0:
+            self.rng.standard_normal()
+        if imp.color_noise_std > 0.0:
+            self._int_noise(shape + (3,), imp.color_noise_std)
 
     def _int_noise(self, shape, std: float):
         """Rounded N(0, std) int16 noise of ``shape`` from a seeded pool (see _normal), and

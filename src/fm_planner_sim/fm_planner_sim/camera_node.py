@@ -5,7 +5,8 @@ ENU, best effort) and ``sim/obstacles`` (fm_planner_msgs/ObstacleArray, transien
 local) -- or loads a scenario itself (parameter ``scenario`` or ``--scenario NAME``)
 when run standalone. Publishes with the RealSense driver's names (sensor QoS):
 
-* ``camera/color/image_raw`` (rgb8)
+* ``camera/color/image_raw`` (rgb8; rendered only while it has a subscriber: the depth
+  backend of the detector does not read it)
 * ``camera/aligned_depth_to_color/image_raw`` (16UC1 mm, 0 = no data; or 32FC1 m)
 * ``camera/color/camera_info`` (D435i-like 640x480 intrinsics)
 * ``camera/ground_truth/obstacles`` (ObstacleArray, map: only boxes in view; for
@@ -223,7 +224,10 @@ class CameraNode(FmpNode):
                 return  # no new pose since the last frame (paused sim): nothing new to see
             self._rendered_stamp = stamp
             self._rendered_seq = self._pose_seq
-            frame = self.cam.render(pos, quat)
+            # Colour only for a reader: the depth backend reads depth and camera_info
+            # alone, and a 640x480 colour image is 0.9 MB to render, send and receive.
+            frame = self.cam.render(pos, quat,
+                                    color=self.pub_color.get_subscription_count() > 0)
             boxes = self.cam.obstacles
         if stamp is None:
             stamp = self.get_clock().now().to_msg()
@@ -255,12 +259,8 @@ class CameraNode(FmpNode):
 
     def _publish(self, frame, stamp, boxes) -> None:
         h, w = self.intr.height, self.intr.width
-        color = Image()
-        color.header.stamp, color.header.frame_id = stamp, self.frame_id
-        color.height, color.width, color.encoding, color.step = h, w, 'rgb8', 3 * w
-        color.data = _bytes_array(frame.color)
         depth = Image()
-        depth.header = color.header
+        depth.header.stamp, depth.header.frame_id = stamp, self.frame_id
         depth.height, depth.width = h, w
         if self.encoding == '16UC1':
             depth.encoding, depth.step = '16UC1', 2 * w
@@ -271,12 +271,17 @@ class CameraNode(FmpNode):
         depth.is_bigendian = int(sys.byteorder == 'big')
         depth.data = _bytes_array(raw)
         info = CameraInfo()
-        info.header = color.header
+        info.header = depth.header
         info.width, info.height = w, h
         info.distortion_model = self.info.distortion_model
         info.d, info.k, info.r, info.p = (list(self.info.d), list(self.info.k),
                                           list(self.info.r), list(self.info.p))
-        self.pub_color.publish(color)
+        if frame.color is not None:
+            color = Image()
+            color.header = depth.header
+            color.height, color.width, color.encoding, color.step = h, w, 'rgb8', 3 * w
+            color.data = _bytes_array(frame.color)
+            self.pub_color.publish(color)
         self.pub_depth.publish(depth)
         self.pub_info.publish(info)
         if self.pub_gt.get_subscription_count() > 0:   # for evaluation only

@@ -70,3 +70,23 @@ def test_frames_do_not_share_memory():
     for x, y, k in zip((a.color, a.depth, a.surface), (b.color, b.depth, b.surface), kept):
         assert not np.shares_memory(x, y)
         assert np.array_equal(x, k, equal_nan=x.dtype.kind == 'f')
+
+
+def test_a_render_without_colour_draws_the_same_noise():
+    """``render(color=False)`` (a depth-only reader): no colour image, and depth, surfaces
+    and the frames after it are those of a camera that renders colour (the same draws)."""
+    box = Box((0.0, 3.6, 0.5), (1.0, 1.0, 1.0), id='b')
+    cams = [camera.RGBDCamera([box], room=Bounds(-3, 3, -2, 8, 0, 3),
+                              imperfections=camera.Imperfections.realsense(), seed=5)
+            for _ in range(2)]
+    poses = [((0.0, 0.0, 0.5), NORTH), ((0.2, 0.5, 0.8), quat_from_euler(0.1, 0.0, 1.4)),
+             ((0.0, 1.0, 0.5), NORTH)]
+    for k, (p, q) in enumerate(poses):
+        a = cams[0].render(p, q)
+        b = cams[1].render(p, q, color=k != 1)
+        assert (b.color is None) == (k == 1) and a.color is not None
+        assert np.array_equal(a.depth, b.depth, equal_nan=True)
+        assert np.array_equal(a.surface, b.surface) and a.visible == b.visible
+        if b.color is not None:
+            assert np.array_equal(a.color, b.color)
+    assert np.isnan(a.depth).any()        # the noise is on: the test compares draws

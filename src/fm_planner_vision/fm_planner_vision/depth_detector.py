@@ -344,6 +344,8 @@ class DepthDetector:
     """Backend ``depth``: obstacles as connected above-floor regions of the depth image."""
 
     name = 'depth'
+    #: Whether :meth:`detect` reads the colour image (the node subscribes to it only then).
+    uses_color = False
 
     def __init__(self, config: DepthConfig | None = None):
         self.config = config or DepthConfig()

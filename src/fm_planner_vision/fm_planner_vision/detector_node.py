@@ -1,9 +1,10 @@
 """ROS 2 node ``obstacle_detector``: RGB-D frames -> fm_planner_msgs/ObstacleArray.
 
 Subscribes (sensor QoS, best effort; RealSense driver names, relative):
-  camera/color/image_raw (rgb8/bgr8), camera/aligned_depth_to_color/image_raw
-  (16UC1 with ``depth_unit_scale`` m per unit, or 32FC1 m), camera/color/camera_info,
-  and the vehicle pose (``pose_topic``, geometry_msgs/PoseStamped, map ENU).
+  camera/aligned_depth_to_color/image_raw (16UC1 with ``depth_unit_scale`` m per unit,
+  or 32FC1 m), camera/color/camera_info, camera/color/image_raw (rgb8/bgr8; only for a
+  backend that reads colour: ``yolo_onnx``, not ``depth``), and the vehicle pose
+  (``pose_topic``, geometry_msgs/PoseStamped, map ENU).
 Publishes (reliable): ``obstacles`` (fm_planner_msgs/ObstacleArray, map frame, stamped
 with the image stamp) and ``obstacles/markers`` (visualization_msgs/MarkerArray), and
 after every frame it has handled, used or dropped, ``obstacles/frame_done``
@@ -84,7 +85,7 @@ PARAMS = (
               'partial boxes up to this range [m]', 0.0, 20.0),
     ParamSpec('noise_coeff', 0.005, 'expected depth noise sigma = 0.002 + coeff * z^2 [1/m]',
               0.0, 1.0),
-    ParamSpec('sync_slop', 0.02, 'largest stamp difference of colour, depth and info [s]',
+    ParamSpec('sync_slop', 0.02, 'largest stamp difference of depth, info (and colour) [s]',
               0.0, 1.0),
     ParamSpec('sync_queue_size', 10, 'messages kept per synchronised stream',
               1, 100, read_only=True),
@@ -161,8 +162,13 @@ class ObstacleDetectorNode(FmpNode):
         self.frame_id = p['map_frame']
         self.spin_threads = int(p['spin_threads'])
 
-        self.sync = ApproximateSync(3, p['sync_slop'], p['sync_queue_size'], self._on_frame)
-        self._last = {'color': 0.0, 'depth': 0.0, 'info': 0.0}
+        # The streams matched by stamp: depth and camera_info, and colour for a backend
+        # that reads it (the depth backend does not: the camera then renders none).
+        self.uses_color = bool(getattr(backend, 'uses_color', True))
+        streams = ('depth', 'info', 'color') if self.uses_color else ('depth', 'info')
+        self.sync = ApproximateSync(len(streams), p['sync_slop'], p['sync_queue_size'],
+                                    self._on_frame)
+        self._last = {k: 0.0 for k in streams}
         self._emitted_before = 0
         self._done: Header | None = None    # the last frame_done sent
         self.frames = 0
@@ -171,15 +177,16 @@ class ObstacleDetectorNode(FmpNode):
         sensor = QoSProfile(reliability=ReliabilityPolicy.BEST_EFFORT,
                             history=HistoryPolicy.KEEP_LAST, depth=2,
                             durability=DurabilityPolicy.VOLATILE)
-        self.create_subscription(Image, 'camera/color/image_raw',
-                                 lambda m: self._on_msg(0, 'color', m), sensor,
-                                 callback_group=images)
         self.create_subscription(Image, 'camera/aligned_depth_to_color/image_raw',
-                                 lambda m: self._on_msg(1, 'depth', m), sensor,
+                                 lambda m: self._on_msg(0, 'depth', m), sensor,
                                  callback_group=images)
         self.create_subscription(CameraInfo, 'camera/color/camera_info',
-                                 lambda m: self._on_msg(2, 'info', m), sensor,
+                                 lambda m: self._on_msg(1, 'info', m), sensor,
                                  callback_group=images)
+        if self.uses_color:
+            self.create_subscription(Image, 'camera/color/image_raw',
+                                     lambda m: self._on_msg(2, 'color', m), sensor,
+                                     callback_group=images)
         self.create_subscription(PoseStamped, p['pose_topic'], self._on_pose,
                                  qos_profile_sensor_data, callback_group=other)
         reliable = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
@@ -260,15 +267,16 @@ class ObstacleDetectorNode(FmpNode):
     def _watchdog(self) -> None:
         now = time.monotonic()
         fresh = {k: now - t < 2.0 for k, t in self._last.items()}
-        images = fresh['color'] or fresh['depth']
+        images = fresh.get('color', False) or fresh['depth']
         if any(fresh.values()) and not all(fresh.values()):
             missing = ', '.join(k for k, ok in fresh.items() if not ok)
             self.get_logger().warn(f'no {missing} for 2 s while the other camera topics '
                                    f'arrive: no detections', throttle_duration_sec=_THROTTLE)
         all_in = all(fresh.values())
         if all_in and self.sync.emitted == self._emitted_before:
+            what = 'colour, depth and camera_info' if self.uses_color else 'depth and camera_info'
             self.get_logger().warn(
-                f'colour, depth and camera_info arrive but their stamps never agree within '
+                f'{what} arrive but their stamps never agree within '
                 f'sync_slop = {self.sync.slop:.3f} s', throttle_duration_sec=_THROTTLE)
         self._emitted_before = self.sync.emitted
         if images and len(self.poses) == 0:
@@ -277,32 +285,34 @@ class ObstacleDetectorNode(FmpNode):
                                    throttle_duration_sec=_THROTTLE)
 
     # ------------------------------------------------------------ processing
-    def _on_frame(self, color: Image, depth: Image, info: CameraInfo) -> None:
+    def _on_frame(self, depth: Image, info: CameraInfo, color: Image | None = None) -> None:
         done = Header()
         done.stamp = depth.header.stamp
         try:
-            if self._handle_frame(color, depth, info):
+            if self._handle_frame(depth, info, color):
                 done.frame_id = self.frame_id
         finally:
             self._done = done
             self.pub_done.publish(done)
 
-    def _handle_frame(self, color: Image, depth: Image, info: CameraInfo) -> bool:
-        """One synchronised frame; True when obstacles were published for it."""
+    def _handle_frame(self, depth: Image, info: CameraInfo, color: Image | None) -> bool:
+        """One synchronised frame (``color`` None for a backend without colour); True when
+        obstacles were published for it."""
         log = self.get_logger()
         t = stamp_s(depth.header.stamp)
         try:
             cam = CameraModel.from_k(info.width, info.height, list(info.k))
             d_raw = image_to_array(depth)
-            rgb = image_to_array(color)
+            rgb = None if color is None else image_to_array(color)
             if d_raw.ndim != 2:
                 raise FrameError(f'depth encoding {depth.encoding} is not single-channel')
-            if rgb.ndim != 3:
+            if rgb is not None and rgb.ndim != 3:
                 raise FrameError(f'colour encoding {color.encoding} is not rgb8/bgr8')
-            if d_raw.shape != (cam.height, cam.width) or rgb.shape[:2] != d_raw.shape:
-                raise FrameError(f'size mismatch: colour {rgb.shape[1]}x{rgb.shape[0]}, '
-                                 f'depth {d_raw.shape[1]}x{d_raw.shape[0]}, camera_info '
-                                 f'{cam.width}x{cam.height}')
+            if d_raw.shape != (cam.height, cam.width) or (rgb is not None
+                                                          and rgb.shape[:2] != d_raw.shape):
+                size = '' if rgb is None else f'colour {rgb.shape[1]}x{rgb.shape[0]}, '
+                raise FrameError(f'size mismatch: {size}depth {d_raw.shape[1]}x'
+                                 f'{d_raw.shape[0]}, camera_info {cam.width}x{cam.height}')
             depth_m = depth_to_meters(d_raw, depth.encoding, self.unit_scale)
         except FrameError as e:
             log.warn(f'frame dropped: {e}', throttle_duration_sec=_THROTTLE)

@@ -166,6 +166,8 @@ class YoloOnnxDetector:
     """
 
     name = 'yolo_onnx'
+    #: Whether :meth:`detect` reads the colour image (the node subscribes to it only then).
+    uses_color = True
 
     def __init__(self, model_path: str, classes: Sequence[str | int] = (),
                  conf_threshold: float = 0.25, iou_threshold: float = 0.45,

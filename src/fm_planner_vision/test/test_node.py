@@ -183,6 +183,7 @@ def test_a_camera_on_poses_renders_each_pose_and_the_detector_handles_each_frame
     import rclpy
     from fm_planner_msgs.msg import ObstacleArray
     from geometry_msgs.msg import PoseStamped
+    from sensor_msgs.msg import Image
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.qos import QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
     from std_msgs.msg import Header
@@ -256,6 +257,15 @@ def test_a_camera_on_poses_renders_each_pose_and_the_detector_handles_each_frame
         stamp = pose(t).header.stamp
         assert wait_for(lambda: any(o.header.stamp == stamp for o in obstacles), 10.0)
         assert len([o for o in obstacles if o.header.stamp == stamp]) == 1  # handled once
+        # The depth backend reads no colour, so no colour is rendered; a reader gets it.
+        assert node.count_subscribers('camera/aligned_depth_to_color/image_raw') == 1
+        assert node.count_subscribers('camera/color/image_raw') == 0
+        colour = []
+        node.create_subscription(Image, 'camera/color/image_raw', colour.append,
+                                 qos_profile_sensor_data)
+        assert send_until_acked(t + 0.1, vehicle=True)
+        assert wait_for(lambda: (pub_cam.publish(pose(t + 0.2)), bool(colour))[1], 30.0, 0.2)
+        assert colour[-1].encoding == 'rgb8' and colour[-1].width == 640
     finally:
         stop.set()
         spin.join(2)
