@@ -36,11 +36,14 @@ test: build testdeps llama
 test-unit: build testdeps
 	@$(ENV) && python -m pytest -m "not node and not e2e" $(PYTEST_ARGS)
 
-# AUTOPILOT=px4: the same mission on a real PX4 SITL (FMP_PX4_SITL, default ../shared/px4-sitl)
+# AUTOPILOT=px4: the same mission on a real PX4 SITL, found through FMP_PX4_SITL (a folder
+# with run-sih.sh; the PX4 build is the user's, beside the project: no default path)
 AUTOPILOT ?= sim
 demo: build
 	@$(ENV) && if [ "$(AUTOPILOT)" = px4 ]; then \
-	  export FMP_PX4_SITL="$${FMP_PX4_SITL:-$(abspath $(ROOT)/../shared/px4-sitl)}"; \
+	  if [ -z "$${FMP_PX4_SITL:-}" ]; then \
+	    echo "make demo AUTOPILOT=px4: set FMP_PX4_SITL to your PX4 SITL folder (with run-sih.sh)" >&2; \
+	    exit 2; fi; \
 	  scripts/demo.sh --autopilot px4-sitl $(DEMO_ARGS); \
 	else scripts/demo.sh $(DEMO_ARGS); fi
 
