@@ -15,9 +15,9 @@ lockstep camera renders a frame again when its images were lost on the way); dep
 the stamp last acked is acked again, unchanged (the first ack can go out before the
 publisher has matched the simulator's subscription, and would otherwise be lost).
 
-Colour, depth and camera info are matched by stamp (:mod:`.sync`); the vehicle pose at
-the image stamp is interpolated from a short buffer. All logic lives in the pure
-modules; this file only adapts messages.
+Depth, camera info and (for a backend that reads it) colour are matched by stamp
+(:mod:`.sync`); the vehicle pose at the image stamp is interpolated from a short buffer.
+All logic lives in the pure modules; this file only adapts messages.
 """
 
 from __future__ import annotations
