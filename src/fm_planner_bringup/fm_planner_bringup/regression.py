@@ -52,8 +52,17 @@ class Fixture:
 
     @property
     def topics(self) -> List[str]:
+        """What the fixture's bag records (a camera's bag has colour, as a RealSense's)."""
         return {'camera': CAMERA_TOPICS, 'planner': PLANNER_TOPICS,
                 'executor': EXECUTOR_TOPICS}[self.kind]
+
+    @property
+    def read_topics(self) -> List[str]:
+        """What the node under replay subscribes to, which the replayer waits for: the
+        detector's depth backend reads no colour."""
+        if self.kind == 'camera':
+            return [t for t in CAMERA_TOPICS if t != '/camera/color/image_raw']
+        return self.topics
 
 
 FIXTURES: Dict[str, Fixture] = {f.name: f for f in [
@@ -266,7 +275,7 @@ def replay(fixture: Fixture, bag: Path, context, log_dir: Path,
         # The executor ignores paths planned before it started (planned_path is latched):
         # the recorded path is replayed as if planned now.
         restamp = ['/planned_path'] if fixture.kind == 'executor' else []
-        rep = launch(replayer_command(bag, fixture.topics, rate, restamp), 'replayer')
+        rep = launch(replayer_command(bag, fixture.read_topics, rate, restamp), 'replayer')
         end = time.monotonic() + 2 * fixture.duration + 60.0
         while rep.poll() is None and time.monotonic() < end:
             time.sleep(0.1)
