@@ -35,7 +35,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Dict, List, Optional
 
-CAMERA_TOPICS = ['/camera/color/image_raw', '/camera/aligned_depth_to_color/image_raw',
+COLOR_TOPIC = '/camera/color/image_raw'
+CAMERA_TOPICS = [COLOR_TOPIC, '/camera/aligned_depth_to_color/image_raw',
                  '/camera/color/camera_info', '/vehicle/pose']
 PLANNER_TOPICS = ['/obstacles', '/vehicle/pose', '/goal_pose']
 EXECUTOR_TOPICS = ['/planned_path']
@@ -61,7 +62,7 @@ class Fixture:
         """What the node under replay subscribes to, which the replayer waits for: the
         detector's depth backend reads no colour."""
         if self.kind == 'camera':
-            return [t for t in CAMERA_TOPICS if t != '/camera/color/image_raw']
+            return [t for t in CAMERA_TOPICS if t != COLOR_TOPIC]
         return self.topics
 
 

@@ -264,7 +264,11 @@ def test_a_camera_on_poses_renders_each_pose_and_the_detector_handles_each_frame
         node.create_subscription(Image, 'camera/color/image_raw', colour.append,
                                  qos_profile_sensor_data)
         assert send_until_acked(t + 0.1, vehicle=True)
-        assert wait_for(lambda: (pub_cam.publish(pose(t + 0.2)), bool(colour))[1], 30.0, 0.2)
+
+        def colour_arrives():
+            pub_cam.publish(pose(t + 0.2))
+            return bool(colour)
+        assert wait_for(colour_arrives, 30.0, 0.2)
         assert colour[-1].encoding == 'rgb8' and colour[-1].width == 640
     finally:
         stop.set()
