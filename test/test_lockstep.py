@@ -27,12 +27,15 @@ pytestmark = [pytest.mark.e2e]
 
 ACT_TOLERANCE = 0.25     # [s, sim time]
 PATH_TOLERANCE = 0.15    # [m]
-#: With the camera: until the goal the simulator runs at real time (the runner waits for a
-#: stable obstacle set), so how many frames the detector has seen when the goal goes out,
-#: and so the first plan, depends on the wall clock. The protocol's ten flights of a task
-#: spread by up to 0.28 s of ACT (T2, the shipped LM, 2026-12-24); this test's pair,
-#: idle and loaded, differed by 0.04 s.
-CAMERA_ACT_TOLERANCE = 0.5    # [s, sim time]
+#: With the camera one wall-clock dependence is left, at the start: which frame the
+#: detector first places (the first executor pose it has; the executor connects on the
+#: simulator's heartbeats, in sim time, after however long it took to start) and so the
+#: obstacle boxes it has refined by the goal. The goal itself goes out on the frame that
+#: settles the set and its plan and path are handed over with the clock standing
+#: (2026-12-25). Measured: this test's T2 flew ACT 19.344, 19.628, 19.644 or 19.928 s in
+#: 10 flights idle or loaded (a few cm of box moving the A* path by a cell); before the
+#: hand-overs 19.3-20.2 s (CI: 0.83 s between a pair).
+CAMERA_ACT_TOLERANCE = 1.0    # [s, sim time]
 CAMERA_PATH_TOLERANCE = 0.3   # [m]
 
 
@@ -78,6 +81,9 @@ def test_same_mission_same_flight_idle_or_loaded(tmp_path):
     for r in (idle, loaded):
         assert r['outcome'] == 'SUCCESS', r['reason']
         assert r['lockstep'] and r['obstacles'] == 'ground_truth'
+        # The path was handed over to the executor with the clock standing (its
+        # executor/path_seen ack), not given up after HANDOVER_WALL_S.
+        assert r['lockstep_waits']['released'] == 0, r['lockstep_waits']
     # Plots are optional (benchmarks leave them out); the result is the same without.
     assert Path(idle['plot']).is_file() and loaded['plot'] is None
     assert not list((tmp_path / 'loaded').rglob('*.png'))
@@ -104,7 +110,7 @@ def test_a_camera_mission_sees_and_flies_the_same_idle_or_loaded(tmp_path):
     for r in (idle, loaded):
         assert r['outcome'] == 'SUCCESS', r['reason']
         waits = r['lockstep_waits']
-        # Every frame was waited for: none given up, hundreds handled.
+        # Every frame and hand-over was waited for: none given up, hundreds handled.
         assert waits['released'] == 0 and waits['camera_frames'] > 100, waits
     assert abs(idle['ACT'] - loaded['ACT']) <= CAMERA_ACT_TOLERANCE, (idle['ACT'],
                                                                        loaded['ACT'])

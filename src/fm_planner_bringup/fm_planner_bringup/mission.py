@@ -472,7 +472,18 @@ class MissionMonitor:
         self.plan_reports: list[dict] = []
         self.detected: list[Box] = []
         self.obstacle_msgs = 0
-        self.obstacles_changed_at = self.now()
+        #: Stamps [s] of the newest obstacle set and of the one that last changed it:
+        #: the set's own clock (the frames' sim time), so whether it has settled does not
+        #: depend on when this node gets to read it.
+        self.obstacles_stamp = self.obstacles_changed_stamp = -math.inf
+        #: How long [s] the set must stay the same before the goal goes out (see
+        #: :meth:`settled`); the main loop sets ``goal_gate`` once a goal may go out,
+        #: and with ``goal_on_frames`` the goal goes from the obstacle callback, on the
+        #: frame that settles the set (see :meth:`_on_obstacles`).
+        self.settle = 0.0
+        self.goal_gate = False
+        self.goal_on_frames = False
+        self.goal_decided = False
         self.goal_sent_at: float | None = None
         #: Goals sent again because the executor stayed IDLE with a path (PATH_NOT_TAKEN_AFTER).
         self.path_resends = 0
@@ -509,6 +520,10 @@ class MissionMonitor:
         n.create_subscription(ObstacleArray, obstacles_topic, self._on_obstacles,
                               latched if obstacles_topic == 'sim/obstacles' else 10)
         self.goal_pub = n.create_publisher(PoseStamped, 'goal_pose', 10)
+        from std_msgs.msg import Header
+        self._Header = Header
+        self.seen_pub = n.create_publisher(Header, 'mission/obstacles_seen', QoSProfile(
+            depth=10, reliability=ReliabilityPolicy.RELIABLE))
         self._PoseStamped = PoseStamped
         self._spinner = BackgroundSpinner(n, context=self.ctx, period=0.1,
                                           events=events_executor)
@@ -587,11 +602,37 @@ class MissionMonitor:
                                  confidence=o.confidence))
             except ValueError:
                 continue
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         with self.lock:
             self.obstacle_msgs += 1
-            if [b.id for b in boxes] != [b.id for b in self.detected]:
-                self.obstacles_changed_at = self.now()
+            if self.obstacle_msgs == 1 or [b.id for b in boxes] != [b.id for b in self.detected]:
+                self.obstacles_changed_stamp = stamp
+            self.obstacles_stamp = max(self.obstacles_stamp, stamp)
             self.detected = boxes
+            gate = self.goal_on_frames and self.goal_gate
+        # In lockstep the simulator holds its clock at this frame until this ack: the
+        # goal goes out on the frame that settles the set, whatever the machine's speed,
+        # and the ack's mark tells the simulator to wait for it.
+        send = gate and self.settled() and self.take_goal()
+        if send:
+            self.send_goal()
+        from fm_planner_ros.lockstep import GOAL_MARK
+        self.seen_pub.publish(self._Header(stamp=msg.header.stamp,
+                                           frame_id=GOAL_MARK if send else ''))
+
+    def settled(self) -> bool:
+        """Whether the obstacle set has stayed the same for ``settle`` [s] of its stamps
+        (at once for a settle of 0 once a set came)."""
+        with self.lock:
+            return self.obstacle_msgs > 0 and \
+                self.obstacles_stamp - self.obstacles_changed_stamp >= self.settle
+
+    def take_goal(self) -> bool:
+        """True once: for whoever sends the goal first (the obstacle callback or the
+        main loop)."""
+        with self.lock:
+            first, self.goal_decided = not self.goal_decided, True
+            return first
 
     def send_goal(self):
         msg = self._PoseStamped()
@@ -799,6 +840,8 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
         phase = 'waiting for the vehicle link'
         # Ground truth is the whole map in its first message: nothing to settle.
         settle = 0.0 if opt.obstacles == 'ground_truth' else opt.obstacle_settle
+        monitor.settle = settle
+        monitor.goal_on_frames = opt.lockstep and opt.obstacles == 'camera'
         look_until = math.inf
         last_goal = 0.0
         last_status = 0.0
@@ -828,19 +871,25 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
                 look_until = now + 20.0
             # Send the goal once the detector's obstacle set has been stable for a while
             # (the planner replans when more obstacles come into view during the flight).
-            stable = (monitor.obstacle_msgs > 0 and
-                      now - monitor.obstacles_changed_at >= settle)
-            # In lockstep the simulator runs at real time from a planned path until the
-            # executor takes it, so the goal need not wait for the runner to see the
-            # executor's path subscription (0.3 s of every mission's wall time: DDS
-            # discovery), which is no proof the planner sees it anyway.
-            if phase == 'looking for obstacles' and (stable or now >= look_until) \
-                    and monitor.goal_subscribed() and (opt.lockstep
-                                                       or monitor.path_subscribed()):
-                monitor.send_goal()
-                last_goal = now
-                phase = 'planning'
-                say(f'  goal {scenario.goal} sent with {n_obs} obstacle(s) detected so far')
+            # In lockstep the goal need not wait for the runner to see the executor's
+            # path subscription (0.3 s of every mission's wall time: DDS discovery,
+            # which is no proof the planner sees it anyway): the simulator holds its
+            # clock until the executor has the path.
+            if phase == 'looking for obstacles':
+                ready = monitor.goal_subscribed() and (opt.lockstep
+                                                       or monitor.path_subscribed())
+                monitor.goal_gate = ready
+                # With the camera in lockstep the obstacle callback sends it, on the
+                # frame that settles the set; here only when none settles it in time.
+                if ready and (now >= look_until or (not monitor.goal_on_frames
+                                                    and monitor.settled())) \
+                        and monitor.take_goal():
+                    monitor.send_goal()
+                if monitor.goal_decided:
+                    last_goal = now
+                    phase = 'planning'
+                    say(f'  goal {scenario.goal} sent with {n_obs} obstacle(s) detected '
+                        f'so far')
             if phase == 'planning' and goal_answered(bool(monitor.planned), state):
                 phase = 'flying'
             if phase == 'planning' and now - last_goal > 5.0:

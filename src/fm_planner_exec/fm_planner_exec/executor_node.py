@@ -20,6 +20,9 @@ Topics (relative names):
         Each message handled is acked on ``executor/obstacles_seen`` (std_msgs/Header,
         the message's stamp, reliable): a lockstep simulator with the camera holds its
         clock until the executor has seen a frame's obstacles.
+    pub ``executor/path_seen`` (std_msgs/Header, reliable): the stamp of every
+        ``planned_path`` message handled (taken, refused or ignored): a lockstep
+        simulator holds its clock until the executor has the planner's newest path.
     sub ``goal_pose`` (PoseStamped, map, reliable): the goal paths must end at.
     sub ``mocap/pose`` (geometry_msgs/PoseStamped, map ENU): forwarded to PX4 as
         VISION_POSITION_ESTIMATE at ``mocap_forward_rate_hz``.
@@ -50,6 +53,7 @@ from collections import deque
 
 from fm_planner_core.params import ParamSpec
 from fm_planner_ros.node import FmpNode, run_node
+from fm_planner_ros.lockstep import PATH_SEEN_TOPIC
 from fm_planner_ros.params import NodeParameters
 from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
@@ -305,6 +309,7 @@ class ExecutorNode(FmpNode):
         self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, reliable,
                                  callback_group=self._obstacle_group)
         self._seen_pub = self.create_publisher(Header, 'executor/obstacles_seen', reliable)
+        self._path_seen_pub = self.create_publisher(Header, PATH_SEEN_TOPIC, reliable)
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, reliable,
                                  callback_group=self._io_group)
         self._mocap = Downsampler(p['mocap_forward_rate_hz'])
@@ -554,7 +559,12 @@ class ExecutorNode(FmpNode):
                         out.state, self.controller.in_control,
                         out.setpoint is not None or bool(out.commands),
                         self._goal is not None):
-                    tick[1] += (self._idle_ticks - 1) * tick[0]
+                    # On the grid of idle periods (sim time 0, 0.5 s, ...), not a
+                    # period after whenever this node happened to start: the ticks,
+                    # and so the poses it publishes, fall at the same sim times
+                    # however late it started.
+                    idle = self._idle_ticks * tick[0]
+                    tick[1] = -(-tick[1] // idle) * idle
                 self.link.send_lockstep_ack(tick[1] * 1e-9)
         for level, text in out.logs:
             self._link_log(level, text)
@@ -628,6 +638,12 @@ class ExecutorNode(FmpNode):
             self.setpoint_pub.publish(m)
 
     def _on_path(self, msg: Path) -> None:
+        try:
+            self._take_path(msg)
+        finally:
+            self._path_seen_pub.publish(Header(stamp=msg.header.stamp))
+
+    def _take_path(self, msg: Path) -> None:
         pts = [(p.pose.position.x, p.pose.position.y, p.pose.position.z) for p in msg.poses]
         frame = msg.header.frame_id or (msg.poses[0].header.frame_id if msg.poses else '')
         # Per-pose frames must agree with the path's.

@@ -28,7 +28,9 @@ Topics (relative names):
         ``obstacles`` message once the planner has dealt with it: at once when the set
         was no news, else when the worker has assessed it (and replanned if it had to;
         a later message's stamp answers for earlier ones). A lockstep simulator with the
-        camera holds its clock until the planner has seen a frame's obstacles.
+        camera holds its clock until the planner has seen a frame's obstacles. Its
+        ``frame_id`` is the stamp of the newest path published
+        (:func:`fm_planner_ros.lockstep.path_mark`).
     pub ``plan_report`` (fm_planner_msgs/PlanReport, transient-local, reliable, depth
         10): who did what, with every ``planned_path`` (planner, fallback, decoding, raw
         validity of the backend's own answer, repairs, model id and weights sha256).
@@ -55,6 +57,7 @@ from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_
                                         path_to_msg, pose_to_point, report_to_msg)
 from fm_planner_ros.node import (FmpNode, events_executor_from_env, forward_python_logging,
                                  run_node)
+from fm_planner_ros.lockstep import path_mark, stamp_ns
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path
@@ -98,7 +101,7 @@ class PlannerServer(FmpNode):
             # Replanning intervals in sim time when the simulation runs faster than life.
             clock=self._sim_now if sim_time else time.monotonic,
             busy=lambda b: self.busy_pub.publish(Bool(data=bool(b))),
-            obstacles_seen=lambda stamp: self.seen_pub.publish(Header(stamp=stamp)))
+            obstacles_seen=self._ack_obstacles)
         self.busy_pub.publish(Bool(data=False))
         # Load models before any subscription exists: a goal that arrives while torch
         # is still importing would otherwise wait unseen.
@@ -142,6 +145,8 @@ class PlannerServer(FmpNode):
             f'{c.timeout:.1f} s, frame {c.frame_id!r}')
 
     def _make_outputs(self) -> None:
+        #: Stamp [ns] of the newest path published on these outputs (None: none yet).
+        self._path_ns: int | None = None
         self.path_pub = self.create_publisher(Path, 'planned_path', LATCHED)
         self.report_pub = self.create_publisher(PlanReport, 'plan_report', REPORTS)
 
@@ -167,7 +172,16 @@ class PlannerServer(FmpNode):
                           self.get_clock().now().to_msg())
         with self._pub_lock:
             self.path_pub.publish(msg)
+            self._path_ns = stamp_ns(msg.header.stamp)
         return msg
+
+    def _ack_obstacles(self, stamp) -> None:
+        """``planner/obstacles_seen``: the set stamped ``stamp`` is dealt with, and (its
+        mark) the stamp of the newest path published, which a lockstep simulator then
+        waits for the executor to take even if the path has not reached it yet."""
+        with self._pub_lock:
+            mark = path_mark(self._path_ns)
+        self.seen_pub.publish(Header(stamp=stamp, frame_id=mark))
 
     def _publish_report(self, report, trigger: str) -> PlanReport:
         msg = report_to_msg(report, trigger, self.core.config.frame_id,
@@ -182,7 +196,7 @@ class PlannerServer(FmpNode):
             boxes = obstacles_from_msg(msg, self.core.config.frame_id)
         except ConversionError as exc:
             self.get_logger().error(f'obstacles ignored: {exc}')
-            self.seen_pub.publish(Header(stamp=msg.header.stamp))    # dealt with: ignored
+            self._ack_obstacles(msg.header.stamp)    # dealt with: ignored
             return
         self.core.on_obstacles(boxes, msg.header.stamp)
 

@@ -332,6 +332,45 @@ def test_replanning_on_goal_and_new_obstacles(processes, rclpy_context):
         cl.close()
 
 
+def test_obstacle_acks_name_the_newest_path_for_a_lockstep_simulator(processes,
+                                                                    rclpy_context):
+    """``planner/obstacles_seen``: every obstacle set is acked once dealt with, and the
+    ack's mark names the stamp of the newest path published, so a lockstep simulator
+    waits for the executor to take a replan even before the path has reached the
+    simulator's own subscription."""
+    from builtin_interfaces.msg import Time
+    from std_msgs.msg import Header
+    from fm_planner_ros.lockstep import parse_path_mark, stamp_ns
+    proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
+        processes, rclpy_context, 'replan_min_interval:=0.0', 'default_planner:=visibility')
+    acks = []
+    sub = cl.node.create_subscription(Header, 'planner/obstacles_seen', acks.append,
+                                      RELIABLE)
+    try:
+        assert cl.spin_until(lambda: sub.get_publisher_count() > 0, 30.0)
+        start, goal = (0.0, 6.0, 0.5), (0.0, -7.0, 0.5)
+        first = [Box((0.0, -1.5, 0.5), id='o1')]
+        # Stamped as a camera's frames are (an ack answers for its stamp and earlier).
+        obs_pub.publish(obstacles_to_msg(first, stamp=Time(sec=1)))
+        cl.node.create_timer(0.1, lambda: pose_pub.publish(point_to_pose(start, 'map')))
+        assert cl.spin_until(lambda: len(acks) >= 1, 10.0), processes.log(proc)
+        assert acks[-1].frame_id == ''                  # no path published yet
+        goal_pub.publish(point_to_pose(goal, 'map'))
+        assert cl.spin_until(lambda: len(paths) >= 1, 15.0), processes.log(proc)
+        p1 = path_from_msg(paths[-1])
+        blocked_at = next(p for p in p1 if p[1] < -3.0)
+        blocked = first + [Box((blocked_at[0], blocked_at[1], 0.5), id='new')]
+        n = len(acks)
+        obs_pub.publish(obstacles_to_msg(blocked, stamp=Time(sec=2)))
+        assert cl.spin_until(lambda: len(acks) > n and len(paths) >= 2, 10.0), \
+            processes.log(proc)
+        # The ack of the set that made the replan names the replan's path.
+        assert parse_path_mark(acks[-1].frame_id) == stamp_ns(paths[-1].header.stamp)
+        assert stamp_ns(paths[-1].header.stamp) > 0
+    finally:
+        cl.close()
+
+
 def test_replanning_with_late_obstacles(processes, rclpy_context):
     """Detection jitter does not trigger replans; a vehicle already inside the margin of a
     late-seen obstacle backs out to full clearance first (escape), or, with escapes off,

@@ -133,6 +133,7 @@ class CameraNode(FmpNode):
         self._pose = None  # (stamp msg or None, position, quaternion)
         self._rendered_stamp = None
         self._pose_seq = self._rendered_seq = 0   # render_on_pose: poses received, rendered
+        self._last_frame = None     # (Frame, boxes) of _rendered_stamp
         if g['scenario']:
             sc = load_scenario(g['scenario'])
             self._set_world(sc.obstacles, sc.bounds)
@@ -187,6 +188,7 @@ class CameraNode(FmpNode):
     def _set_world(self, boxes, bounds=None) -> None:
         with self._lock:
             self.cam.set_obstacles(boxes)
+            self._last_frame = None     # another world: a resent stamp renders it
             if bounds is not None and self.wall_margin >= 0.0:
                 self.cam.room = room_from_bounds(bounds, self.wall_margin)
 
@@ -220,15 +222,24 @@ class CameraNode(FmpNode):
             if pose is None:
                 return
             stamp, pos, quat = pose
-            if stamp is not None and stamp == self._rendered_stamp and not again:
+            same = stamp is not None and stamp == self._rendered_stamp
+            if same and not again:
                 return  # no new pose since the last frame (paused sim): nothing new to see
-            self._rendered_stamp = stamp
             self._rendered_seq = self._pose_seq
             # Colour only for a reader: the depth backend reads depth and camera_info
             # alone, and a 640x480 colour image is 0.9 MB to render, send and receive.
-            frame = self.cam.render(pos, quat,
-                                    color=self.pub_color.get_subscription_count() > 0)
-            boxes = self.cam.obstacles
+            color = self.pub_color.get_subscription_count() > 0
+            cached = self._last_frame
+            if same and cached is not None and (cached[0].color is not None or not color):
+                # The same stamp again (a lockstep simulator resends a frame's pose when
+                # no ack came): the same images, not a new render, whose noise draws
+                # would change every later frame by how often the pose was resent.
+                frame, boxes = cached
+            else:
+                self._rendered_stamp = stamp
+                frame = self.cam.render(pos, quat, color=color)
+                boxes = self.cam.obstacles
+                self._last_frame = (frame, boxes)
         if stamp is None:
             stamp = self.get_clock().now().to_msg()
         self._publish(frame, stamp, boxes)

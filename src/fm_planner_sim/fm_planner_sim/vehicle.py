@@ -301,15 +301,19 @@ def pose_msg(position_enu, quat_enu, frame: str, stamp):
     return msg
 
 
-#: Lockstep: the most wall time [s] the simulator runs at real time waiting for the
-#: executor to take a planned path (then the speed cap again: a path it refuses must
-#: not hold the flight at real time).
-PATH_TAKE_WALL_S = 2.0
+#: Lockstep: the most wall time [s] the clock stands still for one hand-over (a goal on
+#: its way to the simulator, to the planner's answer, a path to the executor's ack):
+#: then it goes on without it (logged, counted as a wait given up).
+HANDOVER_WALL_S = 5.0
+#: Lockstep: the most wall time [s] the clock runs at real time for a goal's plan
+#: (:meth:`RosBridge.plan_awaited`); then the speed cap again.
+PLAN_AWAIT_WALL_S = 2.0
 
 
 #: Lockstep camera: the nodes whose ``<name>/obstacles_seen`` acks the simulator waits for
-#: after a frame whose obstacles the detector published.
-OBSTACLE_CONSUMERS = ('planner', 'executor')
+#: after a frame whose obstacles the detector published (``mission``: the runner, which
+#: sends the goal on the obstacle set of a frame).
+OBSTACLE_CONSUMERS = ('planner', 'executor', 'mission')
 #: Lockstep camera: a frame's pose goes again after this much wall time [s] without the
 #: detector's ack (a frame takes tens of ms to render and handle, a few 100 ms loaded).
 FRAME_RESEND_WALL_S = 1.0
@@ -365,22 +369,28 @@ class RosBridge:
         self._clock_readers_checked, self._clock_has_readers = -math.inf, False
         #: Lockstep: whether a goal was sent (until then the sim runs at real time).
         self.goal_seen = False
-        #: Lockstep: when [wall s, monotonic] the latest goal came (None: none yet), and
-        #: the latest planned path, empty ("no path") or not (None: none yet).
+        #: Lockstep hand-overs (:meth:`handover_awaited`): goals received and goals the
+        #: runner said it sent (its GOAL_MARK acks); when [wall s, monotonic] the latest
+        #: goal came and the latest planned path, empty ("no path") or not (None: none
+        #: yet); the newest path stamp [ns] known (its own subscription or the planner's
+        #: path mark) and the newest the executor acked (-1: none).
+        self.goals, self.goals_announced = 0, 0
         self.goal_at: float | None = None
         self.answered_at: float | None = None
-        #: Lockstep: when [wall s, monotonic] the latest planned path (not empty) came
-        #: (None: none, or the latest was empty): see run_lockstep.
-        self.path_at: float | None = None
+        self.path_ns, self.path_acked_ns = -1, -1
         self.lockstep = bool(sim.cfg['sim']['lockstep'])
         if self.lockstep:
-            from std_msgs.msg import Bool
+            from std_msgs.msg import Bool, Header
+            from fm_planner_ros.lockstep import PATH_SEEN_TOPIC
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
             self.node.create_subscription(
                 PoseStamped, 'goal_pose', self._on_goal,
                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
             from nav_msgs.msg import Path
             self.node.create_subscription(Path, 'planned_path', self._on_path, latched)
+            self.node.create_subscription(
+                Header, PATH_SEEN_TOPIC, self._on_path_seen,
+                QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         #: Lockstep camera (``sim.lockstep_camera_rate_hz`` > 0): frame period [ns, sim],
         #: when the next frame is due [ns], the stamp of the frame out and not yet
         #: handled by the detector (None: none), the newest frame it handled [ns] and how
@@ -411,6 +421,8 @@ class RosBridge:
                 self.node.create_subscription(
                     Header, f'{who}/obstacles_seen',
                     lambda m, who=who: self._on_obstacles_seen(who, m), acks)
+        if self.lockstep:
+            # The acks (and goals, paths) wake run_lockstep's wait at once.
             self._wake_r, self._wake_w = socket.socketpair()
             self._wake_r.setblocking(False)
             self._wake_w.setblocking(False)
@@ -437,15 +449,25 @@ class RosBridge:
         self.planner_busy = bool(msg.data)
 
     def _on_goal(self, _msg) -> None:
-        self.goal_seen = True
         self.goal_at = time.monotonic()
+        self.goals += 1
+        self.goal_seen = True
+        self._wake()
 
     def _on_path(self, msg) -> None:
+        from fm_planner_ros.lockstep import stamp_ns
+        self.path_ns = max(self.path_ns, stamp_ns(msg.header.stamp))
         self.answered_at = time.monotonic()
-        self.path_at = self.answered_at if msg.poses else None
+        self._wake()
+
+    def _on_path_seen(self, msg) -> None:
+        from fm_planner_ros.lockstep import stamp_ns
+        self.path_acked_ns = max(self.path_acked_ns, stamp_ns(msg.stamp))
+        self._wake()
 
     def _on_frame_done(self, msg) -> None:
-        ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
+        from fm_planner_ros.lockstep import stamp_ns
+        ns = stamp_ns(msg.stamp)
         if msg.frame_id:
             self.obstacles_out_ns = max(self.obstacles_out_ns, ns)
         self.frame_done_ns = max(self.frame_done_ns, ns)
@@ -453,11 +475,20 @@ class RosBridge:
         self._wake()
 
     def _on_obstacles_seen(self, who: str, msg) -> None:
-        ns = msg.stamp.sec * 1_000_000_000 + msg.stamp.nanosec
-        self.seen_ns[who] = max(self.seen_ns.get(who, -1), ns)
+        from fm_planner_ros.lockstep import GOAL_MARK, parse_path_mark, stamp_ns
+        # The marks first: the frame counts as dealt with only once what the ack says
+        # is on its way (a goal, a path) is waited for.
+        if msg.frame_id == GOAL_MARK:
+            self.goals_announced += 1
+        path = parse_path_mark(msg.frame_id)
+        if path is not None:
+            self.path_ns = max(self.path_ns, path)
+        self.seen_ns[who] = max(self.seen_ns.get(who, -1), stamp_ns(msg.stamp))
         self._wake()
 
     def _wake(self) -> None:
+        if self.wake_fd is None:
+            return
         try:
             self._wake_w.send(b'.')
         except (BlockingIOError, OSError):
@@ -510,22 +541,44 @@ class RosBridge:
                 and wall_now - self._frame_published_wall > FRAME_RESEND_WALL_S):
             self._publish_camera_pose()
 
-    def path_not_taken(self, wall_now: float) -> bool:
-        """Lockstep: a planned path is out and the vehicle has not taken it yet (no
-        setpoint accepted), for at most :data:`PATH_TAKE_WALL_S` [s] of wall time."""
-        return (self.path_at is not None and not self.sim.model.setpoints_accepted
-                and wall_now - self.path_at < PATH_TAKE_WALL_S)
+    def handover_awaited(self):
+        """Lockstep: what the clock stands still for until it is handed over (None:
+        nothing), as a key that names it:
+
+        * ``('goal', n)``: the runner said it sent its n-th goal (on a frame's obstacle
+          set), and it has not reached this node yet;
+        * ``('answer', t)``: the goal that came at ``t`` [wall s] has no planned path
+          (empty or not) after it yet, before the vehicle takes setpoints, in a mission
+          whose runner sends its goal on a frame (then the planner has long had the pose
+          and the obstacles; otherwise it may still wait for them, and they come with
+          sim time: :meth:`plan_awaited` runs the clock at real time instead);
+        * ``('path', ns)``: a path stamped ``ns`` (this node's own copy, or the planner's
+          mark on an ack) that the executor has not acked yet.
+
+        So a goal, its plan and the take-over of the path cost the same sim time however
+        long DDS takes to deliver them (before, the clock ran at real time meanwhile:
+        0.1-0.8 s of sim time, more under load, by which the take-off and so a camera
+        mission's ACT moved)."""
+        if self.goals_announced > self.goals:
+            return ('goal', self.goals_announced)
+        if self.goals_announced and self._unanswered():
+            return ('answer', self.goal_at)
+        if self.path_ns > self.path_acked_ns:
+            return ('path', self.path_ns)
+        return None
+
+    def _unanswered(self) -> bool:
+        return (self.goal_at is not None and not self.sim.model.setpoints_accepted
+                and (self.answered_at is None or self.answered_at < self.goal_at))
 
     def plan_awaited(self, wall_now: float) -> bool:
-        """Lockstep: a goal is out and no answer (a path, or an empty one) has come for
-        it yet (nor has the vehicle taken setpoints), for at most
-        :data:`PATH_TAKE_WALL_S` [s] of wall time since the goal: the planner holds the
-        clock only once it is busy, and before that it may still be waiting for the
-        vehicle's pose or the obstacles (DDS discovery)."""
-        return (self.goal_at is not None
-                and (self.answered_at is None or self.answered_at < self.goal_at)
-                and not self.sim.model.setpoints_accepted
-                and wall_now - self.goal_at < PATH_TAKE_WALL_S)
+        """Lockstep, a goal the runner did not send on a frame: it has no answer (a path,
+        or an empty one) yet, nor has the vehicle taken setpoints, for at most
+        :data:`PLAN_AWAIT_WALL_S` [s] of wall time since the goal. The clock runs at real
+        time meanwhile: the planner holds it only once it is busy, and before that it
+        may still be waiting for the vehicle's pose or the obstacles (DDS discovery),
+        which come with sim time."""
+        return self._unanswered() and wall_now - self.goal_at < PLAN_AWAIT_WALL_S
 
     def _stamp(self):
         from builtin_interfaces.msg import Time
@@ -759,8 +812,9 @@ class Lockstep:
     """When the simulator may take its next step (see the module docstring).
 
     Pure bookkeeping, no sockets: ``sim.server.lockstep_due_ms`` (the executor's acks),
-    ``planner_busy()`` and ``frame_awaited()`` (the stamp of a camera frame the detector
-    has not handled yet, or None) say what the nodes need; :meth:`wait_reason` says
+    ``planner_busy()``, ``frame_awaited()`` (the stamp of a camera frame the detector
+    has not handled yet, or None) and ``handover_awaited()`` (a goal or path on its way,
+    or None: :meth:`RosBridge.handover_awaited`) say what the nodes need; :meth:`wait_reason` says
     whether the next step must wait, and for whom. A node silent for longer than its
     timeout [s, wall] is logged and not waited for until it acks again: a dead process
     must not freeze the simulation (the mission notices the dead process itself). The
@@ -773,16 +827,20 @@ class Lockstep:
                  executor_timeout: float, planner_timeout: float,
                  log: Callable[[str], None],
                  frame_awaited: Callable[[], Optional[int]] = lambda: None,
-                 frame_acks: Callable[[], int] = lambda: 0, camera_timeout: float = 5.0):
+                 frame_acks: Callable[[], int] = lambda: 0, camera_timeout: float = 5.0,
+                 handover_awaited: Callable[[], Optional[tuple]] = lambda: None,
+                 handover_timeout: float = HANDOVER_WALL_S):
         self.sim = sim
         self.planner_busy = planner_busy
         self.frame_awaited = frame_awaited
         self.frame_acks = frame_acks
+        self.handover_awaited = handover_awaited
         self.timeout = {'executor': float(executor_timeout),
-                        'planner': float(planner_timeout), 'camera': float(camera_timeout)}
+                        'planner': float(planner_timeout), 'camera': float(camera_timeout),
+                        'handover': float(handover_timeout)}
         self.log = log
         # wall time spent waiting [s]
-        self.waits = {'executor': 0.0, 'planner': 0.0, 'camera': 0.0}
+        self.waits = {'executor': 0.0, 'planner': 0.0, 'camera': 0.0, 'handover': 0.0}
         self.released = 0                                 # waits given up
         self._camera_released_at: Optional[int] = None    # frame_acks() when given up
         # who -> (what it is waited for: the busy episode or the due tick, since [wall s])
@@ -811,6 +869,9 @@ class Lockstep:
         else:
             self._waiting.pop('planner', None)
             self._given_up.pop('planner', None)
+        handover = self.handover_awaited()
+        if handover is not None and self._wait('handover', handover, wall_now):
+            return 'handover'
         due = self.sim.server.lockstep_due_ms
         if due is not None and self.sim.t_ns >= due * 1_000_000:
             if self._wait('executor', due, wall_now):
@@ -840,7 +901,8 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                   cfg['lockstep_timeout_s'], cfg['lockstep_planner_timeout_s'], sim.log,
                   ros.frame_awaited if camera else (lambda: None),
                   (lambda: ros.frame_acks) if camera else (lambda: 0),
-                  cfg['lockstep_camera_timeout_s'])
+                  cfg['lockstep_camera_timeout_s'],
+                  ros.handover_awaited if ros is not None else (lambda: None))
     dt, max_lag = sim.dt, float(cfg['max_lag_s'])
     fd = sim.link.fileno()
     # Real time until the executor's first ack (nodes still starting must not see
@@ -857,15 +919,19 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
         sim.receive(now)
         who = ls.wait_reason(now)
         if who:
-            if ros is not None and who != 'camera':      # the time the executor waits for
+            # The time the executor waits for; not while a hand-over is due: the
+            # executor must take the path before its next tick, not in whichever tick
+            # DDS delivers it.
+            if ros is not None and who not in ('camera', 'handover'):
                 ros.publish_clock_while_waiting(now)
             t0 = time.monotonic()
             try:
                 # The executor's ack arrives on the link (select wakes for it at once),
-                # the detector's through the wake-up socket; the planner's busy flag
-                # comes from a ROS thread: poll for that one.
-                if who == 'camera':
-                    ros.republish_frame_while_waiting(now)
+                # the detector's, goals and paths through the wake-up socket; the
+                # planner's busy flag comes from a ROS thread: poll for that one.
+                if who in ('camera', 'handover'):
+                    if who == 'camera':
+                        ros.republish_frame_while_waiting(now)
                     if select.select([fd, ros.wake_fd], [], [], 0.05)[0]:
                         ros.drain_wake()
                 else:
@@ -874,18 +940,15 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                 pass
             ls.waits[who] += time.monotonic() - t0
             continue
-        # And at real time from a planned path until the executor takes it: DDS brings
-        # the (latched) path to a just-started executor 0.1-0.6 s of wall time after it
-        # was published; at the speed cap that was 5-30 s of sim time, and the executor
-        # refused it as STALE (older than max_path_age) or the runner, seeing no take-off,
-        # sent the goal again (3 of 71 missions). Likewise from a goal until its path:
-        # a planner that had not yet heard the vehicle's pose planned only when it came,
-        # and at the speed cap the runner had meanwhile sent the goal again (5 s of sim
-        # time later): a second plan (1 of 8 missions once the nodes started faster).
-        want = speed_cap if (sim.server.lockstep_due_ms is not None and (
+        # From a goal on, the speed cap (but for a goal's plan, see plan_awaited): the
+        # hand-overs (goal, plan, path: see RosBridge.handover_awaited) hold the clock
+        # instead. At real time (as until 2026-12-25) a path took 0.1-0.6 s of wall time
+        # to reach a just-started executor, and that much sim time went by before the
+        # take-off: more under load, and a camera mission's ACT moved with it.
+        fast = sim.server.lockstep_due_ms is not None and (
             ros is None or sim.model.setpoints_accepted or not sim.model.position_valid
-            or (ros.goal_seen and not ros.path_not_taken(now)
-                and not ros.plan_awaited(now)))) else 1.0
+            or ((ros.goal_seen or ros.goals_announced) and not ros.plan_awaited(now)))
+        want = speed_cap if fast else 1.0
         if want != k:
             k, wall0 = want, now - sim.t / want
         wall0, target, _ = _pace(sim, now, wall0, k, max_lag)   # no burst after a wait
@@ -912,12 +975,15 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
                     ros.publish_camera_frame()
                     break
             if (sim.t_ns >= due_ns or sim.t + dt > target + 1e-12
-                    or (ros is not None and ros.planner_busy) or stop()):
+                    or (ros is not None and (ros.planner_busy
+                                             or ros.handover_awaited() is not None))
+                    or stop()):
                 break
     cam = (f', {ls.waits["camera"]:.1f} s for the camera ({ros.frame_acks} frames '
            f'handled)' if camera else '')
-    sim.log(f'lockstep: waited {ls.waits["executor"]:.1f} s for the executor and '
-            f'{ls.waits["planner"]:.1f} s for the planner{cam} (wall); '
+    sim.log(f'lockstep: waited {ls.waits["executor"]:.1f} s for the executor, '
+            f'{ls.waits["planner"]:.1f} s for the planner{cam} and '
+            f'{ls.waits["handover"]:.1f} s for goals and paths on their way (wall); '
             f'{ls.released} wait(s) given up')
     return {'waits_s': {k: round(v, 3) for k, v in ls.waits.items()},
             'released': ls.released, 'camera_frames': ros.frame_acks if camera else 0}

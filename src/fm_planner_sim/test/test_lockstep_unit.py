@@ -71,43 +71,88 @@ def test_the_clock_stands_still_while_the_planner_is_busy():
     assert 'planner' in logs[-1]
 
 
-def test_a_planned_path_holds_the_clock_at_real_time_until_the_vehicle_takes_it():
-    """Lockstep: from a planned path (not empty) until the first setpoint is accepted,
-    for at most PATH_TAKE_WALL_S of wall time, the simulator runs at real time (the
-    path's way to a just-started executor takes wall time; at the speed cap it aged
-    past max_path_age)."""
-    from types import SimpleNamespace
-    from fm_planner_sim.vehicle import PATH_TAKE_WALL_S, RosBridge
+def _handover_bridge():
+    """A RosBridge's lockstep hand-over state without ROS (see RosBridge.handover_awaited)."""
+    from fm_planner_sim.vehicle import RosBridge
     model = SimpleNamespace(setpoints_accepted=0)
-    ros = SimpleNamespace(path_at=None, sim=SimpleNamespace(model=model))
-    waiting = lambda now: RosBridge.path_not_taken(ros, now)   # noqa: E731
-    assert not waiting(10.0)                       # no path (or an empty one)
-    ros.path_at = 10.0
-    assert waiting(10.5)
-    assert not waiting(10.0 + PATH_TAKE_WALL_S)    # refused or lost: the cap again
+    ros = SimpleNamespace(goals=0, goals_announced=0, goal_at=None, answered_at=None,
+                          path_ns=-1, path_acked_ns=-1, sim=SimpleNamespace(model=model))
+    ros._unanswered = lambda: RosBridge._unanswered(ros)
+    return ros, model, (lambda: RosBridge.handover_awaited(ros))
+
+
+def test_a_goal_its_plan_and_its_path_each_hold_the_clock_until_handed_over():
+    """Lockstep: the clock stands still from the runner's word that it sent a goal until
+    the goal is here, from the goal until the planner's answer, and from a path until
+    the executor acked it: the take-off costs the same sim time however slow DDS is."""
+    ros, model, awaited = _handover_bridge()
+    assert awaited() is None                        # nothing on its way: the idle rules
+    ros.goals_announced = 1                         # the runner's GOAL_MARK ack came first
+    assert awaited() == ('goal', 1)
+    ros.goals, ros.goal_at = 1, 10.0                # the goal is here: its plan is due
+    assert awaited() == ('answer', 10.0)
+    ros.answered_at, ros.path_ns = 10.2, 5_000_000_000   # the path, not yet taken
+    assert awaited() == ('path', 5_000_000_000)
+    ros.path_acked_ns = 5_000_000_000               # the executor has it
+    assert awaited() is None
+    # A resent goal (no mark) waits for its own answer, but not once the vehicle flies.
+    ros.goals, ros.goal_at = 2, 11.0
+    assert awaited() == ('answer', 11.0)
     model.setpoints_accepted = 3
-    assert not waiting(10.5)                       # taken: flying
+    assert awaited() is None
 
 
-def test_a_goal_holds_the_clock_at_real_time_until_its_path_comes():
-    """Lockstep: from a goal until a path comes (or the vehicle takes setpoints), for at
-    most PATH_TAKE_WALL_S of wall time, the simulator runs at real time: a planner still
-    waiting for the vehicle's pose is not busy yet, and at the speed cap the runner sent
-    the goal again before the first plan (two plans for one goal)."""
-    from fm_planner_sim.vehicle import PATH_TAKE_WALL_S, RosBridge
-    model = SimpleNamespace(setpoints_accepted=0)
-    ros = SimpleNamespace(goal_at=None, answered_at=None, sim=SimpleNamespace(model=model))
-    awaited = lambda now: RosBridge.plan_awaited(ros, now)   # noqa: E731
-    assert not awaited(10.0)                        # no goal yet: the idle rules apply
-    ros.goal_at = 10.0
-    assert awaited(10.5)
-    assert not awaited(10.0 + PATH_TAKE_WALL_S)     # no answer: the cap again
+def test_a_replan_announced_by_the_planner_holds_until_the_executor_acks_it():
+    """Mid-flight the planner's ack marks the path it published: the clock waits for the
+    executor even when that path has not reached the simulator's own subscription."""
+    from fm_planner_ros.lockstep import parse_path_mark, path_mark
+    ros, model, awaited = _handover_bridge()
+    model.setpoints_accepted = 40
+    ros.path_ns = ros.path_acked_ns = 5_000_000_000
+    assert awaited() is None
+    ros.path_ns = max(ros.path_ns, parse_path_mark(path_mark(7_250_000_000)))
+    assert awaited() == ('path', 7_250_000_000)
+    ros.path_acked_ns = 7_250_000_000
+    assert awaited() is None
+    assert parse_path_mark('') is None and parse_path_mark('path x') is None
+    assert path_mark(None) == ''
+
+
+def test_a_goal_not_sent_on_a_frame_runs_the_clock_at_real_time_until_its_plan():
+    """Lockstep without the runner's mark (ground truth): from a goal until a path
+    comes (or the vehicle takes setpoints), for at most PLAN_AWAIT_WALL_S of wall time,
+    the clock runs at real time instead of standing still: a planner still waiting for
+    the vehicle's pose (which comes with sim time) is not busy yet."""
+    from fm_planner_sim.vehicle import PLAN_AWAIT_WALL_S, RosBridge
+    ros, model, awaited = _handover_bridge()
+    real_time = lambda now: RosBridge.plan_awaited(ros, now)   # noqa: E731
+    assert not real_time(10.0)                      # no goal yet: the idle rules apply
+    ros.goals, ros.goal_at = 1, 10.0
+    assert awaited() is None and real_time(10.5)    # no hold: real time
+    assert not real_time(10.0 + PLAN_AWAIT_WALL_S)  # no answer: the cap again
     ros.answered_at = 10.6
-    assert not awaited(10.7)     # answered (a path, or "no path": its retries hold busy)
+    assert not real_time(10.7)
     ros.goal_at = 11.0
-    assert awaited(11.1)                            # a new goal waits for its own answer
-    ros.answered_at, model.setpoints_accepted = 11.2, 3
-    assert not awaited(11.3)                        # flying
+    assert real_time(11.1)                          # a new goal waits for its own answer
+    model.setpoints_accepted = 3
+    assert not real_time(11.3)                      # flying
+
+
+def test_a_handover_nobody_completes_is_given_up_after_its_timeout():
+    sim = FakeSim()
+    logs = []
+    pending = {'key': ('path', 7)}
+    ls = Lockstep(sim, lambda: False, executor_timeout=5.0, planner_timeout=20.0,
+                  log=logs.append, handover_awaited=lambda: pending['key'],
+                  handover_timeout=5.0)
+    assert ls.wait_reason(0.0) == 'handover'
+    assert ls.wait_reason(4.9) == 'handover'
+    assert ls.wait_reason(5.1) == ''                # given up, logged, counted
+    assert ls.released == 1 and 'handover' in logs[-1]
+    pending['key'] = ('path', 8)                    # the next one is waited for again
+    assert ls.wait_reason(6.0) == 'handover'
+    pending['key'] = None
+    assert ls.wait_reason(6.1) == ''
 
 
 def make_camera(timeout=5.0):
@@ -154,3 +199,4 @@ def test_the_executor_tick_is_waited_for_before_the_camera():
     assert ls.wait_reason(0.0) == 'executor'
     sim.server.lockstep_due_ms = 100
     assert ls.wait_reason(0.0) == 'camera'
+
