@@ -27,14 +27,15 @@ pytestmark = [pytest.mark.e2e]
 
 ACT_TOLERANCE = 0.25     # [s, sim time]
 PATH_TOLERANCE = 0.15    # [m]
-#: With the camera one wall-clock dependence is left, at the start: which frame the
-#: detector first places (the first executor pose it has; the executor connects on the
-#: simulator's heartbeats, in sim time, after however long it took to start) and so the
-#: obstacle boxes it has refined by the goal. The goal itself goes out on the frame that
+#: With the camera two wall-clock dependences are left (src/fm_planner_sim/README.md,
+#: "Lockstep"): which frame the detector first places (the first executor pose it has,
+#: after however long the executor took to start and connect) and, at a frame time that
+#: is also an executor tick, whether that tick's pose reached the detector first; so the
+#: obstacle boxes differ by centimetres. The goal itself goes out on the frame that
 #: settles the set and its plan and path are handed over with the clock standing
 #: (2026-12-25). Measured: this test's T2 flew ACT 19.344, 19.628, 19.644 or 19.928 s in
-#: 10 flights idle or loaded (a few cm of box moving the A* path by a cell); before the
-#: hand-overs 19.3-20.2 s (CI: 0.83 s between a pair).
+#: 16 flights idle or loaded (a few cm of box moving the A* path by a cell; the last six
+#: 19.628-19.928 s); before the hand-overs 19.3-20.2 s (CI: 0.83 s between a pair).
 CAMERA_ACT_TOLERANCE = 1.0    # [s, sim time]
 CAMERA_PATH_TOLERANCE = 0.3   # [m]
 

@@ -178,7 +178,8 @@ class RGBDCamera:
         room: walls, floor and ceiling (interior of this box); None renders only an
             infinite floor at z = 0 (rays that miss everything have no depth).
         intrinsics, mount, imperfections: see the classes.
-        seed: seed of the noise generator (same seed, same noise sequence).
+        seed: seed of the noise generator (same seed, same noise sequence; a render given
+            a ``stamp_ns`` draws from a generator seeded with the seed and that stamp).
 
     One render at a time per camera: it reuses scratch arrays (and its noise generator)
     from frame to frame. The arrays of a returned Frame are its own.
@@ -191,7 +192,11 @@ class RGBDCamera:
         self.mount = mount or Mount()
         self.imperfections = imperfections or Imperfections()
         self.room = room
+        self.seed = int(seed)
         self.rng = np.random.default_rng(seed)
+        # The noise pools (pre-drawn normals, see _normal) from a generator of their own:
+        # the same pools whichever frame came first.
+        self._pool_rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(1)[0])
         self._pool = None
         self._ipool, self._ipool_std = None, None
         self._ipool_pos = self._ipool_neg = None
@@ -260,12 +265,18 @@ class RGBDCamera:
                     and v.max() <= k.height - 1 - margin_px)
 
     def render(self, position: Sequence[float], orientation: Sequence[float],
-               color: bool = True) -> Frame:
+               color: bool = True, stamp_ns: int | None = None) -> Frame:
         """Render one frame from the vehicle pose (base_link in map, quaternion w,x,y,z).
 
         ``color`` False: no colour image (``Frame.color`` None), for a reader of depth
         alone. The random draws of the colour's exposure and noise are made all the same,
-        so depth, surfaces and every later frame are those of a render with colour."""
+        so depth, surfaces and every later frame are those of a render with colour.
+        ``stamp_ns`` (the frame's time [ns], >= 0): its noise is a function of the seed
+        and the stamp alone, not of how many frames were rendered before (a lockstep
+        simulator's frames then look the same however many went by while the detector
+        was still starting)."""
+        if stamp_ns is not None:
+            self.rng = np.random.default_rng([self.seed, int(stamp_ns)])
         origin, r_wo = self.camera_pose(position, orientation)
         o = origin.astype(np.float32)
         r = r_wo.astype(np.float32)
@@ -524,7 +535,7 @@ class RGBDCamera:
         its positive and negative parts as uint8 (None if rgb + noise can overflow int16)."""
         n = int(np.prod(shape))
         if self._ipool is None or self._ipool.size < 2 * n or self._ipool_std != std:
-            self._ipool = np.rint(self.rng.standard_normal(2 * n + 1, dtype=np.float32)
+            self._ipool = np.rint(self._pool_rng.standard_normal(2 * n + 1, dtype=np.float32)
                                   * np.float32(std)).astype(np.int16)
             self._ipool_std = std
             if self._ipool.max() <= np.iinfo(np.int16).max - 255:
@@ -581,7 +592,7 @@ class RGBDCamera:
         """
         n = int(np.prod(shape))
         if self._pool is None or self._pool.size < 2 * n:
-            self._pool = self.rng.standard_normal(2 * n + 1, dtype=np.float32)
+            self._pool = self._pool_rng.standard_normal(2 * n + 1, dtype=np.float32)
         off = int(self.rng.integers(0, self._pool.size - n))
         return self._pool[off:off + n].reshape(shape)
 

@@ -237,7 +237,8 @@ class CameraNode(FmpNode):
                 frame, boxes = cached
             else:
                 self._rendered_stamp = stamp
-                frame = self.cam.render(pos, quat, color=color)
+                frame = self.cam.render(pos, quat, color=color, stamp_ns=None if stamp is None
+                                        else stamp.sec * 1_000_000_000 + stamp.nanosec)
                 boxes = self.cam.obstacles
                 self._last_frame = (frame, boxes)
         if stamp is None:

@@ -90,3 +90,22 @@ def test_a_render_without_colour_draws_the_same_noise():
         if b.color is not None:
             assert np.array_equal(a.color, b.color)
     assert np.isnan(a.depth).any()        # the noise is on: the test compares draws
+
+
+def test_a_stamped_frame_has_the_same_noise_however_many_frames_came_before():
+    """``render(stamp_ns=...)``: a frame's noise depends on the seed and its stamp only,
+    so a lockstep camera's frame looks the same whether 0 or 30 frames were rendered
+    before it (while the detector was still starting); another stamp, other noise."""
+    box = Box((0.0, 3.6, 0.5), (1.0, 1.0, 1.0), id='b')
+    cams = [camera.RGBDCamera([box], room=Bounds(-3, 3, -2, 8, 0, 3),
+                              imperfections=camera.Imperfections.realsense(), seed=5)
+            for _ in range(2)]
+    for k in range(30):
+        cams[1].render((0.0, 0.0, 0.5), NORTH, stamp_ns=k * 66_666_667)
+    a = cams[0].render((0.0, 0.0, 0.5), NORTH, stamp_ns=2_000_000_000)
+    b = cams[1].render((0.0, 0.0, 0.5), NORTH, stamp_ns=2_000_000_000)
+    assert np.array_equal(a.depth, b.depth, equal_nan=True)
+    assert np.array_equal(a.color, b.color)
+    c = cams[1].render((0.0, 0.0, 0.5), NORTH, stamp_ns=2_066_666_667)
+    assert not np.array_equal(a.depth, c.depth, equal_nan=True)
+    assert np.isnan(a.depth).any()        # the noise is on: the test compares draws
