@@ -31,6 +31,7 @@ import yaml
 from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
+from fm_planner_ros.lockstep import GOAL_MARK
 from fm_planner_ros.node import EXECUTOR_ENV, QOS_EVENTS_ENV
 from fm_planner_ros.runtime import COARSE_CLOCK_TOPIC, executable, free_udp_port
 from fm_planner_ros.spinner import BackgroundSpinner
@@ -603,9 +604,10 @@ class MissionMonitor:
             except ValueError:
                 continue
         stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        ids = [b.id for b in boxes]
         with self.lock:
             self.obstacle_msgs += 1
-            if self.obstacle_msgs == 1 or [b.id for b in boxes] != [b.id for b in self.detected]:
+            if self.obstacle_msgs == 1 or ids != [b.id for b in self.detected]:
                 self.obstacles_changed_stamp = stamp
             self.obstacles_stamp = max(self.obstacles_stamp, stamp)
             self.detected = boxes
@@ -616,7 +618,6 @@ class MissionMonitor:
         send = gate and self.settled() and self.take_goal()
         if send:
             self.send_goal()
-        from fm_planner_ros.lockstep import GOAL_MARK
         self.seen_pub.publish(self._Header(stamp=msg.header.stamp,
                                            frame_id=GOAL_MARK if send else ''))
 
