@@ -85,6 +85,7 @@ def test_same_mission_same_flight_idle_or_loaded(tmp_path):
         # The path was handed over to the executor with the clock standing (its
         # executor/path_seen ack), not given up after HANDOVER_WALL_S.
         assert r['lockstep_waits']['released'] == 0, r['lockstep_waits']
+        assert r['goal_sent_by'] == 'loop'      # ground truth: no frames to send it on
     # Plots are optional (benchmarks leave them out); the result is the same without.
     assert Path(idle['plot']).is_file() and loaded['plot'] is None
     assert not list((tmp_path / 'loaded').rglob('*.png'))
@@ -113,6 +114,9 @@ def test_a_camera_mission_sees_and_flies_the_same_idle_or_loaded(tmp_path):
         waits = r['lockstep_waits']
         # Every frame and hand-over was waited for: none given up, hundreds handled.
         assert waits['released'] == 0 and waits['camera_frames'] > 100, waits
+        # The goal went out on the frame that settled the obstacle set (its ack marked
+        # so), not on the runner's own clock.
+        assert r['goal_sent_by'] == 'frame', r['goal_sent_by']
     assert abs(idle['ACT'] - loaded['ACT']) <= CAMERA_ACT_TOLERANCE, (idle['ACT'],
                                                                        loaded['ACT'])
     d = polyline_distance(idle['flown'], loaded['flown'])

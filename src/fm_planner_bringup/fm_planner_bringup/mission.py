@@ -485,6 +485,9 @@ class MissionMonitor:
         self.goal_gate = False
         self.goal_on_frames = False
         self.goal_decided = False
+        #: Who sent the first goal: 'frame' (the obstacle callback, on the frame that
+        #: settled the set: a lockstep camera mission) or 'loop' (None: none yet).
+        self.goal_sent_by: str | None = None
         self.goal_sent_at: float | None = None
         #: Goals sent again because the executor stayed IDLE with a path (PATH_NOT_TAKEN_AFTER).
         self.path_resends = 0
@@ -615,7 +618,7 @@ class MissionMonitor:
         # In lockstep the simulator holds its clock at this frame until this ack: the
         # goal goes out on the frame that settles the set, whatever the machine's speed,
         # and the ack's mark tells the simulator to wait for it.
-        send = gate and self.settled() and self.take_goal()
+        send = gate and self.settled() and self.take_goal('frame')
         if send:
             self.send_goal()
         self.seen_pub.publish(self._Header(stamp=msg.header.stamp,
@@ -628,11 +631,13 @@ class MissionMonitor:
             return self.obstacle_msgs > 0 and \
                 self.obstacles_stamp - self.obstacles_changed_stamp >= self.settle
 
-    def take_goal(self) -> bool:
-        """True once: for whoever sends the goal first (the obstacle callback or the
-        main loop)."""
+    def take_goal(self, who: str) -> bool:
+        """True once: for whoever sends the goal first (``who``: 'frame', the obstacle
+        callback, or 'loop', the main loop)."""
         with self.lock:
             first, self.goal_decided = not self.goal_decided, True
+            if first:
+                self.goal_sent_by = who
             return first
 
     def send_goal(self):
@@ -884,7 +889,7 @@ def run_mission(opt: MissionOptions, kept_planner=None, zygote=None) -> dict:
                 # frame that settles the set; here only when none settles it in time.
                 if ready and (now >= look_until or (not monitor.goal_on_frames
                                                     and monitor.settled())) \
-                        and monitor.take_goal():
+                        and monitor.take_goal('loop'):
                     monitor.send_goal()
                 if monitor.goal_decided:
                     last_goal = now
@@ -1001,6 +1006,7 @@ def _summarize(opt, scenario, monitor, outcome, reason, run_dir, codes,
         'reasoning_time': monitor.first_path_latency if monitor else None,
         'plans_received': len(monitor.planned) if monitor else 0,
         'path_resends': monitor.path_resends if monitor else 0,
+        'goal_sent_by': monitor.goal_sent_by if monitor else None,
         'holds': monitor.holds if monitor else 0,
         'stop_distances': stop_distances,
         'plan_reports': list(monitor.plan_reports) if monitor else [],

@@ -20,7 +20,7 @@ Topics (relative names):
         Each message handled is acked on ``executor/obstacles_seen`` (std_msgs/Header,
         the message's stamp, reliable): a lockstep simulator with the camera holds its
         clock until the executor has seen a frame's obstacles.
-    pub ``executor/path_seen`` (std_msgs/Header, reliable): the stamp of every
+    pub ``executor/path_seen`` (std_msgs/Header, reliable, latched): the stamp of every
         ``planned_path`` message handled (taken, refused or ignored): a lockstep
         simulator holds its clock until the executor has the planner's newest path.
     sub ``goal_pose`` (PoseStamped, map, reliable): the goal paths must end at.
@@ -53,7 +53,7 @@ from collections import deque
 
 from fm_planner_core.params import ParamSpec
 from fm_planner_ros.node import FmpNode, run_node
-from fm_planner_ros.lockstep import PATH_SEEN_TOPIC
+from fm_planner_ros.lockstep import PATH_SEEN_TOPIC, path_seen_qos
 from fm_planner_ros.params import NodeParameters
 from fm_planner_ros.runtime import scheduling
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
@@ -309,7 +309,7 @@ class ExecutorNode(FmpNode):
         self.create_subscription(ObstacleArray, 'obstacles', self._on_obstacles, reliable,
                                  callback_group=self._obstacle_group)
         self._seen_pub = self.create_publisher(Header, 'executor/obstacles_seen', reliable)
-        self._path_seen_pub = self.create_publisher(Header, PATH_SEEN_TOPIC, reliable)
+        self._path_seen_pub = self.create_publisher(Header, PATH_SEEN_TOPIC, path_seen_qos())
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, reliable,
                                  callback_group=self._io_group)
         self._mocap = Downsampler(p['mocap_forward_rate_hz'])

@@ -1,4 +1,4 @@
-"""The lockstep handshake between the embedded simulator and the nodes (no rclpy here).
+"""The lockstep handshake between the embedded simulator and the nodes (rclpy imported lazily).
 
 In a lockstep mission (``vehicle --lockstep``) the simulator's clock stands still until
 the nodes that must react to something have reacted, so that what they do, and when in
@@ -18,6 +18,19 @@ from __future__ import annotations
 #: The executor acks every ``planned_path`` message it has handled (taken, refused or
 #: ignored) here, stamped with the path's own stamp.
 PATH_SEEN_TOPIC = 'executor/path_seen'
+
+
+def path_seen_qos():
+    """QoS of :data:`PATH_SEEN_TOPIC`, for its publisher and its subscriber: reliable and
+    latched (depth 1; the acks' stamps only grow). An executor may take the first path
+    before the simulator's subscription has matched its publisher; volatile, that ack
+    was lost and the simulator gave the hand-over up after 5 s (3 of 1,210 ground-truth
+    missions, 2026-12-25)."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    return QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
 #: The obstacle-set acks' ``frame_id`` from the runner when it sent the goal on that set.
 GOAL_MARK = 'goal'
 _PATH_PREFIX = 'path '

@@ -381,7 +381,7 @@ class RosBridge:
         self.lockstep = bool(sim.cfg['sim']['lockstep'])
         if self.lockstep:
             from std_msgs.msg import Bool, Header
-            from fm_planner_ros.lockstep import PATH_SEEN_TOPIC
+            from fm_planner_ros.lockstep import PATH_SEEN_TOPIC, path_seen_qos
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
             self.node.create_subscription(
                 PoseStamped, 'goal_pose', self._on_goal,
@@ -389,8 +389,7 @@ class RosBridge:
             from nav_msgs.msg import Path
             self.node.create_subscription(Path, 'planned_path', self._on_path, latched)
             self.node.create_subscription(
-                Header, PATH_SEEN_TOPIC, self._on_path_seen,
-                QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+                Header, PATH_SEEN_TOPIC, self._on_path_seen, path_seen_qos())
         #: Lockstep camera (``sim.lockstep_camera_rate_hz`` > 0): frame period [ns, sim],
         #: when the next frame is due [ns], the stamp of the frame out and not yet
         #: handled by the detector (None: none), the newest frame it handled [ns] and how
