@@ -19,7 +19,10 @@ and holds the clock until the detector says it has handled the frame stamped wit
 (``obstacles/frame_done``, std_msgs/Header) and, when the detector published obstacles
 for it, until the planner and the executor have dealt with them
 (``planner/obstacles_seen`` once the planner assessed them and replanned if it had to,
-``executor/obstacles_seen``).
+``executor/obstacles_seen``, ``mission/obstacles_seen`` from the runner). Hand-overs hold
+it too (:meth:`RosBridge.handover_awaited`, ``fm_planner_ros.lockstep``): a goal the
+runner said it sent, that goal's plan, and a path until the executor acks it on
+``executor/path_seen``.
 ``--speed-factor`` then caps the speed (sim time / wall time) instead of setting it.
 """
 
