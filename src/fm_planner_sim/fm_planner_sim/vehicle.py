@@ -46,6 +46,9 @@ import yaml
 
 from fm_planner_core.frames import ned_to_enu, enu_to_ned, quat_ned_frd_to_enu_flu
 from fm_planner_core.scenarios import load_scenario
+# No rclpy in it (imported lazily by RosBridge): a --no-ros process stays without it.
+from fm_planner_ros.lockstep import (GOAL_MARK, PATH_SEEN_TOPIC, parse_path_mark,
+                                     path_seen_qos, stamp_ns)
 
 from .dynamics import ControlCommand, DynamicsParams, Quadrotor, VehicleState
 from .ground_truth import GroundTruth, Report
@@ -370,9 +373,8 @@ class RosBridge:
         self.planner_busy = False
         self._clock_published = (-1, 0.0)   # (sim time [ns], wall time [s]) of the last /clock
         self._clock_readers_checked, self._clock_has_readers = -math.inf, False
-        #: Lockstep: whether a goal was sent (until then the sim runs at real time).
-        self.goal_seen = False
-        #: Lockstep hand-overs (:meth:`handover_awaited`): goals received and goals the
+        #: Lockstep hand-overs (:meth:`handover_awaited`): goals received (none yet: the
+        #: sim runs at real time while the vehicle is ready and idle) and goals the
         #: runner said it sent (its GOAL_MARK acks); when [wall s, monotonic] the latest
         #: goal came and the latest planned path, empty ("no path") or not (None: none
         #: yet); the newest path stamp [ns] known (its own subscription or the planner's
@@ -384,7 +386,6 @@ class RosBridge:
         self.lockstep = bool(sim.cfg['sim']['lockstep'])
         if self.lockstep:
             from std_msgs.msg import Bool, Header
-            from fm_planner_ros.lockstep import PATH_SEEN_TOPIC, path_seen_qos
             self.node.create_subscription(Bool, 'planner/busy', self._on_busy, latched)
             self.node.create_subscription(
                 PoseStamped, 'goal_pose', self._on_goal,
@@ -453,22 +454,18 @@ class RosBridge:
     def _on_goal(self, _msg) -> None:
         self.goal_at = time.monotonic()
         self.goals += 1
-        self.goal_seen = True
         self._wake()
 
     def _on_path(self, msg) -> None:
-        from fm_planner_ros.lockstep import stamp_ns
         self.path_ns = max(self.path_ns, stamp_ns(msg.header.stamp))
         self.answered_at = time.monotonic()
         self._wake()
 
     def _on_path_seen(self, msg) -> None:
-        from fm_planner_ros.lockstep import stamp_ns
         self.path_acked_ns = max(self.path_acked_ns, stamp_ns(msg.stamp))
         self._wake()
 
     def _on_frame_done(self, msg) -> None:
-        from fm_planner_ros.lockstep import stamp_ns
         ns = stamp_ns(msg.stamp)
         if msg.frame_id:
             self.obstacles_out_ns = max(self.obstacles_out_ns, ns)
@@ -477,7 +474,6 @@ class RosBridge:
         self._wake()
 
     def _on_obstacles_seen(self, who: str, msg) -> None:
-        from fm_planner_ros.lockstep import GOAL_MARK, parse_path_mark, stamp_ns
         # The marks first: the frame counts as dealt with only once what the ack says
         # is on its way (a goal, a path) is waited for.
         if msg.frame_id == GOAL_MARK:
@@ -949,7 +945,7 @@ def run_lockstep(sim: Simulator, speed_cap: float, stop: Callable[[], bool],
         # take-off: more under load, and a camera mission's ACT moved with it.
         fast = sim.server.lockstep_due_ms is not None and (
             ros is None or sim.model.setpoints_accepted or not sim.model.position_valid
-            or ((ros.goal_seen or ros.goals_announced) and not ros.plan_awaited(now)))
+            or ((ros.goals or ros.goals_announced) and not ros.plan_awaited(now)))
         want = speed_cap if fast else 1.0
         if want != k:
             k, wall0 = want, now - sim.t / want
