@@ -31,6 +31,7 @@ import yaml
 from fm_planner_core.frames import yaw_enu_to_ned
 from fm_planner_core.geometry import Box, DEFAULT_CLEARANCE, path_length
 from fm_planner_core.metrics import Trial, summarize
+from fm_planner_ros.conversions import report_msg_to_dict, stamp_s
 from fm_planner_ros.lockstep import GOAL_MARK
 from fm_planner_ros.node import EXECUTOR_ENV, QOS_EVENTS_ENV
 from fm_planner_ros.runtime import COARSE_CLOCK_TOPIC, executable, free_udp_port
@@ -543,7 +544,7 @@ class MissionMonitor:
             reason = getattr(msg, 'hold_reason', '')
             if reason and (not self.safety or not self.safety[-1][2]):
                 self.holds += 1
-            stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            stamp = stamp_s(msg.header.stamp)
             stopping = reason.startswith('safety stop')
             if stopping and (not self.stop_intervals or self.stop_intervals[-1][1] is not None):
                 self.stop_intervals.append([stamp, None])
@@ -593,7 +594,6 @@ class MissionMonitor:
                 self.first_path_latency = time.monotonic() - self.goal_sent_at
 
     def _on_plan_report(self, msg):
-        from fm_planner_ros.conversions import report_msg_to_dict
         with self.lock:
             self.plan_reports.append(report_msg_to_dict(msg))
 
@@ -606,7 +606,7 @@ class MissionMonitor:
                                  confidence=o.confidence))
             except ValueError:
                 continue
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        stamp = stamp_s(msg.header.stamp)
         ids = [b.id for b in boxes]
         with self.lock:
             self.obstacle_msgs += 1

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Dict, Iterator, List, Optional, Tuple
 
 from fm_planner_core.params import ParamSpec
+from fm_planner_ros.conversions import time_from_ns
 from fm_planner_ros.node import run_node
 from fm_planner_ros.params import NodeParameters
 from rclpy.duration import Duration
@@ -275,8 +276,7 @@ class Replayer(Node):
         return serialize_message(msg)
 
     def _publish_clock(self, ns: int):
-        msg = Clock()
-        msg.clock.sec, msg.clock.nanosec = divmod(int(ns), 1_000_000_000)
+        msg = Clock(clock=time_from_ns(ns))
         self.clock_pub.publish(msg)
 
     def _wait_for_subscribers(self):

@@ -52,6 +52,7 @@ import time
 from collections import deque
 
 from fm_planner_core.params import ParamSpec
+from fm_planner_ros.conversions import stamp_s
 from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.lockstep import PATH_SEEN_TOPIC, path_seen_qos
 from fm_planner_ros.params import NodeParameters
@@ -653,7 +654,7 @@ class ExecutorNode(FmpNode):
                 break
         # When the planner published it: a latched path older than this executor is not
         # an order to fly by itself (a restart must not relaunch an old mission).
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        stamp = stamp_s(msg.header.stamp)
         with self._lock:
             try:
                 check_path_fresh(stamp, self._now(), self._started_at, self._p['max_path_age'],
@@ -694,7 +695,7 @@ class ExecutorNode(FmpNode):
                                  label=o.label or 'unknown', confidence=float(o.confidence)))
             except ValueError as e:
                 self.get_logger().warning(f'obstacle dropped: {e}', throttle_duration_sec=5.0)
-        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        stamp = stamp_s(msg.header.stamp)
         now = self._now()
         with self._lock:
             viewed = self.monitor.set_obstacles(now, boxes, stamp if stamp > 0.0 else None)
@@ -716,7 +717,7 @@ class ExecutorNode(FmpNode):
     def _on_mocap(self, msg: PoseStamped) -> None:
         if msg.header.frame_id and msg.header.frame_id != self._p['frame_id']:
             return
-        t = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        t = stamp_s(msg.header.stamp)
         if t <= 0.0:
             t = self._now()
         if not self._mocap.accept(t):

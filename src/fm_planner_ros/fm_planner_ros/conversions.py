@@ -24,6 +24,24 @@ class ConversionError(ValueError):
     """A message that cannot be turned into core types (NaN, bad size, wrong frame)."""
 
 
+def stamp_ns(stamp) -> int:
+    """A ``builtin_interfaces/Time`` as an integer [ns] (exact: the lockstep hand-overs
+    compare stamps for equality)."""
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+def stamp_s(stamp) -> float:
+    """A ``builtin_interfaces/Time`` in [s] (float; for arithmetic, not for equality)."""
+    return stamp_ns(stamp) * 1e-9
+
+
+def time_from_ns(ns: int) -> Time:
+    """The ``builtin_interfaces/Time`` of ``ns`` [ns] >= 0 (exact inverse of
+    :func:`stamp_ns`)."""
+    sec, nanosec = divmod(int(ns), 1_000_000_000)
+    return Time(sec=sec, nanosec=nanosec)
+
+
 def pose_to_point(msg: PoseStamped) -> Point3:
     """Position of a PoseStamped [m] (orientation is ignored; NaN passes through)."""
     p = msg.pose.position
@@ -136,7 +154,7 @@ def report_to_msg(report, trigger: str, frame_id: str, stamp: Time | None = None
 def report_msg_to_dict(msg: PlanReport) -> dict:
     """An ``fm_planner_msgs/PlanReport`` as a JSON-ready dict: every field by its name
     (``error_code`` an int), the header as ``stamp`` [s] and ``frame_id``."""
-    out = {'stamp': msg.header.stamp.sec + 1e-9 * msg.header.stamp.nanosec,
+    out = {'stamp': stamp_s(msg.header.stamp),
            'frame_id': msg.header.frame_id}
     for name in msg.get_fields_and_field_types():
         if name != 'header':

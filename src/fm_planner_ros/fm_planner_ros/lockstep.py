@@ -49,8 +49,3 @@ def parse_path_mark(frame_id: str) -> int | None:
         return int(frame_id[len(_PATH_PREFIX):])
     except ValueError:
         return None
-
-
-def stamp_ns(stamp) -> int:
-    """A ``builtin_interfaces/Time`` in [ns]."""
-    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)

@@ -14,7 +14,7 @@ from fm_planner_ros.conversions import (ConversionError, check_frame,  # noqa: E
                                         obstacle_from_msg, obstacle_to_msg,
                                         obstacles_from_msg, obstacles_to_msg,
                                         path_from_msg, path_to_msg, point_to_pose,
-                                        pose_to_point)
+                                        pose_to_point, stamp_ns, stamp_s, time_from_ns)
 
 
 def test_pose_round_trip_and_yaw():
@@ -94,3 +94,17 @@ def test_plan_report_to_msg_and_to_a_json_dict():
               'model_sha256', 'planning_time', 'raw_length', 'path_length'):
         assert d[k] == getattr(rep, k), k
     assert d['error_code'] == 0 and d['error_msg'] == ''
+
+
+def test_stamps_in_ns_exact_and_in_s():
+    """One stamp conversion for every node: ns exact both ways (the lockstep hand-overs
+    compare stamps for equality; a float round trip would not be), seconds for
+    arithmetic."""
+    from builtin_interfaces.msg import Time
+    for ns in (0, 1, 999_999_999, 1_000_000_000, 1_766_650_000_123_456_789):
+        t = time_from_ns(ns)
+        assert isinstance(t, Time)
+        assert 0 <= t.nanosec < 1_000_000_000
+        assert stamp_ns(t) == ns
+        assert stamp_s(t) == pytest.approx(ns * 1e-9, abs=1e-9 * max(1.0, ns * 1e-9))
+    assert stamp_s(Time(sec=2, nanosec=500_000_000)) == 2.5

@@ -54,10 +54,11 @@ from fm_planner_msgs.msg import ExecutorState, ObstacleArray
 from fm_planner_msgs.srv import PlanPath
 from fm_planner_msgs.msg import PlanReport
 from fm_planner_ros.conversions import (ConversionError, check_frame, obstacles_from_msg,
-                                        path_to_msg, pose_to_point, report_to_msg)
+                                        path_to_msg, pose_to_point, report_to_msg,
+                                        stamp_ns)
 from fm_planner_ros.node import (FmpNode, events_executor_from_env, forward_python_logging,
                                  run_node)
-from fm_planner_ros.lockstep import path_mark, stamp_ns
+from fm_planner_ros.lockstep import path_mark
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from nav_msgs.msg import Path

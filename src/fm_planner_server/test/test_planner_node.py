@@ -340,7 +340,8 @@ def test_obstacle_acks_name_the_newest_path_for_a_lockstep_simulator(processes,
     simulator's own subscription."""
     from builtin_interfaces.msg import Time
     from std_msgs.msg import Header
-    from fm_planner_ros.lockstep import parse_path_mark, stamp_ns
+    from fm_planner_ros.conversions import stamp_ns
+    from fm_planner_ros.lockstep import parse_path_mark
     proc, cl, paths, obs_pub, pose_pub, goal_pub = _start_replanner(
         processes, rclpy_context, 'replan_min_interval:=0.0', 'default_planner:=visibility')
     acks = []

@@ -36,6 +36,7 @@ import numpy as np
 
 from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from fm_planner_ros.conversions import stamp_ns
 from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
@@ -238,7 +239,7 @@ class CameraNode(FmpNode):
             else:
                 self._rendered_stamp = stamp
                 frame = self.cam.render(pos, quat, color=color, stamp_ns=None if stamp is None
-                                        else stamp.sec * 1_000_000_000 + stamp.nanosec)
+                                        else stamp_ns(stamp))
                 boxes = self.cam.obstacles
                 self._last_frame = (frame, boxes)
         if stamp is None:

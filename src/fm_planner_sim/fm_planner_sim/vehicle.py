@@ -47,8 +47,8 @@ import yaml
 from fm_planner_core.frames import ned_to_enu, enu_to_ned, quat_ned_frd_to_enu_flu
 from fm_planner_core.scenarios import load_scenario
 # No rclpy in it (imported lazily by RosBridge): a --no-ros process stays without it.
-from fm_planner_ros.lockstep import (GOAL_MARK, PATH_SEEN_TOPIC, parse_path_mark,
-                                     path_seen_qos, stamp_ns)
+from fm_planner_ros.conversions import stamp_ns, time_from_ns
+from fm_planner_ros.lockstep import GOAL_MARK, PATH_SEEN_TOPIC, parse_path_mark, path_seen_qos
 
 from .dynamics import ControlCommand, DynamicsParams, Quadrotor, VehicleState
 from .ground_truth import GroundTruth, Report
@@ -579,13 +579,7 @@ class RosBridge:
         return self._unanswered() and wall_now - self.goal_at < PLAN_AWAIT_WALL_S
 
     def _stamp(self):
-        from builtin_interfaces.msg import Time
-        if self.use_sim_stamps:
-            sec, ns = divmod(self.sim.t_ns, 1_000_000_000)
-            return Time(sec=sec, nanosec=ns)
-        t = time.time()
-        sec = int(math.floor(t))
-        return Time(sec=sec, nanosec=int((t - sec) * 1e9))
+        return time_from_ns(self.sim.t_ns if self.use_sim_stamps else time.time_ns())
 
     def publish_clock(self) -> None:
         """/clock at the sim's current time (in lockstep also on the MAVLink link, where

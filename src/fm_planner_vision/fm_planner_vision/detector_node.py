@@ -27,13 +27,13 @@ import time
 import numpy as np
 from fm_planner_core.params import ParamSpec
 from fm_planner_msgs.msg import Obstacle, ObstacleArray
+from fm_planner_ros.conversions import stamp_s
 from fm_planner_ros.node import FmpNode, run_node
 from fm_planner_ros.params import NodeParameters
 from geometry_msgs.msg import PoseStamped
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy,
                        qos_profile_sensor_data)
-from rclpy.time import Time
 from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import Header
 from visualization_msgs.msg import Marker, MarkerArray
@@ -134,10 +134,6 @@ def image_to_array(msg: Image) -> np.ndarray:
     if enc == 'bgr8':
         arr = arr[:, :, ::-1]
     return arr.astype(dt.newbyteorder('='), copy=False)
-
-
-def stamp_s(stamp) -> float:
-    return Time.from_msg(stamp).nanoseconds * 1e-9
 
 
 class ObstacleDetectorNode(FmpNode):
