@@ -191,24 +191,24 @@ def _segment_boxes_distance(a: np.ndarray, b: np.ndarray, lo: np.ndarray,
     ts = np.concatenate([np.zeros((n, 1)), np.ones((n, 1)), t_lo, t_hi], axis=1)
     ts = np.where(np.isfinite(ts), np.clip(ts, 0.0, 1.0), 0.0)
     ts.sort(axis=1)
-    # Minimise on each interval [t_k, t_k+1]: inside it every axis term is linear.
-    best = np.full(n, np.inf)
-    for k in range(ts.shape[1] - 1):
-        t0, t1 = ts[:, k], ts[:, k + 1]
-        tm = 0.5 * (t0 + t1)
-        pm = a[None, :] + tm[:, None] * d[None, :]
-        below = pm < lo
-        above = pm > hi
-        # Residual r(t) = c0 + t * c1 on active axes (0 on inactive ones).
-        c1 = np.where(below, -d[None, :], np.where(above, d[None, :], 0.0))
-        c0 = np.where(below, lo - a[None, :], np.where(above, a[None, :] - hi, 0.0))
-        qa = np.sum(c1 * c1, axis=1)
-        qb = np.sum(c0 * c1, axis=1)
-        with np.errstate(divide='ignore', invalid='ignore'):
-            tstar = np.where(qa > 0.0, -qb / qa, t0)
-        tstar = np.clip(tstar, t0, t1)
-        r = c0 + tstar[:, None] * c1
-        best = np.minimum(best, np.sum(r * r, axis=1))
+    # Minimise on each interval [t_k, t_k+1]: inside it every axis term is linear. All
+    # seven intervals of all boxes at once, shapes (n, 7[, 3]): a loop over the
+    # intervals was most of a checked plan's time in small numpy calls.
+    t0, t1 = ts[:, :-1], ts[:, 1:]
+    pm = a + (0.5 * (t0 + t1))[..., None] * d
+    lo3, hi3 = lo[:, None, :], hi[:, None, :]
+    below = pm < lo3
+    above = pm > hi3
+    # Residual r(t) = c0 + t * c1 on active axes (0 on inactive ones).
+    c1 = np.where(below, -d, np.where(above, d, 0.0))
+    c0 = np.where(below, lo3 - a, np.where(above, a - hi3, 0.0))
+    qa = np.einsum('nki,nki->nk', c1, c1)
+    qb = np.einsum('nki,nki->nk', c0, c1)
+    with np.errstate(divide='ignore', invalid='ignore'):
+        tstar = np.where(qa > 0.0, -qb / qa, t0)
+    tstar = np.clip(tstar, t0, t1)
+    r = c0 + tstar[..., None] * c1
+    best = np.einsum('nki,nki->nk', r, r).min(axis=1)
     return np.sqrt(np.maximum(best, 0.0))
 
 
