@@ -63,6 +63,8 @@
                                     # guided = + shortest-path progress, the mask routes
       critique_rounds: 2            # critique and revise: a colliding answer's first violation
                                     # goes back to the model (models trained on it), <= N rounds
+      engine: auto                  # auto = lean KV-cache decoder for a plain Llama (same
+                                    # answers, faster) | transformers
     llm_openai:                     # any OpenAI-compatible server (config/endpoints.yaml)
       endpoint: llamacpp-fmp-small  # preset name; e.g. nim-llama-3.1-8b (NVIDIA_API_KEY)
       samples: 1

@@ -44,6 +44,9 @@ from ..tokenizer import MAX_OBSTACLES, MAX_VERTICES
 #: The shipped model, inside the package.
 DEFAULT_MODEL_DIR = Path(__file__).resolve().parent.parent / 'models' / 'fmp-planner-small'
 MAX_DIALECT_WAYPOINTS = MAX_CORNERS
+#: ``engine`` choices: 'auto' = the lean decoder of :mod:`fm_planner_llm.kv_decoder` for a
+#: plain Llama dialect model, else transformers; 'transformers' = always transformers.
+ENGINES = ('auto', 'transformers')
 
 
 def weights_sha256(model_dir: Path, adapter_path: str = '') -> str:
@@ -77,6 +80,9 @@ class LocalLLMPlanner(Planner):
         critique_rounds (int, default 2): dialect models trained on revision prompts,
             at most this many critique-and-revise rounds when no answer is
             collision-free (0 = off).
+        engine (str, default 'auto'): dialect models' decoding engine, 'auto' (the lean
+            decoder of :mod:`fm_planner_llm.kv_decoder` for a plain Llama, else
+            transformers) or 'transformers'; ``engine_used`` says which runs.
     """
 
     id = 'llm_local'
@@ -108,16 +114,20 @@ class LocalLLMPlanner(Planner):
                   "collision-free, the checker's first violation of the greedy answer goes "
                   'back to the model (dialect models trained on it: "critique" in '
                   'fmp.json), at most this many rounds (0 = off)', 0, 8),
+        ParamSpec('engine', 'auto', "dialect models' decoding engine: 'auto' = the lean "
+                  'KV-cache decoder (fm_planner_llm.kv_decoder) when the model is a plain '
+                  "Llama without adapter, else transformers; 'transformers' = always "
+                  'transformers (same logits, slower per step)', choices=ENGINES),
     )
 
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
                  seed: int = 0, threads: int = 1, decoding: str = DEFAULT_DECODING,
-                 critique_rounds: int = 2, **params):
+                 critique_rounds: int = 2, engine: str = 'auto', **params):
         super().__init__(model_path=model_path, adapter_path=adapter_path, samples=samples,
                          temperature=temperature, max_new_tokens=max_new_tokens,
                          device=device, seed=seed, threads=threads, decoding=decoding,
-                         critique_rounds=critique_rounds, **params)
+                         critique_rounds=critique_rounds, engine=engine, **params)
         if int(critique_rounds) < 0:
             raise ValueError(f'critique_rounds must be >= 0, got {critique_rounds}')
         self.critique_rounds = int(critique_rounds)
@@ -129,6 +139,9 @@ class LocalLLMPlanner(Planner):
         if int(max_new_tokens) < 0:
             raise ValueError(f'max_new_tokens must be >= 0, got {max_new_tokens}')
         self.samples = int(samples)
+        self.engine = str(engine)
+        if self.engine not in ENGINES:
+            raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
         self.temperature = float(temperature)
         self.seed = int(seed)
         path = Path(model_path or DEFAULT_MODEL_DIR).expanduser()
@@ -173,6 +186,16 @@ class LocalLLMPlanner(Planner):
         base = getattr(model, 'get_base_model', lambda: model)()
         self._cache_kw = ('cache' if 'cache' in inspect.signature(type(base).forward).parameters
                           else 'past_key_values')
+        # The dialect's step-by-step masked decoding on the lean decoder when the model
+        # is a plain Llama (same logits; transformers' per-step overhead was most of a
+        # plan's latency), else on transformers (fm_planner_llm.kv_decoder).
+        self._kv = None
+        self.engine_used = 'transformers'
+        if self.format == 'dialect' and self.engine == 'auto':
+            from ..kv_decoder import KVDecoder, unsupported_reason
+            if unsupported_reason(model) is None:
+                self._kv = KVDecoder(self.model)
+                self.engine_used = 'kv_decoder'
         self.model_id = path.name + (f'+{Path(adapter_path).name}' if adapter_path else '')
         self.model_sha256 = weights_sha256(path, adapter_path)
         if self.format == 'dialect':
@@ -276,10 +299,14 @@ class LocalLLMPlanner(Planner):
                     raise PlanningError(ErrorCode.TIMEOUT,
                                         f'generation exceeded the {deadline.seconds:.3f} s '
                                         'deadline', '\n---\n'.join(self._words(o) for o in out))
-                res = self.model(input_ids=step_in, use_cache=True,
-                                 **({} if past is None else {self._cache_kw: past}))
-                past = getattr(res, 'cache', None) or res.past_key_values
-                logits = res.logits[:, -1, :].float()
+                if self._kv is not None:
+                    logits = (self._kv.start(ids + [w_id], n) if t == 0
+                              else self._kv.step(step_in.view(-1)))
+                else:
+                    res = self.model(input_ids=step_in, use_cache=True,
+                                     **({} if past is None else {self._cache_kw: past}))
+                    past = getattr(res, 'cache', None) or res.past_key_values
+                    logits = res.logits[:, -1, :].float()
                 nxt = []
                 for r in range(n):
                     if done[r]:
