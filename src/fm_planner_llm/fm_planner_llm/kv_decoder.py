@@ -16,6 +16,7 @@ only; :func:`unsupported_reason` says why a model is not plain (then the backend
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 
 def unsupported_reason(model) -> str | None:
@@ -49,10 +50,11 @@ def unsupported_reason(model) -> str | None:
 class KVDecoder:
     """Batched incremental decoding with a preallocated key/value cache.
 
-    Usage: ``logits = dec.start(prompt_ids, n)`` (the prompt once, its cache copied to
-    ``n`` rows), then ``logits = dec.step(tokens)`` with one token per row. Logits are
-    float32 ``[n, vocab]``. ``max_len`` bounds prompt + generated tokens (the model's
-    context by default). Not thread-safe: one decoder per planner.
+    Usage: ``cache, logits = dec.start(prompt_ids, n)`` (the prompt once, its cache
+    copied to ``n`` rows), then ``logits = dec.step(cache, tokens)`` with one token per
+    row. Logits are float32 ``[n, vocab]``. ``max_len`` bounds prompt + generated tokens
+    (the model's context by default). The decoder holds only the (read-only) weights;
+    each answer batch has its own :class:`KVCache`, so queries may run concurrently.
     """
 
     def __init__(self, model, max_len: int = 0):
@@ -88,8 +90,6 @@ class KVDecoder:
         ang = torch.outer(torch.arange(self.max_len, dtype=torch.float32, device=device), inv)
         ang = torch.cat([ang, ang], -1)                      # [max_len, head_dim]
         self.cos, self.sin = ang.cos().to(self.embed.dtype), ang.sin().to(self.embed.dtype)
-        self.k = self.v = None
-        self.pos = 0
 
     # -- the model ------------------------------------------------------------------------
     def _rms(self, x, w):
@@ -100,9 +100,9 @@ class KVDecoder:
         rot = self.torch.cat([-x[..., h:], x[..., :h]], -1)
         return x * cos + rot * sin
 
-    def _forward(self, ids, start: int):
+    def _forward(self, cache: 'KVCache', ids, start: int):
         """Logits of the last position of ``ids`` [rows, T] at positions start..start+T-1,
-        writing their keys and values into the cache."""
+        writing their keys and values into ``cache``."""
         torch = self.torch
         F = torch.nn.functional
         rows, T = ids.shape
@@ -116,9 +116,9 @@ class KVDecoder:
             h = self._rms(x, w_in)
             qkv = F.linear(h, w_qkv).view(rows, T, 3, nh, hd).permute(2, 0, 3, 1, 4)
             q = self._rope(qkv[0], cos, sin)
-            self.k[i, :, :, start:end] = self._rope(qkv[1], cos, sin)
-            self.v[i, :, :, start:end] = qkv[2]
-            a = F.scaled_dot_product_attention(q, self.k[i, :, :, :end], self.v[i, :, :, :end],
+            cache.k[i, :, :, start:end] = self._rope(qkv[1], cos, sin)
+            cache.v[i, :, :, start:end] = qkv[2]
+            a = F.scaled_dot_product_attention(q, cache.k[i, :, :, :end], cache.v[i, :, :, :end],
                                                is_causal=T > 1 and start == 0)
             x = x + F.linear(a.transpose(1, 2).reshape(rows, T, nh * hd), w_o)
             g, u = F.linear(self._rms(x, w_post), w_gu).chunk(2, -1)
@@ -126,29 +126,39 @@ class KVDecoder:
         return F.linear(self._rms(x[:, -1], self.norm), self.head)
 
     # -- decoding ------------------------------------------------------------------------
-    def start(self, prompt_ids: list[int], rows: int):
-        """Run the prompt once and give each of ``rows`` answers its cache; logits of the
-        next token, ``[rows, vocab]``."""
+    def start(self, prompt_ids: list[int], rows: int) -> tuple['KVCache', object]:
+        """Run the prompt once and give each of ``rows`` answers a copy of its cache;
+        the cache and the next token's logits, ``[rows, vocab]``."""
         torch = self.torch
         if not prompt_ids:
             raise ValueError('empty prompt')
         shape = (len(self.layers), 1, self.heads, self.max_len, self.head_dim)
-        self.k = torch.zeros(shape, dtype=self.embed.dtype, device=self.embed.device)
-        self.v = torch.zeros_like(self.k)
+        k = torch.zeros(shape, dtype=self.embed.dtype, device=self.embed.device)
+        cache = KVCache(k, torch.zeros_like(k), 0)
         with torch.no_grad():
             ids = torch.tensor([prompt_ids], device=self.embed.device)
-            logits = self._forward(ids, 0)
-        self.pos = len(prompt_ids)
-        self.k = self.k.expand(-1, rows, -1, -1, -1).clone()
-        self.v = self.v.expand(-1, rows, -1, -1, -1).clone()
-        return logits.float().expand(rows, -1)
+            logits = self._forward(cache, ids, 0)
+        cache.pos = len(prompt_ids)
+        cache.k = cache.k.expand(-1, rows, -1, -1, -1).clone()
+        cache.v = cache.v.expand(-1, rows, -1, -1, -1).clone()
+        return cache, logits.float().expand(rows, -1)
 
-    def step(self, tokens):
+    def step(self, cache: 'KVCache', tokens):
         """Append one token per row (a ``[rows]`` tensor or list); next-token logits."""
         torch = self.torch
         ids = torch.as_tensor(tokens, device=self.embed.device).view(-1, 1)
         with torch.no_grad():
-            logits = self._forward(ids, self.pos)
-        self.pos += 1
+            logits = self._forward(cache, ids, cache.pos)
+        cache.pos += 1
         return logits.float()
+
+
+@dataclass
+class KVCache:
+    """Keys and values of one answer batch, ``[layers, rows, heads, max_len, head_dim]``,
+    filled up to position ``pos``."""
+
+    k: object
+    v: object
+    pos: int
 

@@ -40,7 +40,12 @@ def test_logits_match_transformers_step_by_step(which):
     with torch.no_grad():
         ref = model(input_ids=torch.cat([torch.tensor([prompt] * 3), gen], 1)).logits
     dec = KVDecoder(model)
-    got = [dec.start(prompt, 3)] + [dec.step(gen[:, t]) for t in range(20)]
+    cache, first = dec.start(prompt, 3)
+    other, _ = dec.start(prompt[::-1], 2)     # a second query, interleaved: no effect
+    got = [first]
+    for t in range(20):
+        got.append(dec.step(cache, gen[:, t]))
+        dec.step(other, gen[:2, t])
     for t, lg in enumerate(got):
         assert lg.shape == (3, vocab)
         assert torch.allclose(lg, ref[:, len(prompt) - 1 + t], atol=1e-4, rtol=1e-4), t

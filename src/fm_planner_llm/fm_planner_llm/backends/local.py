@@ -299,9 +299,10 @@ class LocalLLMPlanner(Planner):
                     raise PlanningError(ErrorCode.TIMEOUT,
                                         f'generation exceeded the {deadline.seconds:.3f} s '
                                         'deadline', '\n---\n'.join(self._words(o) for o in out))
-                if self._kv is not None:
-                    logits = (self._kv.start(ids + [w_id], n) if t == 0
-                              else self._kv.step(step_in.view(-1)))
+                if self._kv is not None and t == 0:
+                    cache, logits = self._kv.start(ids + [w_id], n)
+                elif self._kv is not None:
+                    logits = self._kv.step(cache, step_in.view(-1))
                 else:
                     res = self.model(input_ids=step_in, use_cache=True,
                                      **({} if past is None else {self._cache_kw: past}))
