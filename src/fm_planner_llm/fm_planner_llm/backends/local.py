@@ -192,10 +192,12 @@ class LocalLLMPlanner(Planner):
         self._kv = None
         self.engine_used = 'transformers'
         if self.format == 'dialect' and self.engine == 'auto':
-            from ..kv_decoder import KVDecoder, unsupported_reason
-            if unsupported_reason(model) is None:
+            from ..kv_decoder import KVDecoder
+            try:
                 self._kv = KVDecoder(self.model)
                 self.engine_used = 'kv_decoder'
+            except ValueError:  # not a plain Llama (kv_decoder.unsupported_reason)
+                pass
         self.model_id = path.name + (f'+{Path(adapter_path).name}' if adapter_path else '')
         self.model_sha256 = weights_sha256(path, adapter_path)
         if self.format == 'dialect':
@@ -278,7 +280,6 @@ class LocalLLMPlanner(Planner):
         frame = dialect_frame(problem)
         ids = [self.tok.bos_token_id] + [self._word[w] for w in prompt.split()]
         n = self.samples
-        x = torch.tensor([ids] * n, device=self.device)
         vocab = self.model.config.vocab_size
         w_id, g_id, eos = self._word['W'], self._word['G'], self.tok.eos_token_id
         out = [[w_id] for _ in range(n)]
@@ -291,7 +292,9 @@ class LocalLLMPlanner(Planner):
                                 'clearance zones: the goal is walled off at this '
                                 'clearance', 'W')
         past = None
-        step_in = torch.cat([x, torch.full((n, 1), w_id, device=self.device)], dim=1)
+        # transformers runs the prompt once per answer row; the lean decoder once in all
+        step_in = (None if self._kv is not None
+                   else torch.tensor([ids + [w_id]] * n, device=self.device))
         temps = torch.tensor([0.0] + [self.temperature] * (n - 1), device=self.device)
         with torch.no_grad():
             for t in range(self.max_new_tokens):
