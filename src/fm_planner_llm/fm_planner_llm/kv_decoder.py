@@ -19,6 +19,11 @@ import math
 from dataclasses import dataclass
 
 
+def _head_dim(config) -> int:
+    """Per-head size: the config's own, else hidden size / query heads."""
+    return int(getattr(config, 'head_dim', None) or config.hidden_size // config.num_attention_heads)
+
+
 def unsupported_reason(model) -> str | None:
     """Why ``model`` cannot run on :class:`KVDecoder` (None: it can).
 
@@ -29,7 +34,7 @@ def unsupported_reason(model) -> str | None:
     if type(model).__name__ != 'LlamaForCausalLM':
         return f'{type(model).__name__} is not a plain LlamaForCausalLM'
     c = model.config
-    hd = getattr(c, 'head_dim', None) or c.hidden_size // c.num_attention_heads
+    hd = _head_dim(c)
     rope = getattr(c, 'rope_parameters', None) or getattr(c, 'rope_scaling', None) or {}
     checks = (
         (getattr(c, 'hidden_act', '') == 'silu', f"hidden_act {c.hidden_act!r}"),
@@ -65,7 +70,7 @@ class KVDecoder:
         self.torch = torch
         c = model.config
         self.heads = int(c.num_attention_heads)
-        self.head_dim = int(getattr(c, 'head_dim', None) or c.hidden_size // self.heads)
+        self.head_dim = _head_dim(c)
         self.eps = float(c.rms_norm_eps)
         self.max_len = int(max_len or c.max_position_embeddings)
         base = model.model

@@ -47,7 +47,6 @@ import yaml
 from fm_planner_core.frames import ned_to_enu, enu_to_ned, quat_ned_frd_to_enu_flu
 from fm_planner_core.scenarios import load_scenario
 # No rclpy in it (imported lazily by RosBridge): a --no-ros process stays without it.
-from fm_planner_ros.conversions import stamp_ns, time_from_ns
 from fm_planner_ros.lockstep import GOAL_MARK, PATH_SEEN_TOPIC, parse_path_mark, path_seen_qos
 
 from .dynamics import ControlCommand, DynamicsParams, Quadrotor, VehicleState
@@ -337,8 +336,11 @@ class RosBridge:
         from geometry_msgs.msg import PoseStamped
         from rosgraph_msgs.msg import Clock
         from fm_planner_msgs.msg import MissionReport, ObstacleArray
+        # The message conversions only here: a --no-ros simulator loads no message modules.
+        from fm_planner_ros.conversions import stamp_ns, time_from_ns
 
         self._rclpy = rclpy
+        self._stamp_ns, self._time_from_ns = stamp_ns, time_from_ns
         self.sim = sim
         rc = sim.cfg['ros']
         rclpy.init(args=['vehicle', '--ros-args', *ros_args] if ros_args else None,
@@ -457,16 +459,16 @@ class RosBridge:
         self._wake()
 
     def _on_path(self, msg) -> None:
-        self.path_ns = max(self.path_ns, stamp_ns(msg.header.stamp))
+        self.path_ns = max(self.path_ns, self._stamp_ns(msg.header.stamp))
         self.answered_at = time.monotonic()
         self._wake()
 
     def _on_path_seen(self, msg) -> None:
-        self.path_acked_ns = max(self.path_acked_ns, stamp_ns(msg.stamp))
+        self.path_acked_ns = max(self.path_acked_ns, self._stamp_ns(msg.stamp))
         self._wake()
 
     def _on_frame_done(self, msg) -> None:
-        ns = stamp_ns(msg.stamp)
+        ns = self._stamp_ns(msg.stamp)
         if msg.frame_id:
             self.obstacles_out_ns = max(self.obstacles_out_ns, ns)
         self.frame_done_ns = max(self.frame_done_ns, ns)
@@ -481,7 +483,7 @@ class RosBridge:
         path = parse_path_mark(msg.frame_id)
         if path is not None:
             self.path_ns = max(self.path_ns, path)
-        self.seen_ns[who] = max(self.seen_ns.get(who, -1), stamp_ns(msg.stamp))
+        self.seen_ns[who] = max(self.seen_ns.get(who, -1), self._stamp_ns(msg.stamp))
         self._wake()
 
     def _wake(self) -> None:
@@ -579,7 +581,7 @@ class RosBridge:
         return self._unanswered() and wall_now - self.goal_at < PLAN_AWAIT_WALL_S
 
     def _stamp(self):
-        return time_from_ns(self.sim.t_ns if self.use_sim_stamps else time.time_ns())
+        return self._time_from_ns(self.sim.t_ns if self.use_sim_stamps else time.time_ns())
 
     def publish_clock(self) -> None:
         """/clock at the sim's current time (in lockstep also on the MAVLink link, where
