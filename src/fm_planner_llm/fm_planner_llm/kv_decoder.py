@@ -19,9 +19,11 @@ import math
 from dataclasses import dataclass
 
 
-def _head_dim(config) -> int:
-    """Per-head size: the config's own, else hidden size / query heads."""
-    return int(getattr(config, 'head_dim', None) or config.hidden_size // config.num_attention_heads)
+def head_dim(config) -> int:
+    """Per-head size of a Llama ``config``: its own ``head_dim``, else hidden size / query
+    heads (also used by ``train.grow``, which keeps it)."""
+    return int(getattr(config, 'head_dim', None)
+               or config.hidden_size // config.num_attention_heads)
 
 
 def unsupported_reason(model) -> str | None:
@@ -34,7 +36,7 @@ def unsupported_reason(model) -> str | None:
     if type(model).__name__ != 'LlamaForCausalLM':
         return f'{type(model).__name__} is not a plain LlamaForCausalLM'
     c = model.config
-    hd = _head_dim(c)
+    hd = head_dim(c)
     rope = getattr(c, 'rope_parameters', None) or getattr(c, 'rope_scaling', None) or {}
     checks = (
         (getattr(c, 'hidden_act', '') == 'silu', f"hidden_act {c.hidden_act!r}"),
@@ -70,7 +72,7 @@ class KVDecoder:
         self.torch = torch
         c = model.config
         self.heads = int(c.num_attention_heads)
-        self.head_dim = _head_dim(c)
+        self.head_dim = head_dim(c)
         self.eps = float(c.rms_norm_eps)
         self.max_len = int(max_len or c.max_position_embeddings)
         base = model.model

@@ -603,8 +603,9 @@ def grow(model, hidden: int, layers: int, heads: int, intermediate: int):
     """
     import torch
     from transformers import LlamaForCausalLM
+    from .kv_decoder import head_dim
     c = model.config
-    hd = getattr(c, 'head_dim', None) or c.hidden_size // c.num_attention_heads
+    hd = head_dim(c)
     if (hidden < c.hidden_size or layers < c.num_hidden_layers
             or heads < c.num_attention_heads or intermediate < c.intermediate_size):
         raise SystemExit(f'--grow: {hidden}/{layers}/{heads}/{intermediate} '
