@@ -40,6 +40,12 @@ Metrics per mode, planner and group (``docs/benchmarks/llm_small.json``):
   the count is what the model's skill falls with;
 * ``n``: queries.
 
+Beside them, ``anatomy`` (per mode and planner, held-out and OOD groups,
+:func:`anatomy`): how the first answers compare with the label, the shortest route
+through the corners that training teaches (word for word, another valid route,
+invalid), and where the invalid ones first leave it: what the next training lever must
+fix.
+
 Classical planners (``--baselines``) get system SR, final PL and latency on the paper
 group and the first ``--baseline-random`` held-out scenarios. Per-query rows are
 appended to ``--rows`` as they finish; ``--resume`` skips the queries already there
@@ -59,12 +65,14 @@ import time
 from pathlib import Path
 from typing import Any
 
-from fm_planner_core.planning import PlanningProblem, create_planner, run_planner
+from fm_planner_core.planning import (PlanningError, PlanningProblem, create_planner,
+                                      run_planner)
 from fm_planner_core.scenarios import PAPER_SCENARIOS, load_scenario, random_scenario
 from fm_planner_core.provenance import git_commit
 
 from .constrained import DECODINGS
-from .dataset import EVAL_SEED_BASE, OOD_SEED_BASE, VAL_SEED_BASE
+from .dataset import EVAL_SEED_BASE, OOD_SEED_BASE, VAL_SEED_BASE, label
+from .prompt import dialect_answer
 
 BASELINES = ('astar', 'rrt', 'greedy')
 #: The model and its model-free baselines under the same mask.
@@ -235,10 +243,95 @@ def _row(planner: str, decoding: str, group: str, name: str, k: int, res, ref: f
             'greedy_raw_valid': bool(res.info.get('greedy_raw_valid', False)),
             'raw_length': float(rep.raw_length if rep is not None and rep.raw_valid else 0.0),
             'repaired': bool(rep is not None and rep.repaired),
-            'raw_output': res.raw_output,
+            'raw_output': res.raw_output, 'greedy_output': _greedy_text(res),
             'rounds_greedy': [bool(x['greedy_raw_valid']) for x in res.info.get('rounds', ())],
             'rounds_any': [bool(x['raw_valid']) for x in res.info.get('rounds', ())],
             'first_round_s': res.info.get('first_round_s')}
+
+
+def _greedy_text(res) -> str:
+    """The first (greedy) answer of a query: the first of its texts, also when none was
+    valid (then ``raw_output`` holds every text, the first first)."""
+    texts = res.info.get('texts')
+    return texts[0] if texts else (res.raw_output or '').split('\n---\n')[0]
+
+
+#: Where an invalid first answer first leaves the label (:func:`anatomy`).
+FIRST_WRONG = ('first_obstacle', 'first_corner', 'later')
+#: How many corners an invalid first answer names, against the label.
+CORNERS_VS_LABEL = ('fewer', 'same', 'more')
+
+
+def anatomy(rows: list[dict], labels: dict[str, str]) -> dict[str, Any] | None:
+    """Where first answers go wrong, against the label (the ``visibility`` optimum in
+    the dialect, what training teaches), over the rows whose scenario has a label.
+
+    Fractions of the rows: ``exact`` (the label word for word), ``valid_other`` (raw-valid,
+    another route), ``invalid``. Of the invalid answers: ``first_wrong``, the first word
+    that differs from the label (the first obstacle to pass, that obstacle's corner, or
+    later), and ``corners``, fewer / as many / more corners than the label names.
+    None when no row has a label.
+    """
+    got = [(r, labels[r['scenario']]) for r in rows
+           if r.get('greedy_output') is not None and r['scenario'] in labels]
+    if not got:
+        return None
+    n = len(got)
+    kinds = dict.fromkeys(('exact', 'valid_other', 'invalid'), 0)
+    wrong = dict.fromkeys(FIRST_WRONG, 0)
+    corners = dict.fromkeys(CORNERS_VS_LABEL, 0)
+    for r, text in got:
+        out, lab = r['greedy_output'].split(), text.split()
+        if r['greedy_raw_valid']:
+            kinds['exact' if out == lab else 'valid_other'] += 1
+            continue
+        kinds['invalid'] += 1
+        k = next((i for i, (a, b) in enumerate(zip(out, lab)) if a != b),
+                 min(len(out), len(lab)))
+        wrong[FIRST_WRONG[min(max(k, 1), 3) - 1]] += 1   # word 0 is W, 1 the first o<i>
+        d = sum(w.startswith('v') for w in out) - sum(w.startswith('v') for w in lab)
+        corners[CORNERS_VS_LABEL[(d > 0) - (d < 0) + 1]] += 1
+    bad = kinds['invalid'] or 1
+    return {'n': n, **{k: v / n for k, v in kinds.items()},
+            'first_wrong': {k: v / bad for k, v in wrong.items()},
+            'corners': {k: v / bad for k, v in corners.items()}}
+
+
+def anatomy_table(doc: dict) -> str:
+    """The first answers against the label, per mode, planner and group."""
+    lines = []
+    for mode, per_planner in (doc.get('anatomy') or {}).items():
+        for planner, per_group in per_planner.items():
+            for group, a in per_group.items():
+                if a:
+                    lines.append(
+                        f"| {mode} | {planner} | {group} | {a['n']} | {_pct(a['exact'])} "
+                        f"| {_pct(a['valid_other'])} | {_pct(a['invalid'])} | "
+                        + ' / '.join(_pct(a['first_wrong'][k]) for k in FIRST_WRONG) + ' | '
+                        + ' / '.join(_pct(a['corners'][k]) for k in CORNERS_VS_LABEL) + ' |')
+    if not lines:
+        return ''
+    return ('First answers (greedy) against the label, the shortest route through the '
+            'corners that training teaches: word for word, another raw-valid route, or '
+            'invalid; of the invalid ones, the first word that leaves the label (the first '
+            'obstacle to pass / its corner / later) and the corners named against the '
+            "label's (fewer / as many / more):\n\n"
+            '| decoding | planner | scenarios | n | = label | other valid | invalid '
+            '| first wrong: obstacle / corner / later | corners: fewer / same / more |\n'
+            '|---|---|---|---|---|---|---|---|---|\n' + '\n'.join(lines) + '\n')
+
+
+def labels_of(problems) -> dict[str, str]:
+    """The dialect label (``visibility`` optimum through the corners) per scenario name,
+    of the (name, problem) pairs that have one."""
+    out = {}
+    for name, problem in problems:
+        try:
+            _, ids, _ = label(problem)
+        except (PlanningError, ValueError):
+            continue
+        out[name] = dialect_answer(ids)
+    return out
 
 
 def _key(r: dict) -> tuple:
@@ -339,6 +432,12 @@ def run(args) -> dict:
     baselines = {b: {g: reused.get((b, 'none', g)) or summarize(
         [r for r in rows if r['planner'] == b and r['group'] == g])
         for g in GROUPS} for b in args.baselines}
+    # Where the first answers go wrong (scenarios with a label: held-out and OOD).
+    labels = labels_of([(name, p) for g, name, p, _, _ in problems if g != 'paper'])
+    anat = {dec: {pid: {g: anatomy([r for r in rows if r['planner'] == pid and
+                                    r['decoding'] == dec and r['group'] == g], labels)
+                        for g in GROUPS if g != 'paper'}
+                  for pid in args.planners} for dec in args.decodings}
     command = 'evaluate_llm ' + ' '.join(shlex.quote(a) for a in (args.argv or []))
     doc = {'commit': commit, 'model': str(os.path.relpath(model_dir, Path.cwd())),
            'model_id': model_id, 'model_sha256': sha, 'command': command.strip(),
@@ -371,7 +470,7 @@ def run(args) -> dict:
                'p50_ms_first_round': 'median time to the first round\'s checked answers '
                                      '[ms] (no critique)',
                'n': 'queries'},
-           'results': results, 'classical': baselines}
+           'results': results, 'classical': baselines, 'anatomy': anat}
     if args.out:
         out = Path(args.out)
         out.parent.mkdir(parents=True, exist_ok=True)
@@ -454,7 +553,8 @@ def render(doc: dict, out: str = '', card: str = '') -> None:
                  + (f"; critique rounds <= {s['critique_rounds']}"
                     if s.get('critique_rounds') is not None else '') + '.\n\n'
                  + markdown_tables(doc['results'], {}) + '\n' + rounds_table(doc['results'])
-                 + _then(obstacles_table(doc['results']), before='\n'))
+                 + _then(obstacles_table(doc['results']), before='\n')
+                 + _then(anatomy_table(doc), before='\n'))
         path.write_text(head + CARD_BEGIN + block + CARD_END + tail)
 
 
@@ -499,7 +599,8 @@ def markdown_report(doc: dict) -> str:
            if doc.get('baselines_from') else '')
         + markdown_tables(doc['results'], doc['classical']) + '\n'
         + rounds_table(doc['results']) + '\n'
-        + _then(obstacles_table(doc['results']), after='\n') +
+        + _then(obstacles_table(doc['results']), after='\n')
+        + _then(anatomy_table(doc), after='\n') +
         'What the mask knows in each mode (`fm_planner_llm/constrained.py`):\n\n'
         '* `syntax`: the grammar only (existing obstacle indices, at most 16 corners): the '
         'model alone.\n'

@@ -3,7 +3,7 @@ its provenance, and resumes from its per-query rows."""
 
 import json
 
-from fm_planner_llm.evaluate import GROUPS, METRICS, main, obstacles_table
+from fm_planner_llm.evaluate import GROUPS, METRICS, anatomy, anatomy_table, main, obstacles_table
 
 
 def test_json_document_and_resume(tmp_path):
@@ -35,6 +35,17 @@ def test_json_document_and_resume(tmp_path):
     assert n_rows == 1 + 3 * 2 * 7 + 3  # meta + modes x planners x queries + astar
     assert doc['ood_seeds'][0] >= 300_000 and doc['split'] == 'heldout'
     assert '| collision | corner_random | heldout | 3 |' in out.read_text()
+    # where first answers go wrong: every labelled query counted once; under syntax the
+    # oracle's first answer is the straight line W G, so whenever it fails it fails at
+    # the first obstacle, with fewer corners than the label
+    for mode in ('syntax', 'collision', 'guided'):
+        for g, n in (('heldout', 3), ('ood', 2)):
+            a = doc['anatomy'][mode]['corner_random'][g]
+            assert a['n'] == n and abs(a['exact'] + a['valid_other'] + a['invalid'] - 1) < 1e-9
+    a = doc['anatomy']['syntax']['corner_argmin']['heldout']
+    if a['invalid']:
+        assert a['first_wrong']['first_obstacle'] == 1.0 and a['corners']['fewer'] == 1.0
+    assert 'first wrong: obstacle / corner / later' in out.read_text()
     # resumed: nothing is measured again, the document is the same
     assert main(argv + ['--resume']) == 0
     assert len(rows.read_text().splitlines()) == n_rows
@@ -69,3 +80,27 @@ def test_obstacle_count_table_lists_every_count_of_the_model():
     assert '| 2 obstacles | 8 obstacles |' in table
     assert '| syntax | heldout | 100.0 % (4) | 50.0 % (2) |' in table
     assert obstacles_table({'syntax': {'corner_random': {'heldout': s}}}) == ''
+
+
+def test_anatomy_says_where_first_answers_leave_the_label():
+    labels = {'a': 'W o1 v2 o3 v4 G', 'b': 'W o0 v1 G'}
+    rows = [
+        {'scenario': 'a', 'greedy_output': 'W o1 v2 o3 v4 G', 'greedy_raw_valid': True},
+        {'scenario': 'a', 'greedy_output': 'W o1 v3 G', 'greedy_raw_valid': True},
+        {'scenario': 'a', 'greedy_output': 'W o1 v2 G', 'greedy_raw_valid': False},
+        {'scenario': 'a', 'greedy_output': 'W o1 v5 o3 v4 G', 'greedy_raw_valid': False},
+        {'scenario': 'b', 'greedy_output': 'W G', 'greedy_raw_valid': False},
+        {'scenario': 'b', 'greedy_output': 'W o2 v1 o4 v4 G', 'greedy_raw_valid': False},
+        {'scenario': 'c', 'greedy_output': 'W G', 'greedy_raw_valid': False},   # no label
+        {'scenario': 'b', 'greedy_output': None, 'greedy_raw_valid': False},    # older row
+    ]
+    a = anatomy(rows, labels)
+    assert a['n'] == 6 and a['exact'] == 1 / 6 and a['valid_other'] == 1 / 6
+    assert a['invalid'] == 4 / 6
+    assert a['first_wrong'] == {'first_obstacle': 0.5, 'first_corner': 0.25, 'later': 0.25}
+    assert a['corners'] == {'fewer': 0.5, 'same': 0.25, 'more': 0.25}
+    assert anatomy(rows[6:], labels) is None
+    table = anatomy_table({'anatomy': {'syntax': {'llm_local': {'heldout': a, 'ood': None}}}})
+    assert ('| syntax | llm_local | heldout | 6 | 16.7 % | 16.7 % | 66.7 % '
+            '| 50.0 % / 25.0 % / 25.0 % | 50.0 % / 25.0 % / 25.0 % |') in table
+    assert anatomy_table({}) == ''
