@@ -13,7 +13,7 @@ import time
 
 import pytest
 
-from fm_planner_core.geometry import Box, CollisionChecker
+from fm_planner_core.geometry import CollisionChecker
 from fm_planner_core.scenarios import load_scenario
 from fm_planner_ros.testing import free_udp_port, wait_for
 from fm_planner_exec.harness import Observer, executor_command, sim_command
@@ -170,7 +170,7 @@ def test_restarted_executor_ignores_the_latched_path(processes, rclpy_context):
     obs = Observer(rclpy_context)
     try:
         obs.publish_path([(0.0, 6.0, 0.5), (0.0, 3.0, 0.5)])     # before the executor
-        sim = processes.start(sim_command(sp, lp, 's1', 1.0), 'sim')
+        processes.start(sim_command(sp, lp, 's1', 1.0), 'sim')
         ex = processes.start(executor_command(sp, 20.0, {'max_path_age': 1.0}), 'executor')
         t_ex = time.monotonic()
         assert wait_for(lambda: 'path ignored' in processes.log(ex), 30.0), processes.log(ex)

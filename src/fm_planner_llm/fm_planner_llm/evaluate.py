@@ -366,7 +366,7 @@ def run(args) -> dict:
                 'paper': list(args.paper), 'paper_repeats': args.paper_repeats,
                 'heldout': args.random, 'heldout_first_seed': first_seed,
                 'baseline_heldout': args.baseline_random,
-                'critique_rounds': args.critique_rounds,
+                'critique_rounds': args.critique_rounds, 'beam': args.beam,
                 'ood': args.ood, 'ood_first_seed': OOD_SEED_BASE,
                 'ood_sizes': list(OOD_SIZES), 'ood_obstacles': list(OOD_OBSTACLES)}
     meta = {'model_sha256': sha, **settings}
@@ -413,7 +413,8 @@ def run(args) -> dict:
             kw = dict(samples=args.samples, seed=0, decoding=dec)
             if pid == 'llm_local':
                 kw.update(model_path=args.model, temperature=args.temperature,
-                          threads=args.threads, critique_rounds=args.critique_rounds)
+                          threads=args.threads, critique_rounds=args.critique_rounds,
+                          beam=args.beam)
             planner = create_planner(pid, **kw)
             model_id = getattr(planner, 'model_id', model_id) if pid == 'llm_local' \
                 else model_id
@@ -551,7 +552,9 @@ def render(doc: dict, out: str = '', card: str = '') -> None:
                     f"{s['ood_sizes'][1]} m, {s['ood_obstacles'][0]}–{s['ood_obstacles'][1]} "
                     f"of them) from seed {s['ood_first_seed']}" if s.get('ood') else '')
                  + (f"; critique rounds <= {s['critique_rounds']}"
-                    if s.get('critique_rounds') is not None else '') + '.\n\n'
+                    if s.get('critique_rounds') is not None else '')
+                 + (f"; the model's first answer by beam search over {s['beam']} "
+                    'hypotheses, not greedy' if s.get('beam', 1) > 1 else '') + '.\n\n'
                  + markdown_tables(doc['results'], {}) + '\n' + rounds_table(doc['results'])
                  + _then(obstacles_table(doc['results']), before='\n')
                  + _then(anatomy_table(doc), before='\n'))
@@ -586,6 +589,9 @@ def markdown_report(doc: dict) -> str:
            f"{s['ood_sizes'][0]}–{s['ood_sizes'][1]} m and {s['ood_obstacles'][0]}–"
            f"{s['ood_obstacles'][1]} boxes, seeds {doc['ood_seeds'][0]} to "
            f"{doc['ood_seeds'][-1]} (`OOD_SEED_BASE`)" if s.get('ood') else '') + '.\n\n'
+        + (f"**The model's first answer is beam search over {s['beam']} hypotheses** "
+           '(`llm_local.beam`, its own likelihood), not greedy: the "greedy" columns of '
+           '`llm_local` are that answer.\n\n' if s.get('beam', 1) > 1 else '')
         + (f"Critique and revise: at most {s['critique_rounds']} rounds "
            '(`llm_local.critique_rounds`); the `+ critique` column is the greedy answer '
            'or the greedy answer of a revision round / any answer of any round; the '
@@ -649,6 +655,9 @@ def main(argv: list[str] | None = None) -> int:
                          'instead of the held-out EVAL_SEED_BASE')
     ap.add_argument('--critique-rounds', type=int, default=2,
                     help="llm_local's critique_rounds (reported per round)")
+    ap.add_argument('--beam', type=int, default=1,
+                    help="llm_local's beam: its first answer by beam search over this many "
+                    'hypotheses (1 = greedy; the "greedy" columns are then that answer)')
     ap.add_argument('--reuse-baselines', default='', metavar='JSON',
                     help='take the model-free planners\' numbers from this earlier '
                          'llm_small.json (same scenarios and settings) instead of '

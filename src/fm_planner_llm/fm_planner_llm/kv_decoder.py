@@ -169,3 +169,11 @@ class KVCache:
     v: object
     pos: int
 
+    def select(self, rows) -> None:
+        """Keep the given rows (indices, repeats allowed), in that order: beam search's
+        surviving hypotheses, each continuing its parent's keys and values."""
+        import torch
+        idx = torch.as_tensor(list(rows), dtype=torch.long, device=self.k.device)
+        self.k = self.k.index_select(1, idx)
+        self.v = self.v.index_select(1, idx)
+

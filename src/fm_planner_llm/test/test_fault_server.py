@@ -15,8 +15,7 @@ import time
 
 import pytest
 
-from fm_planner_core.planning import (Deadline, ErrorCode, PlanningError, create_planner,
-                                      run_planner)
+from fm_planner_core.planning import Deadline, ErrorCode, create_planner, run_planner
 from fm_planner_core.scenarios import load_scenario
 from fm_planner_ros.testing import assert_safe as check_safe, wait_for
 from fm_planner_llm.backends.openai_transport import EndpointClient, FieldRejected

@@ -1,7 +1,5 @@
 """HF -> GGUF conversion with llama.cpp's own converter (fmp-gguf-export)."""
 
-import os
-
 import pytest
 
 from fm_planner_llm.gguf_export import (GGUFExportError, export_gguf, find_converter,

@@ -72,3 +72,18 @@ def test_llm_local_answers_the_same_on_either_engine():
         assert a == b
     with pytest.raises(ValueError, match='engine'):
         LocalLLMPlanner(engine='onnx')
+
+
+def test_beam_search_answers_the_same_on_either_engine():
+    """Beam search reorders the lean decoder's cache rows (KVCache.select) every step;
+    transformers runs each hypothesis whole: the same answers, or a row went astray."""
+    fast = LocalLLMPlanner(decoding='syntax', critique_rounds=0, samples=1, beam=4)
+    slow = LocalLLMPlanner(decoding='syntax', critique_rounds=0, samples=1, beam=4,
+                           engine='transformers')
+    greedy = LocalLLMPlanner(decoding='syntax', critique_rounds=0, samples=1)
+    differ = 0
+    for _, problem, _ in heldout_problems(24, 0.7):
+        a, b, g = (p.plan(problem, Deadline(10.0)).info['texts'] for p in (fast, slow, greedy))
+        assert a == b and len(a) == 1 and a[0].startswith('W ') and a[0].endswith(' G')
+        differ += a != g
+    assert differ  # beam search is not greedy decoding under another name

@@ -131,7 +131,8 @@ def test_too_many_obstacles_is_a_typed_failure(planner):
 
 
 @pytest.mark.parametrize('kw', [{'samples': 0}, {'temperature': -1.0}, {'max_new_tokens': -1},
-                                {'model_path': '/nonexistent/model'}, {'decoding': 'beam'}])
+                                {'model_path': '/nonexistent/model'}, {'decoding': 'beam'},
+                                {'beam': 0}, {'beam': 17}])
 def test_bad_parameters_are_backend_unavailable(kw):
     pytest.importorskip('torch')
     from fm_planner_core.planning import PlanningError

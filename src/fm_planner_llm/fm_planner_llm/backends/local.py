@@ -10,8 +10,9 @@ sight; the model chooses the route) or ``guided`` (collision + exact shortest-pa
 progress + reachability: the mask routes, the model breaks ties); any other causal LM
 gets the paper's chat prompt and answers in JSON.
 
-Per query, ``samples`` answers are drawn in one batch (the first greedy, the others
-at ``temperature``), parsed, checked, refined, and the shortest valid one wins
+Per query, ``samples`` answers are drawn in one batch (the first greedy, or with
+``beam`` > 1 by beam search over the model's own likelihood; the others at
+``temperature``), parsed, checked, refined, and the shortest valid one wins
 (:mod:`fm_planner_llm.sampling`). Critique and revise (:mod:`fm_planner_llm.critique`):
 when no answer of a round is collision-free, the shared checker's first violation of
 the greedy answer goes back to a model trained on revision prompts (``"critique":
@@ -80,6 +81,9 @@ class LocalLLMPlanner(Planner):
         critique_rounds (int, default 2): dialect models trained on revision prompts,
             at most this many critique-and-revise rounds when no answer is
             collision-free (0 = off).
+        beam (int, default 1): dialect models, the first answer by beam search over
+            this many hypotheses under the mask (1 = greedy), ranked by mean
+            log-probability per word: the model's own likelihood, nothing geometric.
         engine (str, default 'auto'): dialect models' decoding engine, 'auto' (the lean
             decoder of :mod:`fm_planner_llm.kv_decoder` for a plain Llama, else
             transformers) or 'transformers'; ``engine_used`` says which runs.
@@ -114,6 +118,9 @@ class LocalLLMPlanner(Planner):
                   "collision-free, the checker's first violation of the greedy answer goes "
                   'back to the model (dialect models trained on it: "critique" in '
                   'fmp.json), at most this many rounds (0 = off)', 0, 8),
+        ParamSpec('beam', 1, 'dialect models: the first answer by beam search over this '
+                  'many hypotheses under the mask, ranked by mean log-probability per word '
+                  '(the model\'s own likelihood); 1 = greedy', 1, 16),
         ParamSpec('engine', 'auto', "dialect models' decoding engine: 'auto' = the lean "
                   'KV-cache decoder (fm_planner_llm.kv_decoder) when the model is a plain '
                   "Llama without adapter, else transformers; 'transformers' = always "
@@ -123,11 +130,12 @@ class LocalLLMPlanner(Planner):
     def __init__(self, model_path: str = '', adapter_path: str = '', samples: int = 4,
                  temperature: float = 0.7, max_new_tokens: int = 0, device: str = 'cpu',
                  seed: int = 0, threads: int = 1, decoding: str = DEFAULT_DECODING,
-                 critique_rounds: int = 2, engine: str = 'auto', **params):
+                 critique_rounds: int = 2, engine: str = 'auto', beam: int = 1, **params):
         super().__init__(model_path=model_path, adapter_path=adapter_path, samples=samples,
                          temperature=temperature, max_new_tokens=max_new_tokens,
                          device=device, seed=seed, threads=threads, decoding=decoding,
-                         critique_rounds=critique_rounds, engine=engine, **params)
+                         critique_rounds=critique_rounds, engine=engine, beam=beam,
+                         **params)
         if int(critique_rounds) < 0:
             raise ValueError(f'critique_rounds must be >= 0, got {critique_rounds}')
         self.critique_rounds = int(critique_rounds)
@@ -139,6 +147,9 @@ class LocalLLMPlanner(Planner):
         if int(max_new_tokens) < 0:
             raise ValueError(f'max_new_tokens must be >= 0, got {max_new_tokens}')
         self.samples = int(samples)
+        if not 1 <= int(beam) <= 16:
+            raise ValueError(f'beam must be in 1..16, got {beam}')
+        self.beam = int(beam)
         self.engine = str(engine)
         if self.engine not in ENGINES:
             raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
@@ -275,27 +286,32 @@ class LocalLLMPlanner(Planner):
 
     def _generate_dialect(self, problem: PlanningProblem, deadline: Deadline,
                           prompt: str) -> list[str]:
-        """``samples`` answers (the first greedy) to the dialect ``prompt``."""
+        """``samples`` answers to the dialect ``prompt``: the first greedy (or by beam
+        search, ``beam`` > 1), the others sampled at ``temperature``."""
         torch = self._torch
         frame = dialect_frame(problem)
         ids = [self.tok.bos_token_id] + [self._word[w] for w in prompt.split()]
-        n = self.samples
-        vocab = self.model.config.vocab_size
-        w_id, g_id, eos = self._word['W'], self._word['G'], self.tok.eos_token_id
-        out = [[w_id] for _ in range(n)]
-        done = [False] * n
         constraint = DialectConstraint.for_problem(frame.problem, self.decoding, deadline)
-        states = [DecodeState() for _ in range(n)]
         if not constraint.solvable(MAX_DIALECT_WAYPOINTS):
             raise PlanningError(ErrorCode.NO_VALID_PATH,
                                 'no collision-free route through the corners of the '
                                 'clearance zones: the goal is walled off at this '
                                 'clearance', 'W')
+        first = [self._beam_search(ids, constraint, deadline)] if self.beam > 1 else []
+        n = self.samples - len(first)
+        if n == 0:
+            return first
+        vocab = self.model.config.vocab_size
+        w_id, g_id, eos = self._word['W'], self._word['G'], self.tok.eos_token_id
+        out = [[w_id] for _ in range(n)]
+        done = [False] * n
+        states = [DecodeState() for _ in range(n)]
         past = None
         # transformers runs the prompt once per answer row; the lean decoder once in all
         step_in = (None if self._kv is not None
                    else torch.tensor([ids + [w_id]] * n, device=self.device))
-        temps = torch.tensor([0.0] + [self.temperature] * (n - 1), device=self.device)
+        temps = torch.tensor([self.temperature] * n if first else
+                             [0.0] + [self.temperature] * (n - 1), device=self.device)
         with torch.no_grad():
             for t in range(self.max_new_tokens):
                 if deadline.expired():
@@ -316,13 +332,7 @@ class LocalLLMPlanner(Planner):
                     if done[r]:
                         nxt.append(eos)
                         continue
-                    last = out[r][-1]
-                    n_pairs = (len(out[r]) - 1) // 2
-                    obstacle = self._o.index(last) if last in self._o else None
-                    # Corners that still fit before G in the token budget (this pair
-                    # included).
-                    tokens_left = self.max_new_tokens - t - (obstacle is None)
-                    slots = min(MAX_DIALECT_WAYPOINTS - n_pairs, tokens_left // 2)
+                    obstacle, slots = self._position(out[r], t)
                     mask = self._mask(constraint, states[r], obstacle, slots, vocab)
                     if mask is None:  # dead end: the answer stops without G
                         done[r] = True
@@ -342,7 +352,79 @@ class LocalLLMPlanner(Planner):
                 if all(done):
                     break
                 step_in = torch.tensor(nxt, device=self.device).view(n, 1)
-        return [self._words(o) for o in out]
+        return first + [self._words(o) for o in out]
+
+    def _position(self, answer: list[int], t: int) -> tuple[int | None, int]:
+        """Where an answer (token ids from ``W``) stands at generation step ``t``: the
+        obstacle index i when its last word is ``o<i>`` (a corner must follow), else
+        None; and the corners that still fit before ``G`` in the token budget (a pair
+        begun included)."""
+        last = answer[-1]
+        obstacle = self._o.index(last) if last in self._o else None
+        tokens_left = self.max_new_tokens - t - (obstacle is None)
+        slots = min(MAX_DIALECT_WAYPOINTS - (len(answer) - 1) // 2, tokens_left // 2)
+        return obstacle, slots
+
+    def _beam_search(self, ids: list[int], constraint: DialectConstraint,
+                     deadline: Deadline) -> str:
+        """One answer by beam search under ``constraint``.
+
+        ``beam`` hypotheses are kept by summed log-probability (each word's
+        renormalised over the allowed words); every ending (``G``) among a hypothesis's
+        best continuations is an answer, and the answer of highest mean log-probability
+        per word wins. The mean, not the sum, and the whole token budget, not a stop at
+        ``beam`` endings: both favoured short answers (measured), and an answer that
+        skips a detour is the model's most common error (the model card's anatomy). A
+        hypothesis at a dead end is dropped; when none reaches ``G`` the best
+        unfinished one is returned (the parser rejects it)."""
+        torch = self._torch
+        width, vocab = self.beam, self.model.config.vocab_size
+        w_id, g_id = self._word['W'], self._word['G']
+        live = [([w_id], DecodeState(), 0.0)]          # token ids, mask state, sum log p
+        finished: list[tuple[float, list[int]]] = []   # (mean log p per word, token ids)
+        cache = None
+        with torch.no_grad():
+            for t in range(self.max_new_tokens):
+                if deadline.expired():
+                    raise PlanningError(ErrorCode.TIMEOUT,
+                                        f'beam search exceeded the {deadline.seconds:.3f} s '
+                                        'deadline', self._words(live[0][0]))
+                if self._kv is None:   # transformers: the whole sequence per step
+                    x = torch.tensor([ids + a for a, _, _ in live], device=self.device)
+                    logits = self.model(input_ids=x).logits[:, -1, :].float()
+                elif cache is None:
+                    cache, logits = self._kv.start(ids + [w_id], 1)
+                else:
+                    logits = self._kv.step(cache, [a[-1] for a, _, _ in live])
+                cands = []
+                for r, (answer, state, score) in enumerate(live):
+                    obstacle, slots = self._position(answer, t)
+                    mask = self._mask(constraint, state, obstacle, slots, vocab)
+                    if mask is None:
+                        continue
+                    lp = torch.log_softmax(logits[r] + mask, -1)
+                    top = torch.topk(lp, min(2 * width, int(torch.isfinite(lp).sum())))
+                    cands += [(score + v, r, k, obstacle)
+                              for v, k in zip(top.values.tolist(), top.indices.tolist())]
+                nxt, parents = [], []
+                for score, r, k, obstacle in sorted(cands, key=lambda c: -c[0]):
+                    answer, state, _ = live[r]
+                    if k == g_id:
+                        finished.append((score / len(answer), answer + [k]))
+                    elif len(nxt) < width:
+                        st = DecodeState(state.at, set(state.visited))
+                        if obstacle is not None:
+                            st.step_corner(obstacle, self._v.index(k))
+                        nxt.append((answer + [k], st, score))
+                        parents.append(r)
+                if not nxt:
+                    break
+                live = nxt
+                if cache is not None:
+                    cache.select(parents)
+        if not finished:
+            return self._words(live[0][0])
+        return self._words(max(finished, key=lambda f: f[0])[1])
 
     def _mask(self, constraint: DialectConstraint, state: DecodeState,
               obstacle: int | None, slots: int, vocab: int):
