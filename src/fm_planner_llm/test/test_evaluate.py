@@ -103,4 +103,7 @@ def test_anatomy_says_where_first_answers_leave_the_label():
     table = anatomy_table({'anatomy': {'syntax': {'llm_local': {'heldout': a, 'ood': None}}}})
     assert ('| syntax | llm_local | heldout | 6 | 16.7 % | 16.7 % | 66.7 % '
             '| 50.0 % / 25.0 % / 25.0 % | 50.0 % / 25.0 % / 25.0 % |') in table
+    none_bad = anatomy(rows[:2], labels)
+    assert '| 2 | 50.0 % | 50.0 % | 0.0 % | — | — |' in anatomy_table(
+        {'anatomy': {'syntax': {'llm_local': {'heldout': none_bad}}}})
     assert anatomy_table({}) == ''

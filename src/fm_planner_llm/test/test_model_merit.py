@@ -30,7 +30,7 @@ N_SCENARIOS = 100
 #: measured for the shipped weights (MEASURED_SYNTAX_GREEDY), minus 5 points of margin
 #: (the decoding is deterministic; the margin is for numerics across torch builds and
 #: CPUs).
-MEASURED_SYNTAX_GREEDY = 0.72   # run 7, 2026-12-25 (run 6: 0.68, run 5: 0.58)
+MEASURED_SYNTAX_GREEDY = 0.71   # run 8, 2026-12-25 (run 7: 0.72, run 6: 0.68, run 5: 0.58)
 SYNTAX_GREEDY_FLOOR = MEASURED_SYNTAX_GREEDY - 0.05
 
 
