@@ -116,10 +116,17 @@ def test_impossible_problem_is_a_typed_failure_with_raw_text(planner):
     # the collision mask (the default) sees the wall before generating anything
     assert res.error == ErrorCode.NO_VALID_PATH and not res.path
     assert 'walled off' in res.message and res.raw_output == 'W'
-    free = create_planner('llm_local', samples=4, threads=1, decoding='syntax')
+    free = create_planner('llm_local', samples=4, threads=1, decoding='syntax',
+                          critique_rounds=0)
     res = run_planner(free, problem, timeout=30.0)
     assert res.error == ErrorCode.NO_VALID_PATH and not res.path
     assert res.raw_output.count('W') == 4  # every sample's text
+    # with critique rounds (whether they run depends on the model's first answer): the
+    # texts of every round, 4 per round
+    res = run_planner(create_planner('llm_local', samples=4, threads=1, decoding='syntax'),
+                      problem, timeout=30.0)
+    assert res.error == ErrorCode.NO_VALID_PATH and not res.path
+    assert res.raw_output.count('W') in (4, 8, 12)
 
 
 def test_too_many_obstacles_is_a_typed_failure(planner):
