@@ -15,8 +15,8 @@ Per query, ``samples`` answers are drawn in one batch (the first greedy, or with
 ``temperature``), parsed, checked, refined, and the shortest valid one wins
 (:mod:`fm_planner_llm.sampling`). Critique and revise (:mod:`fm_planner_llm.critique`):
 when no answer of a round is collision-free, the shared checker's first violation of
-the greedy answer goes back to a model trained on revision prompts (``"critique":
-true`` in its ``fmp.json``) and it answers again, at most ``critique_rounds`` times;
+the first (greedy or beam) answer goes back to a model trained on revision prompts
+(``"critique": true`` in its ``fmp.json``) and it answers again, at most ``critique_rounds`` times;
 ``info['rounds']`` keeps every round's raw validity (round 0 is the headline).
 Generation stops when the deadline passes or after ``max_new_tokens``; an answer past :data:`fm_planner_llm.parser.MAX_ANSWER_BYTES` is
 rejected by the parser (``TOO_LONG``), as for every backend.
@@ -115,7 +115,7 @@ class LocalLLMPlanner(Planner):
                   "+ reachability (the mask routes); 'visible'/'grammar' = deprecated "
                   "aliases of guided/syntax", choices=DECODING_CHOICES),
         ParamSpec('critique_rounds', 2, 'critique and revise: when no answer is '
-                  "collision-free, the checker's first violation of the greedy answer goes "
+                  "collision-free, the checker's first violation of the first answer goes "
                   'back to the model (dialect models trained on it: "critique" in '
                   'fmp.json), at most this many rounds (0 = off)', 0, 8),
         ParamSpec('beam', 1, 'dialect models: the first answer by beam search over this '
@@ -252,11 +252,11 @@ class LocalLLMPlanner(Planner):
                          deadline: Deadline, t0: float) -> list[dict]:
         """Round 0 (``texts``) and the critique-and-revise rounds after it.
 
-        Each round: its answers, the greedy one's and any answer's raw validity, and
-        the time since the query began (``t0``, :func:`time.monotonic`) [s]. A round
-        follows while no answer so far is raw-valid, rounds are left, the deadline
-        allows, the greedy answer collides (the critique needs a named obstacle) and the
-        revision prompt fits the model's context.
+        Each round: its answers, the first one's (greedy or beam) and any answer's raw
+        validity, and the time since the query began (``t0``, :func:`time.monotonic`)
+        [s]. A round follows while no answer so far is raw-valid, rounds are left, the
+        deadline allows, the first answer collides (the critique needs a named obstacle)
+        and the revision prompt fits the model's context.
         """
         checker = problem.checker()
         rounds = []
